@@ -1,0 +1,95 @@
+//! The `ridelab` binary as a user runs it: exit codes, JSON keys, errors that name the key.
+
+use std::process::{Command, Output};
+
+fn ridelab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ridelab")).args(args).output().expect("run ridelab")
+}
+
+fn json(out: &Output) -> serde_json::Value {
+    assert!(out.status.success(), "stderr: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).expect("one JSON object on stdout")
+}
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("ridelab-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn printed_config_is_accepted_back() {
+    let out = ridelab(&["config"]);
+    assert!(out.status.success());
+    let dir = temp_dir("config");
+    let path = dir.join("s.toml");
+    std::fs::write(&path, &out.stdout).unwrap();
+    let again = ridelab(&["config", "--config", path.to_str().unwrap()]);
+    assert_eq!(again.stdout, out.stdout);
+}
+
+#[test]
+fn modes_json_has_the_documented_keys() {
+    let v = json(&ridelab(&["modes", "--json"]));
+    let seat = &v["seat"];
+    let f: Vec<f64> =
+        seat["undamped_freqs_hz"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!(f.windows(2).all(|w| w[0] <= w[1]) && f.len() == 2);
+    assert!(seat["modes"][0]["freq_hz"].is_f64() && seat["modes"][0]["damping_ratio"].is_f64());
+    assert!(seat["transmissibility_peak"]["freq_hz"].is_f64());
+    assert!(seat["transmissibility_peak"]["value"].as_f64().unwrap() > 1.0);
+    assert_eq!(v["truck"]["undamped_freqs_hz"].as_array().unwrap().len(), 6);
+    assert!(v["truck"]["modes"].is_array());
+    assert_eq!(v["truck_two_way"]["undamped_freqs_hz"].as_array().unwrap().len(), 6);
+}
+
+#[test]
+fn heavier_driver_lowers_the_first_frequency() {
+    let f = |m: &str| {
+        json(&ridelab(&["modes", "--json", "--driver-mass", m]))["seat"]["undamped_freqs_hz"][0]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(f("65") < f("50"));
+}
+
+#[test]
+fn invalid_value_names_key_and_value_and_writes_nothing() {
+    let dir = temp_dir("bad");
+    let path = dir.join("bad.toml");
+    std::fs::write(&path, "[seat]\ndriver_mass_kg = -5\n").unwrap();
+    let out_dir = dir.join("out");
+    let out = ridelab(&["modes", "--config", path.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("seat.driver_mass_kg must be > 0, got -5"), "{err}");
+    assert!(out.stdout.is_empty());
+    assert!(!out_dir.exists());
+}
+
+#[test]
+fn unknown_key_missing_file_and_bad_flag_fail() {
+    let dir = temp_dir("unknown");
+    let path = dir.join("u.toml");
+    std::fs::write(&path, "[seat]\ndriver_mass = 70\n").unwrap();
+    let out = ridelab(&["modes", "--config", path.to_str().unwrap()]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("driver_mass"));
+    let out = ridelab(&["modes", "--config", "/nonexistent/x.toml"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("/nonexistent/x.toml"));
+    let out = ridelab(&["modes", "--driver-mass", "-3"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("seat.driver_mass_kg must be > 0, got -3"));
+}
+
+#[test]
+fn out_dir_gets_csv_with_units_and_summary() {
+    let dir = temp_dir("out");
+    let out = ridelab(&["modes", "--out", dir.to_str().unwrap()]);
+    assert!(out.status.success());
+    let csv = std::fs::read_to_string(dir.join("seat_transmissibility_passive.csv")).unwrap();
+    assert!(csv.starts_with("freq_hz,displacement_ratio,phase_deg\n"));
+    assert!(dir.join("summary.json").exists());
+}

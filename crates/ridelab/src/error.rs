@@ -1,0 +1,58 @@
+//! The library's error type: every error names the quantity and the value that caused it.
+
+/// Errors of the ridelab library.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A parameter is outside its valid range: `key` is its scenario name.
+    #[error("{key} must be {requirement}, got {value}")]
+    InvalidParameter { key: String, requirement: String, value: String },
+    /// A scenario file could not be parsed.
+    #[error("{0}")]
+    Parse(String),
+    /// An integration step is too large for the fastest mode of the model.
+    #[error(
+        "step size {dt_s} s is unstable for the fastest mode of the {model} model \
+         (|λ| = {fastest_rad_s:.1} rad/s); the largest stable RK4 step is {max_dt_s:.3e} s"
+    )]
+    UnstableStep { model: String, dt_s: f64, max_dt_s: f64, fastest_rad_s: f64 },
+    /// A numerical operation failed (singular matrix and the like).
+    #[error("numerical failure: {0}")]
+    Numerical(String),
+}
+
+/// Result with the library's [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// Shorthand for [`Error::InvalidParameter`].
+    pub fn invalid(key: impl Into<String>, requirement: impl Into<String>, value: impl ToString) -> Self {
+        Error::InvalidParameter { key: key.into(), requirement: requirement.into(), value: value.to_string() }
+    }
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub fn require_positive(key: &str, value: f64) -> Result<()> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(key, "> 0", value))
+    }
+}
+
+/// Checks that `value` is finite and not negative.
+pub fn require_non_negative(key: &str, value: f64) -> Result<()> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(key, ">= 0", value))
+    }
+}
+
+/// Checks that `value` is finite.
+pub fn require_finite(key: &str, value: f64) -> Result<()> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::invalid(key, "finite", value))
+    }
+}

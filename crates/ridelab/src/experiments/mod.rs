@@ -1,0 +1,4 @@
+//! The paper's analyses and tests as functions: each takes a [`Scenario`](crate::scenario::Scenario)
+//! and returns a typed result that the command-line tool writes.
+
+pub mod modes;

@@ -1,0 +1,248 @@
+//! Scenario files: one TOML schema for every parameter, with the paper's values as defaults.
+//!
+//! `Scenario::default()` is the paper as printed. [`Scenario::to_commented_toml`] writes the
+//! complete default scenario with a comment (unit, meaning, source) on every key;
+//! [`Scenario::from_toml_str`] parses and validates one, rejecting unknown keys and invalid values
+//! with an error that names the key and the value.
+
+use crate::damper::{DamperConfig, ErDamper};
+use crate::error::{Error, Result};
+use crate::fluid::BinghamFluid;
+use crate::linear;
+use crate::seat::{SeatConfig, SeatModel};
+use crate::sim::{check_step, RideModel};
+use crate::truck::TruckConfig;
+use serde::{Deserialize, Serialize};
+
+/// Integration settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimConfig {
+    /// Fixed RK4 step, s. Checked against the fastest mode of the model.
+    pub dt_s: f64,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self { dt_s: 1.0e-3 }
+    }
+}
+
+/// Every parameter of a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    pub fluid: BinghamFluid,
+    pub damper: DamperConfig,
+    pub seat: SeatConfig,
+    pub truck: TruckConfig,
+    pub sim: SimConfig,
+}
+
+/// The comment printed after each key of the default scenario: unit, meaning, source.
+const KEY_DOCS: &[(&str, &str)] = &[
+    ("fluid.alpha_pa", "Pa; α of Eq. 1, τ_y = α·E^χ (paper 2.1: 35.19)"),
+    ("fluid.chi", "1; χ of Eq. 1 (paper 2.1: 1.5)"),
+    ("fluid.viscosity_pa_s", "Pa·s; η at the reference temperature (paper 2.1: base oil 0.0027)"),
+    ("fluid.reference_temp_c", "°C; temperature of the fluid data (paper 2.1: 25)"),
+    ("fluid.viscosity_temp_coeff_per_k", "1/K; β of η(T) = η·exp(−β(T − T_ref)); 0 = constant (paper: none)"),
+    ("fluid.yield_temp_coeff_per_k", "1/K; κ of τ_y(T) = τ_y·exp(κ(T − T_ref)); 0 = constant (paper: none)"),
+    ("damper.parameter_mode", "\"identified\" (k_e, c_e below, paper 4.1) or \"design\" (Eqs. 2, 3, 6)"),
+    ("damper.ke_n_m", "N/m; gas-spring stiffness k_e of Eq. 7 (paper 4.1: 1114.86)"),
+    ("damper.ce_ns_m", "N·s/m; viscous damping c_e = c1 of Eq. 7 (paper 4.1: 1429.84)"),
+    ("damper.field_max_kv_mm", "kV/mm; amplifier's maximum field (paper 2.2: 5)"),
+    ("damper.er_force_scale", "1; multiplies F_ER of Eq. 8 (1 = as printed)"),
+    ("damper.geometry.gap_m", "m; electrode gap h (paper 2.2: 1 mm)"),
+    ("damper.geometry.electrode_length_m", "m; electrode length L (paper 2.2: 120 mm)"),
+    ("damper.geometry.electrode_width_m", "m; electrode width b (not printed; π·(36 + 1) mm)"),
+    ("damper.geometry.piston_diameter_m", "m; piston diameter (paper 2.2: 30 mm)"),
+    ("damper.geometry.rod_diameter_m", "m; piston rod diameter (paper 2.2: 11 mm)"),
+    ("damper.geometry.inner_cylinder_diameter_m", "m; inner cylinder diameter (paper 2.2: 36 mm)"),
+    ("damper.gas.volume_m3", "m³; initial gas volume V0 of Eq. 3 (not printed; design mode only)"),
+    ("damper.gas.pressure_pa", "Pa; initial gas pressure P0 of Eq. 3 (not printed; design mode only)"),
+    ("damper.gas.polytropic_index", "1; n of Eq. 3 (adiabatic nitrogen 1.4; design mode only)"),
+    ("seat.m1_kg", "kg; seat frame mass m1 (paper 4.1: 20)"),
+    ("seat.driver_mass_kg", "kg; actual driver mass m2 on the seat (paper 4.1: 50)"),
+    ("seat.nominal_driver_mass_kg", "kg; nominal driver mass m20 of the controller's model (Eq. 11: 50)"),
+    ("seat.ks_n_m", "N/m; suspension spring k_s, k1 = k_s + k_e (paper 4.1: 6300)"),
+    ("seat.k2_n_m", "N/m; cushion stiffness k2 (paper 4.1: 8228.78)"),
+    ("seat.c2_ns_m", "N·s/m; cushion damping c2 (paper 4.1: 152.8)"),
+    ("truck.coupling", "\"one-way\" (Eq. 21 as printed) or \"two-way\" (mount and seat reactions)"),
+    ("truck.mp1_kg", "kg; front unsprung mass m_p1 (Table 1: 803)"),
+    ("truck.mp2_kg", "kg; rear unsprung mass m_p2 (Table 1: 1503)"),
+    ("truck.mb_kg", "kg; body mass m_b (Table 1: 3450)"),
+    ("truck.mc_kg", "kg; cabin mass m_c (Table 1: 950)"),
+    ("truck.jb_kg_m2", "kg·m²; body pitch inertia J_b (Table 1: 9500)"),
+    ("truck.jc_kg_m2", "kg·m²; cabin pitch inertia J_c (Table 1: 800)"),
+    ("truck.kt1_n_m", "N/m; front tyre stiffness k_t1 (Table 1: 4e6)"),
+    ("truck.kt2_n_m", "N/m; rear tyre stiffness k_t2 (Table 1: 4e6)"),
+    ("truck.kp1_n_m", "N/m; front primary stiffness k_p1 (Table 1: 40000)"),
+    ("truck.kp2_n_m", "N/m; rear primary stiffness k_p2 (Table 1: 40000)"),
+    ("truck.cp1_ns_m", "N·s/m; front primary damping c_p1 (Table 1: 33000)"),
+    ("truck.cp2_ns_m", "N·s/m; rear primary damping c_p2 (Table 1: 33000)"),
+    ("truck.kc1_n_m", "N/m; front cabin mount stiffness k_c1 (Table 1: 63757.5)"),
+    ("truck.kc2_n_m", "N/m; rear cabin mount stiffness k_c2 (Table 1: 63757.5)"),
+    ("truck.cc1_ns_m", "N·s/m; front cabin mount damping c_c1 (Table 1: 5073.5)"),
+    ("truck.cc2_ns_m", "N·s/m; rear cabin mount damping c_c2 (Table 1: 5073.5)"),
+    ("truck.a_m", "m; body C.G. to front axle a (Table 1: 1.15)"),
+    ("truck.b_m", "m; body C.G. to rear axle b (Table 1: 2.8)"),
+    ("truck.a1_m", "m; body C.G. to front cabin mount a1, lever +a1 (Table 1: 1.8)"),
+    ("truck.b1_m", "m; body C.G. to rear cabin mount b1, lever +b1 as printed (Table 1: 3.4)"),
+    ("truck.c_m", "m; cabin C.G. to front mount c (Table 1: 0.85)"),
+    ("truck.d_m", "m; cabin C.G. to rear mount d (Table 1: 1.15)"),
+    ("truck.e_m", "m; cabin C.G. to seat e, q0 = z9 − e·z11 (Table 1: 0.01)"),
+    ("sim.dt_s", "s; fixed RK4 step, checked against the fastest mode"),
+];
+
+const SECTION_DOCS: &[(&str, &str)] = &[
+    ("fluid", "ER fluid, Bingham model (Eq. 1); E in kV/mm"),
+    ("damper", "cylindrical ER damper (Eqs. 2-8, 19)"),
+    ("damper.geometry", "damper geometry (Section 2.2)"),
+    ("damper.gas", "accumulator gas (Eq. 3), used in design mode"),
+    ("seat", "2-DOF seat suspension (Eqs. 9-13, Section 4.1)"),
+    ("truck", "pitch-plane truck (Eqs. 21-22, Table 1)"),
+    ("sim", "time integration"),
+];
+
+/// The documentation line of a scenario key (`seat.m1_kg`), if it has one.
+pub fn key_doc(key: &str) -> Option<&'static str> {
+    KEY_DOCS.iter().find(|(k, _)| *k == key).map(|(_, d)| *d)
+}
+
+impl Scenario {
+    /// Parses and validates a scenario; `source` names the file in errors.
+    pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
+        let s: Scenario = toml::from_str(text).map_err(|e| Error::Parse(format!("{source}: {e}")))?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Checks every parameter and the step size against the model.
+    pub fn validate(&self) -> Result<()> {
+        self.fluid.validate("fluid")?;
+        self.damper.validate("damper")?;
+        self.seat.validate("seat")?;
+        self.truck.validate("truck")?;
+        let eigs = linear::eigenvalues(&self.ride_model().state_matrix());
+        check_step("truck + seat", self.sim.dt_s, &eigs)
+    }
+
+    /// The damper model.
+    pub fn damper_model(&self) -> ErDamper {
+        ErDamper::new(&self.damper, &self.fluid)
+    }
+
+    /// The seat with the actual driver mass (the plant).
+    pub fn seat_actual(&self) -> SeatModel {
+        SeatModel::actual(&self.seat, &self.damper_model())
+    }
+
+    /// The seat with the nominal driver mass (the controller's model).
+    pub fn seat_nominal(&self) -> SeatModel {
+        SeatModel::nominal(&self.seat, &self.damper_model())
+    }
+
+    /// The truck carrying the actual seat.
+    pub fn ride_model(&self) -> RideModel {
+        RideModel { truck: self.truck, seat: self.seat_actual() }
+    }
+
+    /// The complete scenario as TOML, with a comment giving the unit, meaning and source of
+    /// every key. Parsing it gives back `self`.
+    pub fn to_commented_toml(&self) -> String {
+        let plain = toml::to_string(self).expect("a scenario always serialises");
+        let mut out = String::from(
+            "# ridelab scenario. Defaults: Choi & Han, ASME JDSMC 125 (2003), as printed.\n\
+             # SI units (m, s, kg, N) except the field E in kV/mm. Omitted keys take these defaults.\n",
+        );
+        let mut section = String::new();
+        for line in plain.lines() {
+            let trimmed = line.trim();
+            if let Some(name) = trimmed.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+                section = name.to_string();
+                out.push('\n');
+                if let Some((_, d)) = SECTION_DOCS.iter().find(|(k, _)| *k == name) {
+                    out.push_str(&format!("# {d}\n"));
+                }
+                out.push_str(line);
+                out.push('\n');
+            } else if let Some((key, _)) = trimmed.split_once(" = ") {
+                let full = format!("{section}.{key}");
+                match key_doc(&full) {
+                    Some(d) => out.push_str(&format!("{line:<46} # {d}\n")),
+                    None => {
+                        out.push_str(line);
+                        out.push('\n');
+                    }
+                }
+            } else if !trimmed.is_empty() {
+                out.push_str(line);
+                out.push('\n');
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn printed_default_round_trips() {
+        let text = Scenario::default().to_commented_toml();
+        let parsed = Scenario::from_toml_str(&text, "default").unwrap();
+        assert_eq!(parsed, Scenario::default());
+        assert_eq!(parsed.to_commented_toml(), text);
+    }
+
+    #[test]
+    fn every_printed_key_has_a_doc_and_every_doc_a_key() {
+        let text = Scenario::default().to_commented_toml();
+        let mut section = String::new();
+        let mut seen = Vec::new();
+        for line in text.lines() {
+            if let Some(name) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+                section = name.into();
+            } else if let Some((key, _)) = line.split_once(" = ") {
+                let full = format!("{section}.{}", key.trim());
+                assert!(key_doc(&full).is_some(), "{full} has no doc");
+                seen.push(full);
+            }
+        }
+        for (k, _) in KEY_DOCS {
+            assert!(seen.iter().any(|s| s == k), "doc for {k} but no such key");
+        }
+    }
+
+    #[test]
+    fn unknown_key_is_named() {
+        let e = Scenario::from_toml_str("[seat]\nmass_kg = 3\n", "s.toml").unwrap_err().to_string();
+        assert!(e.contains("s.toml") && e.contains("mass_kg"), "{e}");
+    }
+
+    #[test]
+    fn negative_mass_is_named_with_its_value() {
+        let e = Scenario::from_toml_str("[seat]\ndriver_mass_kg = -5\n", "s.toml").unwrap_err().to_string();
+        assert_eq!(e, "seat.driver_mass_kg must be > 0, got -5");
+    }
+
+    #[test]
+    fn wrong_type_and_bad_enum_are_errors() {
+        assert!(Scenario::from_toml_str("[seat]\nm1_kg = \"heavy\"\n", "s").is_err());
+        let e = Scenario::from_toml_str("[truck]\ncoupling = \"both\"\n", "s").unwrap_err().to_string();
+        assert!(e.contains("coupling") || e.contains("both"), "{e}");
+    }
+
+    #[test]
+    fn unstable_step_is_rejected() {
+        let e = Scenario::from_toml_str("[sim]\ndt_s = 0.1\n", "s").unwrap_err().to_string();
+        assert!(e.contains("largest stable RK4 step"), "{e}");
+    }
+
+    #[test]
+    fn nan_is_rejected() {
+        let e = Scenario::from_toml_str("[fluid]\nalpha_pa = nan\n", "s").unwrap_err().to_string();
+        assert_eq!(e, "fluid.alpha_pa must be > 0, got NaN");
+    }
+}

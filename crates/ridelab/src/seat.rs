@@ -1,0 +1,240 @@
+//! The 2-DOF ER seat suspension of the paper's Section 2.3 (Eqs. 9–13).
+//!
+//! State X = [q1, q2, q̇1, q̇2]: seat-frame and driver displacements (m) and velocities (m/s),
+//! measured from static equilibrium. The input is the cabin floor (platform) displacement q0
+//! and velocity q̇0, and the controllable damper force u (N, Eq. 8, positive when it opposes a
+//! positive relative velocity q̇1 − q̇0).
+//!
+//! ## The paper's 1.6 Hz
+//! The paper reports a natural frequency of 1.6 Hz for the uncontrolled seat (Section 4.2). With
+//! the printed parameters (m1 = 20 kg, m2 = 50 kg, k1 = k_s + k_e = 7414.86 N/m,
+//! k2 = 8228.78 N/m, c1 = 1429.84 N·s/m, c2 = 152.8 N·s/m) the model gives:
+//! - undamped natural frequencies 1.33 Hz and 4.71 Hz (floor held still);
+//! - damped modes: one oscillatory pair at 1.77 Hz (ζ = 0.33) and two real poles, because c1 is
+//!   large;
+//! - the peak of the passive transmissibility |q2/q0| at 1.60 Hz (|q2/q0| = 2.07), the number the
+//!   paper reads off its measured Fig. 6;
+//! - 1.64 Hz for √(k1/(m1 + m2))/2π, the seat with a rigid cushion.
+//!
+//! So "1.6 Hz" matches the transmissibility peak, not an undamped natural frequency.
+//! `ridelab modes` prints all of these; nothing is tuned.
+
+use crate::damper::ErDamper;
+use crate::error::{require_non_negative, require_positive, Result};
+use nalgebra::{Matrix2, Matrix4, Vector4};
+use serde::{Deserialize, Serialize};
+
+/// Seat state X = [q1, q2, q̇1, q̇2] (m, m, m/s, m/s).
+pub type SeatState = Vector4<f64>;
+
+/// Scenario section of the seat (paper, Section 4.1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SeatConfig {
+    /// m1, mass of the seat frame, kg (paper: 20).
+    pub m1_kg: f64,
+    /// m2, the actual driver mass on the seat (the plant), kg (paper: 50; its test adds 15).
+    pub driver_mass_kg: f64,
+    /// m20, the nominal driver mass that the controller's model assumes, kg (paper: 50).
+    pub nominal_driver_mass_kg: f64,
+    /// k_s, suspension spring, N/m (paper: 6300). k1 = k_s + k_e.
+    pub ks_n_m: f64,
+    /// k2, cushion stiffness, N/m (paper: 8228.78).
+    pub k2_n_m: f64,
+    /// c2, cushion damping, N·s/m (paper: 152.8).
+    pub c2_ns_m: f64,
+}
+
+impl Default for SeatConfig {
+    fn default() -> Self {
+        Self {
+            m1_kg: 20.0,
+            driver_mass_kg: 50.0,
+            nominal_driver_mass_kg: 50.0,
+            ks_n_m: 6300.0,
+            k2_n_m: 8228.78,
+            c2_ns_m: 152.8,
+        }
+    }
+}
+
+impl SeatConfig {
+    /// Checks every parameter; `p` is the scenario section (`seat`).
+    pub fn validate(&self, p: &str) -> Result<()> {
+        require_positive(&format!("{p}.m1_kg"), self.m1_kg)?;
+        require_positive(&format!("{p}.driver_mass_kg"), self.driver_mass_kg)?;
+        require_positive(&format!("{p}.nominal_driver_mass_kg"), self.nominal_driver_mass_kg)?;
+        require_non_negative(&format!("{p}.ks_n_m"), self.ks_n_m)?;
+        require_positive(&format!("{p}.k2_n_m"), self.k2_n_m)?;
+        require_non_negative(&format!("{p}.c2_ns_m"), self.c2_ns_m)
+    }
+}
+
+/// The seat suspension of Eq. 9 with resolved coefficients.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeatModel {
+    /// m1, kg.
+    pub m1: f64,
+    /// m2, kg.
+    pub m2: f64,
+    /// k1 = k_s + k_e, N/m.
+    pub k1: f64,
+    /// c1 = c_e, N·s/m.
+    pub c1: f64,
+    /// k2, N/m.
+    pub k2: f64,
+    /// c2, N·s/m.
+    pub c2: f64,
+}
+
+impl SeatModel {
+    /// The seat with the given driver mass, its suspension made of k_s and the damper's k_e, c_e.
+    pub fn new(cfg: &SeatConfig, damper: &ErDamper, driver_mass_kg: f64) -> Self {
+        Self {
+            m1: cfg.m1_kg,
+            m2: driver_mass_kg,
+            k1: cfg.ks_n_m + damper.ke_n_m,
+            c1: damper.ce_ns_m,
+            k2: cfg.k2_n_m,
+            c2: cfg.c2_ns_m,
+        }
+    }
+
+    /// The plant: the actual driver mass.
+    pub fn actual(cfg: &SeatConfig, damper: &ErDamper) -> Self {
+        Self::new(cfg, damper, cfg.driver_mass_kg)
+    }
+
+    /// The controller's model: the nominal driver mass m20.
+    pub fn nominal(cfg: &SeatConfig, damper: &ErDamper) -> Self {
+        Self::new(cfg, damper, cfg.nominal_driver_mass_kg)
+    }
+
+    /// The same seat with another driver mass.
+    pub fn with_driver_mass(&self, m2: f64) -> Self {
+        Self { m2, ..*self }
+    }
+
+    /// Ẋ of Eq. 9 for floor displacement `q0` (m), velocity `q0_dot` (m/s) and controllable
+    /// damper force `u` (N).
+    #[inline(always)]
+    pub fn derivative(&self, x: &SeatState, q0: f64, q0_dot: f64, u: f64) -> SeatState {
+        let suspension = self.k1 * (x[0] - q0) + self.c1 * (x[2] - q0_dot);
+        let cushion = self.k2 * (x[1] - x[0]) + self.c2 * (x[3] - x[2]);
+        Vector4::new(x[2], x[3], (cushion - suspension - u) / self.m1, -cushion / self.m2)
+    }
+
+    /// Force of the seat suspension on the cabin floor, N: the reaction of the spring, the
+    /// viscous damping and the controllable force (used by the two-way coupled truck).
+    #[inline(always)]
+    pub fn floor_force(&self, x: &SeatState, q0: f64, q0_dot: f64, u: f64) -> f64 {
+        self.k1 * (x[0] - q0) + self.c1 * (x[2] - q0_dot) + u
+    }
+
+    /// A of Eq. 10.
+    #[rustfmt::skip]
+    pub fn a_matrix(&self) -> Matrix4<f64> {
+        let (m1, m2, k1, c1, k2, c2) = (self.m1, self.m2, self.k1, self.c1, self.k2, self.c2);
+        Matrix4::new(
+            0.0, 0.0, 1.0, 0.0,
+            0.0, 0.0, 0.0, 1.0,
+            -(k1 + k2) / m1, k2 / m1, -(c1 + c2) / m1, c2 / m1,
+            k2 / m2, -k2 / m2, c2 / m2, -c2 / m2,
+        )
+    }
+
+    /// B of Eq. 10 (the controllable force enters m1 with a minus sign).
+    pub fn b_vector(&self) -> Vector4<f64> {
+        Vector4::new(0.0, 0.0, -1.0 / self.m1, 0.0)
+    }
+
+    /// D of Eq. 10 for floor displacement `q0` and velocity `q0_dot`.
+    pub fn d_vector(&self, q0: f64, q0_dot: f64) -> Vector4<f64> {
+        Vector4::new(0.0, 0.0, (self.c1 * q0_dot + self.k1 * q0) / self.m1, 0.0)
+    }
+
+    /// Mass matrix of the two degrees of freedom (q1, q2), kg.
+    pub fn mass_matrix(&self) -> Matrix2<f64> {
+        Matrix2::new(self.m1, 0.0, 0.0, self.m2)
+    }
+
+    /// Stiffness matrix of (q1, q2) with the floor held still, N/m.
+    pub fn stiffness_matrix(&self) -> Matrix2<f64> {
+        Matrix2::new(self.k1 + self.k2, -self.k2, -self.k2, self.k2)
+    }
+
+    /// Damping matrix of (q1, q2) with the floor held still, N·s/m.
+    pub fn damping_matrix(&self) -> Matrix2<f64> {
+        Matrix2::new(self.c1 + self.c2, -self.c2, -self.c2, self.c2)
+    }
+}
+
+/// The driver-mass uncertainty of Eqs. 11–13: Ẋ = (A0 + ΔA)·X + B·u + D.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassUncertainty {
+    /// A0, the system matrix at the nominal driver mass m20.
+    pub a0: Matrix4<f64>,
+    /// ΔA = A(m2) − A0 for the actual mass; only row 4 is non-zero.
+    pub delta_a: Matrix4<f64>,
+    /// γ_u of Eq. 12: 1/(m20 + Δm) = (1/m20)·(1 + γ_u).
+    pub gamma: f64,
+}
+
+impl MassUncertainty {
+    /// The uncertainty of an actual driver mass `m2_kg` against the nominal model.
+    pub fn new(nominal: &SeatModel, m2_kg: f64) -> Self {
+        let a0 = nominal.a_matrix();
+        let actual = nominal.with_driver_mass(m2_kg).a_matrix();
+        Self { a0, delta_a: actual - a0, gamma: nominal.m2 / m2_kg - 1.0 }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::damper::DamperConfig;
+    use crate::fluid::BinghamFluid;
+    use approx::assert_relative_eq;
+
+    fn paper_seat() -> SeatModel {
+        let d = ErDamper::new(&DamperConfig::default(), &BinghamFluid::default());
+        SeatModel::actual(&SeatConfig::default(), &d)
+    }
+
+    #[test]
+    fn derivative_matches_the_matrices_of_eq10() {
+        let s = paper_seat();
+        let x = Vector4::new(0.01, -0.02, 0.3, -0.1);
+        let (q0, v0, u) = (0.005, -0.2, 17.0);
+        let from_matrices = s.a_matrix() * x + s.b_vector() * u + s.d_vector(q0, v0);
+        assert_relative_eq!(s.derivative(&x, q0, v0, u), from_matrices, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn k1_is_spring_plus_gas_stiffness() {
+        let s = paper_seat();
+        assert_relative_eq!(s.k1, 6300.0 + 1114.86);
+        assert_relative_eq!(s.c1, 1429.84);
+    }
+
+    #[test]
+    fn printed_a_bar_is_half_of_row_four() {
+        // The paper's Ā row 4: 82.29, −82.29, 1.53, −1.53 (NOTES: 0.5 × row 4 of A0).
+        let a0 = paper_seat().a_matrix();
+        assert_relative_eq!(0.5 * a0[(3, 0)], 82.29, max_relative = 1e-4);
+        assert_relative_eq!(0.5 * a0[(3, 2)], 1.528, max_relative = 1e-4);
+    }
+
+    #[test]
+    fn delta_a_is_gamma_times_row_four() {
+        let nominal = paper_seat();
+        let u = MassUncertainty::new(&nominal, 65.0);
+        assert_relative_eq!(u.gamma, 50.0 / 65.0 - 1.0);
+        for j in 0..4 {
+            assert_relative_eq!(u.delta_a[(3, j)], u.gamma * u.a0[(3, j)], max_relative = 1e-12);
+            for i in 0..3 {
+                assert_eq!(u.delta_a[(i, j)], 0.0);
+            }
+        }
+    }
+}

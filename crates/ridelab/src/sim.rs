@@ -1,0 +1,188 @@
+//! Time integration: a fixed-step classic Runge–Kutta 4 scheme over fixed-size state vectors,
+//! its stability limit, and the coupled truck → cabin floor → seat system.
+//!
+//! Inputs that a controller computes (the damper force) are held over each step (zero-order
+//! hold); the integrator itself never allocates.
+
+use crate::error::{Error, Result};
+use crate::seat::{SeatModel, SeatState};
+use crate::truck::{FloorMotion, TruckConfig, TruckState};
+use nalgebra::{Complex, DMatrix, SVector};
+
+/// One classic RK4 step of ẋ = f(t, x) from `x` at `t` over `dt`.
+#[inline(always)]
+pub fn rk4_step<const N: usize, F>(x: &SVector<f64, N>, t: f64, dt: f64, mut f: F) -> SVector<f64, N>
+where
+    F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
+{
+    let h2 = 0.5 * dt;
+    let k1 = f(t, x);
+    let k2 = f(t + h2, &(x + k1 * h2));
+    let k3 = f(t + h2, &(x + k2 * h2));
+    let k4 = f(t + dt, &(x + k3 * dt));
+    x + (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0)
+}
+
+/// |R(z)| of RK4, R(z) = 1 + z + z²/2 + z³/6 + z⁴/24: the step multiplies a mode by R(λ·dt).
+pub fn rk4_amplification(z: Complex<f64>) -> f64 {
+    let one = Complex::new(1.0, 0.0);
+    (one + z * (one + z * (one / 2.0 + z * (one / 6.0 + z / 24.0)))).norm()
+}
+
+/// The largest step for which RK4 keeps every mode with Re λ < 0 from growing, s
+/// (∞ when there is no such mode). Found along each eigenvalue's ray by a scan and a bisection.
+pub fn max_stable_step(eigenvalues: &[Complex<f64>]) -> f64 {
+    let mut h_max = f64::INFINITY;
+    for &lambda in eigenvalues {
+        if lambda.re >= 0.0 || lambda.norm() == 0.0 {
+            continue;
+        }
+        let grows = |h: f64| rk4_amplification(lambda * h) > 1.0 + 1e-12;
+        // The RK4 region lies within |z| < 3: scan (0, 3/|λ|] for the first growth.
+        let top = 3.0 / lambda.norm();
+        let n = 3000;
+        let mut lo = 0.0;
+        let mut hi = None;
+        for i in 1..=n {
+            let h = top * i as f64 / n as f64;
+            if grows(h) {
+                hi = Some(h);
+                break;
+            }
+            lo = h;
+        }
+        let Some(mut hi) = hi else { continue };
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if grows(mid) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        h_max = h_max.min(lo);
+    }
+    h_max
+}
+
+/// Rejects a step `dt_s` that is not positive and finite, or too large for RK4 on the
+/// eigenvalues of the `model`'s linear part.
+pub fn check_step(model: &str, dt_s: f64, eigenvalues: &[Complex<f64>]) -> Result<()> {
+    if !dt_s.is_finite() || dt_s <= 0.0 {
+        return Err(Error::invalid("sim.dt_s", "> 0", dt_s));
+    }
+    let h_max = max_stable_step(eigenvalues);
+    if dt_s > h_max {
+        let fastest = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
+        return Err(Error::UnstableStep {
+            model: model.to_string(),
+            dt_s,
+            max_dt_s: h_max,
+            fastest_rad_s: fastest,
+        });
+    }
+    Ok(())
+}
+
+/// State of the coupled system: the truck's 12 states then the seat's 4.
+pub type RideState = SVector<f64, 16>;
+
+/// Road displacement under the front and rear tyres, m.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RoadInput {
+    pub front_m: f64,
+    pub rear_m: f64,
+}
+
+/// The truck carrying the seat: truck → cabin floor q0 → seat, with the controllable damper
+/// force u (N) as input.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RideModel {
+    pub truck: TruckConfig,
+    pub seat: SeatModel,
+}
+
+impl RideModel {
+    /// Splits a ride state into the truck's and the seat's.
+    #[inline(always)]
+    pub fn split(s: &RideState) -> (TruckState, SeatState) {
+        (s.fixed_rows::<12>(0).into_owned(), s.fixed_rows::<4>(12).into_owned())
+    }
+
+    /// ṡ for road input `road` and controllable force `u` (N).
+    #[inline(always)]
+    pub fn derivative(&self, s: &RideState, road: RoadInput, u: f64) -> RideState {
+        let (z, x) = Self::split(s);
+        let q0 = z[8] - self.truck.e_m * z[10];
+        let v0 = z[9] - self.truck.e_m * z[11];
+        let seat_force = self.seat.floor_force(&x, q0, v0, u);
+        let dz = self.truck.derivative(&z, road.front_m, road.rear_m, seat_force);
+        let dx = self.seat.derivative(&x, q0, v0, u);
+        let mut out = RideState::zeros();
+        out.fixed_rows_mut::<12>(0).copy_from(&dz);
+        out.fixed_rows_mut::<4>(12).copy_from(&dx);
+        out
+    }
+
+    /// The cabin floor motion for a state and its derivative.
+    pub fn floor(&self, s: &RideState, s_dot: &RideState) -> FloorMotion {
+        let (z, _) = Self::split(s);
+        let (dz, _) = Self::split(s_dot);
+        self.truck.floor(&z, &dz)
+    }
+
+    /// The state matrix of the linear part (field off), by columns of the derivative.
+    pub fn state_matrix(&self) -> DMatrix<f64> {
+        DMatrix::from_fn(16, 16, |i, j| {
+            let mut s = RideState::zeros();
+            s[j] = 1.0;
+            self.derivative(&s, RoadInput::default(), 0.0)[i]
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use nalgebra::{Matrix2, Vector2};
+
+    #[test]
+    fn rk4_converges_at_fourth_order_against_the_matrix_exponential() {
+        // A damped oscillator ẋ = A·x; exact solution exp(A·t)·x0.
+        let a = Matrix2::new(0.0, 1.0, -(2.0 * std::f64::consts::PI * 1.5).powi(2), -2.0);
+        let x0 = Vector2::new(1.0, 0.0);
+        let t_end = 2.0;
+        let exact = (a * t_end).exp() * x0;
+        let err = |n: usize| {
+            let dt = t_end / n as f64;
+            let mut x = x0;
+            for i in 0..n {
+                x = rk4_step(&x, i as f64 * dt, dt, |_, x| a * x);
+            }
+            (x - exact).norm()
+        };
+        let (e1, e2, e3) = (err(100), err(200), err(400));
+        let (r1, r2) = ((e1 / e2).log2(), (e2 / e3).log2());
+        assert!((r1 - 4.0).abs() < 0.15 && (r2 - 4.0).abs() < 0.15, "orders {r1} {r2}");
+    }
+
+    #[test]
+    fn stability_limit_of_a_real_mode_is_2_785() {
+        // Textbook: RK4 is stable on the negative real axis down to z ≈ −2.7853.
+        let h = max_stable_step(&[Complex::new(-10.0, 0.0)]);
+        assert_relative_eq!(h * 10.0, 2.785_293_563, max_relative = 1e-6);
+        // And on the imaginary axis the bound is 2√2 (approached from the left half-plane).
+        let h = max_stable_step(&[Complex::new(-1e-9, 100.0)]);
+        assert_relative_eq!(h * 100.0, 2.0 * 2f64.sqrt(), max_relative = 1e-4);
+    }
+
+    #[test]
+    fn an_unstable_step_is_rejected_with_the_largest_stable_step() {
+        let e = check_step("seat", 0.5, &[Complex::new(-10.0, 0.0)]).unwrap_err().to_string();
+        assert!(e.contains("largest stable RK4 step is 2.785e-1 s"), "{e}");
+        assert!(check_step("seat", 0.2, &[Complex::new(-10.0, 0.0)]).is_ok());
+        assert!(check_step("seat", -1.0, &[]).is_err());
+        assert!(check_step("seat", f64::NAN, &[]).is_err());
+    }
+}

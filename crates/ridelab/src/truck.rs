@@ -1,0 +1,369 @@
+//! The pitch-plane truck of the paper's Section 5.1 (Eqs. 21–22, Table 1): two axles with
+//! tyres and primary suspensions, the body, and the cabin on its own suspension.
+//!
+//! State z (Eq. 21): [q_p1, q̇_p1, q_p2, q̇_p2, q_bc, q̇_bc, φ, φ̇, q_cc, q̇_cc, θ, θ̇] (m, m/s,
+//! rad, rad/s) around static equilibrium; road inputs q_r1 (front tyre) and q_r2 (rear tyre), m.
+//! The seat stands on the cabin floor point q0 = z9 − e·z11.
+//!
+//! ## As printed
+//! - Eq. 21 gives the body no reaction from the cabin mounts f5, f6, and the cabin none from the
+//!   seat: the coupling is one-way (body → cabin → seat). That is the default
+//!   ([`Coupling::OneWay`]); [`Coupling::TwoWay`] adds −f5, −f6 to the body (forces and moments
+//!   about the body's centre of gravity) and the seat's floor force to the cabin.
+//! - Both cabin mounts use "+" lever arms: front mount at z5 + a1·z7, rear mount at z5 + b1·z7,
+//!   with a1 = 1.8 m and b1 = 3.4 m. Kept as printed.
+//! - The tyre stiffness is k_r in Eq. 22 and k_t in Table 1; there is no tyre damping.
+//! - The primary springs (40 kN/m) deflect ≈ 0.4 m statically under the body: the model is about
+//!   motion around equilibrium and gravity does not appear.
+
+use crate::error::{require_non_negative, require_positive, Result};
+use nalgebra::{SMatrix, SVector};
+use serde::{Deserialize, Serialize};
+
+/// Truck state z of Eq. 21.
+pub type TruckState = SVector<f64, 12>;
+
+/// How the cabin and seat load what carries them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Coupling {
+    /// As printed in Eq. 21: the cabin mounts do not load the body, the seat does not load the cabin.
+    #[default]
+    OneWay,
+    /// Newton's third law everywhere: mount reactions on the body, seat reaction on the cabin.
+    TwoWay,
+}
+
+/// Scenario section of the truck: Table 1 of the paper.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TruckConfig {
+    /// `one-way` (as printed, default) or `two-way`.
+    pub coupling: Coupling,
+    /// m_p1, front unsprung mass, kg.
+    pub mp1_kg: f64,
+    /// m_p2, rear unsprung mass, kg.
+    pub mp2_kg: f64,
+    /// m_b, body mass, kg.
+    pub mb_kg: f64,
+    /// m_c, cabin mass, kg.
+    pub mc_kg: f64,
+    /// J_b, body pitch inertia, kg·m².
+    pub jb_kg_m2: f64,
+    /// J_c, cabin pitch inertia, kg·m².
+    pub jc_kg_m2: f64,
+    /// k_t1 (k_r1 in Eq. 22), front tyre stiffness, N/m.
+    pub kt1_n_m: f64,
+    /// k_t2 (k_r2 in Eq. 22), rear tyre stiffness, N/m.
+    pub kt2_n_m: f64,
+    /// k_p1, front primary suspension stiffness, N/m.
+    pub kp1_n_m: f64,
+    /// k_p2, rear primary suspension stiffness, N/m.
+    pub kp2_n_m: f64,
+    /// c_p1, front primary suspension damping, N·s/m.
+    pub cp1_ns_m: f64,
+    /// c_p2, rear primary suspension damping, N·s/m.
+    pub cp2_ns_m: f64,
+    /// k_c1, front cabin mount stiffness, N/m.
+    pub kc1_n_m: f64,
+    /// k_c2, rear cabin mount stiffness, N/m.
+    pub kc2_n_m: f64,
+    /// c_c1, front cabin mount damping, N·s/m.
+    pub cc1_ns_m: f64,
+    /// c_c2, rear cabin mount damping, N·s/m.
+    pub cc2_ns_m: f64,
+    /// a, body C.G. to front (steer) axle, m.
+    pub a_m: f64,
+    /// b, body C.G. to rear axle, m.
+    pub b_m: f64,
+    /// a1, body C.G. to the front cabin mount ("front end"), m; lever +a1.
+    pub a1_m: f64,
+    /// b1, body C.G. to the rear cabin mount ("rear end"), m; lever +b1 as printed.
+    pub b1_m: f64,
+    /// c, cabin C.G. to the cabin's front mount, m.
+    pub c_m: f64,
+    /// d, cabin C.G. to the cabin's rear mount, m.
+    pub d_m: f64,
+    /// e, cabin C.G. to the seat, m (floor point q0 = z9 − e·z11).
+    pub e_m: f64,
+}
+
+impl std::fmt::Display for Coupling {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Coupling::OneWay => "one-way",
+            Coupling::TwoWay => "two-way",
+        })
+    }
+}
+
+impl Default for TruckConfig {
+    fn default() -> Self {
+        Self {
+            coupling: Coupling::OneWay,
+            mp1_kg: 803.0,
+            mp2_kg: 1503.0,
+            mb_kg: 3450.0,
+            mc_kg: 950.0,
+            jb_kg_m2: 9500.0,
+            jc_kg_m2: 800.0,
+            kt1_n_m: 4.0e6,
+            kt2_n_m: 4.0e6,
+            kp1_n_m: 40_000.0,
+            kp2_n_m: 40_000.0,
+            cp1_ns_m: 33_000.0,
+            cp2_ns_m: 33_000.0,
+            kc1_n_m: 63_757.5,
+            kc2_n_m: 63_757.5,
+            cc1_ns_m: 5073.5,
+            cc2_ns_m: 5073.5,
+            a_m: 1.15,
+            b_m: 2.8,
+            a1_m: 1.8,
+            b1_m: 3.4,
+            c_m: 0.85,
+            d_m: 1.15,
+            e_m: 0.01,
+        }
+    }
+}
+
+/// Forces of Eq. 22, N.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Forces {
+    f1: f64,
+    f2: f64,
+    f3: f64,
+    f4: f64,
+    f5: f64,
+    f6: f64,
+}
+
+/// The cabin floor under the seat: q0 = z9 − e·z11 and its rates.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FloorMotion {
+    /// Displacement, m.
+    pub q0_m: f64,
+    /// Velocity, m/s.
+    pub v0_m_s: f64,
+    /// Acceleration, m/s².
+    pub a0_m_s2: f64,
+}
+
+impl TruckConfig {
+    /// Checks every parameter; `p` is the scenario section (`truck`).
+    pub fn validate(&self, p: &str) -> Result<()> {
+        let positive = [
+            ("mp1_kg", self.mp1_kg),
+            ("mp2_kg", self.mp2_kg),
+            ("mb_kg", self.mb_kg),
+            ("mc_kg", self.mc_kg),
+            ("jb_kg_m2", self.jb_kg_m2),
+            ("jc_kg_m2", self.jc_kg_m2),
+            ("kt1_n_m", self.kt1_n_m),
+            ("kt2_n_m", self.kt2_n_m),
+            ("kp1_n_m", self.kp1_n_m),
+            ("kp2_n_m", self.kp2_n_m),
+            ("kc1_n_m", self.kc1_n_m),
+            ("kc2_n_m", self.kc2_n_m),
+        ];
+        for (k, v) in positive {
+            require_positive(&format!("{p}.{k}"), v)?;
+        }
+        let non_negative = [
+            ("cp1_ns_m", self.cp1_ns_m),
+            ("cp2_ns_m", self.cp2_ns_m),
+            ("cc1_ns_m", self.cc1_ns_m),
+            ("cc2_ns_m", self.cc2_ns_m),
+            ("a_m", self.a_m),
+            ("b_m", self.b_m),
+            ("a1_m", self.a1_m),
+            ("b1_m", self.b1_m),
+            ("c_m", self.c_m),
+            ("d_m", self.d_m),
+            ("e_m", self.e_m),
+        ];
+        for (k, v) in non_negative {
+            require_non_negative(&format!("{p}.{k}"), v)?;
+        }
+        Ok(())
+    }
+
+    #[inline(always)]
+    fn forces(&self, z: &TruckState, qr1: f64, qr2: f64) -> Forces {
+        let (a, b, a1, b1, c, d) = (self.a_m, self.b_m, self.a1_m, self.b1_m, self.c_m, self.d_m);
+        Forces {
+            f1: self.kt1_n_m * (qr1 - z[0]),
+            f2: self.kp1_n_m * (z[0] - (z[4] + a * z[6])) + self.cp1_ns_m * (z[1] - (z[5] + a * z[7])),
+            f3: self.kt2_n_m * (qr2 - z[2]),
+            f4: self.kp2_n_m * (z[2] - (z[4] - b * z[6])) + self.cp2_ns_m * (z[3] - (z[5] - b * z[7])),
+            f5: self.kc1_n_m * ((z[4] + a1 * z[6]) - (z[8] + c * z[10]))
+                + self.cc1_ns_m * ((z[5] + a1 * z[7]) - (z[9] + c * z[11])),
+            f6: self.kc2_n_m * ((z[4] + b1 * z[6]) - (z[8] - d * z[10]))
+                + self.cc2_ns_m * ((z[5] + b1 * z[7]) - (z[9] - d * z[11])),
+        }
+    }
+
+    /// ż of Eqs. 21–22 for road inputs `qr1`, `qr2` (m) and the seat's force on the cabin floor
+    /// `seat_force_n` (N; used only with two-way coupling).
+    #[inline(always)]
+    pub fn derivative(&self, z: &TruckState, qr1: f64, qr2: f64, seat_force_n: f64) -> TruckState {
+        let f = self.forces(z, qr1, qr2);
+        let (mut body_f, mut body_m) = (f.f2 + f.f4, self.a_m * f.f2 - self.b_m * f.f4);
+        let (mut cab_f, mut cab_m) = (f.f5 + f.f6, self.c_m * f.f5 - self.d_m * f.f6);
+        if self.coupling == Coupling::TwoWay {
+            body_f -= f.f5 + f.f6;
+            body_m -= self.a1_m * f.f5 + self.b1_m * f.f6;
+            cab_f += seat_force_n;
+            cab_m -= self.e_m * seat_force_n;
+        }
+        TruckState::from_column_slice(&[
+            z[1],
+            (f.f1 - f.f2) / self.mp1_kg,
+            z[3],
+            (f.f3 - f.f4) / self.mp2_kg,
+            z[5],
+            body_f / self.mb_kg,
+            z[7],
+            body_m / self.jb_kg_m2,
+            z[9],
+            cab_f / self.mc_kg,
+            z[11],
+            cab_m / self.jc_kg_m2,
+        ])
+    }
+
+    /// The cabin floor point under the seat, from the state and its derivative.
+    #[inline(always)]
+    pub fn floor(&self, z: &TruckState, z_dot: &TruckState) -> FloorMotion {
+        FloorMotion {
+            q0_m: z[8] - self.e_m * z[10],
+            v0_m_s: z[9] - self.e_m * z[11],
+            a0_m_s2: z_dot[9] - self.e_m * z_dot[11],
+        }
+    }
+
+    /// Mass matrix of the six degrees of freedom [q_p1, q_p2, q_bc, φ, q_cc, θ].
+    pub fn mass_matrix(&self) -> SMatrix<f64, 6, 6> {
+        SMatrix::<f64, 6, 6>::from_diagonal(&SVector::<f64, 6>::from_column_slice(&[
+            self.mp1_kg,
+            self.mp2_kg,
+            self.mb_kg,
+            self.jb_kg_m2,
+            self.mc_kg,
+            self.jc_kg_m2,
+        ]))
+    }
+
+    /// Stiffness matrix of the six degrees of freedom, built element by element from the
+    /// springs' end points (independent of [`derivative`](Self::derivative)); with one-way
+    /// coupling the cabin mounts' reactions are left out of the body's rows.
+    pub fn stiffness_matrix(&self) -> SMatrix<f64, 6, 6> {
+        self.assemble([
+            (self.kt1_n_m, false),
+            (self.kp1_n_m, false),
+            (self.kt2_n_m, false),
+            (self.kp2_n_m, false),
+            (self.kc1_n_m, true),
+            (self.kc2_n_m, true),
+        ])
+    }
+
+    /// Damping matrix of the six degrees of freedom, as [`stiffness_matrix`](Self::stiffness_matrix).
+    pub fn damping_matrix(&self) -> SMatrix<f64, 6, 6> {
+        self.assemble([
+            (0.0, false),
+            (self.cp1_ns_m, false),
+            (0.0, false),
+            (self.cp2_ns_m, false),
+            (self.cc1_ns_m, true),
+            (self.cc2_ns_m, true),
+        ])
+    }
+
+    /// Σ k·g·gᵀ over the elements, g the element's elongation per unit DOF displacement.
+    fn assemble(&self, coeffs: [(f64, bool); 6]) -> SMatrix<f64, 6, 6> {
+        let g = |v: [f64; 6]| SVector::<f64, 6>::from_column_slice(&v);
+        let (a, b, a1, b1, c, d) = (self.a_m, self.b_m, self.a1_m, self.b1_m, self.c_m, self.d_m);
+        let elements = [
+            g([1.0, 0.0, 0.0, 0.0, 0.0, 0.0]), // tyre 1: q_p1 against the road
+            g([1.0, 0.0, -1.0, -a, 0.0, 0.0]), // primary 1
+            g([0.0, 1.0, 0.0, 0.0, 0.0, 0.0]), // tyre 2
+            g([0.0, 1.0, -1.0, b, 0.0, 0.0]),  // primary 2
+            g([0.0, 0.0, 1.0, a1, -1.0, -c]),  // cabin mount 1
+            g([0.0, 0.0, 1.0, b1, -1.0, d]),   // cabin mount 2
+        ];
+        let mut k = SMatrix::<f64, 6, 6>::zeros();
+        for (gv, (coef, is_mount)) in elements.iter().zip(coeffs) {
+            let mut contribution = *gv * gv.transpose() * coef;
+            if is_mount && self.coupling == Coupling::OneWay {
+                for j in 0..6 {
+                    contribution[(2, j)] = 0.0;
+                    contribution[(3, j)] = 0.0;
+                }
+            }
+            k += contribution;
+        }
+        k
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    /// The first-order matrix built from M, K, C against the columns of `derivative`.
+    fn check_derivative_against_mkc(cfg: &TruckConfig) {
+        let m_inv = cfg.mass_matrix().try_inverse().unwrap();
+        let (mk, mc) = (m_inv * cfg.stiffness_matrix(), m_inv * cfg.damping_matrix());
+        for j in 0..12 {
+            let mut z = TruckState::zeros();
+            z[j] = 1.0;
+            let col = cfg.derivative(&z, 0.0, 0.0, 0.0);
+            for dof in 0..6 {
+                let expected_vel = if j == 2 * dof + 1 { 1.0 } else { 0.0 };
+                assert_relative_eq!(col[2 * dof], expected_vel);
+                let expected_acc = if j % 2 == 0 { -mk[(dof, j / 2)] } else { -mc[(dof, j / 2)] };
+                assert_relative_eq!(col[2 * dof + 1], expected_acc, epsilon = 1e-9, max_relative = 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn eq22_matches_the_assembled_matrices_one_way() {
+        check_derivative_against_mkc(&TruckConfig::default());
+    }
+
+    #[test]
+    fn eq22_matches_the_assembled_matrices_two_way() {
+        let cfg = TruckConfig { coupling: Coupling::TwoWay, ..Default::default() };
+        check_derivative_against_mkc(&cfg);
+        // Two-way coupling is reciprocal: K and C are symmetric.
+        let k = cfg.stiffness_matrix();
+        assert_relative_eq!(k, k.transpose(), max_relative = 1e-12);
+    }
+
+    #[test]
+    fn static_road_lift_moves_everything_rigidly() {
+        // A constant road lift of both tyres is a rigid heave: the derivative vanishes.
+        let cfg = TruckConfig::default();
+        let mut z = TruckState::zeros();
+        for i in [0, 2, 4, 8] {
+            z[i] = 0.05;
+        }
+        let dz = cfg.derivative(&z, 0.05, 0.05, 0.0);
+        assert!(dz.norm() < 1e-12, "{dz}");
+    }
+
+    #[test]
+    fn one_way_body_ignores_the_cabin() {
+        let cfg = TruckConfig::default();
+        let mut z = TruckState::zeros();
+        z[8] = 0.1; // lift the cabin only
+        let dz = cfg.derivative(&z, 0.0, 0.0, 500.0);
+        assert_eq!(dz[5], 0.0);
+        assert_eq!(dz[7], 0.0);
+        assert!(dz[9] < 0.0);
+    }
+}
