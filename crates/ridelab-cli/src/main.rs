@@ -4,6 +4,7 @@
 mod common;
 mod config_cmd;
 mod modes_cmd;
+mod surface_cmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -27,6 +28,8 @@ enum Command {
     /// Natural frequencies, damping ratios and the passive transmissibility peak of the seat and
     /// the truck.
     Modes(modes_cmd::Args),
+    /// Design the sliding surface from desired poles and analyse any C (Eqs. 14-17).
+    Surface(surface_cmd::Args),
 }
 
 fn main() -> ExitCode {
@@ -34,6 +37,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Config(a) => config_cmd::run(a),
         Command::Modes(a) => modes_cmd::run(a),
+        Command::Surface(a) => surface_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -93,3 +93,34 @@ fn out_dir_gets_csv_with_units_and_summary() {
     assert!(csv.starts_with("freq_hz,displacement_ratio,phase_deg\n"));
     assert!(dir.join("summary.json").exists());
 }
+
+#[test]
+fn surface_json_reports_designed_and_printed_c() {
+    let v = json(&ridelab(&["surface", "--json"]));
+    assert_eq!(v["c_designed"].as_array().unwrap().len(), 4);
+    assert_eq!(v["c_used"][0].as_f64().unwrap(), -1137.63);
+    assert!((v["cb_used"].as_f64().unwrap() - 1.0).abs() < 1e-9);
+    for key in ["poles_designed", "poles_used"] {
+        let p = v[key].as_array().unwrap();
+        assert_eq!(p.len(), 3);
+        assert!(p.iter().all(|p| p["re"].as_f64().unwrap() < 0.0 && p["im"].is_f64()));
+    }
+    let designed = json(&ridelab(&["surface", "--json", "--design-surface"]));
+    assert_eq!(designed["c_used"], designed["c_designed"]);
+}
+
+#[test]
+fn surface_rejects_bad_poles_and_c() {
+    for (flag, value, needle) in [
+        ("--poles", "-1,-2", "3 poles"),
+        ("--poles", "-1,2,-3", "left half-plane"),
+        ("--poles", "-1+2i,-1-3i,-4", "conjugate"),
+        ("--c", "1,2,3", "4 finite numbers"),
+        ("--c", "1,2,x,4", "\"x\" is not a number"),
+    ] {
+        let out = ridelab(&["surface", flag, value]);
+        assert!(!out.status.success(), "{flag} {value}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{flag} {value}: {err}");
+    }
+}

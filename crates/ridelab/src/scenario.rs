@@ -5,6 +5,7 @@
 //! [`Scenario::from_toml_str`] parses and validates one, rejecting unknown keys and invalid values
 //! with an error that names the key and the value.
 
+use crate::control::ControlConfig;
 use crate::damper::{DamperConfig, ErDamper};
 use crate::error::{Error, Result};
 use crate::fluid::BinghamFluid;
@@ -36,6 +37,7 @@ pub struct Scenario {
     pub damper: DamperConfig,
     pub seat: SeatConfig,
     pub truck: TruckConfig,
+    pub control: ControlConfig,
     pub sim: SimConfig,
 }
 
@@ -91,6 +93,27 @@ const KEY_DOCS: &[(&str, &str)] = &[
     ("truck.c_m", "m; cabin C.G. to front mount c (Table 1: 0.85)"),
     ("truck.d_m", "m; cabin C.G. to rear mount d (Table 1: 1.15)"),
     ("truck.e_m", "m; cabin C.G. to seat e, q0 = z9 − e·z11 (Table 1: 0.01)"),
+    ("control.controller", "passive | constant | skyhook | skyhook-onoff | groundhook | hybrid | smc"),
+    ("control.sample_rate_hz", "Hz; controller sample rate, zero-order hold (paper: not given)"),
+    ("control.field_lag_s", "s; first-order lag of the field, ER response time (0 = as the paper)"),
+    ("control.smc.surface", "\"printed\" (C below, default) or \"designed\" (from poles, Eq. 15)"),
+    ("control.smc.c", "surface gradient C of Eq. 14 (Section 3: printed)"),
+    ("control.smc.poles", "1/s; desired sliding poles for \"designed\" (Section 3: -10±10i, -60)"),
+    ("control.smc.uncertainty", "\"printed\" (Ā, φ below) or \"mass-range\" (from driver_mass_range_kg)"),
+    ("control.smc.a_bar_row4", "Ā row 4: ā41, ā42, ā43, ā44 (Section 3: printed)"),
+    ("control.smc.phi", "1; φ of Eqs. 12, 16 (Section 3: 0.53)"),
+    ("control.smc.driver_mass_range_kg", "kg; [min, max] driver mass for \"mass-range\""),
+    ("control.smc.k", "K of Eq. 16 (Section 3: 35.0; a tuned value, not the bound)"),
+    ("control.smc.epsilon", "boundary layer ε of sat(S/ε) (Section 3: 0.18)"),
+    ("control.smc.psi1_m", "m; ψ1 ≥ |q0| for the K bound of Eq. 16 (report only)"),
+    ("control.smc.psi2_m_s", "m/s; ψ2 ≥ |q̇0| for the K bound of Eq. 16 (report only)"),
+    ("control.constant.field_kv_mm", "kV/mm; E0 of the constant-field controller"),
+    ("control.skyhook.c_sky_ns_m", "N·s/m; c_sky of continuous skyhook (≈ 0.7 × critical of the seat)"),
+    ("control.skyhook.field_on_kv_mm", "kV/mm; field of on-off skyhook when on"),
+    ("control.skyhook.reference", "\"frame\" (q̇1) or \"driver\" (q̇2): the sky velocity, also for hybrid"),
+    ("control.groundhook.c_ground_ns_m", "N·s/m; c_gnd of groundhook, u = -c_gnd·q̇0"),
+    ("control.hybrid.gain_ns_m", "N·s/m; G of the hybrid law"),
+    ("control.hybrid.alpha", "1; α: 1 = skyhook, 0 = groundhook"),
     ("sim.dt_s", "s; fixed RK4 step, checked against the fastest mode"),
 ];
 
@@ -101,6 +124,12 @@ const SECTION_DOCS: &[(&str, &str)] = &[
     ("damper.gas", "accumulator gas (Eq. 3), used in design mode"),
     ("seat", "2-DOF seat suspension (Eqs. 9-13, Section 4.1)"),
     ("truck", "pitch-plane truck (Eqs. 21-22, Table 1)"),
+    ("control", "controllers; every one goes through Eq. 18 and Eq. 19"),
+    ("control.smc", "sliding-mode controller (Eqs. 14-17)"),
+    ("control.constant", "constant field"),
+    ("control.skyhook", "skyhook, continuous and on-off (Karnopp)"),
+    ("control.groundhook", "groundhook"),
+    ("control.hybrid", "hybrid skyhook-groundhook"),
     ("sim", "time integration"),
 ];
 
@@ -123,6 +152,7 @@ impl Scenario {
         self.damper.validate("damper")?;
         self.seat.validate("seat")?;
         self.truck.validate("truck")?;
+        self.control.validate(self.damper.field_max_kv_mm)?;
         let eigs = linear::eigenvalues(&self.ride_model().state_matrix());
         check_step("truck + seat", self.sim.dt_s, &eigs)
     }

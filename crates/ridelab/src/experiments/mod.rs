@@ -2,3 +2,4 @@
 //! and returns a typed result that the command-line tool writes.
 
 pub mod modes;
+pub mod surface;

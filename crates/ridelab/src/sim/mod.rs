@@ -4,6 +4,12 @@
 //! Inputs that a controller computes (the damper force) are held over each step (zero-order
 //! hold); the integrator itself never allocates.
 
+pub mod closed_loop;
+pub mod platform;
+
+pub use closed_loop::{er_force, ClosedLoop, Plant};
+pub use platform::{PlatformMotion, SeatOnPlatform, SinePlatform};
+
 use crate::error::{Error, Result};
 use crate::seat::{SeatModel, SeatState};
 use crate::truck::{FloorMotion, TruckConfig, TruckState};

@@ -1,0 +1,95 @@
+//! A plant under a sampled controller: the controller runs at its own rate (zero-order hold of
+//! the field), the plant is integrated by RK4 at the integration step.
+
+use super::rk4_step;
+use crate::control::{Actuation, AnyController, Controller, Observation, SemiActiveActuator};
+use crate::damper::ErDamper;
+use crate::error::{Error, Result};
+use nalgebra::SVector;
+
+/// A plant with the ER damper in it: its dynamics for a held field, and what the controller sees.
+pub trait Plant<const N: usize> {
+    /// ṡ at time `t` with the field `field_kv_mm` in the damper.
+    fn derivative(&self, t: f64, s: &SVector<f64, N>, field_kv_mm: f64) -> SVector<f64, N>;
+    /// The controller's view of the state at time `t`.
+    fn observe(&self, t: f64, s: &SVector<f64, N>) -> Observation;
+}
+
+/// The controllable damper force for a field and relative velocity: F_ER(E)·sgn(q̇1 − q̇0) (Eq. 8).
+/// It always opposes the relative velocity: the ER damper never adds energy.
+#[inline(always)]
+pub fn er_force(damper: &ErDamper, field_kv_mm: f64, v_rel_m_s: f64) -> f64 {
+    damper.controllable_force_n(field_kv_mm) * v_rel_m_s.signum()
+}
+
+/// A plant, a controller and the semi-active actuator, stepped together.
+#[derive(Debug, Clone)]
+pub struct ClosedLoop<P> {
+    pub plant: P,
+    pub controller: AnyController,
+    pub actuator: SemiActiveActuator,
+    dt_s: f64,
+    hold_steps: usize,
+    step_index: usize,
+    last: Actuation,
+}
+
+impl<P> ClosedLoop<P> {
+    /// Integration step `dt_s`; the controller samples every `1/sample_rate_hz`, which must be a
+    /// whole number of steps.
+    pub fn new(
+        plant: P,
+        controller: AnyController,
+        actuator: SemiActiveActuator,
+        dt_s: f64,
+        sample_rate_hz: f64,
+    ) -> Result<Self> {
+        let ratio = 1.0 / (sample_rate_hz * dt_s);
+        let hold = ratio.round();
+        if hold < 1.0 || (ratio - hold).abs() > 1e-6 * ratio {
+            return Err(Error::invalid(
+                "control.sample_rate_hz",
+                format!("such that 1/(rate·sim.dt_s) is a whole number ≥ 1 (sim.dt_s = {dt_s})"),
+                sample_rate_hz,
+            ));
+        }
+        Ok(Self {
+            plant,
+            controller,
+            actuator,
+            dt_s,
+            hold_steps: hold as usize,
+            step_index: 0,
+            last: Actuation::default(),
+        })
+    }
+
+    /// The integration step, s.
+    pub fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+
+    /// The actuation currently held.
+    pub fn actuation(&self) -> &Actuation {
+        &self.last
+    }
+
+    /// One integration step from `s` at `t`: samples the controller when due, then integrates.
+    /// Returns the new state; [`actuation`](Self::actuation) tells what was held over the step.
+    #[inline]
+    pub fn step<const N: usize>(&mut self, t: f64, s: &SVector<f64, N>) -> SVector<f64, N>
+    where
+        P: Plant<N>,
+    {
+        if self.step_index.is_multiple_of(self.hold_steps) {
+            let obs = self.plant.observe(t, s);
+            let demand = self.controller.demand(&obs);
+            self.last =
+                self.actuator.actuate(demand, obs.relative_velocity(), self.dt_s * self.hold_steps as f64);
+        }
+        self.step_index += 1;
+        let field = self.last.field_kv_mm;
+        let plant = &self.plant;
+        rk4_step(s, t, self.dt_s, |t, s| plant.derivative(t, s, field))
+    }
+}

@@ -1,0 +1,58 @@
+//! The seat on a vibration platform: the floor motion is prescribed (the paper's rig, Fig. 5).
+
+use super::closed_loop::{er_force, Plant};
+use crate::control::Observation;
+use crate::damper::ErDamper;
+use crate::seat::{SeatModel, SeatState};
+
+/// Platform (floor) motion at an instant: displacement m, velocity m/s, acceleration m/s².
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PlatformMotion {
+    pub q0_m: f64,
+    pub v0_m_s: f64,
+    pub a0_m_s2: f64,
+}
+
+/// A sinusoidal platform: q0 = X·sin(2πf·t).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SinePlatform {
+    pub amplitude_m: f64,
+    pub freq_hz: f64,
+}
+
+impl SinePlatform {
+    /// The motion at `t`.
+    #[inline(always)]
+    pub fn at(&self, t: f64) -> PlatformMotion {
+        let w = 2.0 * std::f64::consts::PI * self.freq_hz;
+        let (s, c) = (w * t).sin_cos();
+        PlatformMotion {
+            q0_m: self.amplitude_m * s,
+            v0_m_s: self.amplitude_m * w * c,
+            a0_m_s2: -self.amplitude_m * w * w * s,
+        }
+    }
+}
+
+/// The seat with its ER damper on a platform whose motion is `platform(t)`.
+#[derive(Debug, Clone, Copy)]
+pub struct SeatOnPlatform<F> {
+    pub seat: SeatModel,
+    pub damper: ErDamper,
+    pub platform: F,
+}
+
+impl<F: Fn(f64) -> PlatformMotion> Plant<4> for SeatOnPlatform<F> {
+    #[inline(always)]
+    fn derivative(&self, t: f64, x: &SeatState, field_kv_mm: f64) -> SeatState {
+        let p = (self.platform)(t);
+        let u = er_force(&self.damper, field_kv_mm, x[2] - p.v0_m_s);
+        self.seat.derivative(x, p.q0_m, p.v0_m_s, u)
+    }
+
+    #[inline(always)]
+    fn observe(&self, t: f64, x: &SeatState) -> Observation {
+        let p = (self.platform)(t);
+        Observation { x: *x, q0: p.q0_m, v0: p.v0_m_s }
+    }
+}
