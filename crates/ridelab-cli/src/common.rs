@@ -1,6 +1,7 @@
 //! Arguments and file handling shared by every command.
 
 use anyhow::{Context, Result};
+use ridelab::control::ControllerKind;
 use ridelab::scenario::Scenario;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -90,4 +91,63 @@ pub fn apply_driver_mass(scenario: &mut Scenario, driver_mass_kg: Option<f64>) -
         scenario.validate().map_err(|e| anyhow::anyhow!("--driver-mass: {e}"))?;
     }
     Ok(())
+}
+
+/// `--controller`, `--design-surface`, `--driver-mass`: the controller of a run and the plant.
+#[derive(clap::Args, Debug, Clone)]
+pub struct ControlArgs {
+    /// Controller: passive, constant, skyhook, skyhook-onoff, groundhook, hybrid or smc
+    /// (default: control.controller of the scenario, smc).
+    #[arg(long, value_name = "NAME", value_parser = parse_controller)]
+    pub controller: Option<ControllerKind>,
+    /// Use the sliding surface designed from control.smc.poles instead of the printed C.
+    #[arg(long)]
+    pub design_surface: bool,
+    /// Actual driver mass on the seat, kg (the controller keeps the nominal
+    /// seat.nominal_driver_mass_kg; the paper's robustness test: 65).
+    #[arg(long, value_name = "KG", allow_hyphen_values = true)]
+    pub driver_mass: Option<f64>,
+}
+
+fn parse_controller(s: &str) -> std::result::Result<ControllerKind, String> {
+    s.parse::<ControllerKind>().map_err(|e| e.to_string())
+}
+
+impl ControlArgs {
+    /// Applies the flags to the scenario and returns the controller to run.
+    pub fn apply(&self, scenario: &mut Scenario) -> Result<ControllerKind> {
+        if self.design_surface {
+            scenario.control.smc.surface = ridelab::control::smc::SurfaceChoice::Designed;
+        }
+        apply_driver_mass(scenario, self.driver_mass)?;
+        Ok(self.controller.unwrap_or(scenario.control.controller))
+    }
+}
+
+/// A progress bar on stderr (hidden when stderr is not a terminal).
+pub fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(len);
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{msg:>16} [{bar:40}] {pos}/{len} {elapsed_precise} (eta {eta})",
+    ) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// A row-wise CSV from named columns of equal length.
+pub fn write_columns(path: &Path, columns: &[(&str, &[f64])]) -> Result<()> {
+    let n = columns.iter().map(|(_, c)| c.len()).max().unwrap_or(0);
+    let header: Vec<&str> = columns.iter().map(|(h, _)| *h).collect();
+    write_csv(
+        path,
+        &header,
+        (0..n).map(|i| columns.iter().map(|(_, c)| c.get(i).copied().unwrap_or(f64::NAN)).collect()),
+    )
+}
+
+/// Zips two equal-length slices into plot points.
+pub fn points(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
+    x.iter().copied().zip(y.iter().copied()).collect()
 }

@@ -3,8 +3,13 @@
 
 mod common;
 mod config_cmd;
+mod damper_cmd;
+mod durability_cmd;
 mod modes_cmd;
+mod plot;
+mod sine_cmd;
 mod surface_cmd;
+mod transmissibility_cmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -30,6 +35,14 @@ enum Command {
     Modes(modes_cmd::Args),
     /// Design the sliding surface from desired poles and analyse any C (Eqs. 14-17).
     Surface(surface_cmd::Args),
+    /// Damper characterisation: force loops and peak force against velocity per field (Fig. 2b).
+    Damper(damper_cmd::Args),
+    /// Stepped-sine transmissibility of the seat, passive against a controller (Fig. 6).
+    Transmissibility(transmissibility_cmd::Args),
+    /// Response to a platform sine, e.g. at resonance, with time histories (Fig. 7).
+    Sine(sine_cmd::Args),
+    /// Long resonance excitation while the ER fluid heats (Fig. 8).
+    Durability(durability_cmd::Args),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +51,10 @@ fn main() -> ExitCode {
         Command::Config(a) => config_cmd::run(a),
         Command::Modes(a) => modes_cmd::run(a),
         Command::Surface(a) => surface_cmd::run(a),
+        Command::Damper(a) => damper_cmd::run(a),
+        Command::Transmissibility(a) => transmissibility_cmd::run(a),
+        Command::Sine(a) => sine_cmd::run(a),
+        Command::Durability(a) => durability_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

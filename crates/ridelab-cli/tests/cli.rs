@@ -124,3 +124,71 @@ fn surface_rejects_bad_poles_and_c() {
         assert!(err.contains(needle), "{flag} {value}: {err}");
     }
 }
+
+#[test]
+fn rig_tests_write_data_plots_and_json() {
+    let dir = temp_dir("rig");
+    let d = dir.to_str().unwrap();
+    let v = json(&ridelab(&["damper", "--json", "--out", &format!("{d}/damper")]));
+    let f = v["controllable_force_n"].as_array().unwrap();
+    assert!(f.iter().all(|x| x["field_kv_mm"].is_f64() && x["force_n"].is_f64()));
+    assert!(v["peaks"].as_array().unwrap().len() >= 6);
+    for name in ["damper_loops.csv", "damper_peaks.csv", "damper_peak_force.svg", "damper_peak_force.png"] {
+        assert!(dir.join("damper").join(name).exists(), "{name}");
+    }
+
+    let v = json(&ridelab(&[
+        "sine",
+        "--freq",
+        "1.6",
+        "--amplitude",
+        "0.02",
+        "--controller",
+        "smc",
+        "--json",
+        "--out",
+        &format!("{d}/sine"),
+    ]));
+    for key in ["q2_amplitude_m", "accel_amplitude_m_s2", "field_rms_kv_mm", "field_saturated_fraction"] {
+        assert!(v[key].is_f64(), "{key}");
+    }
+    assert!(v["field_rms_kv_mm"].as_f64().unwrap() > 0.0);
+    let csv = std::fs::read_to_string(dir.join("sine/sine_history.csv")).unwrap();
+    assert!(csv.starts_with(
+        "time_s,q0_m,passive_q2_m,passive_accel_m_s2,smc_q2_m,smc_accel_m_s2,smc_field_kv_mm\n"
+    ));
+
+    let cfg = dir.join("short.toml");
+    std::fs::write(&cfg, "[transmissibility]\npoints = 6\n[durability]\nduration_s = 30\n").unwrap();
+    let c = cfg.to_str().unwrap();
+    let v = json(&ridelab(&[
+        "transmissibility",
+        "--config",
+        c,
+        "--controller",
+        "skyhook",
+        "--json",
+        "--out",
+        &format!("{d}/tr"),
+    ]));
+    assert_eq!(v["freq_hz"].as_array().unwrap().len(), 6);
+    assert_eq!(v["displacement"].as_array().unwrap().len(), 6);
+    assert_eq!(v["acceleration"].as_array().unwrap().len(), 6);
+    assert!(v["peak"]["freq_hz"].is_f64() && v["peak"]["displacement"].is_f64());
+    assert!(dir.join("tr/transmissibility_displacement.svg").exists());
+
+    let v = json(&ridelab(&["durability", "--config", c, "--json", "--out", &format!("{d}/dur")]));
+    assert!(v["passive"]["temp_end_c"].as_f64().unwrap() > 25.0);
+    assert!(dir.join("dur/durability_smc.csv").exists() && dir.join("dur/durability_amplitude.png").exists());
+}
+
+#[test]
+fn bad_controller_and_bad_frequency_are_named() {
+    let out = ridelab(&["sine", "--controller", "pid"]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("pid") && err.contains("skyhook-onoff"), "{err}");
+    let out = ridelab(&["sine", "--freq", "-1"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("sine.freq_hz must be > 0, got -1"));
+}

@@ -5,9 +5,14 @@ use serde::{Deserialize, Serialize};
 
 /// A Bingham ER fluid, Eq. 1: τ = η·γ̇ + τ_y(E), τ_y(E) = α·E^χ, with E in kV/mm.
 ///
-/// Temperature enters through two exponential laws around a reference temperature T_ref
-/// (both constant by default, as in the paper, which gives no law):
+/// Temperature enters through two exponential laws around a reference temperature T_ref:
 /// η(T) = η_ref·exp(−β·(T − T_ref)) and τ_y(E, T) = α·E^χ·exp(κ·(T − T_ref)).
+///
+/// The paper gives no law. The fluid stays at T_ref, so its properties are constant, in every
+/// experiment except the durability test, whose thermal model warms it. There β defaults to
+/// 0.015 1/K: silicone oils (the ER fluid's carrier) have a viscosity–temperature coefficient
+/// VTC = 1 − η(99 °C)/η(38 °C) ≈ 0.6, i.e. β = ln(1/0.4)/61 K ≈ 0.015 1/K. κ defaults to 0 (no
+/// change of yield stress): reported trends for ER fluids go either way.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct BinghamFluid {
@@ -32,7 +37,7 @@ impl Default for BinghamFluid {
             chi: 1.5,
             viscosity_pa_s: 0.0027,
             reference_temp_c: 25.0,
-            viscosity_temp_coeff_per_k: 0.0,
+            viscosity_temp_coeff_per_k: 0.015,
             yield_temp_coeff_per_k: 0.0,
         }
     }
@@ -94,8 +99,11 @@ mod tests {
     }
 
     #[test]
-    fn constant_viscosity_by_default_and_falls_when_asked() {
+    fn viscosity_is_constant_at_the_reference_and_falls_when_warm() {
         let mut f = BinghamFluid::default();
+        assert_eq!(f.viscosity_at(f.reference_temp_c), f.viscosity_pa_s);
+        assert!(f.viscosity_at(60.0) < f.viscosity_pa_s);
+        f.viscosity_temp_coeff_per_k = 0.0;
         assert_eq!(f.viscosity_at(80.0), f.viscosity_pa_s);
         f.viscosity_temp_coeff_per_k = 0.02;
         assert_relative_eq!(f.viscosity_ratio(25.0 + 50.0), (-1.0f64).exp(), max_relative = 1e-12);

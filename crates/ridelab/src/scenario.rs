@@ -8,6 +8,10 @@
 use crate::control::ControlConfig;
 use crate::damper::{DamperConfig, ErDamper};
 use crate::error::{Error, Result};
+use crate::experiments::damper_test::DamperTestConfig;
+use crate::experiments::durability::DurabilityConfig;
+use crate::experiments::resonance::SineTestConfig;
+use crate::experiments::transmissibility::TransmissibilityConfig;
 use crate::fluid::BinghamFluid;
 use crate::linear;
 use crate::seat::{SeatConfig, SeatModel};
@@ -38,6 +42,10 @@ pub struct Scenario {
     pub seat: SeatConfig,
     pub truck: TruckConfig,
     pub control: ControlConfig,
+    pub damper_test: DamperTestConfig,
+    pub transmissibility: TransmissibilityConfig,
+    pub sine: SineTestConfig,
+    pub durability: DurabilityConfig,
     pub sim: SimConfig,
 }
 
@@ -47,7 +55,7 @@ const KEY_DOCS: &[(&str, &str)] = &[
     ("fluid.chi", "1; χ of Eq. 1 (paper 2.1: 1.5)"),
     ("fluid.viscosity_pa_s", "Pa·s; η at the reference temperature (paper 2.1: base oil 0.0027)"),
     ("fluid.reference_temp_c", "°C; temperature of the fluid data (paper 2.1: 25)"),
-    ("fluid.viscosity_temp_coeff_per_k", "1/K; β of η(T) = η·exp(−β(T − T_ref)); 0 = constant (paper: none)"),
+    ("fluid.viscosity_temp_coeff_per_k", "1/K; β of η(T) = η·exp(−β(T − T_ref)); acts only where a thermal model runs (durability); silicone oil ≈ 0.015 (paper: none)"),
     ("fluid.yield_temp_coeff_per_k", "1/K; κ of τ_y(T) = τ_y·exp(κ(T − T_ref)); 0 = constant (paper: none)"),
     ("damper.parameter_mode", "\"identified\" (k_e, c_e below, paper 4.1) or \"design\" (Eqs. 2, 3, 6)"),
     ("damper.ke_n_m", "N/m; gas-spring stiffness k_e of Eq. 7 (paper 4.1: 1114.86)"),
@@ -114,6 +122,26 @@ const KEY_DOCS: &[(&str, &str)] = &[
     ("control.groundhook.c_ground_ns_m", "N·s/m; c_gnd of groundhook, u = -c_gnd·q̇0"),
     ("control.hybrid.gain_ns_m", "N·s/m; G of the hybrid law"),
     ("control.hybrid.alpha", "1; α: 1 = skyhook, 0 = groundhook"),
+    ("damper_test.amplitude_m", "m; piston displacement amplitude (paper 2.2: 20 mm)"),
+    ("damper_test.freqs_hz", "Hz; excitation frequencies (paper 2.2: 0.5 to 3.5)"),
+    ("damper_test.fields_kv_mm", "kV/mm; fields (paper 2.2: 0 to 5)"),
+    ("damper_test.samples_per_cycle", "samples of each force loop"),
+    ("transmissibility.f_min_hz", "Hz; lowest frequency of the stepped sine"),
+    ("transmissibility.f_max_hz", "Hz; highest frequency"),
+    ("transmissibility.points", "log-spaced frequencies"),
+    ("transmissibility.amplitude_m", "m; platform amplitude (paper: not given)"),
+    ("transmissibility.settle_s", "s; run-in before the fit, rounded up to whole periods"),
+    ("transmissibility.measure_periods", "whole periods of the least-squares sine fit"),
+    ("sine.freq_hz", "Hz; platform frequency (paper 4.2: 1.6, the resonance)"),
+    ("sine.amplitude_m", "m; platform amplitude"),
+    ("sine.duration_s", "s; simulated time; fundamentals fitted over the second half"),
+    ("durability.freq_hz", "Hz; excitation (paper 4.2: 1.6)"),
+    ("durability.amplitude_m", "m; excitation amplitude (paper 4.2: ±20 mm)"),
+    ("durability.duration_s", "s; test length (paper: not given)"),
+    ("durability.thermal.heat_capacity_j_k", "J/K; damper + fluid heat capacity (estimate: 0.8 kg steel + 0.05 kg fluid)"),
+    ("durability.thermal.conductance_w_k", "W/K; convection to ambient (estimate: h = 10 W/m²K on 0.031 m²)"),
+    ("durability.thermal.ambient_temp_c", "°C; ambient temperature"),
+    ("durability.thermal.initial_temp_c", "°C; fluid temperature at the start"),
     ("sim.dt_s", "s; fixed RK4 step, checked against the fastest mode"),
 ];
 
@@ -130,6 +158,11 @@ const SECTION_DOCS: &[(&str, &str)] = &[
     ("control.skyhook", "skyhook, continuous and on-off (Karnopp)"),
     ("control.groundhook", "groundhook"),
     ("control.hybrid", "hybrid skyhook-groundhook"),
+    ("damper_test", "damper characterisation, Fig. 2b (ridelab damper)"),
+    ("transmissibility", "stepped-sine transmissibility, Fig. 6 (ridelab transmissibility)"),
+    ("sine", "resonance response, Fig. 7 (ridelab sine)"),
+    ("durability", "durability with fluid heating, Fig. 8 (ridelab durability)"),
+    ("durability.thermal", "lumped thermal model of the damper (not in the paper; estimates)"),
     ("sim", "time integration"),
 ];
 
@@ -153,6 +186,10 @@ impl Scenario {
         self.seat.validate("seat")?;
         self.truck.validate("truck")?;
         self.control.validate(self.damper.field_max_kv_mm)?;
+        self.damper_test.validate("damper_test", self.damper.field_max_kv_mm)?;
+        self.transmissibility.validate("transmissibility")?;
+        self.sine.validate("sine")?;
+        self.durability.validate("durability")?;
         let eigs = linear::eigenvalues(&self.ride_model().state_matrix());
         check_step("truck + seat", self.sim.dt_s, &eigs)
     }

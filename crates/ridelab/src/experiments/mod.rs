@@ -1,5 +1,10 @@
 //! The paper's analyses and tests as functions: each takes a [`Scenario`](crate::scenario::Scenario)
 //! and returns a typed result that the command-line tool writes.
 
+pub mod damper_test;
+pub mod durability;
 pub mod modes;
+pub mod resonance;
+pub mod rig;
 pub mod surface;
+pub mod transmissibility;

@@ -8,7 +8,7 @@ pub mod closed_loop;
 pub mod platform;
 
 pub use closed_loop::{er_force, ClosedLoop, Plant};
-pub use platform::{PlatformMotion, SeatOnPlatform, SinePlatform};
+pub use platform::{PlatformInput, PlatformMotion, SeatOnPlatform, SinePlatform};
 
 use crate::error::{Error, Result};
 use crate::seat::{SeatModel, SeatState};

@@ -13,6 +13,19 @@ pub struct PlatformMotion {
     pub a0_m_s2: f64,
 }
 
+/// A prescribed platform motion.
+pub trait PlatformInput {
+    /// The motion at `t`, s.
+    fn at(&self, t: f64) -> PlatformMotion;
+}
+
+impl<F: Fn(f64) -> PlatformMotion> PlatformInput for F {
+    #[inline(always)]
+    fn at(&self, t: f64) -> PlatformMotion {
+        self(t)
+    }
+}
+
 /// A sinusoidal platform: q0 = X·sin(2πf·t).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SinePlatform {
@@ -20,10 +33,9 @@ pub struct SinePlatform {
     pub freq_hz: f64,
 }
 
-impl SinePlatform {
-    /// The motion at `t`.
+impl PlatformInput for SinePlatform {
     #[inline(always)]
-    pub fn at(&self, t: f64) -> PlatformMotion {
+    fn at(&self, t: f64) -> PlatformMotion {
         let w = 2.0 * std::f64::consts::PI * self.freq_hz;
         let (s, c) = (w * t).sin_cos();
         PlatformMotion {
@@ -42,17 +54,17 @@ pub struct SeatOnPlatform<F> {
     pub platform: F,
 }
 
-impl<F: Fn(f64) -> PlatformMotion> Plant<4> for SeatOnPlatform<F> {
+impl<F: PlatformInput> Plant<4> for SeatOnPlatform<F> {
     #[inline(always)]
     fn derivative(&self, t: f64, x: &SeatState, field_kv_mm: f64) -> SeatState {
-        let p = (self.platform)(t);
+        let p = self.platform.at(t);
         let u = er_force(&self.damper, field_kv_mm, x[2] - p.v0_m_s);
         self.seat.derivative(x, p.q0_m, p.v0_m_s, u)
     }
 
     #[inline(always)]
     fn observe(&self, t: f64, x: &SeatState) -> Observation {
-        let p = (self.platform)(t);
+        let p = self.platform.at(t);
         Observation { x: *x, q0: p.q0_m, v0: p.v0_m_s }
     }
 }

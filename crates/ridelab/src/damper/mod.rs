@@ -1,5 +1,7 @@
 //! The cylindrical ER damper of the paper's Section 2.2 (Eqs. 2–8) and its inverse (Eq. 19).
 
+pub mod thermal;
+
 use crate::error::{require_non_negative, require_positive, Error, Result};
 use crate::fluid::BinghamFluid;
 use serde::{Deserialize, Serialize};
@@ -246,6 +248,23 @@ impl ErDamper {
     /// c_e at fluid temperature `temp_c`: the reference c_e scaled by η(T)/η_ref, N·s/m.
     pub fn damping_at(&self, temp_c: f64) -> f64 {
         self.ce_ns_m * self.fluid.viscosity_ratio(temp_c)
+    }
+
+    /// The damper's parameters with the fluid at `temp_c`: c_e scaled by η(T)/η_ref and the
+    /// controllable force by τ_y(T)/τ_y(T_ref).
+    pub fn at_temperature(&self, temp_c: f64) -> Self {
+        Self {
+            ce_ns_m: self.damping_at(temp_c),
+            force_coeff_n: self.force_coeff_n * self.fluid.yield_ratio(temp_c),
+            ..*self
+        }
+    }
+
+    /// Power the damper dissipates at relative velocity `v_rel` with field E, W: the viscous
+    /// and controllable forces times the velocity (the gas spring stores, it does not dissipate).
+    #[inline(always)]
+    pub fn dissipated_power_w(&self, v_rel_m_s: f64, field_kv_mm: f64) -> f64 {
+        (self.ce_ns_m * v_rel_m_s + self.controllable_force_n(field_kv_mm) * v_rel_m_s.signum()) * v_rel_m_s
     }
 
     /// Magnitude of the controllable force F_ER = 2·(A_p − A_r)·(L/h)·α·E^χ, N (Eq. 8).

@@ -1,0 +1,189 @@
+//! Figures: line plots written as SVG and PNG, with title, axis labels with units and a legend.
+
+use anyhow::{anyhow, Context, Result};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::Once;
+
+/// One curve of a figure.
+pub struct Series {
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+    /// Markers instead of a line (measured or simulated points against an analytic curve).
+    pub markers: bool,
+}
+
+impl Series {
+    pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Self { label: label.into(), points, markers: false }
+    }
+    pub fn markers(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Self { label: label.into(), points, markers: true }
+    }
+}
+
+/// A line plot; log axes plot log10 of the data with ticks labelled in the data's units.
+pub struct Figure {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub x_log: bool,
+    pub y_log: bool,
+    pub series: Vec<Series>,
+}
+
+/// A tick label with four significant digits and no trailing zeros.
+fn tick(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 8) as usize;
+    let s = format!("{v:.digits$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+const COLORS: [RGBColor; 7] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(0, 0, 0),
+];
+
+fn register_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let bytes: &'static [u8] = include_bytes!("../assets/DejaVuSans.ttf");
+        // The font is compiled in; failure here would be a build defect.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, bytes);
+    });
+}
+
+impl Figure {
+    pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>) -> Self {
+        Self {
+            title: title.into(),
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            x_log: false,
+            y_log: false,
+            series: Vec::new(),
+        }
+    }
+    pub fn log_x(mut self) -> Self {
+        self.x_log = true;
+        self
+    }
+    pub fn log_y(mut self) -> Self {
+        self.y_log = true;
+        self
+    }
+    pub fn with(mut self, s: Series) -> Self {
+        self.series.push(s);
+        self
+    }
+
+    /// Writes `DIR/NAME.svg` and `DIR/NAME.png`.
+    pub fn save(&self, dir: &Path, name: &str) -> Result<()> {
+        register_font();
+        let svg = dir.join(format!("{name}.svg"));
+        let png = dir.join(format!("{name}.png"));
+        {
+            let root = SVGBackend::new(&svg, (900, 560)).into_drawing_area();
+            self.draw(&root).with_context(|| format!("cannot draw {}", svg.display()))?;
+            root.present().map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
+        }
+        {
+            let root = BitMapBackend::new(&png, (900, 560)).into_drawing_area();
+            self.draw(&root).with_context(|| format!("cannot draw {}", png.display()))?;
+            root.present().map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
+        }
+        Ok(())
+    }
+
+    fn transform(&self, (x, y): (f64, f64)) -> Option<(f64, f64)> {
+        let x = if self.x_log { (x > 0.0).then(|| x.log10())? } else { x };
+        let y = if self.y_log { (y > 0.0).then(|| y.log10())? } else { y };
+        (x.is_finite() && y.is_finite()).then_some((x, y))
+    }
+
+    fn ranges(&self) -> (std::ops::Range<f64>, std::ops::Range<f64>) {
+        let pts = self.series.iter().flat_map(|s| s.points.iter()).filter_map(|&p| self.transform(p));
+        let (mut x0, mut x1, mut y0, mut y1) =
+            (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        for (x, y) in pts {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+        if !x0.is_finite() {
+            return (0.0..1.0, 0.0..1.0);
+        }
+        let pad = |a: f64, b: f64| {
+            let d = if b > a { (b - a) * 0.05 } else { a.abs().max(1.0) * 0.05 };
+            (a - d)..(b + d)
+        };
+        (pad(x0, x1), pad(y0, y1))
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
+        root.fill(&WHITE).map_err(err)?;
+        let (xr, yr) = self.ranges();
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 22))
+            .margin(12)
+            .x_label_area_size(48)
+            .y_label_area_size(72)
+            .build_cartesian_2d(xr, yr)
+            .map_err(err)?;
+        let fmt = |log: bool| move |v: &f64| tick(if log { 10f64.powf(*v) } else { *v });
+        let (fx, fy) = (fmt(self.x_log), fmt(self.y_log));
+        chart
+            .configure_mesh()
+            .x_desc(&self.x_label)
+            .y_desc(&self.y_label)
+            .x_label_formatter(&fx)
+            .y_label_formatter(&fy)
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 16))
+            .draw()
+            .map_err(err)?;
+        for (i, s) in self.series.iter().enumerate() {
+            let color = COLORS[i % COLORS.len()];
+            let pts: Vec<(f64, f64)> = s.points.iter().filter_map(|&p| self.transform(p)).collect();
+            if s.markers {
+                chart
+                    .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                    .map_err(err)?
+                    .label(&s.label)
+                    .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
+            } else {
+                chart
+                    .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                    .map_err(err)?
+                    .label(&s.label)
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+            }
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(err)?;
+        Ok(())
+    }
+}

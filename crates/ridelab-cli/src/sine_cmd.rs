@@ -1,0 +1,119 @@
+//! `ridelab sine`: the resonance response of Fig. 7.
+
+use crate::common::{points, write_columns, ControlArgs, OutputArgs, ScenarioArgs};
+use crate::plot::{Figure, Series};
+use anyhow::Result;
+use ridelab::experiments::resonance::{self, SineResult};
+use std::fmt::Write;
+
+/// Sinusoidal platform at one frequency: time histories, uncontrolled against controlled.
+#[derive(clap::Args, Debug)]
+#[command(after_help = "The field plot shows the field switching on only when the semi-active condition \
+(Eq. 18) allows it.\n\nExamples:\n  ridelab sine --freq 1.6 --amplitude 0.02 --controller smc\n  \
+ridelab sine --controller skyhook --out results/fig7 --json")]
+pub struct Args {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    #[command(flatten)]
+    control: ControlArgs,
+    /// Platform frequency, Hz (overrides sine.freq_hz; default 1.6).
+    #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
+    freq: Option<f64>,
+    /// Platform amplitude, m (overrides sine.amplitude_m; default 0.02).
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    amplitude: Option<f64>,
+    /// Simulated time, s (overrides sine.duration_s; default 10).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    duration: Option<f64>,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let mut scenario = args.scenario.load()?;
+    if let Some(f) = args.freq {
+        scenario.sine.freq_hz = f;
+    }
+    if let Some(a) = args.amplitude {
+        scenario.sine.amplitude_m = a;
+    }
+    if let Some(d) = args.duration {
+        scenario.sine.duration_s = d;
+    }
+    let kind = args.control.apply(&mut scenario)?;
+    scenario.validate()?;
+    let r = resonance::run(&scenario, kind)?;
+    if let Some(dir) = args.output.dir()? {
+        let (p, c) = (&r.passive.history, &r.controlled.history);
+        let name = r.controlled.controller.to_string();
+        let (cq, ca, cf) =
+            (format!("{name}_q2_m"), format!("{name}_accel_m_s2"), format!("{name}_field_kv_mm"));
+        write_columns(
+            &dir.join("sine_history.csv"),
+            &[
+                ("time_s", &p.time_s),
+                ("q0_m", &p.q0_m),
+                ("passive_q2_m", &p.q2_m),
+                ("passive_accel_m_s2", &p.accel_m_s2),
+                (&cq, &c.q2_m),
+                (&ca, &c.accel_m_s2),
+                (&cf, &c.field_kv_mm),
+            ],
+        )?;
+        let title = |what: &str| format!("{what} at {} Hz, ±{} mm (Fig. 7)", r.freq_hz, r.amplitude_m * 1e3);
+        Figure::new(title("Driver displacement"), "time (s)", "driver displacement q2 (m)")
+            .with(Series::line("passive (field off)", points(&p.time_s, &p.q2_m)))
+            .with(Series::line(&name, points(&c.time_s, &c.q2_m)))
+            .save(dir, "sine_displacement")?;
+        Figure::new(title("Driver acceleration"), "time (s)", "driver acceleration (m/s²)")
+            .with(Series::line("passive (field off)", points(&p.time_s, &p.accel_m_s2)))
+            .with(Series::line(&name, points(&c.time_s, &c.accel_m_s2)))
+            .save(dir, "sine_acceleration")?;
+        Figure::new(title("Applied field"), "time (s)", "field (kV/mm)")
+            .with(Series::line(format!("{name} field"), points(&c.time_s, &c.field_kv_mm)))
+            .save(dir, "sine_field")?;
+    }
+    let summary = serde_json::json!({
+        "freq_hz": r.freq_hz,
+        "amplitude_m": r.amplitude_m,
+        "driver_mass_kg": r.driver_mass_kg,
+        "controller": r.controlled.controller,
+        "q2_amplitude_m": r.controlled.q2_amplitude_m,
+        "accel_amplitude_m_s2": r.controlled.accel_amplitude_m_s2,
+        "field_rms_kv_mm": r.controlled.field_rms_kv_mm,
+        "field_saturated_fraction": r.controlled.field_saturated_fraction,
+        "passive": r.passive,
+    });
+    args.output.finish(&summary, || table(&r))
+}
+
+fn table(r: &SineResult) -> String {
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "Platform {} Hz, ±{} m, driver {} kg; steady-state fundamentals",
+        r.freq_hz, r.amplitude_m, r.driver_mass_kg
+    );
+    let _ = writeln!(
+        o,
+        "{:>14} {:>12} {:>14} {:>14} {:>12}",
+        "controller", "q2 (m)", "q̈2 (m/s²)", "E rms (kV/mm)", "saturated"
+    );
+    for s in [&r.passive, &r.controlled] {
+        let _ = writeln!(
+            o,
+            "{:>14} {:>12.5} {:>14.4} {:>14.3} {:>11.1}%",
+            s.controller.to_string(),
+            s.q2_amplitude_m,
+            s.accel_amplitude_m_s2,
+            s.field_rms_kv_mm,
+            100.0 * s.field_saturated_fraction
+        );
+    }
+    let _ = writeln!(
+        o,
+        "change of q2 amplitude: {:+.1} %",
+        100.0 * (r.controlled.q2_amplitude_m / r.passive.q2_amplitude_m - 1.0)
+    );
+    o
+}

@@ -1,0 +1,212 @@
+//! Durability (the paper's Fig. 8): a long resonance excitation (1.6 Hz, ±20 mm, 30 min) while
+//! the fluid heats. The lumped [`ThermalModel`] takes the power the damper dissipates; the
+//! viscosity falls with temperature (fluid.viscosity_temp_coeff_per_k), so c_e falls, and the
+//! yield stress may change too (fluid.yield_temp_coeff_per_k). The controller's model keeps the
+//! nominal c_e: it does not know the temperature.
+//!
+//! Memory stays bounded: one record per excitation cycle, not per step.
+
+use super::rig::sine_rig;
+use crate::control::ControllerKind;
+use crate::damper::thermal::ThermalModel;
+use crate::error::{require_positive, Result};
+use crate::scenario::Scenario;
+use crate::seat::SeatState;
+use crate::sim::{PlatformInput, SinePlatform};
+use serde::{Deserialize, Serialize};
+
+/// Scenario section `durability`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DurabilityConfig {
+    /// Excitation frequency, Hz (paper: 1.6).
+    pub freq_hz: f64,
+    /// Excitation amplitude, m (paper: ±20 mm).
+    pub amplitude_m: f64,
+    /// Simulated time, s (paper: not given; 30 min).
+    pub duration_s: f64,
+    pub thermal: ThermalModel,
+}
+
+impl Default for DurabilityConfig {
+    fn default() -> Self {
+        Self { freq_hz: 1.6, amplitude_m: 0.02, duration_s: 1800.0, thermal: ThermalModel::default() }
+    }
+}
+
+impl DurabilityConfig {
+    pub fn validate(&self, p: &str) -> Result<()> {
+        require_positive(&format!("{p}.freq_hz"), self.freq_hz)?;
+        require_positive(&format!("{p}.amplitude_m"), self.amplitude_m)?;
+        require_positive(&format!("{p}.duration_s"), self.duration_s)?;
+        self.thermal.validate(&format!("{p}.thermal"))
+    }
+}
+
+/// One excitation cycle.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct CycleRecord {
+    /// End of the cycle, s.
+    pub time_s: f64,
+    /// (max − min)/2 of the driver displacement q2 over the cycle, m.
+    pub q2_amplitude_m: f64,
+    /// (max − min)/2 of the suspension travel q1 − q0, m.
+    pub travel_amplitude_m: f64,
+    /// Fluid temperature at the end of the cycle, °C.
+    pub temp_c: f64,
+    /// c_e at that temperature, N·s/m.
+    pub ce_ns_m: f64,
+    /// Mean dissipated power over the cycle, W.
+    pub power_w: f64,
+    /// r.m.s. field over the cycle, kV/mm.
+    pub field_rms_kv_mm: f64,
+}
+
+/// One controller's durability run.
+#[derive(Debug, Clone, Serialize)]
+pub struct DurabilityRun {
+    pub controller: ControllerKind,
+    /// q2 amplitude of the first complete cycle after 10 s and of the last cycle, m.
+    pub q2_amplitude_start_m: f64,
+    pub q2_amplitude_end_m: f64,
+    /// Relative change of the q2 amplitude from start to end, %.
+    pub q2_amplitude_change_percent: f64,
+    pub temp_end_c: f64,
+    pub ce_end_ns_m: f64,
+    #[serde(skip)]
+    pub cycles: Vec<CycleRecord>,
+}
+
+/// Result of `ridelab durability`.
+#[derive(Debug, Clone, Serialize)]
+pub struct DurabilityResult {
+    pub freq_hz: f64,
+    pub amplitude_m: f64,
+    pub duration_s: f64,
+    pub thermal_time_constant_s: f64,
+    pub passive: DurabilityRun,
+    pub controlled: DurabilityRun,
+}
+
+/// Runs one controller; `progress(fraction)` is called once per cycle.
+pub fn run_one(
+    scenario: &Scenario,
+    kind: ControllerKind,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<DurabilityRun> {
+    let cfg = &scenario.durability;
+    let platform = SinePlatform { amplitude_m: cfg.amplitude_m, freq_hz: cfg.freq_hz };
+    let mut lp = sine_rig(scenario, kind, platform)?;
+    let base = scenario.damper_model();
+    let dt = scenario.sim.dt_s;
+    let n = (cfg.duration_s / dt).round() as usize;
+    let period = 1.0 / cfg.freq_hz;
+    let mut temp = cfg.thermal.initial_temp_c;
+    let mut x = SeatState::zeros();
+    let mut cycles = Vec::with_capacity((cfg.duration_s / period) as usize + 1);
+    let (mut q2_lo, mut q2_hi, mut tr_lo, mut tr_hi) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    let (mut energy, mut field_sq, mut samples, mut cycle_start, mut next_end) =
+        (0.0, 0.0, 0usize, 0.0, period);
+    for i in 0..n {
+        let t = i as f64 * dt;
+        x = lp.step(t, &x);
+        let t1 = (i + 1) as f64 * dt;
+        let field = lp.actuation().field_kv_mm;
+        let p = lp.plant.platform.at(t1);
+        let power = lp.plant.damper.dissipated_power_w(x[2] - p.v0_m_s, field);
+        temp = cfg.thermal.step(temp, power, dt);
+        lp.plant.damper = base.at_temperature(temp);
+        lp.plant.seat.c1 = lp.plant.damper.ce_ns_m;
+        q2_lo = q2_lo.min(x[1]);
+        q2_hi = q2_hi.max(x[1]);
+        let travel = x[0] - p.q0_m;
+        tr_lo = tr_lo.min(travel);
+        tr_hi = tr_hi.max(travel);
+        energy += power * dt;
+        field_sq += field * field;
+        samples += 1;
+        if t1 + 0.5 * dt >= next_end {
+            cycles.push(CycleRecord {
+                time_s: t1,
+                q2_amplitude_m: 0.5 * (q2_hi - q2_lo),
+                travel_amplitude_m: 0.5 * (tr_hi - tr_lo),
+                temp_c: temp,
+                ce_ns_m: lp.plant.damper.ce_ns_m,
+                power_w: energy / (t1 - cycle_start),
+                field_rms_kv_mm: (field_sq / samples as f64).sqrt(),
+            });
+            (q2_lo, q2_hi, tr_lo, tr_hi) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+            (energy, field_sq, samples, cycle_start) = (0.0, 0.0, 0, t1);
+            next_end += period;
+            progress(t1 / cfg.duration_s);
+        }
+    }
+    let start =
+        cycles.iter().find(|c| c.time_s >= 10.0).or(cycles.first()).map(|c| c.q2_amplitude_m).unwrap_or(0.0);
+    let end = cycles.last().map(|c| c.q2_amplitude_m).unwrap_or(0.0);
+    Ok(DurabilityRun {
+        controller: kind,
+        q2_amplitude_start_m: start,
+        q2_amplitude_end_m: end,
+        q2_amplitude_change_percent: if start > 0.0 { 100.0 * (end / start - 1.0) } else { 0.0 },
+        temp_end_c: temp,
+        ce_end_ns_m: lp.plant.damper.ce_ns_m,
+        cycles,
+    })
+}
+
+/// Passive against `kind`.
+pub fn run(
+    scenario: &Scenario,
+    kind: ControllerKind,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<DurabilityResult> {
+    let cfg = &scenario.durability;
+    Ok(DurabilityResult {
+        freq_hz: cfg.freq_hz,
+        amplitude_m: cfg.amplitude_m,
+        duration_s: cfg.duration_s,
+        thermal_time_constant_s: cfg.thermal.time_constant_s(),
+        passive: run_one(scenario, ControllerKind::Passive, &|f| progress(0.5 * f))?,
+        controlled: run_one(scenario, kind, &|f| progress(0.5 + 0.5 * f))?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn without_a_temperature_law_the_amplitude_stays_flat() {
+        let mut s = Scenario::default();
+        s.fluid.viscosity_temp_coeff_per_k = 0.0;
+        s.fluid.yield_temp_coeff_per_k = 0.0;
+        s.durability.duration_s = 120.0;
+        let r = run_one(&s, ControllerKind::Passive, &|_| {}).unwrap();
+        let late: Vec<f64> = r.cycles.iter().filter(|c| c.time_s > 10.0).map(|c| c.q2_amplitude_m).collect();
+        let (lo, hi) = late.iter().fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(*v), b.max(*v)));
+        assert!((hi - lo) / hi < 1e-6, "amplitude moved: {lo} .. {hi}");
+        assert!(r.temp_end_c > s.durability.thermal.initial_temp_c, "the damper still warms");
+    }
+
+    #[test]
+    fn heated_passive_amplitude_follows_the_warm_linear_seat() {
+        // The fluid warms slowly against the seat's dynamics, so the passive amplitude at any
+        // time is the linear steady state with the c_e of that temperature.
+        let mut s = Scenario::default();
+        s.durability.duration_s = 600.0;
+        let r = run_one(&s, ControllerKind::Passive, &|_| {}).unwrap();
+        assert!(
+            r.ce_end_ns_m < s.damper.ce_ns_m && r.temp_end_c > 30.0,
+            "{} {}",
+            r.ce_end_ns_m,
+            r.temp_end_c
+        );
+        let mut warm = s.seat_actual();
+        warm.c1 = r.ce_end_ns_m;
+        let expected = s.durability.amplitude_m
+            * crate::linear::seat_transmissibility(&warm, s.durability.freq_hz).norm();
+        let got = r.q2_amplitude_end_m;
+        assert!((got / expected - 1.0).abs() < 2e-3, "{got} vs {expected}");
+    }
+}

@@ -1,0 +1,118 @@
+//! The response at resonance (the paper's Fig. 7): time histories of the driver displacement,
+//! acceleration and field, uncontrolled against controlled.
+
+use super::rig::sine_response;
+use crate::control::ControllerKind;
+use crate::error::{require_positive, Result};
+use crate::scenario::Scenario;
+use crate::sim::SinePlatform;
+use serde::{Deserialize, Serialize};
+
+/// Scenario section `sine`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SineTestConfig {
+    /// Platform frequency, Hz (the paper's resonance: 1.6).
+    pub freq_hz: f64,
+    /// Platform amplitude, m.
+    pub amplitude_m: f64,
+    /// Simulated time, s; the fundamentals are fitted over the whole periods of the second half.
+    pub duration_s: f64,
+}
+
+impl Default for SineTestConfig {
+    fn default() -> Self {
+        Self { freq_hz: 1.6, amplitude_m: 0.02, duration_s: 10.0 }
+    }
+}
+
+impl SineTestConfig {
+    pub fn validate(&self, p: &str) -> Result<()> {
+        require_positive(&format!("{p}.freq_hz"), self.freq_hz)?;
+        require_positive(&format!("{p}.amplitude_m"), self.amplitude_m)?;
+        require_positive(&format!("{p}.duration_s"), self.duration_s)?;
+        let periods = self.duration_s * self.freq_hz;
+        if periods < 4.0 {
+            return Err(crate::error::Error::invalid(
+                format!("{p}.duration_s"),
+                format!("at least 4 periods of {p}.freq_hz ({} s)", 4.0 / self.freq_hz),
+                self.duration_s,
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Time histories of one run, decimated to at most ~5000 points.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct History {
+    pub time_s: Vec<f64>,
+    pub q0_m: Vec<f64>,
+    pub q2_m: Vec<f64>,
+    pub accel_m_s2: Vec<f64>,
+    pub field_kv_mm: Vec<f64>,
+}
+
+/// Steady-state summary of one run.
+#[derive(Debug, Clone, Serialize)]
+pub struct SineSummary {
+    pub controller: ControllerKind,
+    /// Fundamental amplitude of q2, m.
+    pub q2_amplitude_m: f64,
+    /// Fundamental amplitude of q̈2, m/s².
+    pub accel_amplitude_m_s2: f64,
+    pub field_rms_kv_mm: f64,
+    pub field_saturated_fraction: f64,
+    #[serde(skip)]
+    pub history: History,
+}
+
+/// Result of `ridelab sine`.
+#[derive(Debug, Clone, Serialize)]
+pub struct SineResult {
+    pub freq_hz: f64,
+    pub amplitude_m: f64,
+    pub driver_mass_kg: f64,
+    pub passive: SineSummary,
+    pub controlled: SineSummary,
+}
+
+fn one(scenario: &Scenario, kind: ControllerKind) -> Result<SineSummary> {
+    let cfg = &scenario.sine;
+    let platform = SinePlatform { amplitude_m: cfg.amplitude_m, freq_hz: cfg.freq_hz };
+    let steps = (cfg.duration_s / scenario.sim.dt_s) as usize;
+    let every = (steps / 5000).max(1);
+    let mut h = History::default();
+    let mut i = 0usize;
+    let periods = (cfg.duration_s * cfg.freq_hz / 2.0).floor() as usize;
+    let settle = cfg.duration_s - periods as f64 / cfg.freq_hz;
+    let r = sine_response(scenario, kind, platform, settle, periods, |s| {
+        if i.is_multiple_of(every) {
+            h.time_s.push(s.t_s);
+            h.q0_m.push(s.platform.q0_m);
+            h.q2_m.push(s.x[1]);
+            h.accel_m_s2.push(s.accel_m_s2);
+            h.field_kv_mm.push(s.actuation.field_kv_mm);
+        }
+        i += 1;
+    })?;
+    Ok(SineSummary {
+        controller: kind,
+        q2_amplitude_m: r.q2.amplitude,
+        accel_amplitude_m_s2: r.accel.amplitude,
+        field_rms_kv_mm: r.field_rms_kv_mm,
+        field_saturated_fraction: r.field_saturated_fraction,
+        history: h,
+    })
+}
+
+/// Passive against `kind` at the configured frequency and amplitude.
+pub fn run(scenario: &Scenario, kind: ControllerKind) -> Result<SineResult> {
+    Ok(SineResult {
+        freq_hz: scenario.sine.freq_hz,
+        amplitude_m: scenario.sine.amplitude_m,
+        driver_mass_kg: scenario.seat.driver_mass_kg,
+        passive: one(scenario, ControllerKind::Passive)?,
+        controlled: one(scenario, kind)?,
+    })
+}

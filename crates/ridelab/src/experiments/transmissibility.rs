@@ -1,0 +1,175 @@
+//! Transmissibility by stepped sine (the paper's Fig. 6): at each frequency the rig runs to
+//! steady state and the fundamentals of q2 and q̈2 are fitted over whole periods.
+
+use super::rig::sine_response;
+use crate::control::ControllerKind;
+use crate::error::{require_positive, Error, Result};
+use crate::linear::{seat_transmissibility, Peak};
+use crate::scenario::Scenario;
+use crate::sim::SinePlatform;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Scenario section `transmissibility`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TransmissibilityConfig {
+    /// Lowest frequency, Hz.
+    pub f_min_hz: f64,
+    /// Highest frequency, Hz.
+    pub f_max_hz: f64,
+    /// Number of log-spaced frequencies.
+    pub points: usize,
+    /// Platform displacement amplitude, m (the paper does not give it).
+    pub amplitude_m: f64,
+    /// Time to reach steady state before fitting, s (rounded up to whole periods).
+    pub settle_s: f64,
+    /// Whole periods fitted.
+    pub measure_periods: usize,
+}
+
+impl Default for TransmissibilityConfig {
+    fn default() -> Self {
+        Self {
+            f_min_hz: 0.5,
+            f_max_hz: 10.0,
+            points: 36,
+            amplitude_m: 0.005,
+            settle_s: 4.0,
+            measure_periods: 8,
+        }
+    }
+}
+
+impl TransmissibilityConfig {
+    pub fn validate(&self, p: &str) -> Result<()> {
+        require_positive(&format!("{p}.f_min_hz"), self.f_min_hz)?;
+        require_positive(&format!("{p}.f_max_hz"), self.f_max_hz)?;
+        if self.f_max_hz <= self.f_min_hz {
+            return Err(Error::invalid(
+                format!("{p}.f_max_hz"),
+                format!("> {p}.f_min_hz ({})", self.f_min_hz),
+                self.f_max_hz,
+            ));
+        }
+        if self.points < 2 {
+            return Err(Error::invalid(format!("{p}.points"), ">= 2", self.points));
+        }
+        require_positive(&format!("{p}.amplitude_m"), self.amplitude_m)?;
+        crate::error::require_non_negative(&format!("{p}.settle_s"), self.settle_s)?;
+        if self.measure_periods < 2 {
+            return Err(Error::invalid(format!("{p}.measure_periods"), ">= 2", self.measure_periods));
+        }
+        Ok(())
+    }
+
+    /// The log-spaced frequency grid, Hz.
+    pub fn grid(&self) -> Vec<f64> {
+        let n = self.points - 1;
+        (0..=n).map(|i| self.f_min_hz * (self.f_max_hz / self.f_min_hz).powf(i as f64 / n as f64)).collect()
+    }
+}
+
+/// A transmissibility curve of one controller.
+#[derive(Debug, Clone, Serialize)]
+pub struct Curve {
+    pub controller: ControllerKind,
+    pub freq_hz: Vec<f64>,
+    /// |q2|/|q0| of the fundamentals.
+    pub displacement: Vec<f64>,
+    /// |q̈2|/|q̈0| of the fundamentals.
+    pub acceleration: Vec<f64>,
+    /// r.m.s. field at each frequency, kV/mm.
+    pub field_rms_kv_mm: Vec<f64>,
+    /// The largest displacement transmissibility on the grid.
+    pub peak: Peak,
+}
+
+/// Result of `ridelab transmissibility`.
+#[derive(Debug, Clone, Serialize)]
+pub struct TransmissibilityResult {
+    pub amplitude_m: f64,
+    pub driver_mass_kg: f64,
+    pub nominal_driver_mass_kg: f64,
+    /// The passive (field-off) seat's analytic |q2/q0| on the same grid.
+    pub analytic_passive: Vec<f64>,
+    pub passive: Curve,
+    /// The chosen controller (absent when it is `passive`).
+    pub controlled: Option<Curve>,
+}
+
+/// The stepped-sine curve of `kind`; `progress` is called after each frequency.
+pub fn curve(scenario: &Scenario, kind: ControllerKind, progress: &(dyn Fn() + Sync)) -> Result<Curve> {
+    let cfg = &scenario.transmissibility;
+    let freqs = cfg.grid();
+    let (mut d, mut a, mut e) = (Vec::new(), Vec::new(), Vec::new());
+    for &f in &freqs {
+        let platform = SinePlatform { amplitude_m: cfg.amplitude_m, freq_hz: f };
+        let r = sine_response(scenario, kind, platform, cfg.settle_s, cfg.measure_periods, |_| {})?;
+        let w = 2.0 * PI * f;
+        d.push(r.q2.amplitude / cfg.amplitude_m);
+        a.push(r.accel.amplitude / (cfg.amplitude_m * w * w));
+        e.push(r.field_rms_kv_mm);
+        progress();
+    }
+    let k = (0..d.len()).max_by(|&i, &j| d[i].total_cmp(&d[j])).unwrap_or(0);
+    Ok(Curve {
+        controller: kind,
+        peak: Peak { freq_hz: freqs[k], value: d[k] },
+        freq_hz: freqs,
+        displacement: d,
+        acceleration: a,
+        field_rms_kv_mm: e,
+    })
+}
+
+/// Passive and `kind` curves with the analytic passive curve.
+pub fn run(
+    scenario: &Scenario,
+    kind: ControllerKind,
+    progress: &(dyn Fn() + Sync),
+) -> Result<TransmissibilityResult> {
+    let seat = scenario.seat_actual();
+    let grid = scenario.transmissibility.grid();
+    Ok(TransmissibilityResult {
+        amplitude_m: scenario.transmissibility.amplitude_m,
+        driver_mass_kg: scenario.seat.driver_mass_kg,
+        nominal_driver_mass_kg: scenario.seat.nominal_driver_mass_kg,
+        analytic_passive: grid.iter().map(|&f| seat_transmissibility(&seat, f).norm()).collect(),
+        passive: curve(scenario, ControllerKind::Passive, progress)?,
+        controlled: if kind == ControllerKind::Passive {
+            None
+        } else {
+            Some(curve(scenario, kind, progress)?)
+        },
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn passive_stepped_sine_equals_the_analytic_response() {
+        let mut s = Scenario::default();
+        s.transmissibility.points = 12;
+        let r = run(&s, ControllerKind::Passive, &|| {}).unwrap();
+        for (i, f) in r.passive.freq_hz.iter().enumerate() {
+            let (sim, exact) = (r.passive.displacement[i], r.analytic_passive[i]);
+            assert!((sim / exact - 1.0).abs() < 0.005, "{f} Hz: {sim} vs {exact}");
+            // For a sinusoid the acceleration ratio equals the displacement ratio.
+            assert!((r.passive.acceleration[i] / exact - 1.0).abs() < 0.005, "{f} Hz accel");
+        }
+    }
+
+    #[test]
+    fn smc_lowers_the_resonance_peak() {
+        let mut s = Scenario::default();
+        s.transmissibility.points = 6;
+        s.transmissibility.f_min_hz = 1.0;
+        s.transmissibility.f_max_hz = 2.5;
+        let r = run(&s, ControllerKind::Smc, &|| {}).unwrap();
+        let c = r.controlled.unwrap();
+        assert!(c.peak.value < r.passive.peak.value, "{} vs {}", c.peak.value, r.passive.peak.value);
+    }
+}
