@@ -1,6 +1,7 @@
 //! `ridelab`: the command-line tool over the ridelab library. Arguments, files, plots and
 //! reports live here; the physics lives in the library.
 
+mod comfort_cmd;
 mod common;
 mod config_cmd;
 mod damper_cmd;
@@ -9,6 +10,7 @@ mod modes_cmd;
 mod plot;
 mod sine_cmd;
 mod surface_cmd;
+mod table_input;
 mod transmissibility_cmd;
 
 use clap::{Parser, Subcommand};
@@ -43,6 +45,10 @@ enum Command {
     Sine(sine_cmd::Args),
     /// Long resonance excitation while the ER fluid heats (Fig. 8).
     Durability(durability_cmd::Args),
+    /// ISO 2631-1 evaluation of an acceleration CSV: a_w, MTVV, VDV, comfort, A(8), FDP boundary.
+    Comfort(comfort_cmd::ComfortArgs),
+    /// An ISO 2631-1 frequency weighting at the one-third-octave frequencies, with a plot.
+    Weighting(comfort_cmd::WeightingArgs),
 }
 
 fn main() -> ExitCode {
@@ -55,6 +61,8 @@ fn main() -> ExitCode {
         Command::Transmissibility(a) => transmissibility_cmd::run(a),
         Command::Sine(a) => sine_cmd::run(a),
         Command::Durability(a) => durability_cmd::run(a),
+        Command::Comfort(a) => comfort_cmd::run_comfort(a),
+        Command::Weighting(a) => comfort_cmd::run_weighting(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -192,3 +192,48 @@ fn bad_controller_and_bad_frequency_are_named() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("sine.freq_hz must be > 0, got -1"));
 }
+
+#[test]
+fn comfort_of_a_csv_and_its_errors() {
+    let dir = temp_dir("comfort");
+    let good = dir.join("good.csv");
+    let mut text = String::from("time_s,accel_z_m_s2\n");
+    for i in 0..5000 {
+        let t = i as f64 / 500.0;
+        text.push_str(&format!("{t},{}\n", (2.0 * std::f64::consts::PI * 4.0 * t).sin()));
+    }
+    std::fs::write(&good, &text).unwrap();
+    let v = json(&ridelab(&["comfort", good.to_str().unwrap(), "--json"]));
+    for key in ["aw_m_s2", "rms_m_s2", "mtvv_m_s2", "vdv_m_s175", "crest_factor"] {
+        assert!(v[key].is_f64(), "{key}");
+    }
+    assert!(v["comfort"].is_string());
+    // 4 Hz sine of amplitude 1: a_w = |Wk(4)|/√2 = 0.967/√2 (Table 3).
+    assert!((v["aw_m_s2"].as_f64().unwrap() - 0.967 / 2f64.sqrt()).abs() < 0.01);
+    for (content, needle) in [
+        ("time_s,accel_z_m_s2\n0,1\n0.002,x\n", ":3: column 'accel_z_m_s2': \"x\" is not a number"),
+        ("time_s,accel_z_m_s2\n0,1\n0.002,1\n0.001,1\n", ":4: time_s does not increase"),
+        ("time_s,accel_z_m_s2\n0,1\n0.002,1\n0.005,1\n", ":4: time_s is not uniformly sampled"),
+        ("time_s,speed\n0,1\n0.002,1\n", "no acceleration column"),
+        ("time_s,accel_z_m_s2\n0,1\n0.002,1\n0.004,1\n", "too short"),
+        ("time_s,accel_z_m_s2\n0,1\n0.002\n", ":3:"),
+    ] {
+        let p = dir.join("bad.csv");
+        std::fs::write(&p, content).unwrap();
+        let out = ridelab(&["comfort", p.to_str().unwrap()]);
+        assert!(!out.status.success(), "{content}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{content}: {err}");
+    }
+}
+
+#[test]
+fn weighting_table_json() {
+    let v = json(&ridelab(&["weighting", "Wk", "--json"]));
+    let f = v["freq_hz"].as_array().unwrap();
+    let k = v["factor"].as_array().unwrap();
+    assert_eq!(f.len(), k.len());
+    let i = f.iter().position(|x| x.as_f64() == Some(6.3)).unwrap();
+    assert!((k[i].as_f64().unwrap() - 1.054).abs() < 0.005);
+    assert!(!ridelab(&["weighting", "Wz"]).status.success());
+}

@@ -8,6 +8,7 @@
 //! Every quantity is in SI units (m, s, kg, N) except the electric field, which is in kV/mm as in
 //! the paper. Equation numbers in the doc comments refer to the paper.
 
+pub mod comfort;
 pub mod control;
 pub mod damper;
 pub mod error;

@@ -1,4 +1,4 @@
-//! Signal tools: the least-squares sine fit.
+//! The least-squares sine fit.
 
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::PI;

@@ -1,0 +1,19 @@
+//! Ride comfort per ISO 2631-1:1997, and the withdrawn ISO 2631 (1974/1985) boundaries that the
+//! paper uses. Works on any uniformly sampled acceleration, measured or simulated.
+
+pub mod assess;
+mod biquad;
+pub mod fdp;
+pub mod metrics;
+pub mod weighting;
+
+pub use assess::{assess, AssessOptions, Assessment, Axis};
+pub use metrics::{
+    analysis_psd, aw_from_psd, band_rms, comfort_reaction, daily_exposure_a8, evaluate,
+    vibration_total_value, AxisFactors, BandLevel, ComfortReport, EuExposure, EU_ACTION_AW_M_S2,
+    EU_ACTION_VDV, EU_LIMIT_AW_M_S2, EU_LIMIT_VDV,
+};
+pub use weighting::{
+    nominal_third_octaves, weight_in_frequency_domain, weight_signal, Weighting, WeightingFilter,
+    WeightingMethod,
+};

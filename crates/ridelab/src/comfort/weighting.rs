@@ -1,0 +1,480 @@
+//! The frequency weightings of ISO 2631-1:1997 Annex A (and Wb of ISO 2631-4 / BS 6841):
+//! the exact analog |W(f)| and a digital filter that matches it across the band.
+//!
+//! W(s) = K·Hh(s)·Hl(s)·Ht(s)·Hs(s) with the band-limiting high-pass Hh and low-pass Hl
+//! (Q = 1/√2), the acceleration–velocity transition Ht and the upward step Hs (DC gain
+//! (f5/f6)²). Constants: `../shared/standards/README.md` (from ISO 8041-1 and public
+//! implementations).
+
+use super::biquad::Biquad;
+use crate::error::{Error, Result};
+use nalgebra::Complex;
+use serde::Serialize;
+use std::f64::consts::{FRAC_1_SQRT_2, PI};
+
+/// The weightings by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Weighting {
+    /// Vertical z on the seat surface (health, comfort).
+    Wk,
+    /// Horizontal x, y.
+    Wd,
+    /// Motion sickness (vertical).
+    Wf,
+    /// Seat back, x.
+    Wc,
+    /// Rotational.
+    We,
+    /// Head, recumbent (vertical).
+    Wj,
+    /// ISO 2631-4 / BS 6841 vertical.
+    Wb,
+}
+
+/// The parameters of a weighting (∞ = that factor is 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WeightingParams {
+    pub f1: f64,
+    pub f2: f64,
+    pub f3: f64,
+    pub f4: f64,
+    pub q4: f64,
+    pub f5: f64,
+    pub q5: f64,
+    pub f6: f64,
+    pub q6: f64,
+    pub k: f64,
+}
+
+const INF: f64 = f64::INFINITY;
+
+impl Weighting {
+    pub const ALL: [Weighting; 7] = [
+        Weighting::Wk,
+        Weighting::Wd,
+        Weighting::Wf,
+        Weighting::Wc,
+        Weighting::We,
+        Weighting::Wj,
+        Weighting::Wb,
+    ];
+
+    /// The table of ISO 2631-1 Annex A (Wb: ISO 2631-4).
+    pub fn params(self) -> WeightingParams {
+        let p =
+            |f1, f2, f3, f4, q4, f5, q5, f6, q6, k| WeightingParams { f1, f2, f3, f4, q4, f5, q5, f6, q6, k };
+        match self {
+            Weighting::Wk => p(0.4, 100.0, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91, 1.0),
+            Weighting::Wd => p(0.4, 100.0, 2.0, 2.0, 0.63, INF, 1.0, INF, 1.0, 1.0),
+            Weighting::Wf => p(0.08, 0.63, INF, 0.25, 0.86, 0.0625, 0.80, 0.10, 0.80, 1.0),
+            Weighting::Wc => p(0.4, 100.0, 8.0, 8.0, 0.63, INF, 1.0, INF, 1.0, 1.0),
+            Weighting::We => p(0.4, 100.0, 1.0, 1.0, 0.63, INF, 1.0, INF, 1.0, 1.0),
+            Weighting::Wj => p(0.4, 100.0, INF, INF, 1.0, 3.75, 0.91, 5.32, 0.91, 1.0),
+            Weighting::Wb => p(0.4, 100.0, 16.0, 16.0, 0.55, 2.5, 0.90, 4.0, 0.95, 1.024),
+        }
+    }
+
+    /// The name as in the standard (`Wk`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Weighting::Wk => "Wk",
+            Weighting::Wd => "Wd",
+            Weighting::Wf => "Wf",
+            Weighting::Wc => "Wc",
+            Weighting::We => "We",
+            Weighting::Wj => "Wj",
+            Weighting::Wb => "Wb",
+        }
+    }
+
+    /// The frequency range over which the weighting is used, Hz: 0.1–0.5 Hz for motion sickness
+    /// (Wf), 0.5–80 Hz for the others (ISO 2631-1 clauses 7–9).
+    pub fn band_hz(self) -> (f64, f64) {
+        match self {
+            Weighting::Wf => (0.1, 0.5),
+            _ => (0.5, 80.0),
+        }
+    }
+
+    /// The second-order analog sections [Hh, Hl, Ht, Hs] as (numerator, denominator)
+    /// coefficients in ascending powers of s, K folded into the first.
+    fn sections(self) -> [([f64; 3], [f64; 3]); 4] {
+        let p = self.params();
+        let w = |f: f64| 2.0 * PI * f;
+        let (w1, w2) = (w(p.f1), w(p.f2));
+        let q = FRAC_1_SQRT_2;
+        // Hh = s²/(s² + s·ω1/Q + ω1²) written as (s/ω1)² / ((s/ω1)² + (s/ω1)/Q + 1).
+        let hh = ([0.0, 0.0, p.k / (w1 * w1)], [1.0, 1.0 / (q * w1), 1.0 / (w1 * w1)]);
+        let hl = ([1.0, 0.0, 0.0], [1.0, 1.0 / (q * w2), 1.0 / (w2 * w2)]);
+        let ht = if p.f4.is_infinite() {
+            ([1.0, 0.0, 0.0], [1.0, 0.0, 0.0])
+        } else {
+            let (w3, w4) = (w(p.f3), w(p.f4));
+            let num1 = if p.f3.is_infinite() { 0.0 } else { 1.0 / w3 };
+            ([1.0, num1, 0.0], [1.0, 1.0 / (p.q4 * w4), 1.0 / (w4 * w4)])
+        };
+        let hs = if p.f5.is_infinite() {
+            ([1.0, 0.0, 0.0], [1.0, 0.0, 0.0])
+        } else {
+            let (w5, w6) = (w(p.f5), w(p.f6));
+            let g = (w5 / w6).powi(2);
+            ([g, g / (p.q5 * w5), g / (w5 * w5)], [1.0, 1.0 / (p.q6 * w6), 1.0 / (w6 * w6)])
+        };
+        [hh, hl, ht, hs]
+    }
+
+    /// The analog response W(j2πf).
+    pub fn response(self, freq_hz: f64) -> Complex<f64> {
+        let s = Complex::new(0.0, 2.0 * PI * freq_hz);
+        self.sections().iter().fold(Complex::new(1.0, 0.0), |acc, (n, d)| {
+            let num = Complex::new(n[0], 0.0) + s * n[1] + s * s * n[2];
+            let den = Complex::new(d[0], 0.0) + s * d[1] + s * s * d[2];
+            acc * num / den
+        })
+    }
+
+    /// |W(f)|, the weighting factor at `freq_hz`.
+    pub fn factor(self, freq_hz: f64) -> f64 {
+        self.response(freq_hz).norm()
+    }
+}
+
+impl std::str::FromStr for Weighting {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Self::ALL.into_iter().find(|w| w.name().eq_ignore_ascii_case(s)).ok_or_else(|| {
+            Error::invalid("weighting", "one of Wk, Wd, Wf, Wc, We, Wj, Wb", format!("\"{s}\""))
+        })
+    }
+}
+
+impl std::fmt::Display for Weighting {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Largest deviation of the digital weighting from the analog allowed over its band.
+pub const MAX_FILTER_DEVIATION: f64 = 0.01;
+
+/// A weighting as a cascade of biquads (bilinear transform with pre-warping), checked against the
+/// analog response over the weighting's band at construction.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WeightingFilter {
+    pub weighting: Weighting,
+    pub fs_hz: f64,
+    sections: Vec<Biquad>,
+}
+
+impl WeightingFilter {
+    /// Builds the filter for sample rate `fs_hz`; an error if the rate is too low for the band
+    /// (the digital response would deviate from |W(f)| by more than 1 % within it).
+    pub fn new(weighting: Weighting, fs_hz: f64) -> Result<Self> {
+        let sections = Self::design(weighting, fs_hz)?;
+        let f = Self { weighting, fs_hz, sections };
+        let (dev, at) = f.max_deviation();
+        if dev > MAX_FILTER_DEVIATION {
+            let mut need = fs_hz;
+            while need < 1e6
+                && Self::design(weighting, need)
+                    .map(|s| {
+                        Self { weighting, fs_hz: need, sections: s }.max_deviation().0 > MAX_FILTER_DEVIATION
+                    })
+                    .unwrap_or(true)
+            {
+                need *= 1.25;
+            }
+            return Err(Error::invalid(
+                "sample rate (Hz)",
+                format!(
+                    "high enough for {weighting} over {}–{} Hz: the digital filter deviates from |W(f)| by {:.1} % at {at:.3} Hz (limit {} %); resample to ≥ {:.0} Hz or evaluate from a PSD",
+                    weighting.band_hz().0,
+                    weighting.band_hz().1,
+                    100.0 * dev,
+                    100.0 * MAX_FILTER_DEVIATION,
+                    need.ceil()
+                ),
+                fs_hz,
+            ));
+        }
+        Ok(f)
+    }
+
+    /// Each section by the bilinear transform, pre-warped at the frequency (searched on a
+    /// log grid between the band's lower end and 0.45·fs) that minimises the section's own largest
+    /// deviation from its analog response over the band.
+    fn design(weighting: Weighting, fs_hz: f64) -> Result<Vec<Biquad>> {
+        if !(fs_hz.is_finite() && fs_hz > 0.0) {
+            return Err(Error::invalid("sample rate (Hz)", "> 0", fs_hz));
+        }
+        let (lo, hi) = weighting.band_hz();
+        if hi >= 0.45 * fs_hz {
+            return Err(Error::invalid(
+                "sample rate (Hz)",
+                format!("above {:.0} Hz for {weighting}, whose band reaches {hi} Hz", hi / 0.45),
+                fs_hz,
+            ));
+        }
+        let t = 1.0 / fs_hz;
+        let probe: Vec<f64> = (0..=60).map(|i| lo * (hi / lo).powf(i as f64 / 60.0)).collect();
+        let mut out = Vec::with_capacity(4);
+        for (num, den) in weighting.sections() {
+            if den[1] == 0.0 && den[2] == 0.0 && num[1] == 0.0 && num[2] == 0.0 {
+                if num[0] != den[0] {
+                    out.push(Biquad::gain(num[0] / den[0]));
+                }
+                continue;
+            }
+            let analog = |f: f64| {
+                let s = Complex::new(0.0, 2.0 * PI * f);
+                ((Complex::new(num[0], 0.0) + s * num[1] + s * s * num[2])
+                    / (Complex::new(den[0], 0.0) + s * den[1] + s * s * den[2]))
+                    .norm()
+            };
+            let (p_lo, p_hi) = (0.5 * lo, 0.45 * fs_hz);
+            let best = (0..=80)
+                .map(|i| {
+                    let fp = p_lo * (p_hi / p_lo).powf(i as f64 / 80.0);
+                    let wp = 2.0 * PI * fp;
+                    let b = Biquad::bilinear(num, den, wp / (wp * t / 2.0).tan());
+                    let dev = probe
+                        .iter()
+                        .map(|&f| {
+                            (b.response(Complex::from_polar(1.0, 2.0 * PI * f * t)).norm() / analog(f) - 1.0)
+                                .abs()
+                        })
+                        .fold(0.0, f64::max);
+                    (dev, b)
+                })
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+                .map(|(_, b)| b)
+                .ok_or_else(|| Error::Numerical("no pre-warp candidate".into()))?;
+            out.push(best);
+        }
+        Ok(out)
+    }
+
+    /// The largest relative deviation |H_digital|/|W| − 1 over the band (200 log-spaced points)
+    /// and where it is.
+    pub fn max_deviation(&self) -> (f64, f64) {
+        let (lo, hi) = self.weighting.band_hz();
+        let mut worst = (0.0, lo);
+        for i in 0..=200 {
+            let f = lo * (hi / lo).powf(i as f64 / 200.0);
+            let d = (self.digital_factor(f) / self.weighting.factor(f) - 1.0).abs();
+            if d > worst.0 {
+                worst = (d, f);
+            }
+        }
+        worst
+    }
+
+    /// |H(e^{jωT})| of the digital filter at `freq_hz`.
+    pub fn digital_factor(&self, freq_hz: f64) -> f64 {
+        let z = Complex::from_polar(1.0, 2.0 * PI * freq_hz / self.fs_hz);
+        self.sections.iter().map(|b| b.response(z).norm()).product()
+    }
+
+    /// Filters a signal from rest.
+    pub fn apply(&self, x: &[f64]) -> Vec<f64> {
+        let mut sections = self.sections.clone();
+        x.iter().map(|&v| sections.iter_mut().fold(v, |acc, b| b.process(acc))).collect()
+    }
+}
+
+/// How a signal is weighted.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WeightingMethod {
+    /// The recursive digital filter [`WeightingFilter`] (causal, streaming).
+    TimeDomain,
+    /// Multiplication by the exact analog W(f) in the frequency domain (FFT of the zero-padded
+    /// record): exact magnitude and phase at any sample rate up to Nyquist.
+    FrequencyDomain,
+}
+
+/// Weights a record: with the time-domain filter when it matches |W(f)| within 1 % at this
+/// sample rate, otherwise in the frequency domain. Returns the weighted signal and the method.
+pub fn weight_signal(w: Weighting, x: &[f64], fs_hz: f64) -> Result<(Vec<f64>, WeightingMethod)> {
+    match WeightingFilter::new(w, fs_hz) {
+        Ok(f) => Ok((f.apply(x), WeightingMethod::TimeDomain)),
+        Err(_) => Ok((weight_in_frequency_domain(w, x, fs_hz)?, WeightingMethod::FrequencyDomain)),
+    }
+}
+
+/// Weights a record by W(f) in the frequency domain, zero-padded to at least twice its length so
+/// that the filter's response does not wrap around.
+pub fn weight_in_frequency_domain(w: Weighting, x: &[f64], fs_hz: f64) -> Result<Vec<f64>> {
+    if !(fs_hz.is_finite() && fs_hz > 0.0) {
+        return Err(Error::invalid("sample rate (Hz)", "> 0", fs_hz));
+    }
+    let n = (2 * x.len()).next_power_of_two().max(2);
+    let mut planner = realfft::RealFftPlanner::<f64>::new();
+    let (fwd, inv) = (planner.plan_fft_forward(n), planner.plan_fft_inverse(n));
+    let mut buf = vec![0.0; n];
+    buf[..x.len()].copy_from_slice(x);
+    let mut spec = fwd.make_output_vec();
+    fwd.process(&mut buf, &mut spec).map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
+    for (k, c) in spec.iter_mut().enumerate() {
+        let f = k as f64 * fs_hz / n as f64;
+        *c *= if k == 0 { Complex::new(0.0, 0.0) } else { w.response(f) } / n as f64;
+    }
+    // The inverse of a real signal's spectrum needs real DC and Nyquist bins.
+    spec[0].im = 0.0;
+    if let Some(last) = spec.last_mut() {
+        last.im = 0.0;
+    }
+    inv.process(&mut spec, &mut buf).map_err(|e| Error::Numerical(format!("inverse FFT: {e}")))?;
+    buf.truncate(x.len());
+    Ok(buf)
+}
+
+/// The nominal one-third-octave frequencies of ISO 2631-1 Table 3, 0.02 to 400 Hz, with the
+/// band number n (exact centre 10^(n/10) Hz).
+pub fn nominal_third_octaves() -> Vec<(i32, f64)> {
+    const MANTISSA: [f64; 10] = [1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0];
+    (-17..=26)
+        .map(|n: i32| {
+            let decade = n.div_euclid(10);
+            let m = MANTISSA[n.rem_euclid(10) as usize];
+            // Through the decimal text, so that 0.16 is the double nearest 0.16.
+            (n, format!("{m}e{decade}").parse().unwrap_or(m * 10f64.powi(decade)))
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// ISO 2631-1:1997 Table 3 weighting factors (×1000) at nominal frequencies. The Wk values at
+    /// 0.5, 1, 4, 6.3, 16 and 80 Hz are those quoted in the project's standards notes; the rest
+    /// are the published table as reproduced in public sources.
+    const WK: &[(f64, f64)] = &[
+        (0.1, 31.2),
+        (0.125, 48.6),
+        (0.16, 79.0),
+        (0.2, 121.0),
+        (0.25, 182.0),
+        (0.315, 263.0),
+        (0.4, 352.0),
+        (0.5, 418.0),
+        (0.63, 459.0),
+        (0.8, 477.0),
+        (1.0, 482.0),
+        (1.25, 484.0),
+        (1.6, 494.0),
+        (2.0, 531.0),
+        (2.5, 631.0),
+        (3.15, 804.0),
+        (4.0, 967.0),
+        (5.0, 1039.0),
+        (6.3, 1054.0),
+        (8.0, 1036.0),
+        (10.0, 988.0),
+        (12.5, 902.0),
+        (16.0, 768.0),
+        (20.0, 636.0),
+        (25.0, 513.0),
+        (31.5, 405.0),
+        (40.0, 314.0),
+        (50.0, 246.0),
+        (63.0, 186.0),
+        (80.0, 132.0),
+    ];
+    const WD: &[(f64, f64)] = &[
+        (0.5, 853.0),
+        (1.0, 1011.0),
+        (2.0, 890.0),
+        (4.0, 512.0),
+        (8.0, 253.0),
+        (16.0, 125.0),
+        (31.5, 63.2),
+        (63.0, 29.5),
+    ];
+    const WF: &[(f64, f64)] = &[
+        (0.1, 695.0),
+        (0.125, 895.0),
+        (0.16, 1006.0),
+        (0.2, 992.0),
+        (0.25, 854.0),
+        (0.315, 619.0),
+        (0.4, 384.0),
+        (0.5, 224.0),
+    ];
+
+    fn check(w: Weighting, table: &[(f64, f64)]) {
+        for &(f, v) in table {
+            let got = 1000.0 * w.factor(f);
+            assert!((got / v - 1.0).abs() < 0.005, "{w} at {f} Hz: {got:.2} vs table {v}");
+        }
+    }
+
+    #[test]
+    fn analog_factors_match_table_3() {
+        check(Weighting::Wk, WK);
+        check(Weighting::Wd, WD);
+        check(Weighting::Wf, WF);
+    }
+
+    #[test]
+    fn digital_filter_at_2_khz_matches_the_analog_across_the_band() {
+        for w in Weighting::ALL {
+            let f = WeightingFilter::new(w, 2000.0).unwrap();
+            assert!(f.max_deviation().0 < MAX_FILTER_DEVIATION);
+            // Checked independently of max_deviation's own grid, at the nominal frequencies.
+            let (lo, hi) = w.band_hz();
+            for (_, fr) in nominal_third_octaves().into_iter().filter(|&(_, fr)| fr >= lo && fr <= hi) {
+                assert!((f.digital_factor(fr) / w.factor(fr) - 1.0).abs() < MAX_FILTER_DEVIATION, "{w} {fr}");
+            }
+        }
+    }
+
+    #[test]
+    fn frequency_domain_weighting_equals_the_time_domain_filter() {
+        let fs = 2000.0;
+        // A multisine inside the band, 0.7 to 60 Hz.
+        let x: Vec<f64> = (0..40_000)
+            .map(|i| {
+                let t = i as f64 / fs;
+                (0..12).map(|k| (2.0 * PI * 0.7 * 1.45f64.powi(k) * t + k as f64).sin()).sum::<f64>()
+            })
+            .collect();
+        let a = WeightingFilter::new(Weighting::Wk, fs).unwrap().apply(&x);
+        let b = weight_in_frequency_domain(Weighting::Wk, &x, fs).unwrap();
+        let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+        let diff: Vec<f64> = a.iter().zip(&b).map(|(p, q)| p - q).collect();
+        assert!(rms(&diff) / rms(&a) < 0.02, "{}", rms(&diff) / rms(&a));
+    }
+
+    #[test]
+    fn too_low_a_sample_rate_is_an_error() {
+        let e = WeightingFilter::new(Weighting::Wk, 120.0).unwrap_err().to_string();
+        assert!(e.contains("sample rate (Hz) must be"), "{e}");
+        // At 1 kHz the bilinear design misses |Wk| at 80 Hz by more than 1 %: refused, not
+        // silently wrong.
+        let e = WeightingFilter::new(Weighting::Wk, 1000.0).unwrap_err().to_string();
+        assert!(e.contains("resample to"), "{e}");
+    }
+
+    #[test]
+    fn filtered_sine_has_the_weighted_amplitude() {
+        let fs = 2000.0;
+        let filt = WeightingFilter::new(Weighting::Wk, fs).unwrap();
+        for f0 in [1.0, 5.0, 40.0] {
+            let x: Vec<f64> = (0..80_000).map(|i| (2.0 * PI * f0 * i as f64 / fs).sin()).collect();
+            let y = filt.apply(&x);
+            let tail = &y[40_000..];
+            let peak = tail.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!((peak / Weighting::Wk.factor(f0) - 1.0).abs() < 0.01, "{f0} Hz: {peak}");
+        }
+    }
+
+    #[test]
+    fn nominal_frequencies_run_from_0_02_to_400() {
+        let f = nominal_third_octaves();
+        assert_eq!(f.first().unwrap().1, 0.02);
+        assert_eq!(f.last().unwrap().1, 400.0);
+        assert!(f.iter().any(|&(n, v)| n == 5 && v == 3.15));
+    }
+}

@@ -1,0 +1,132 @@
+//! Welch's power spectral density: Hann window, 50 % overlap, one-sided density.
+
+use crate::error::{Error, Result};
+use realfft::RealFftPlanner;
+use serde::Serialize;
+
+/// A one-sided power spectral density.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Psd {
+    /// Bin frequencies, Hz, from 0 to the Nyquist frequency.
+    pub freq_hz: Vec<f64>,
+    /// Density, (unit of the signal)²/Hz; ∫ density df equals the signal's mean square.
+    pub density: Vec<f64>,
+}
+
+impl Psd {
+    /// Frequency resolution, Hz.
+    pub fn df(&self) -> f64 {
+        if self.freq_hz.len() > 1 {
+            self.freq_hz[1] - self.freq_hz[0]
+        } else {
+            0.0
+        }
+    }
+
+    /// ∫ density·g(f) df over the bins (rectangle rule), e.g. a weighted mean square.
+    pub fn integrate(&self, g: impl Fn(f64) -> f64) -> f64 {
+        let df = self.df();
+        self.freq_hz.iter().zip(&self.density).map(|(&f, &d)| d * g(f) * df).sum()
+    }
+}
+
+/// Welch PSD of `x` sampled at `fs_hz`, with segments of `segment_len` samples (Hann window,
+/// 50 % overlap, mean removed per segment). The one-sided density is scaled so that its integral
+/// is the mean square of the (de-meaned) signal.
+pub fn welch_psd(x: &[f64], fs_hz: f64, segment_len: usize) -> Result<Psd> {
+    if segment_len < 8 {
+        return Err(Error::invalid("psd segment length", ">= 8 samples", segment_len));
+    }
+    if x.len() < segment_len {
+        return Err(Error::invalid(
+            "psd segment length",
+            format!("<= the signal's length ({} samples)", x.len()),
+            segment_len,
+        ));
+    }
+    if !(fs_hz.is_finite() && fs_hz > 0.0) {
+        return Err(Error::invalid("sample rate (Hz)", "> 0", fs_hz));
+    }
+    let n = segment_len;
+    let window: Vec<f64> =
+        (0..n).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()).collect();
+    let u: f64 = window.iter().map(|w| w * w).sum();
+    let mut planner = RealFftPlanner::<f64>::new();
+    let fft = planner.plan_fft_forward(n);
+    let mut input = fft.make_input_vec();
+    let mut spectrum = fft.make_output_vec();
+    let mut scratch = fft.make_scratch_vec();
+    let mut acc = vec![0.0; n / 2 + 1];
+    let hop = n / 2;
+    let mut segments = 0usize;
+    let mut start = 0;
+    while start + n <= x.len() {
+        let seg = &x[start..start + n];
+        let mean = seg.iter().sum::<f64>() / n as f64;
+        for ((dst, &v), &w) in input.iter_mut().zip(seg).zip(&window) {
+            *dst = (v - mean) * w;
+        }
+        fft.process_with_scratch(&mut input, &mut spectrum, &mut scratch)
+            .map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
+        for (a, c) in acc.iter_mut().zip(&spectrum) {
+            *a += c.norm_sqr();
+        }
+        segments += 1;
+        start += hop;
+    }
+    let scale = 1.0 / (fs_hz * u * segments as f64);
+    let last = n / 2;
+    let density = acc
+        .iter()
+        .enumerate()
+        .map(|(k, &p)| {
+            // One-sided: double every bin but DC and (for even n) Nyquist.
+            let one_sided = if k == 0 || (n.is_multiple_of(2) && k == last) { 1.0 } else { 2.0 };
+            p * scale * one_sided
+        })
+        .collect();
+    let freq_hz = (0..=last).map(|k| k as f64 * fs_hz / n as f64).collect();
+    Ok(Psd { freq_hz, density })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, Normal};
+
+    #[test]
+    fn white_noise_has_a_flat_density_of_two_sigma_squared_over_fs() {
+        let (fs, sigma) = (200.0, 0.7);
+        let mut rng = rand::rngs::ChaCha8Rng::seed_from_u64(3);
+        let normal = Normal::new(0.0, sigma).unwrap();
+        let x: Vec<f64> = (0..(1 << 18)).map(|_| normal.sample(&mut rng)).collect();
+        let p = welch_psd(&x, fs, 1024).unwrap();
+        let expected = 2.0 * sigma * sigma / fs;
+        let inner = &p.density[5..p.density.len() - 5];
+        let mean = inner.iter().sum::<f64>() / inner.len() as f64;
+        assert!((mean / expected - 1.0).abs() < 0.01, "{mean} vs {expected}");
+        // 511 segments with 50 % Hann overlap: each bin scatters by ≈ 1/√(0.9·511) ≈ 5 %.
+        let worst = inner.iter().map(|d| (d / expected - 1.0).abs()).fold(0.0, f64::max);
+        assert!(worst < 0.3, "worst bin {worst}");
+        let total = p.integrate(|_| 1.0);
+        assert!((total / (sigma * sigma) - 1.0).abs() < 0.01);
+    }
+
+    #[test]
+    fn a_tone_puts_its_mean_square_at_its_frequency() {
+        let (fs, f0, a) = (100.0, 12.5, 2.0);
+        let x: Vec<f64> =
+            (0..8192).map(|i| a * (2.0 * std::f64::consts::PI * f0 * i as f64 / fs).sin()).collect();
+        let p = welch_psd(&x, fs, 512).unwrap();
+        let k = p.density.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).unwrap().0;
+        assert!((p.freq_hz[k] - f0).abs() < p.df());
+        let near = p.integrate(|f| if (f - f0).abs() < 4.0 * p.df() { 1.0 } else { 0.0 });
+        assert!((near / (a * a / 2.0) - 1.0).abs() < 0.01, "{near}");
+    }
+
+    #[test]
+    fn too_short_a_signal_is_an_error() {
+        assert!(welch_psd(&[0.0; 100], 10.0, 256).is_err());
+    }
+}
