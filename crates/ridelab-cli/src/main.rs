@@ -8,6 +8,7 @@ mod damper_cmd;
 mod durability_cmd;
 mod modes_cmd;
 mod plot;
+mod ride_cmd;
 mod sine_cmd;
 mod surface_cmd;
 mod table_input;
@@ -45,6 +46,8 @@ enum Command {
     Sine(sine_cmd::Args),
     /// Long resonance excitation while the ER fluid heats (Fig. 8).
     Durability(durability_cmd::Args),
+    /// Drive the truck with the seat over a road; cushion PSD against the ISO 2631 FDP limit (Fig. 11).
+    Ride(ride_cmd::Args),
     /// ISO 2631-1 evaluation of an acceleration CSV: a_w, MTVV, VDV, comfort, A(8), FDP boundary.
     Comfort(comfort_cmd::ComfortArgs),
     /// An ISO 2631-1 frequency weighting at the one-third-octave frequencies, with a plot.
@@ -61,6 +64,7 @@ fn main() -> ExitCode {
         Command::Transmissibility(a) => transmissibility_cmd::run(a),
         Command::Sine(a) => sine_cmd::run(a),
         Command::Durability(a) => durability_cmd::run(a),
+        Command::Ride(a) => ride_cmd::run(a),
         Command::Comfort(a) => comfort_cmd::run_comfort(a),
         Command::Weighting(a) => comfort_cmd::run_weighting(a),
     };

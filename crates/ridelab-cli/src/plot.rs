@@ -38,6 +38,13 @@ fn tick(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {
         return format!("{v}");
     }
+    if v.abs() < 1e-3 || v.abs() >= 1e5 {
+        let s = format!("{v:.2e}");
+        return match s.split_once('e') {
+            Some((m, e)) => format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.')),
+            None => s,
+        };
+    }
     let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 8) as usize;
     let s = format!("{v:.digits$}");
     if s.contains('.') {

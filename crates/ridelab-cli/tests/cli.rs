@@ -237,3 +237,78 @@ fn weighting_table_json() {
     assert!((k[i].as_f64().unwrap() - 1.054).abs() < 0.005);
     assert!(!ridelab(&["weighting", "Wz"]).status.success());
 }
+
+#[test]
+fn ride_json_has_the_documented_blocks_and_is_deterministic() {
+    let args = [
+        "ride",
+        "--road",
+        "paved",
+        "--duration",
+        "20",
+        "--seed",
+        "3",
+        "--controller",
+        "smc",
+        "--compare",
+        "passive",
+        "--json",
+    ];
+    let v = json(&ridelab(&args));
+    for block in [&v, &v["compare"]] {
+        for path in [
+            ("cushion", "rms_m_s2"),
+            ("cushion", "aw_m_s2"),
+            ("cushion", "vdv_m_s175"),
+            ("floor", "rms_m_s2"),
+            ("travel", "rms_m"),
+            ("field", "rms_kv_mm"),
+            ("road", "sample_variance_m2"),
+            ("fdp_1h", "max_ratio"),
+            ("fdp_1h", "freq_hz"),
+        ] {
+            assert!(block[path.0][path.1].is_f64(), "{path:?}");
+        }
+        assert!(block["travel"]["end_stop_hits"].is_u64());
+    }
+    assert_eq!(v["compare"]["controller"], "passive");
+    let again = ridelab(&args);
+    assert_eq!(again.stdout, ridelab(&args).stdout);
+}
+
+#[test]
+fn ride_writes_psd_plot_and_history_and_rejects_bad_roads() {
+    let dir = temp_dir("ride");
+    let out = ridelab(&[
+        "ride",
+        "--road",
+        "bump:0.05:0.5",
+        "--speed",
+        "10",
+        "--duration",
+        "5",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for f in ["cushion_psd.csv", "cushion_psd.svg", "cushion_psd.png", "history_smc.csv"] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+    let profile = dir.join("profile.csv");
+    std::fs::write(&profile, "distance_m,elevation_m\n0,0\n50,0.01\n100,0\n200,0.02\n").unwrap();
+    let road = format!("file:{}", profile.display());
+    assert!(ridelab(&["ride", "--road", &road, "--speed", "10", "--duration", "5"]).status.success());
+    for (road, needle) in [
+        ("gravel", "\"gravel\""),
+        ("iso8608:C", "ride.speed_m_s must be > 0"),
+        ("file:/nonexistent.csv", "/nonexistent.csv"),
+    ] {
+        let out = ridelab(&["ride", "--road", road, "--duration", "5"]);
+        assert!(!out.status.success(), "{road}");
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains(needle),
+            "{road}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}

@@ -15,6 +15,7 @@ pub mod error;
 pub mod experiments;
 pub mod fluid;
 pub mod linear;
+pub mod road;
 pub mod scenario;
 pub mod seat;
 pub mod signal;

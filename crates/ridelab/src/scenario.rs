@@ -11,9 +11,11 @@ use crate::error::{Error, Result};
 use crate::experiments::damper_test::DamperTestConfig;
 use crate::experiments::durability::DurabilityConfig;
 use crate::experiments::resonance::SineTestConfig;
+use crate::experiments::ride::RideConfig;
 use crate::experiments::transmissibility::TransmissibilityConfig;
 use crate::fluid::BinghamFluid;
 use crate::linear;
+use crate::road::RoadConfig;
 use crate::seat::{SeatConfig, SeatModel};
 use crate::sim::{check_step, RideModel};
 use crate::truck::TruckConfig;
@@ -46,6 +48,8 @@ pub struct Scenario {
     pub transmissibility: TransmissibilityConfig,
     pub sine: SineTestConfig,
     pub durability: DurabilityConfig,
+    pub road: RoadConfig,
+    pub ride: RideConfig,
     pub sim: SimConfig,
 }
 
@@ -142,6 +146,26 @@ const KEY_DOCS: &[(&str, &str)] = &[
     ("durability.thermal.conductance_w_k", "W/K; convection to ambient (estimate: h = 10 W/m²K on 0.031 m²)"),
     ("durability.thermal.ambient_temp_c", "°C; ambient temperature"),
     ("durability.thermal.initial_temp_c", "°C; fluid temperature at the start"),
+    ("road.iso8608_n_min_cycles_m", "cycles/m; lowest spatial frequency of ISO 8608 synthesis"),
+    ("road.iso8608_n_max_cycles_m", "cycles/m; highest spatial frequency of ISO 8608 synthesis"),
+    ("road.event_start_m", "m; where a bump, pothole or step begins"),
+    ("road.rear", "\"delayed\" (front delayed by (a+b)/V, default) or \"independent\""),
+    ("road.asphalt.roughness_1_m", "1/m; roughness factor α (paper 5.2: 0.15)"),
+    ("road.asphalt.variance_m2", "m²; variance σ² (paper 5.2: 9 mm²)"),
+    ("road.asphalt.speed_m_s", "m/s; its speed (paper 5.2: 20)"),
+    ("road.paved.roughness_1_m", "1/m; roughness factor α (paper 5.2: 0.45)"),
+    ("road.paved.variance_m2", "m²; variance σ² (paper 5.2: 300 mm²)"),
+    ("road.paved.speed_m_s", "m/s; its speed (paper 5.2: 7)"),
+    ("ride.road", "asphalt | paved | iso8608:A..H | sine:A:L | step:H | bump:H:L | haversine:H:L | pothole:D:L | file:PATH"),
+    ("ride.speed_m_s", "m/s; 0 = the preset's speed (asphalt 20, paved 7)"),
+    ("ride.duration_s", "s; evaluated ride time"),
+    ("ride.warmup_s", "s; run-in before the evaluated time (truck starts at rest)"),
+    ("ride.seed", "seed of random roads (same seed, same bytes)"),
+    ("ride.travel_limit_m", "m; |q1 - q0| at the seat's end stops (counted, not modelled)"),
+    ("ride.history_decimation", "keep every N-th step in time histories (0 = none)"),
+    ("ride.psd_segment", "samples; Welch segment of the cushion PSD"),
+    ("ride.fdp_exposure_h", "h; exposure of the FDP boundary over the PSD (paper Fig. 11: 1)"),
+    ("ride.fdp_psd_conversion", "\"third-octave\" (G = a²/(0.2316 f)) or \"plain\" (G = a²)"),
     ("sim.dt_s", "s; fixed RK4 step, checked against the fastest mode"),
 ];
 
@@ -163,6 +187,10 @@ const SECTION_DOCS: &[(&str, &str)] = &[
     ("sine", "resonance response, Fig. 7 (ridelab sine)"),
     ("durability", "durability with fluid heating, Fig. 8 (ridelab durability)"),
     ("durability.thermal", "lumped thermal model of the damper (not in the paper; estimates)"),
+    ("road", "roads (Section 5.2); ISO 8608 in cycles/m, geometric-mean class levels"),
+    ("road.asphalt", "the paper's asphalt road"),
+    ("road.paved", "the paper's paved road"),
+    ("ride", "the truck ride, Fig. 11 (ridelab ride)"),
     ("sim", "time integration"),
 ];
 
@@ -190,6 +218,8 @@ impl Scenario {
         self.transmissibility.validate("transmissibility")?;
         self.sine.validate("sine")?;
         self.durability.validate("durability")?;
+        self.road.validate("road")?;
+        self.ride.validate("ride", &self.road)?;
         let eigs = linear::eigenvalues(&self.ride_model().state_matrix());
         check_step("truck + seat", self.sim.dt_s, &eigs)
     }

@@ -5,6 +5,7 @@ pub mod damper_test;
 pub mod durability;
 pub mod modes;
 pub mod resonance;
+pub mod ride;
 pub mod rig;
 pub mod surface;
 pub mod transmissibility;

@@ -1,7 +1,7 @@
 //! A plant under a sampled controller: the controller runs at its own rate (zero-order hold of
 //! the field), the plant is integrated by RK4 at the integration step.
 
-use super::rk4_step;
+use super::rk4_step_with_slope;
 use crate::control::{Actuation, AnyController, Controller, Observation, SemiActiveActuator};
 use crate::damper::ErDamper;
 use crate::error::{Error, Result};
@@ -81,6 +81,20 @@ impl<P> ClosedLoop<P> {
     where
         P: Plant<N>,
     {
+        self.step_with_slope(t, s).0
+    }
+
+    /// As [`step`](Self::step), also returning ṡ at the start of the step with the field held
+    /// over it (accelerations at `t` at no extra cost).
+    #[inline]
+    pub fn step_with_slope<const N: usize>(
+        &mut self,
+        t: f64,
+        s: &SVector<f64, N>,
+    ) -> (SVector<f64, N>, SVector<f64, N>)
+    where
+        P: Plant<N>,
+    {
         if self.step_index.is_multiple_of(self.hold_steps) {
             let obs = self.plant.observe(t, s);
             let demand = self.controller.demand(&obs);
@@ -90,6 +104,6 @@ impl<P> ClosedLoop<P> {
         self.step_index += 1;
         let field = self.last.field_kv_mm;
         let plant = &self.plant;
-        rk4_step(s, t, self.dt_s, |t, s| plant.derivative(t, s, field))
+        rk4_step_with_slope(s, t, self.dt_s, |t, s| plant.derivative(t, s, field))
     }
 }

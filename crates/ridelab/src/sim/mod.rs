@@ -6,9 +6,11 @@
 
 pub mod closed_loop;
 pub mod platform;
+pub mod ride_plant;
 
 pub use closed_loop::{er_force, ClosedLoop, Plant};
 pub use platform::{PlatformInput, PlatformMotion, SeatOnPlatform, SinePlatform};
+pub use ride_plant::RidePlant;
 
 use crate::error::{Error, Result};
 use crate::seat::{SeatModel, SeatState};
@@ -17,7 +19,22 @@ use nalgebra::{Complex, DMatrix, SVector};
 
 /// One classic RK4 step of ẋ = f(t, x) from `x` at `t` over `dt`.
 #[inline(always)]
-pub fn rk4_step<const N: usize, F>(x: &SVector<f64, N>, t: f64, dt: f64, mut f: F) -> SVector<f64, N>
+pub fn rk4_step<const N: usize, F>(x: &SVector<f64, N>, t: f64, dt: f64, f: F) -> SVector<f64, N>
+where
+    F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
+{
+    rk4_step_with_slope(x, t, dt, f).0
+}
+
+/// One RK4 step that also returns the slope f(t, x) at its start (k1), for outputs that are
+/// derivatives of the state (accelerations) without another evaluation.
+#[inline(always)]
+pub fn rk4_step_with_slope<const N: usize, F>(
+    x: &SVector<f64, N>,
+    t: f64,
+    dt: f64,
+    mut f: F,
+) -> (SVector<f64, N>, SVector<f64, N>)
 where
     F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
 {
@@ -26,7 +43,7 @@ where
     let k2 = f(t + h2, &(x + k1 * h2));
     let k3 = f(t + h2, &(x + k2 * h2));
     let k4 = f(t + dt, &(x + k3 * dt));
-    x + (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0)
+    (x + (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0), k1)
 }
 
 /// |R(z)| of RK4, R(z) = 1 + z + z²/2 + z³/6 + z⁴/24: the step multiplies a mode by R(λ·dt).

@@ -1,0 +1,222 @@
+//! `ridelab ride`: the truck ride on a road, judged against ISO 2631 (Fig. 11).
+
+use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs};
+use crate::plot::{Figure, Series};
+use crate::table_input::Table;
+use anyhow::{bail, Result};
+use ridelab::comfort::fdp::{Boundary, FdpLimit};
+use ridelab::control::ControllerKind;
+use ridelab::experiments::ride::{self, RideResult, RideSummary};
+use ridelab::road::{MeasuredProfile, RoadSpec};
+use ridelab::scenario::Scenario;
+use serde_json::json;
+use std::fmt::Write;
+use std::path::Path;
+
+/// Drive the truck with the seat over a road and evaluate the cushion acceleration.
+#[derive(clap::Args, Debug)]
+#[command(after_help = "Roads: asphalt and paved (the paper's Gaussian roads: exponential correlation, \
+roughness α, variance σ², each with the paper's speed), iso8608:A..H (ISO 8608 class, spatial PSD in cycles/m \
+with the class's geometric-mean Gd(n0) at n0 = 0.1 cycles/m, sum of sinusoids with random phases over \
+0.011-2.83 cycles/m), sine:AMP_M:WAVELENGTH_M, step:HEIGHT_M, bump:HEIGHT_M:LENGTH_M (half-sine), \
+haversine:HEIGHT_M:LENGTH_M, pothole:DEPTH_M:LENGTH_M, file:PATH (CSV with distance_m,elevation_m).\n\n\
+The FDP limit drawn over the PSD is the withdrawn ISO 2631 fatigue-decreased proficiency boundary (commonly quoted \
+values; no public copy of the table was found).\n\nExamples:\n  ridelab ride --road asphalt --controller smc --compare passive\n  \
+ridelab ride --road paved --driver-mass 65 --duration 120 --seed 7 --out results/paved --json\n  \
+ridelab ride --road iso8608:C --speed 15 --controller skyhook")]
+pub struct Args {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    #[command(flatten)]
+    control: ControlArgs,
+    /// The road (overrides ride.road).
+    #[arg(long, value_name = "ROAD")]
+    road: Option<String>,
+    /// Vehicle speed, m/s (default: the preset's speed, asphalt 20, paved 7).
+    #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
+    speed: Option<f64>,
+    /// Evaluated ride time, s (overrides ride.duration_s; default 60).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    duration: Option<f64>,
+    /// Seed of random roads (overrides ride.seed).
+    #[arg(long, value_name = "N")]
+    seed: Option<u64>,
+    /// A second controller on the same road, for the comparison plot and block.
+    #[arg(long, value_name = "NAME", value_parser = |s: &str| s.parse::<ControllerKind>().map_err(|e| e.to_string()))]
+    compare: Option<ControllerKind>,
+    /// Keep every N-th step of the time histories in history.csv (with --out; default 10, 0 = none).
+    #[arg(long, value_name = "N")]
+    history: Option<usize>,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+/// Loads `file:PATH` roads.
+pub fn load_profile(spec: &RoadSpec) -> Result<Option<MeasuredProfile>> {
+    let RoadSpec::File(path) = spec else { return Ok(None) };
+    let t = Table::read(Path::new(path))?;
+    let (d, z) = (t.column("distance_m")?.to_vec(), t.column("elevation_m")?.to_vec());
+    if d.len() < 2 {
+        bail!("{}: a profile needs at least 2 rows", t.path);
+    }
+    for i in 1..d.len() {
+        if d[i] <= d[i - 1] {
+            bail!("{}:{}: distance_m does not increase ({} after {})", t.path, t.line_of(i), d[i], d[i - 1]);
+        }
+    }
+    Ok(Some(MeasuredProfile { distance_m: d, elevation_m: z }))
+}
+
+/// Applies the road flags to the scenario.
+pub fn apply_road(
+    scenario: &mut Scenario,
+    road: Option<&str>,
+    speed: Option<f64>,
+    duration: Option<f64>,
+    seed: Option<u64>,
+) {
+    if let Some(r) = road {
+        scenario.ride.road = r.to_string();
+        scenario.ride.speed_m_s = 0.0;
+    }
+    if let Some(v) = speed {
+        scenario.ride.speed_m_s = v;
+    }
+    if let Some(d) = duration {
+        scenario.ride.duration_s = d;
+    }
+    if let Some(s) = seed {
+        scenario.ride.seed = s;
+    }
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let mut scenario = args.scenario.load()?;
+    apply_road(&mut scenario, args.road.as_deref(), args.speed, args.duration, args.seed);
+    if args.output.out.is_some() {
+        scenario.ride.history_decimation = args.history.unwrap_or(10);
+    }
+    let kind = args.control.apply(&mut scenario)?;
+    scenario.validate()?;
+    let (spec, _) = scenario.ride.road_and_speed(&scenario.road)?;
+    let profile = load_profile(&spec)?;
+    let (spec, road) = ride::road_signal(&scenario, profile.as_ref())?;
+    let main = ride::run_on(&scenario, kind, &spec, &road)?;
+    let other = args.compare.map(|k| ride::run_on(&scenario, k, &spec, &road)).transpose()?;
+    if let Some(dir) = args.output.dir()? {
+        write_outputs(dir, &scenario, &main, other.as_ref())?;
+    }
+    let mut summary = serde_json::to_value(&main.summary)?;
+    if let Some(o) = &other {
+        summary["compare"] = serde_json::to_value(&o.summary)?;
+    }
+    summary["passive_prediction_rms_m_s2"] = json!(ride::passive_cushion_rms_prediction(&scenario)?);
+    args.output.finish(&summary, || table(&main.summary, other.as_ref().map(|o| &o.summary)))
+}
+
+fn write_outputs(
+    dir: &Path,
+    scenario: &Scenario,
+    main: &RideResult,
+    other: Option<&RideResult>,
+) -> Result<()> {
+    let limit = FdpLimit::new(scenario.ride.fdp_exposure_h, Boundary::Fdp)?;
+    let conv = scenario.ride.fdp_psd_conversion;
+    let f = &main.cushion_psd.freq_hz;
+    let lim: Vec<f64> = f.iter().map(|&f| limit.psd_limit(f, conv).unwrap_or(f64::NAN)).collect();
+    let name = |r: &RideResult| format!("{}_cushion_psd_m2_s4_hz", r.summary.controller);
+    let (n_main, n_other) = (name(main), other.map(name).unwrap_or_default());
+    let mut cols: Vec<(&str, &[f64])> = vec![("freq_hz", f), (&n_main, &main.cushion_psd.density)];
+    if let Some(o) = other {
+        cols.push((&n_other, &o.cushion_psd.density));
+    }
+    cols.push(("fdp_limit_m2_s4_hz", &lim));
+    write_columns(&dir.join("cushion_psd.csv"), &cols)?;
+    let pts = |r: &RideResult| -> Vec<(f64, f64)> {
+        r.cushion_psd
+            .freq_hz
+            .iter()
+            .zip(&r.cushion_psd.density)
+            .filter(|(f, _)| **f >= 0.5 && **f <= 80.0)
+            .map(|(a, b)| (*a, *b))
+            .collect()
+    };
+    let s = &main.summary;
+    let mut fig = Figure::new(
+        format!(
+            "Cushion acceleration PSD, {} at {} m/s, driver {} kg (Fig. 11)",
+            s.road.spec, s.road.speed_m_s, s.driver_mass_kg
+        ),
+        "frequency (Hz)",
+        "acceleration PSD ((m/s²)²/Hz)",
+    )
+    .log_x()
+    .log_y();
+    if let Some(o) = other {
+        fig = fig.with(Series::line(o.summary.controller.to_string(), pts(o)));
+    }
+    fig = fig.with(Series::line(s.controller.to_string(), pts(main)));
+    let lim_pts: Vec<(f64, f64)> = (0..=200)
+        .map(|i| 10f64.powf(i as f64 / 100.0 * 1.903))
+        .filter_map(|f| limit.psd_limit(f, conv).map(|l| (f, l)))
+        .collect();
+    fig = fig.with(Series::line(
+        format!("ISO 2631 FDP {} h limit (withdrawn)", scenario.ride.fdp_exposure_h),
+        lim_pts,
+    ));
+    fig.save(dir, "cushion_psd")?;
+    for r in std::iter::once(main).chain(other) {
+        if let Some(h) = &r.history {
+            write_columns(
+                &dir.join(format!("history_{}.csv", r.summary.controller)),
+                &[
+                    ("time_s", &h.time_s),
+                    ("road_front_m", &h.road_front_m),
+                    ("floor_q0_m", &h.floor_m),
+                    ("q2_m", &h.q2_m),
+                    ("travel_m", &h.travel_m),
+                    ("cushion_accel_m_s2", &h.cushion_accel_m_s2),
+                    ("floor_accel_m_s2", &h.floor_accel_m_s2),
+                    ("field_kv_mm", &h.field_kv_mm),
+                ],
+            )?;
+        }
+    }
+    Ok(())
+}
+
+fn table(s: &RideSummary, other: Option<&RideSummary>) -> String {
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "Ride: {} at {} m/s, {} s, seed {}, driver {} kg",
+        s.road.spec, s.road.speed_m_s, s.duration_s, s.seed, s.driver_mass_kg
+    );
+    let _ = writeln!(
+        o,
+        "{:>14} {:>9} {:>9} {:>10} {:>9} {:>9} {:>6} {:>9} {:>9}",
+        "controller", "a_w", "r.m.s.", "VDV", "floor a_w", "travel", "hits", "E rms", "FDP ratio"
+    );
+    for r in std::iter::once(s).chain(other) {
+        let _ = writeln!(
+            o,
+            "{:>14} {:>9.4} {:>9.4} {:>10.4} {:>9.4} {:>9.5} {:>6} {:>9.3} {:>9.3}",
+            r.controller.to_string(),
+            r.cushion.aw_m_s2,
+            r.cushion.rms_m_s2,
+            r.cushion.vdv_m_s175,
+            r.floor.aw_m_s2,
+            r.travel.rms_m,
+            r.travel.end_stop_hits,
+            r.field.rms_kv_mm,
+            r.fdp_1h.max_ratio
+        );
+    }
+    let _ = writeln!(o, "units: m/s² (VDV m/s^1.75), travel r.m.s. m, field kV/mm; FDP ratio = max PSD/limit over 1-80 Hz at {} h", s.fdp_1h.exposure_h);
+    let _ = writeln!(
+        o,
+        "road sample variance {:.3e} m² (σ² {:?})",
+        s.road.sample_variance_m2, s.road.expected_variance_m2
+    );
+    o
+}

@@ -1,0 +1,74 @@
+//! Road inputs under the front and rear tyres (the paper's Section 5.2).
+//!
+//! - The paper's homogeneous Gaussian road ([`gaussian`]): exponential correlation
+//!   R(ξ) = σ²·exp(−α|ξ|), in time dq/dt = −αV·q + w with noise intensity 2αVσ², discretised
+//!   exactly. Presets `asphalt` (α = 0.15 1/m, σ² = 9 mm², V = 20 m/s) and `paved`
+//!   (0.45 1/m, 300 mm², 7 m/s).
+//! - ISO 8608 classes A–H ([`iso8608`]), by a sum of sinusoids with random phases.
+//! - Deterministic inputs: sine, step, half-sine bump, haversine bump, pothole, and a measured
+//!   profile of distance and elevation.
+//!
+//! Every road is sampled once on the integration grid into a [`RoadSignal`]; the rear tyre sees
+//! the front profile delayed by the wheelbase over the speed, or an independent profile.
+
+pub mod gaussian;
+pub mod iso8608;
+mod spec;
+
+pub use spec::{GaussianRoad, MeasuredProfile, RearInput, RoadConfig, RoadSpec};
+
+use crate::sim::RoadInput;
+
+/// A road sampled on a uniform time grid starting at `t0_s`, linearly interpolated between
+/// samples (so RK4's half steps see a continuous input).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoadSignal {
+    /// Time of the first sample, s (negative when the rear tyre needs the past of the front).
+    pub t0_s: f64,
+    /// Sample step, s.
+    pub dt_s: f64,
+    /// Front tyre elevation, m.
+    pub front_m: Vec<f64>,
+    /// Rear tyre elevation, m: `None` = the front delayed by `delay_s`.
+    pub rear_m: Option<Vec<f64>>,
+    /// Wheelbase over speed, s.
+    pub delay_s: f64,
+}
+
+impl RoadSignal {
+    #[inline(always)]
+    fn sample(&self, v: &[f64], t: f64) -> f64 {
+        let x = (t - self.t0_s) / self.dt_s;
+        if x <= 0.0 {
+            return v.first().copied().unwrap_or(0.0);
+        }
+        let i = x.floor() as usize;
+        if i + 1 >= v.len() {
+            return v.last().copied().unwrap_or(0.0);
+        }
+        let f = x - i as f64;
+        v[i] + (v[i + 1] - v[i]) * f
+    }
+
+    /// The front and rear inputs at time `t`.
+    #[inline(always)]
+    pub fn at(&self, t: f64) -> RoadInput {
+        let front = self.sample(&self.front_m, t);
+        let rear = match &self.rear_m {
+            Some(r) => self.sample(r, t),
+            None => self.sample(&self.front_m, t - self.delay_s),
+        };
+        RoadInput { front_m: front, rear_m: rear }
+    }
+
+    /// Sample variance of the front profile over t ≥ 0, m².
+    pub fn front_variance_m2(&self) -> f64 {
+        let start = ((-self.t0_s) / self.dt_s).round().max(0.0) as usize;
+        let v = &self.front_m[start.min(self.front_m.len())..];
+        if v.len() < 2 {
+            return 0.0;
+        }
+        let mean = v.iter().sum::<f64>() / v.len() as f64;
+        v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (v.len() - 1) as f64
+    }
+}

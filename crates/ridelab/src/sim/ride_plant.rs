@@ -1,0 +1,40 @@
+//! The truck with the seat on a road: the plant of the ride simulation and of the
+//! hardware-in-the-loop model.
+
+use super::closed_loop::{er_force, Plant};
+use super::{RideModel, RideState};
+use crate::control::Observation;
+use crate::damper::ErDamper;
+use crate::road::RoadSignal;
+
+/// Truck + seat + ER damper driven by a sampled road.
+#[derive(Debug, Clone)]
+pub struct RidePlant<'a> {
+    pub model: RideModel,
+    pub damper: ErDamper,
+    pub road: &'a RoadSignal,
+}
+
+impl RidePlant<'_> {
+    /// Floor displacement and velocity under the seat.
+    #[inline(always)]
+    pub fn floor(&self, s: &RideState) -> (f64, f64) {
+        let e = self.model.truck.e_m;
+        (s[8] - e * s[10], s[9] - e * s[11])
+    }
+}
+
+impl Plant<16> for RidePlant<'_> {
+    #[inline(always)]
+    fn derivative(&self, t: f64, s: &RideState, field_kv_mm: f64) -> RideState {
+        let (_, v0) = self.floor(s);
+        let u = er_force(&self.damper, field_kv_mm, s[14] - v0);
+        self.model.derivative(s, self.road.at(t), u)
+    }
+
+    #[inline(always)]
+    fn observe(&self, _t: f64, s: &RideState) -> Observation {
+        let (q0, v0) = self.floor(s);
+        Observation { x: s.fixed_rows::<4>(12).into_owned(), q0, v0 }
+    }
+}
