@@ -397,13 +397,18 @@ mod tests {
 
     #[test]
     fn passive_cushion_rms_matches_the_frequency_domain_prediction() {
+        // Mean square over 4 seeds × 400 s: the estimate scatters by ≈ 1 % (one seed: ≈ 2 %).
         for road in ["asphalt", "paved"] {
             let mut s = short(road);
             s.ride.duration_s = 400.0;
-            let r = run(&s, ControllerKind::Passive, None).unwrap();
+            let mut ms = 0.0;
+            for seed in 1..=4 {
+                s.ride.seed = seed;
+                ms += run(&s, ControllerKind::Passive, None).unwrap().summary.cushion.rms_m_s2.powi(2) / 4.0;
+            }
             let predicted = passive_cushion_rms_prediction(&s).unwrap().unwrap();
-            let sim = r.summary.cushion.rms_m_s2;
-            assert!((sim / predicted - 1.0).abs() < 0.04, "{road}: {sim} vs {predicted}");
+            let sim = ms.sqrt();
+            assert!((sim / predicted - 1.0).abs() < 0.03, "{road}: {sim} vs {predicted}");
         }
     }
 
