@@ -6,6 +6,7 @@ mod common;
 mod config_cmd;
 mod damper_cmd;
 mod durability_cmd;
+mod identify_cmd;
 mod modes_cmd;
 mod plot;
 mod ride_cmd;
@@ -48,6 +49,8 @@ enum Command {
     Durability(durability_cmd::Args),
     /// Drive the truck with the seat over a road; cushion PSD against the ISO 2631 FDP limit (Fig. 11).
     Ride(ride_cmd::Args),
+    /// Model parameters from measured data: fluid, spring, cushion or damper (Sections 2.1, 4.1).
+    Identify(identify_cmd::Args),
     /// ISO 2631-1 evaluation of an acceleration CSV: a_w, MTVV, VDV, comfort, A(8), FDP boundary.
     Comfort(comfort_cmd::ComfortArgs),
     /// An ISO 2631-1 frequency weighting at the one-third-octave frequencies, with a plot.
@@ -65,6 +68,7 @@ fn main() -> ExitCode {
         Command::Sine(a) => sine_cmd::run(a),
         Command::Durability(a) => durability_cmd::run(a),
         Command::Ride(a) => ride_cmd::run(a),
+        Command::Identify(a) => identify_cmd::run(a),
         Command::Comfort(a) => comfort_cmd::run_comfort(a),
         Command::Weighting(a) => comfort_cmd::run_weighting(a),
     };

@@ -312,3 +312,71 @@ fn ride_writes_psd_plot_and_history_and_rejects_bad_roads() {
         );
     }
 }
+
+fn repo_file(rel: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(rel)
+}
+
+#[test]
+fn shipped_examples_are_what_example_writes_and_give_back_the_paper() {
+    for (kind, keys) in [
+        ("fluid", vec![("alpha_pa", 35.19), ("chi", 1.5)]),
+        ("spring", vec![("ks_n_m", 6300.0)]),
+        ("cushion", vec![("k2_n_m", 8228.78), ("c2_ns_m", 152.8)]),
+        ("damper", vec![("ke_n_m", 1114.86), ("ce_ns_m", 1429.84), ("chi", 1.5)]),
+    ] {
+        let shipped = repo_file(&format!("examples/data/{kind}.csv"));
+        let out = ridelab(&["identify", "--example", kind]);
+        assert!(out.status.success());
+        assert_eq!(out.stdout, std::fs::read(&shipped).unwrap(), "{kind}: examples/data is stale");
+        let v = json(&ridelab(&["identify", kind, shipped.to_str().unwrap(), "--json"]));
+        assert!(v["r2"].as_f64().unwrap() > 0.99);
+        for (k, truth) in keys {
+            let (est, se) = (v[k].as_f64().unwrap(), v[format!("{k}_stderr")].as_f64().unwrap());
+            assert!((est - truth).abs() < 4.0 * se, "{kind} {k}: {est} ± {se} vs {truth}");
+        }
+    }
+    let toml = ridelab(&[
+        "identify",
+        "cushion",
+        repo_file("examples/data/cushion.csv").to_str().unwrap(),
+        "--emit-toml",
+    ]);
+    let text = String::from_utf8(toml.stdout).unwrap();
+    assert!(text.contains("[seat]\nk2_n_m = "), "{text}");
+    let dir = temp_dir("idtoml");
+    let path = dir.join("frag.toml");
+    std::fs::write(&path, &text).unwrap();
+    assert!(
+        ridelab(&["modes", "--config", path.to_str().unwrap()]).status.success(),
+        "the fragment is a valid scenario"
+    );
+}
+
+#[test]
+fn identify_errors_name_file_line_and_problem() {
+    let dir = temp_dir("idbad");
+    for (kind, content, needle) in [
+        ("spring", "deflection_m,force\n0,0\n0.01,63\n0.02,126\n", "no column 'force_n'"),
+        ("spring", "deflection_m,force_n\n0,0\n0.01,x\n", ":3: column 'force_n': \"x\" is not a number"),
+        (
+            "spring",
+            "deflection_m,force_n\n0,0\n0.01,NaN\n",
+            ":3: column 'force_n': NaN is not a finite number",
+        ),
+        ("spring", "deflection_m,force_n\n0,0\n0.01,63\n", "number of points"),
+        (
+            "fluid",
+            "field_kv_mm,shear_rate_1_s,shear_stress_pa\n1,10,40\n1,20,41\n1,30,42\n1,40,43\n",
+            "field_kv_mm",
+        ),
+        ("cushion", "time_s,displacement_m,force_n\n0,0,0\n0.001,0.001,1\n", "samples"),
+    ] {
+        let p = dir.join(format!("{kind}.csv"));
+        std::fs::write(&p, content).unwrap();
+        let out = ridelab(&["identify", kind, p.to_str().unwrap()]);
+        assert!(!out.status.success(), "{content}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle) && err.contains(&format!("{kind}.csv")), "{content}: {err}");
+    }
+}

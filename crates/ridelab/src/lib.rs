@@ -14,6 +14,7 @@ pub mod damper;
 pub mod error;
 pub mod experiments;
 pub mod fluid;
+pub mod identify;
 pub mod linear;
 pub mod road;
 pub mod scenario;
