@@ -21,6 +21,14 @@ pub fn run(args: Args) -> Result<()> {
     let scenario = args.scenario.load()?;
     let r = damper_test::run(&scenario)?;
     if let Some(dir) = args.output.dir()? {
+        write(dir, &r)?;
+    }
+    args.output.finish(&r, || table(&r))
+}
+
+/// Writes the data and figures of a damper characterisation into `dir`.
+pub fn write(dir: &std::path::Path, r: &DamperTestResult) -> Result<()> {
+    {
         write_csv(
             &dir.join("damper_loops.csv"),
             &["field_kv_mm", "freq_hz", "time_s", "displacement_m", "velocity_m_s", "force_n"],
@@ -78,10 +86,10 @@ pub fn run(args: Args) -> Result<()> {
         }
         fp.save(dir, "damper_peak_force")?;
     }
-    args.output.finish(&r, || table(&r))
+    Ok(())
 }
 
-fn table(r: &DamperTestResult) -> String {
+pub fn table(r: &DamperTestResult) -> String {
     let mut o = String::new();
     let _ = writeln!(
         o,

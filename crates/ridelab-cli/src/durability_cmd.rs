@@ -35,38 +35,44 @@ pub fn run(args: Args) -> Result<()> {
     let r = durability::run(&scenario, kind, &|f| bar.set_position((f * 1000.0) as u64))?;
     bar.finish_and_clear();
     if let Some(dir) = args.output.dir()? {
-        for run in [&r.passive, &r.controlled] {
-            let c = &run.cycles;
-            let col = |f: fn(&durability::CycleRecord) -> f64| c.iter().map(f).collect::<Vec<f64>>();
-            write_columns(
-                &dir.join(format!("durability_{}.csv", run.controller)),
-                &[
-                    ("time_s", &col(|c| c.time_s)),
-                    ("q2_amplitude_m", &col(|c| c.q2_amplitude_m)),
-                    ("travel_amplitude_m", &col(|c| c.travel_amplitude_m)),
-                    ("temp_c", &col(|c| c.temp_c)),
-                    ("ce_ns_m", &col(|c| c.ce_ns_m)),
-                    ("power_w", &col(|c| c.power_w)),
-                    ("field_rms_kv_mm", &col(|c| c.field_rms_kv_mm)),
-                ],
-            )?;
-        }
-        let series = |run: &DurabilityRun, f: fn(&durability::CycleRecord) -> f64| {
-            let t: Vec<f64> = run.cycles.iter().map(|c| c.time_s / 60.0).collect();
-            let y: Vec<f64> = run.cycles.iter().map(f).collect();
-            Series::line(run.controller.to_string(), points(&t, &y))
-        };
-        let title = |what: &str| format!("{what}, {} Hz ±{} mm (Fig. 8)", r.freq_hz, r.amplitude_m * 1e3);
-        Figure::new(title("Driver displacement amplitude per cycle"), "time (min)", "q2 amplitude (m)")
-            .with(series(&r.passive, |c| c.q2_amplitude_m))
-            .with(series(&r.controlled, |c| c.q2_amplitude_m))
-            .save(dir, "durability_amplitude")?;
-        Figure::new(title("Fluid temperature"), "time (min)", "fluid temperature (°C)")
-            .with(series(&r.passive, |c| c.temp_c))
-            .with(series(&r.controlled, |c| c.temp_c))
-            .save(dir, "durability_temperature")?;
+        write(dir, &r)?;
     }
     args.output.finish(&r, || table(&r))
+}
+
+/// Writes the per-cycle data and figures of a durability test into `dir`.
+pub fn write(dir: &std::path::Path, r: &DurabilityResult) -> Result<()> {
+    for run in [&r.passive, &r.controlled] {
+        let c = &run.cycles;
+        let col = |f: fn(&durability::CycleRecord) -> f64| c.iter().map(f).collect::<Vec<f64>>();
+        write_columns(
+            &dir.join(format!("durability_{}.csv", run.controller)),
+            &[
+                ("time_s", &col(|c| c.time_s)),
+                ("q2_amplitude_m", &col(|c| c.q2_amplitude_m)),
+                ("travel_amplitude_m", &col(|c| c.travel_amplitude_m)),
+                ("temp_c", &col(|c| c.temp_c)),
+                ("ce_ns_m", &col(|c| c.ce_ns_m)),
+                ("power_w", &col(|c| c.power_w)),
+                ("field_rms_kv_mm", &col(|c| c.field_rms_kv_mm)),
+            ],
+        )?;
+    }
+    let series = |run: &DurabilityRun, f: fn(&durability::CycleRecord) -> f64| {
+        let t: Vec<f64> = run.cycles.iter().map(|c| c.time_s / 60.0).collect();
+        let y: Vec<f64> = run.cycles.iter().map(f).collect();
+        Series::line(run.controller.to_string(), points(&t, &y))
+    };
+    let title = |what: &str| format!("{what}, {} Hz ±{} mm (Fig. 8)", r.freq_hz, r.amplitude_m * 1e3);
+    Figure::new(title("Driver displacement amplitude per cycle"), "time (min)", "q2 amplitude (m)")
+        .with(series(&r.passive, |c| c.q2_amplitude_m))
+        .with(series(&r.controlled, |c| c.q2_amplitude_m))
+        .save(dir, "durability_amplitude")?;
+    Figure::new(title("Fluid temperature"), "time (min)", "fluid temperature (°C)")
+        .with(series(&r.passive, |c| c.temp_c))
+        .with(series(&r.controlled, |c| c.temp_c))
+        .save(dir, "durability_temperature")?;
+    Ok(())
 }
 
 fn table(r: &DurabilityResult) -> String {

@@ -96,24 +96,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     .map_err(prefix)?;
     if let Some(dir) = args.output.dir()? {
-        let mut fig = Figure::new(
-            format!("Identification: {} ({})", id.kind, t.path),
-            id.x_label.clone(),
-            id.y_label.clone(),
-        );
-        for c in &id.curves {
-            fig = fig.with(Series::markers(
-                format!("{} measured", c.label),
-                c.x.iter().copied().zip(c.measured.iter().copied()).collect(),
-            ));
-            let mut fitted: Vec<(f64, f64)> = c.x.iter().copied().zip(c.fitted.iter().copied()).collect();
-            if id.kind != "cushion" && id.kind != "damper" {
-                fitted.sort_by(|a, b| a.0.total_cmp(&b.0));
-            }
-            fig = fig.with(Series::line(format!("{} fit", c.label), fitted));
-        }
-        fig.save(dir, &format!("identify_{}", id.kind))?;
-        crate::common::write_file(&dir.join(format!("identify_{}.toml", id.kind)), id.to_toml().as_bytes())?;
+        write(dir, &id, &t.path)?;
     }
     if args.emit_toml && !args.output.json {
         print!("{}", id.to_toml());
@@ -126,6 +109,29 @@ pub fn run(args: Args) -> Result<()> {
         summary[format!("{short}_stderr")] = serde_json::json!(p.stderr);
     }
     args.output.finish(&summary, || text(&id))
+}
+
+/// Writes the data-against-fit figure and the scenario fragment of an identification into `dir`.
+pub fn write(dir: &std::path::Path, id: &Identification, source: &str) -> Result<()> {
+    let mut fig = Figure::new(
+        format!("Identification: {} ({source})", id.kind),
+        id.x_label.clone(),
+        id.y_label.clone(),
+    );
+    for c in &id.curves {
+        fig = fig.with(Series::markers(
+            format!("{} measured", c.label),
+            c.x.iter().copied().zip(c.measured.iter().copied()).collect(),
+        ));
+        let mut fitted: Vec<(f64, f64)> = c.x.iter().copied().zip(c.fitted.iter().copied()).collect();
+        if id.kind != "cushion" && id.kind != "damper" {
+            fitted.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        fig = fig.with(Series::line(format!("{} fit", c.label), fitted));
+    }
+    fig.save(dir, &format!("identify_{}", id.kind))?;
+    crate::common::write_file(&dir.join(format!("identify_{}.toml", id.kind)), id.to_toml().as_bytes())?;
+    Ok(())
 }
 
 fn text(id: &Identification) -> String {

@@ -3,12 +3,14 @@
 
 mod comfort_cmd;
 mod common;
+mod compare_cmd;
 mod config_cmd;
 mod damper_cmd;
 mod durability_cmd;
 mod identify_cmd;
 mod modes_cmd;
 mod plot;
+mod reproduce_cmd;
 mod ride_cmd;
 mod sine_cmd;
 mod surface_cmd;
@@ -32,6 +34,10 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Redo the whole paper from its models: every figure, an audit of its statements, report.html.
+    Reproduce(reproduce_cmd::Args),
+    /// Compare controllers over a grid of roads, speeds, driver masses and seeds, in parallel.
+    Compare(compare_cmd::Args),
     /// Print the complete default scenario as commented TOML (units and sources on every key).
     Config(config_cmd::Args),
     /// Natural frequencies, damping ratios and the passive transmissibility peak of the seat and
@@ -60,6 +66,8 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Reproduce(a) => reproduce_cmd::run(a),
+        Command::Compare(a) => compare_cmd::run(a),
         Command::Config(a) => config_cmd::run(a),
         Command::Modes(a) => modes_cmd::run(a),
         Command::Surface(a) => surface_cmd::run(a),

@@ -194,3 +194,104 @@ impl Figure {
         Ok(())
     }
 }
+
+/// A grouped bar chart: one group per category, one bar per series in each group.
+pub struct BarChart {
+    pub title: String,
+    pub y_label: String,
+    pub categories: Vec<String>,
+    /// (series label, one value per category).
+    pub series: Vec<(String, Vec<f64>)>,
+}
+
+impl BarChart {
+    /// Writes `DIR/NAME.svg` and `DIR/NAME.png`.
+    pub fn save(&self, dir: &Path, name: &str) -> Result<()> {
+        register_font();
+        let svg = dir.join(format!("{name}.svg"));
+        let png = dir.join(format!("{name}.png"));
+        {
+            let root = SVGBackend::new(&svg, (900, 560)).into_drawing_area();
+            self.draw(&root)?;
+            root.present().map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
+        }
+        {
+            let root = BitMapBackend::new(&png, (900, 560)).into_drawing_area();
+            self.draw(&root)?;
+            root.present().map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
+        }
+        Ok(())
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
+        root.fill(&WHITE).map_err(err)?;
+        let n = self.categories.len().max(1) as f64;
+        let top = self
+            .series
+            .iter()
+            .flat_map(|(_, v)| v.iter())
+            .copied()
+            .filter(|v| v.is_finite())
+            .fold(0.0, f64::max)
+            * 1.15;
+        let cats = self.categories.clone();
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 22))
+            .margin(12)
+            .x_label_area_size(48)
+            .y_label_area_size(72)
+            .build_cartesian_2d(0.0..n, 0.0..top.max(1e-12))
+            .map_err(err)?;
+        let fx = move |v: &f64| {
+            let i = v.floor() as usize;
+            if (v - i as f64 - 0.5).abs() < 0.26 {
+                cats.get(i).cloned().unwrap_or_default()
+            } else {
+                String::new()
+            }
+        };
+        let fy = |v: &f64| tick(*v);
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(self.categories.len() * 4 + 1)
+            .x_label_formatter(&fx)
+            .y_label_formatter(&fy)
+            .y_desc(&self.y_label)
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 16))
+            .draw()
+            .map_err(err)?;
+        let k = self.series.len().max(1) as f64;
+        let width = 0.8 / k;
+        for (j, (label, values)) in self.series.iter().enumerate() {
+            let color = COLORS[j % COLORS.len()];
+            let bars: Vec<Rectangle<(f64, f64)>> = values
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.is_finite())
+                .map(|(i, &v)| {
+                    let x0 = i as f64 + 0.1 + j as f64 * width;
+                    Rectangle::new([(x0, 0.0), (x0 + width * 0.95, v)], color.filled())
+                })
+                .collect();
+            chart
+                .draw_series(bars)
+                .map_err(err)?
+                .label(label)
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], color.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(err)?;
+        Ok(())
+    }
+}

@@ -114,7 +114,7 @@ pub fn run(args: Args) -> Result<()> {
     args.output.finish(&summary, || table(&main.summary, other.as_ref().map(|o| &o.summary)))
 }
 
-fn write_outputs(
+pub fn write_outputs(
     dir: &Path,
     scenario: &Scenario,
     main: &RideResult,

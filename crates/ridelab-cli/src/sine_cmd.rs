@@ -44,34 +44,7 @@ pub fn run(args: Args) -> Result<()> {
     scenario.validate()?;
     let r = resonance::run(&scenario, kind)?;
     if let Some(dir) = args.output.dir()? {
-        let (p, c) = (&r.passive.history, &r.controlled.history);
-        let name = r.controlled.controller.to_string();
-        let (cq, ca, cf) =
-            (format!("{name}_q2_m"), format!("{name}_accel_m_s2"), format!("{name}_field_kv_mm"));
-        write_columns(
-            &dir.join("sine_history.csv"),
-            &[
-                ("time_s", &p.time_s),
-                ("q0_m", &p.q0_m),
-                ("passive_q2_m", &p.q2_m),
-                ("passive_accel_m_s2", &p.accel_m_s2),
-                (&cq, &c.q2_m),
-                (&ca, &c.accel_m_s2),
-                (&cf, &c.field_kv_mm),
-            ],
-        )?;
-        let title = |what: &str| format!("{what} at {} Hz, ±{} mm (Fig. 7)", r.freq_hz, r.amplitude_m * 1e3);
-        Figure::new(title("Driver displacement"), "time (s)", "driver displacement q2 (m)")
-            .with(Series::line("passive (field off)", points(&p.time_s, &p.q2_m)))
-            .with(Series::line(&name, points(&c.time_s, &c.q2_m)))
-            .save(dir, "sine_displacement")?;
-        Figure::new(title("Driver acceleration"), "time (s)", "driver acceleration (m/s²)")
-            .with(Series::line("passive (field off)", points(&p.time_s, &p.accel_m_s2)))
-            .with(Series::line(&name, points(&c.time_s, &c.accel_m_s2)))
-            .save(dir, "sine_acceleration")?;
-        Figure::new(title("Applied field"), "time (s)", "field (kV/mm)")
-            .with(Series::line(format!("{name} field"), points(&c.time_s, &c.field_kv_mm)))
-            .save(dir, "sine_field")?;
+        write(dir, &r)?;
     }
     let summary = serde_json::json!({
         "freq_hz": r.freq_hz,
@@ -85,6 +58,38 @@ pub fn run(args: Args) -> Result<()> {
         "passive": r.passive,
     });
     args.output.finish(&summary, || table(&r))
+}
+
+/// Writes the histories and figures of a sine test into `dir`.
+pub fn write(dir: &std::path::Path, r: &SineResult) -> Result<()> {
+    let (p, c) = (&r.passive.history, &r.controlled.history);
+    let name = r.controlled.controller.to_string();
+    let (cq, ca, cf) = (format!("{name}_q2_m"), format!("{name}_accel_m_s2"), format!("{name}_field_kv_mm"));
+    write_columns(
+        &dir.join("sine_history.csv"),
+        &[
+            ("time_s", &p.time_s),
+            ("q0_m", &p.q0_m),
+            ("passive_q2_m", &p.q2_m),
+            ("passive_accel_m_s2", &p.accel_m_s2),
+            (&cq, &c.q2_m),
+            (&ca, &c.accel_m_s2),
+            (&cf, &c.field_kv_mm),
+        ],
+    )?;
+    let title = |what: &str| format!("{what} at {} Hz, ±{} mm (Fig. 7)", r.freq_hz, r.amplitude_m * 1e3);
+    Figure::new(title("Driver displacement"), "time (s)", "driver displacement q2 (m)")
+        .with(Series::line("passive (field off)", points(&p.time_s, &p.q2_m)))
+        .with(Series::line(&name, points(&c.time_s, &c.q2_m)))
+        .save(dir, "sine_displacement")?;
+    Figure::new(title("Driver acceleration"), "time (s)", "driver acceleration (m/s²)")
+        .with(Series::line("passive (field off)", points(&p.time_s, &p.accel_m_s2)))
+        .with(Series::line(&name, points(&c.time_s, &c.accel_m_s2)))
+        .save(dir, "sine_acceleration")?;
+    Figure::new(title("Applied field"), "time (s)", "field (kV/mm)")
+        .with(Series::line(format!("{name} field"), points(&c.time_s, &c.field_kv_mm)))
+        .save(dir, "sine_field")?;
+    Ok(())
 }
 
 fn table(r: &SineResult) -> String {

@@ -38,46 +38,10 @@ pub fn run(args: Args) -> Result<()> {
     let bar = progress_bar((runs * scenario.transmissibility.points) as u64, "stepped sine");
     let r = transmissibility::run(&scenario, kind, &|| bar.inc(1))?;
     bar.finish_and_clear();
-    let main = r.controlled.as_ref().unwrap_or(&r.passive);
     if let Some(dir) = args.output.dir()? {
-        let mut cols: Vec<(String, &[f64])> = vec![
-            ("freq_hz".into(), &r.passive.freq_hz),
-            ("analytic_passive_displacement_ratio".into(), &r.analytic_passive),
-            ("passive_displacement_ratio".into(), &r.passive.displacement),
-            ("passive_acceleration_ratio".into(), &r.passive.acceleration),
-        ];
-        if let Some(c) = &r.controlled {
-            cols.push((format!("{}_displacement_ratio", c.controller), &c.displacement));
-            cols.push((format!("{}_acceleration_ratio", c.controller), &c.acceleration));
-            cols.push((format!("{}_field_rms_kv_mm", c.controller), &c.field_rms_kv_mm));
-        }
-        let named: Vec<(&str, &[f64])> = cols.iter().map(|(n, c)| (n.as_str(), *c)).collect();
-        write_columns(&dir.join("transmissibility.csv"), &named)?;
-        for (name, label, pick) in [
-            ("transmissibility_displacement", "displacement transmissibility |q2|/|q0|", 0),
-            ("transmissibility_acceleration", "acceleration transmissibility |q̈2|/|q̈0|", 1),
-        ] {
-            let get = |c: &Curve| if pick == 0 { c.displacement.clone() } else { c.acceleration.clone() };
-            let mut fig = Figure::new(
-                format!(
-                    "Transmissibility, {} mm, driver {} kg (Fig. 6)",
-                    r.amplitude_m * 1e3,
-                    r.driver_mass_kg
-                ),
-                "frequency (Hz)",
-                label,
-            )
-            .log_x()
-            .log_y()
-            .with(Series::line("passive, analytic (linear)", points(&r.passive.freq_hz, &r.analytic_passive)))
-            .with(Series::markers("passive, simulated", points(&r.passive.freq_hz, &get(&r.passive))));
-            if let Some(c) = &r.controlled {
-                fig = fig
-                    .with(Series::line(format!("{}, simulated", c.controller), points(&c.freq_hz, &get(c))));
-            }
-            fig.save(dir, name)?;
-        }
+        write(dir, &r)?;
     }
+    let main = r.controlled.as_ref().unwrap_or(&r.passive);
     let summary = json!({
         "controller": main.controller,
         "driver_mass_kg": r.driver_mass_kg,
@@ -95,6 +59,43 @@ pub fn run(args: Args) -> Result<()> {
         "analytic_passive_displacement": r.analytic_passive,
     });
     args.output.finish(&summary, || table(&r))
+}
+
+/// Writes the data and figures of a transmissibility test into `dir`.
+pub fn write(dir: &std::path::Path, r: &TransmissibilityResult) -> Result<()> {
+    let mut cols: Vec<(String, &[f64])> = vec![
+        ("freq_hz".into(), &r.passive.freq_hz),
+        ("analytic_passive_displacement_ratio".into(), &r.analytic_passive),
+        ("passive_displacement_ratio".into(), &r.passive.displacement),
+        ("passive_acceleration_ratio".into(), &r.passive.acceleration),
+    ];
+    if let Some(c) = &r.controlled {
+        cols.push((format!("{}_displacement_ratio", c.controller), &c.displacement));
+        cols.push((format!("{}_acceleration_ratio", c.controller), &c.acceleration));
+        cols.push((format!("{}_field_rms_kv_mm", c.controller), &c.field_rms_kv_mm));
+    }
+    let named: Vec<(&str, &[f64])> = cols.iter().map(|(n, c)| (n.as_str(), *c)).collect();
+    write_columns(&dir.join("transmissibility.csv"), &named)?;
+    for (name, label, pick) in [
+        ("transmissibility_displacement", "displacement transmissibility |q2|/|q0|", 0),
+        ("transmissibility_acceleration", "acceleration transmissibility |q̈2|/|q̈0|", 1),
+    ] {
+        let get = |c: &Curve| if pick == 0 { c.displacement.clone() } else { c.acceleration.clone() };
+        let mut fig = Figure::new(
+            format!("Transmissibility, {} mm, driver {} kg (Fig. 6)", r.amplitude_m * 1e3, r.driver_mass_kg),
+            "frequency (Hz)",
+            label,
+        )
+        .log_x()
+        .log_y()
+        .with(Series::line("passive, analytic (linear)", points(&r.passive.freq_hz, &r.analytic_passive)))
+        .with(Series::markers("passive, simulated", points(&r.passive.freq_hz, &get(&r.passive))));
+        if let Some(c) = &r.controlled {
+            fig = fig.with(Series::line(format!("{}, simulated", c.controller), points(&c.freq_hz, &get(c))));
+        }
+        fig.save(dir, name)?;
+    }
+    Ok(())
 }
 
 fn table(r: &TransmissibilityResult) -> String {

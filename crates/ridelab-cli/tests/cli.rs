@@ -380,3 +380,70 @@ fn identify_errors_name_file_line_and_problem() {
         assert!(err.contains(needle) && err.contains(&format!("{kind}.csv")), "{content}: {err}");
     }
 }
+
+#[test]
+fn reproduce_quick_writes_a_report_holding_every_figure() {
+    let dir = temp_dir("reproduce");
+    let v = json(&ridelab(&["reproduce", "--quick", "--json", "--out", dir.to_str().unwrap()]));
+    let figures = v["figures"].as_array().unwrap();
+    assert!(figures.len() >= 15, "{} figures", figures.len());
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert_eq!(html.matches("<figure>").count(), figures.len());
+    for f in figures {
+        let svg = std::path::Path::new(f.as_str().unwrap());
+        assert!(svg.exists() && svg.with_extension("png").exists(), "{svg:?}");
+    }
+    for fig in
+        ["fig2b", "fig4", "fig6_50kg", "fig6_65kg", "fig7", "fig8", "fig11_asphalt_50kg", "fig11_paved_65kg"]
+    {
+        assert!(dir.join(fig).is_dir(), "{fig}");
+    }
+    let audit = v["audit"].as_array().unwrap();
+    assert!(audit
+        .iter()
+        .any(|r| r["statement"].as_str().unwrap().contains("sliding poles") && r["verdict"] == "differs"));
+    assert!(html.contains("Parameters used") && !html.contains("src=\"http"));
+}
+
+#[test]
+fn compare_is_deterministic_and_thread_count_independent() {
+    let args = |threads: &str| {
+        vec![
+            "compare",
+            "--controllers",
+            "passive,skyhook,smc",
+            "--roads",
+            "asphalt,paved",
+            "--driver-masses",
+            "50",
+            "--seeds",
+            "2",
+            "--duration",
+            "10",
+            "--json",
+            "--threads",
+        ]
+        .into_iter()
+        .map(String::from)
+        .chain(std::iter::once(threads.to_string()))
+        .collect::<Vec<_>>()
+    };
+    let run = |t: &str| {
+        let a = args(t);
+        let refs: Vec<&str> = a.iter().map(|s| s.as_str()).collect();
+        ridelab(&refs)
+    };
+    let (one, all) = (run("1"), run("0"));
+    assert!(one.status.success());
+    assert_eq!(one.stdout, all.stdout);
+    let v: serde_json::Value = serde_json::from_slice(&one.stdout).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 2 * 2 * 3);
+    for r in rows {
+        for k in ["aw_m_s2", "vdv_m_s175", "rms_m_s2", "travel_rms_m", "field_mean_kv_mm", "aw_rel_passive"] {
+            assert!(r[k].is_f64(), "{k}");
+        }
+    }
+    let out = ridelab(&["compare", "--controllers", "smc,pid"]);
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("\"pid\""));
+}

@@ -1,9 +1,11 @@
 //! The paper's analyses and tests as functions: each takes a [`Scenario`](crate::scenario::Scenario)
 //! and returns a typed result that the command-line tool writes.
 
+pub mod compare;
 pub mod damper_test;
 pub mod durability;
 pub mod modes;
+pub mod reproduce;
 pub mod resonance;
 pub mod ride;
 pub mod rig;

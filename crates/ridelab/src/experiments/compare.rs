@@ -1,0 +1,224 @@
+//! The controller comparison the paper leaves for future work: a grid of rides over controllers,
+//! roads, speeds, driver masses and seeds, run in parallel, each cell reduced to its metrics at
+//! once (no histories kept) and set against passive on the same road, speed, mass and seed.
+
+use super::ride;
+use crate::control::ControllerKind;
+use crate::error::{Error, Result};
+use crate::road::RoadSpec;
+use crate::scenario::Scenario;
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// The grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompareGrid {
+    pub controllers: Vec<ControllerKind>,
+    pub roads: Vec<String>,
+    /// Speeds, m/s; 0 = each road preset's own speed.
+    pub speeds_m_s: Vec<f64>,
+    pub driver_masses_kg: Vec<f64>,
+    /// Seeds 1..=seeds.
+    pub seeds: u64,
+    pub duration_s: f64,
+}
+
+/// One cell of the grid.
+#[derive(Debug, Clone, Serialize)]
+pub struct CompareRow {
+    pub controller: ControllerKind,
+    pub road: String,
+    pub speed_m_s: f64,
+    pub driver_mass_kg: f64,
+    pub seed: u64,
+    pub aw_m_s2: f64,
+    pub vdv_m_s175: f64,
+    pub rms_m_s2: f64,
+    pub travel_rms_m: f64,
+    pub end_stop_hits: usize,
+    pub field_mean_kv_mm: f64,
+    /// Ratios to passive on the same road, speed, mass and seed.
+    pub aw_rel_passive: f64,
+    pub vdv_rel_passive: f64,
+    pub rms_rel_passive: f64,
+    pub travel_rel_passive: f64,
+}
+
+/// A cell's inputs.
+#[derive(Debug, Clone)]
+struct Cell {
+    road: String,
+    speed: f64,
+    mass: f64,
+    seed: u64,
+}
+
+impl CompareGrid {
+    /// Checks the grid against the scenario.
+    pub fn validate(&self, scenario: &Scenario) -> Result<()> {
+        if self.controllers.is_empty()
+            || self.roads.is_empty()
+            || self.speeds_m_s.is_empty()
+            || self.driver_masses_kg.is_empty()
+        {
+            return Err(Error::invalid(
+                "compare grid",
+                "non-empty lists of controllers, roads, speeds and driver masses",
+                "an empty list",
+            ));
+        }
+        if self.seeds == 0 {
+            return Err(Error::invalid("--seeds", ">= 1", 0));
+        }
+        for c in self.cells() {
+            self.scenario_for(scenario, &c).validate()?;
+        }
+        Ok(())
+    }
+
+    fn cells(&self) -> Vec<Cell> {
+        let mut out = Vec::new();
+        for road in &self.roads {
+            for &speed in &self.speeds_m_s {
+                for &mass in &self.driver_masses_kg {
+                    for seed in 1..=self.seeds {
+                        out.push(Cell { road: road.clone(), speed, mass, seed });
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    fn scenario_for(&self, base: &Scenario, c: &Cell) -> Scenario {
+        let mut s = base.clone();
+        s.ride.road = c.road.clone();
+        s.ride.speed_m_s = c.speed;
+        s.ride.seed = c.seed;
+        s.ride.duration_s = self.duration_s;
+        s.ride.history_decimation = 0;
+        s.seat.driver_mass_kg = c.mass;
+        s
+    }
+
+    /// Number of rides (passive is always run as the reference).
+    pub fn rides(&self) -> usize {
+        let extra = usize::from(!self.controllers.contains(&ControllerKind::Passive));
+        self.cells().len() * (self.controllers.len() + extra)
+    }
+}
+
+/// Runs the grid on `threads` threads (0 = all cores), calling `progress` after each ride.
+/// Rows come in grid order (road, speed, mass, seed, controller) whatever the thread count.
+pub fn run(
+    base: &Scenario,
+    grid: &CompareGrid,
+    threads: usize,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<CompareRow>> {
+    grid.validate(base)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error::Numerical(format!("thread pool: {e}")))?;
+    let cells = grid.cells();
+    let per_cell: Vec<Result<Vec<CompareRow>>> =
+        pool.install(|| cells.par_iter().map(|c| run_cell(base, grid, c, progress)).collect());
+    let mut rows = Vec::new();
+    for r in per_cell {
+        rows.extend(r?);
+    }
+    Ok(rows)
+}
+
+fn run_cell(
+    base: &Scenario,
+    grid: &CompareGrid,
+    c: &Cell,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<CompareRow>> {
+    let s = grid.scenario_for(base, c);
+    let (spec, road) = ride::road_signal(&s, None)?;
+    let spec: RoadSpec = spec;
+    let passive = ride::run_on(&s, ControllerKind::Passive, &spec, &road)?.summary;
+    progress();
+    let mut rows = Vec::with_capacity(grid.controllers.len());
+    for &k in &grid.controllers {
+        let r = if k == ControllerKind::Passive {
+            passive.clone()
+        } else {
+            let r = ride::run_on(&s, k, &spec, &road)?.summary;
+            progress();
+            r
+        };
+        let rel = |a: f64, b: f64| if b > 0.0 { a / b } else { f64::NAN };
+        rows.push(CompareRow {
+            controller: k,
+            road: c.road.clone(),
+            speed_m_s: r.road.speed_m_s,
+            driver_mass_kg: c.mass,
+            seed: c.seed,
+            aw_m_s2: r.cushion.aw_m_s2,
+            vdv_m_s175: r.cushion.vdv_m_s175,
+            rms_m_s2: r.cushion.rms_m_s2,
+            travel_rms_m: r.travel.rms_m,
+            end_stop_hits: r.travel.end_stop_hits,
+            field_mean_kv_mm: r.field.mean_kv_mm,
+            aw_rel_passive: rel(r.cushion.aw_m_s2, passive.cushion.aw_m_s2),
+            vdv_rel_passive: rel(r.cushion.vdv_m_s175, passive.cushion.vdv_m_s175),
+            rms_rel_passive: rel(r.cushion.rms_m_s2, passive.cushion.rms_m_s2),
+            travel_rel_passive: rel(r.travel.rms_m, passive.travel.rms_m),
+        });
+    }
+    Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid() -> CompareGrid {
+        CompareGrid {
+            controllers: vec![ControllerKind::Passive, ControllerKind::Skyhook, ControllerKind::Smc],
+            roads: vec!["asphalt".into(), "paved".into()],
+            speeds_m_s: vec![0.0],
+            driver_masses_kg: vec![50.0, 65.0],
+            seeds: 2,
+            duration_s: 10.0,
+        }
+    }
+
+    #[test]
+    fn one_thread_and_all_threads_give_identical_numbers() {
+        let s = Scenario::default();
+        let a = run(&s, &grid(), 1, &|| {}).unwrap();
+        let b = run(&s, &grid(), 0, &|| {}).unwrap();
+        assert_eq!(serde_json::to_string(&a).unwrap(), serde_json::to_string(&b).unwrap());
+        assert_eq!(a.len(), 2 * 2 * 2 * 3);
+    }
+
+    #[test]
+    fn passive_rows_are_exactly_the_rides() {
+        let s = Scenario::default();
+        let rows = run(&s, &grid(), 0, &|| {}).unwrap();
+        let row = rows
+            .iter()
+            .find(|r| {
+                r.controller == ControllerKind::Passive
+                    && r.road == "paved"
+                    && r.driver_mass_kg == 65.0
+                    && r.seed == 2
+            })
+            .unwrap();
+        let mut one = s.clone();
+        one.ride.road = "paved".into();
+        one.ride.seed = 2;
+        one.ride.duration_s = 10.0;
+        one.seat.driver_mass_kg = 65.0;
+        let r = ride::run(&one, ControllerKind::Passive, None).unwrap().summary;
+        assert_eq!(row.aw_m_s2, r.cushion.aw_m_s2);
+        assert_eq!(row.vdv_m_s175, r.cushion.vdv_m_s175);
+        assert_eq!(row.travel_rms_m, r.travel.rms_m);
+        assert_eq!(row.aw_rel_passive, 1.0);
+    }
+}

@@ -1,0 +1,369 @@
+//! The whole paper redone from its models (`ridelab reproduce`), with an audit that sets each
+//! statement of the paper beside what the models give.
+
+use super::{damper_test, durability, modes, resonance, ride, surface, transmissibility};
+use crate::control::ControllerKind;
+use crate::error::Result;
+use crate::identify::{self, examples, Identification};
+use crate::scenario::Scenario;
+use crate::truck::{Coupling, TruckConfig};
+use serde::Serialize;
+
+/// A statement of the paper against the model.
+#[derive(Debug, Clone, Serialize)]
+pub struct AuditRow {
+    /// Where in the paper.
+    pub source: String,
+    pub statement: String,
+    pub paper: String,
+    pub model: String,
+    /// `agrees`, `differs` or `info`.
+    pub verdict: &'static str,
+}
+
+/// One ride of Fig. 11.
+#[derive(Debug, Clone)]
+pub struct Fig11Ride {
+    pub road: String,
+    pub driver_mass_kg: f64,
+    pub passive: ride::RideResult,
+    pub smc: ride::RideResult,
+}
+
+/// Everything `reproduce` computes.
+#[derive(Debug, Clone)]
+pub struct Reproduction {
+    pub quick: bool,
+    pub modes: modes::ModesReport,
+    pub surface: surface::SurfaceReport,
+    pub damper: damper_test::DamperTestResult,
+    pub identification: Vec<Identification>,
+    /// Fig. 6 at the nominal and at the nominal + 15 kg driver mass.
+    pub transmissibility: Vec<transmissibility::TransmissibilityResult>,
+    pub sine: resonance::SineResult,
+    pub durability: durability::DurabilityResult,
+    pub rides: Vec<Fig11Ride>,
+    pub audit: Vec<AuditRow>,
+    /// Scenario keys whose value differs from the paper's print.
+    pub differs_from_print: Vec<String>,
+}
+
+/// The number of progress steps of [`run`].
+pub const STEPS: u64 = 16;
+
+/// The paper's Δm of Section 4.2, kg.
+pub const PAPER_DELTA_M_KG: f64 = 15.0;
+
+/// Runs every experiment on `scenario`; `quick` shortens the long ones. `progress(label)` is
+/// called after each of the [`STEPS`] steps.
+pub fn run(base: &Scenario, quick: bool, progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
+    let mut s = base.clone();
+    if quick {
+        s.transmissibility.points = 14;
+        s.durability.duration_s = 300.0;
+        s.ride.duration_s = 20.0;
+    }
+    let heavy_mass = s.seat.nominal_driver_mass_kg + PAPER_DELTA_M_KG;
+    let with_mass = |m: f64| {
+        let mut x = s.clone();
+        x.seat.driver_mass_kg = m;
+        x
+    };
+    let modes = modes::run(&s)?;
+    let surface = surface::run(&s, None)?;
+    progress("modes, surface");
+    let damper = damper_test::run(&s)?;
+    progress("damper (Fig. 2b)");
+    let mut identification = Vec::new();
+    for kind in examples::KINDS {
+        let d = examples::make(kind, &s, 1)?;
+        let col = |name: &str| -> Vec<f64> {
+            let j = d.headers.iter().position(|h| *h == name).unwrap_or(0);
+            d.rows.iter().map(|r| r[j]).collect()
+        };
+        identification.push(match kind {
+            "fluid" => identify::fluid(&col("field_kv_mm"), &col("shear_rate_1_s"), &col("shear_stress_pa"))?,
+            "spring" => identify::spring(&col("deflection_m"), &col("force_n"))?,
+            "cushion" => identify::cushion(&col("time_s"), &col("displacement_m"), &col("force_n"), None)?,
+            _ => identify::damper(
+                &col("time_s"),
+                &col("field_kv_mm"),
+                &col("displacement_m"),
+                &col("force_n"),
+                &s.damper_model(),
+            )?,
+        });
+    }
+    progress("identification (Fig. 4)");
+    let mut tr = Vec::new();
+    for m in [s.seat.driver_mass_kg, heavy_mass] {
+        tr.push(transmissibility::run(&with_mass(m), ControllerKind::Smc, &|| {})?);
+        progress("transmissibility (Fig. 6)");
+    }
+    let sine = resonance::run(&s, ControllerKind::Smc)?;
+    progress("resonance (Fig. 7)");
+    let durability = durability::run(&s, ControllerKind::Smc, &|_| {})?;
+    progress("durability (Fig. 8)");
+    let mut rides = Vec::new();
+    for road in ["asphalt", "paved"] {
+        for m in [s.seat.driver_mass_kg, heavy_mass] {
+            let mut r = with_mass(m);
+            r.ride.road = road.into();
+            r.ride.speed_m_s = 0.0;
+            let (spec, sig) = ride::road_signal(&r, None)?;
+            let passive = ride::run_on(&r, ControllerKind::Passive, &spec, &sig)?;
+            progress("rides (Fig. 11)");
+            let smc = ride::run_on(&r, ControllerKind::Smc, &spec, &sig)?;
+            progress("rides (Fig. 11)");
+            rides.push(Fig11Ride { road: road.into(), driver_mass_kg: m, passive, smc });
+        }
+    }
+    let mut rep = Reproduction {
+        quick,
+        modes,
+        surface,
+        damper,
+        identification,
+        transmissibility: tr,
+        sine,
+        durability,
+        rides,
+        audit: Vec::new(),
+        differs_from_print: differs_from_print(&s),
+    };
+    rep.audit = audit(&s, &rep);
+    progress("audit");
+    Ok(rep)
+}
+
+/// Scenario keys whose value differs from the default (the paper as printed), as `key = value`.
+pub fn differs_from_print(s: &Scenario) -> Vec<String> {
+    let (a, b) = (toml::Value::try_from(s).ok(), toml::Value::try_from(Scenario::default()).ok());
+    let mut out = Vec::new();
+    if let (Some(a), Some(b)) = (a, b) {
+        diff("", &a, &b, &mut out);
+    }
+    out
+}
+
+fn diff(prefix: &str, a: &toml::Value, b: &toml::Value, out: &mut Vec<String>) {
+    match (a, b) {
+        (toml::Value::Table(x), toml::Value::Table(y)) => {
+            for (k, v) in x {
+                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                match y.get(k) {
+                    Some(w) => diff(&key, v, w, out),
+                    None => out.push(format!("{key} = {v}")),
+                }
+            }
+        }
+        _ if a != b => out.push(format!("{prefix} = {a} (print: {b})")),
+        _ => {}
+    }
+}
+
+fn pct(a: f64, b: f64) -> f64 {
+    100.0 * (a / b - 1.0)
+}
+
+fn audit(s: &Scenario, r: &Reproduction) -> Vec<AuditRow> {
+    let row = |source: &str, statement: &str, paper: String, model: String, verdict: &'static str| AuditRow {
+        source: source.into(),
+        statement: statement.into(),
+        paper,
+        model,
+        verdict,
+    };
+    let mut out = Vec::new();
+    let seat = &r.modes.seat;
+    let peak = seat.transmissibility_peak.freq_hz;
+    out.push(row(
+        "4.2",
+        "natural frequency of the uncontrolled seat",
+        "1.6 Hz".into(),
+        format!(
+            "passive |q2/q0| peak at {peak:.3} Hz; undamped {:.3} and {:.3} Hz; rigid-cushion 1-DOF {:.3} Hz",
+            seat.undamped_freqs_hz[0], seat.undamped_freqs_hz[1], seat.rigid_cushion_freq_hz
+        ),
+        if (peak - 1.6).abs() < 0.05 { "agrees" } else { "differs" },
+    ));
+    let fmt_p =
+        |p: &[surface::PoleJson]| {
+            p.iter()
+                .map(|p| {
+                    if p.im.abs() < 1e-9 {
+                        format!("{:.2}", p.re)
+                    } else {
+                        format!("{:.2}{:+.2}i", p.re, p.im)
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+    let printed_ok = r
+        .surface
+        .poles_used
+        .iter()
+        .zip(&r.surface.poles_requested)
+        .all(|(a, b)| (a.re - b.re).abs() < 0.5 && (a.im - b.im).abs() < 0.5);
+    out.push(row(
+        "3",
+        "the printed C places the sliding poles at −10 ± 10i, −60",
+        "C = [−1137.63, 739.726, −20, −126.279]".into(),
+        format!(
+            "printed C gives {}; the C designed for those poles is [{:.2}, {:.2}, {:.2}, {:.2}]",
+            fmt_p(&r.surface.poles_used),
+            r.surface.c_designed[0],
+            r.surface.c_designed[1],
+            r.surface.c_designed[2],
+            r.surface.c_designed[3]
+        ),
+        if printed_ok { "agrees" } else { "differs" },
+    ));
+    out.push(row(
+        "3, Eq. 16",
+        "K = C·D̄ bounds the disturbance",
+        format!("K = {}", s.control.smc.k),
+        format!(
+            "|C·D̄| = {:.1} for ψ1 = {} m, ψ2 = {} m/s",
+            r.surface.k_bound, r.surface.psi1_m, r.surface.psi2_m_s
+        ),
+        if s.control.smc.k >= r.surface.k_bound { "agrees" } else { "differs" },
+    ));
+    let printed_phi = s.control.smc.phi;
+    let half_row = 0.5 * s.seat.k2_n_m / s.seat.nominal_driver_mass_kg;
+    out.push(row(
+        "2.3, 3",
+        "uncertainty bound: |Δm| ≤ 0.5·m20 (Eq. 11), φ = 0.53, printed Ā",
+        format!("φ = {printed_phi}, ā41 = {}", s.control.smc.a_bar_row4[0]),
+        format!(
+            "printed ā41 = 0.5·k2/m20 = {half_row:.2} (|γ_u| ≤ 0.5); Eq. 11's range gives γ_u from −1/3 to +1, φ = 1, which breaks 1/(1 − φ)"
+        ),
+        "differs",
+    ));
+    let f_max = r.damper.controllable_force_n.iter().map(|c| c.force_n).fold(0.0, f64::max);
+    let (v_lo, v_hi) = r
+        .damper
+        .peaks
+        .iter()
+        .fold((f64::MAX, 0.0f64), |(a, b), p| (a.min(p.peak_velocity_m_s), b.max(p.peak_velocity_m_s)));
+    out.push(row(
+        "2.2, Fig. 2b",
+        "the field controls the damping force over 0–5 kV/mm",
+        "a controllable force comparable to the passive damper's".into(),
+        format!(
+            "F_ER ≤ {f_max:.1} N at {} kV/mm; the viscous force c_e·V is {:.0}–{:.0} N at the test velocities",
+            s.damper.field_max_kv_mm,
+            r.damper.ce_ns_m * v_lo,
+            r.damper.ce_ns_m * v_hi
+        ),
+        "differs",
+    ));
+    let design_ce = s.damper_model().design_damping_ns_m(s.fluid.viscosity_pa_s);
+    out.push(row(
+        "2.2, 4.1",
+        "c1 = c_e of Eq. 7",
+        format!("c1 = {} N·s/m (identified)", s.damper.ce_ns_m),
+        format!("Eq. 2 with the base-oil viscosity gives c_e = {design_ce:.1} N·s/m"),
+        "differs",
+    ));
+    for t in &r.transmissibility {
+        if let Some(c) = &t.controlled {
+            out.push(row(
+                "4.2, Fig. 6",
+                "the sliding-mode controller substantially reduces the resonance peak, also with Δm = 15 kg",
+                "peak substantially reduced".into(),
+                format!(
+                    "driver {} kg: peak |q2/q0| {:.3} → {:.3} ({:+.1} %), at {:.2} → {:.2} Hz",
+                    t.driver_mass_kg,
+                    t.passive.peak.value,
+                    c.peak.value,
+                    pct(c.peak.value, t.passive.peak.value),
+                    t.passive.peak.freq_hz,
+                    c.peak.freq_hz
+                ),
+                if c.peak.value < 0.8 * t.passive.peak.value { "agrees" } else { "differs" },
+            ));
+        }
+    }
+    let sn = &r.sine;
+    out.push(row(
+        "4.2, Fig. 7",
+        "control reduces the vibration at the resonance excitation",
+        "reduced".into(),
+        format!(
+            "{} Hz, ±{} m: q2 amplitude {:.4} → {:.4} m ({:+.1} %); field r.m.s. {:.2} kV/mm, saturated {:.0} % of the time",
+            sn.freq_hz,
+            sn.amplitude_m,
+            sn.passive.q2_amplitude_m,
+            sn.controlled.q2_amplitude_m,
+            pct(sn.controlled.q2_amplitude_m, sn.passive.q2_amplitude_m),
+            sn.controlled.field_rms_kv_mm,
+            100.0 * sn.controlled.field_saturated_fraction
+        ),
+        if sn.controlled.q2_amplitude_m < sn.passive.q2_amplitude_m { "agrees" } else { "differs" },
+    ));
+    let d = &r.durability;
+    out.push(row(
+        "4.2, Fig. 8",
+        "without control the displacement grows as the fluid warms; with control it does not",
+        "uncontrolled grows, controlled flat".into(),
+        format!(
+            "{} s: passive {:+.1} % (fluid {:.1} °C, c_e {:.0} N·s/m), SMC {:+.1} % (thermal model and β = {} 1/K are documented estimates)",
+            d.duration_s, d.passive.q2_amplitude_change_percent, d.passive.temp_end_c, d.passive.ce_end_ns_m, d.controlled.q2_amplitude_change_percent, s.fluid.viscosity_temp_coeff_per_k
+        ),
+        if d.passive.q2_amplitude_change_percent > 0.0 && d.controlled.q2_amplitude_change_percent.abs() < d.passive.q2_amplitude_change_percent { "agrees" } else { "differs" },
+    ));
+    for f in &r.rides {
+        let (p, c) = (&f.passive.summary, &f.smc.summary);
+        out.push(row(
+            "5.2, Fig. 11",
+            "uncontrolled cushion PSD exceeds the ISO 2631 FDP 1 h limit near the first mode; SMC satisfies it",
+            "passive above the limit, SMC below".into(),
+            format!(
+                "{} at {} m/s, {} kg: largest PSD/limit passive {:.3} at {:.2} Hz, SMC {:.3}; a_w {:.3} → {:.3} m/s² ({:+.1} %)",
+                f.road, p.road.speed_m_s, f.driver_mass_kg, p.fdp_1h.max_ratio, p.fdp_1h.freq_hz, c.fdp_1h.max_ratio, p.cushion.aw_m_s2, c.cushion.aw_m_s2, pct(c.cushion.aw_m_s2, p.cushion.aw_m_s2)
+            ),
+            if p.fdp_1h.max_ratio > 1.0 && c.fdp_1h.max_ratio <= 1.0 { "agrees" } else { "differs" },
+        ));
+    }
+    let two = TruckConfig { coupling: Coupling::TwoWay, ..s.truck };
+    let f2 = modes::truck_modes(&two).map(|m| m.undamped_freqs_hz).unwrap_or_default();
+    let f1 = &r.modes.truck.undamped_freqs_hz;
+    let list = |v: &[f64]| v.iter().map(|f| format!("{f:.2}")).collect::<Vec<_>>().join(", ");
+    out.push(row(
+        "5.1, Eq. 21",
+        "the body and cabin equations",
+        "no mount reactions on the body, no seat reaction on the cabin (one-way)".into(),
+        format!(
+            "truck undamped frequencies, one-way: {} Hz; two-way: {} Hz (in use: {})",
+            list(f1),
+            list(&f2),
+            s.truck.coupling
+        ),
+        "info",
+    ));
+    for id in &r.identification {
+        let params = id
+            .params
+            .iter()
+            .map(|p| format!("{} = {:.4} ± {:.2e}", p.key, p.value, p.stderr))
+            .collect::<Vec<_>>()
+            .join("; ");
+        out.push(row(
+            "2.1, 4.1, Fig. 4",
+            &format!("identification ({})", id.kind),
+            "the paper's values".into(),
+            params,
+            "info",
+        ));
+    }
+    out.push(row(
+        "4.1, Eq. 20",
+        "X in Eq. 20 is the peak-to-peak displacement",
+        "peak-to-peak".into(),
+        "the energy of a viscous loop is π·c·ω·X² with X the amplitude; ridelab uses the amplitude (peak-to-peak would give c2 4× too small)".into(),
+        "differs",
+    ));
+    out
+}
