@@ -241,7 +241,7 @@ impl Scenario {
 
     /// The truck carrying the actual seat.
     pub fn ride_model(&self) -> RideModel {
-        RideModel { truck: self.truck, seat: self.seat_actual() }
+        RideModel::new(self.truck, self.seat_actual())
     }
 
     /// The complete scenario as TOML, with a comment giving the unit, meaning and source of

@@ -302,13 +302,16 @@ pub fn weight_signal(w: Weighting, x: &[f64], fs_hz: f64) -> Result<(Vec<f64>, W
     }
 }
 
-/// Weights a record by W(f) in the frequency domain, zero-padded to at least twice its length so
-/// that the filter's response does not wrap around.
+/// Weights a record by W(f) in the frequency domain, zero-padded by 20 time constants of the
+/// weighting's slowest pole (the band-limiting high-pass, 1/(ζ·2π·f1)) so that the response
+/// does not wrap around (e^−20 of it does).
 pub fn weight_in_frequency_domain(w: Weighting, x: &[f64], fs_hz: f64) -> Result<Vec<f64>> {
     if !(fs_hz.is_finite() && fs_hz > 0.0) {
         return Err(Error::invalid("sample rate (Hz)", "> 0", fs_hz));
     }
-    let n = (2 * x.len()).next_power_of_two().max(2);
+    let slowest_tau_s = 1.0 / (FRAC_1_SQRT_2 * 2.0 * PI * w.params().f1);
+    let pad = (20.0 * slowest_tau_s * fs_hz).ceil() as usize;
+    let n = (x.len() + pad).next_power_of_two().max(2);
     let mut planner = realfft::RealFftPlanner::<f64>::new();
     let (fwd, inv) = (planner.plan_fft_forward(n), planner.plan_fft_inverse(n));
     let mut buf = vec![0.0; n];

@@ -268,8 +268,12 @@ impl ErDamper {
     }
 
     /// Magnitude of the controllable force F_ER = 2·(A_p − A_r)·(L/h)·α·E^χ, N (Eq. 8).
+    #[inline]
     pub fn controllable_force_n(&self, field_kv_mm: f64) -> f64 {
-        self.force_coeff_n * field_kv_mm.max(0.0).powf(self.fluid.chi)
+        let e = field_kv_mm.max(0.0);
+        // χ = 1.5 (the paper's) without the general power: E·√E.
+        let p = if self.fluid.chi == 1.5 { e * e.sqrt() } else { e.powf(self.fluid.chi) };
+        self.force_coeff_n * p
     }
 
     /// The largest controllable force, at the amplifier's maximum field, N.
@@ -292,7 +296,8 @@ impl ErDamper {
         if force_n.is_nan() || force_n <= 0.0 || self.force_coeff_n <= 0.0 {
             return FieldCommand { field_kv_mm: 0.0, saturated: false };
         }
-        let e = (force_n / self.force_coeff_n).powf(1.0 / self.fluid.chi);
+        let r = force_n / self.force_coeff_n;
+        let e = if self.fluid.chi == 1.5 { (r * r).cbrt() } else { r.powf(1.0 / self.fluid.chi) };
         if e > self.field_max_kv_mm {
             FieldCommand { field_kv_mm: self.field_max_kv_mm, saturated: true }
         } else {

@@ -50,8 +50,7 @@ pub fn run_rig(
         let t = i as f64 * dt;
         x = lp.step(t, &x);
         let t1 = (i + 1) as f64 * dt;
-        let field = lp.actuation().field_kv_mm;
-        let accel = lp.plant.derivative(t1, &x, field)[3];
+        let accel = lp.plant.derivative(t1, &x, lp.held_force_n())[3];
         on_step(&RigSample {
             t_s: t1,
             x,

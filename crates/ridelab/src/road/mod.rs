@@ -42,7 +42,7 @@ impl RoadSignal {
         if x <= 0.0 {
             return v.first().copied().unwrap_or(0.0);
         }
-        let i = x.floor() as usize;
+        let i = x as usize; // x > 0: truncation is the floor
         if i + 1 >= v.len() {
             return v.last().copied().unwrap_or(0.0);
         }

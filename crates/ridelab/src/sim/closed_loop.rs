@@ -9,8 +9,11 @@ use nalgebra::SVector;
 
 /// A plant with the ER damper in it: its dynamics for a held field, and what the controller sees.
 pub trait Plant<const N: usize> {
-    /// ṡ at time `t` with the field `field_kv_mm` in the damper.
-    fn derivative(&self, t: f64, s: &SVector<f64, N>, field_kv_mm: f64) -> SVector<f64, N>;
+    /// F_ER(E) of the plant's damper (at its present state, e.g. temperature), N (Eq. 8).
+    fn controllable_force_n(&self, field_kv_mm: f64) -> f64;
+    /// ṡ at time `t` with the controllable force of magnitude `f_er_n` (N) in the damper; it
+    /// acts against the relative velocity.
+    fn derivative(&self, t: f64, s: &SVector<f64, N>, f_er_n: f64) -> SVector<f64, N>;
     /// The controller's view of the state at time `t`.
     fn observe(&self, t: f64, s: &SVector<f64, N>) -> Observation;
 }
@@ -20,6 +23,18 @@ pub trait Plant<const N: usize> {
 #[inline(always)]
 pub fn er_force(damper: &ErDamper, field_kv_mm: f64, v_rel_m_s: f64) -> f64 {
     damper.controllable_force_n(field_kv_mm) * v_rel_m_s.signum()
+}
+
+/// The signed controllable force for a magnitude `f_er_n` and relative velocity: F·sgn(v_rel).
+#[inline(always)]
+pub fn opposing(f_er_n: f64, v_rel_m_s: f64) -> f64 {
+    if v_rel_m_s > 0.0 {
+        f_er_n
+    } else if v_rel_m_s < 0.0 {
+        -f_er_n
+    } else {
+        0.0
+    }
 }
 
 /// A plant, a controller and the semi-active actuator, stepped together.
@@ -32,6 +47,8 @@ pub struct ClosedLoop<P> {
     hold_steps: usize,
     step_index: usize,
     last: Actuation,
+    /// F_ER of the held field, N.
+    held_force_n: f64,
 }
 
 impl<P> ClosedLoop<P> {
@@ -61,12 +78,18 @@ impl<P> ClosedLoop<P> {
             hold_steps: hold as usize,
             step_index: 0,
             last: Actuation::default(),
+            held_force_n: 0.0,
         })
     }
 
     /// The integration step, s.
     pub fn dt_s(&self) -> f64 {
         self.dt_s
+    }
+
+    /// F_ER of the field currently held, N.
+    pub fn held_force_n(&self) -> f64 {
+        self.held_force_n
     }
 
     /// The actuation currently held.
@@ -100,10 +123,11 @@ impl<P> ClosedLoop<P> {
             let demand = self.controller.demand(&obs);
             self.last =
                 self.actuator.actuate(demand, obs.relative_velocity(), self.dt_s * self.hold_steps as f64);
+            self.held_force_n = self.plant.controllable_force_n(self.last.field_kv_mm);
         }
         self.step_index += 1;
-        let field = self.last.field_kv_mm;
+        let force = self.held_force_n;
         let plant = &self.plant;
-        rk4_step_with_slope(s, t, self.dt_s, |t, s| plant.derivative(t, s, field))
+        rk4_step_with_slope(s, t, self.dt_s, |t, s| plant.derivative(t, s, force))
     }
 }

@@ -8,7 +8,7 @@ pub mod closed_loop;
 pub mod platform;
 pub mod ride_plant;
 
-pub use closed_loop::{er_force, ClosedLoop, Plant};
+pub use closed_loop::{er_force, opposing, ClosedLoop, Plant};
 pub use platform::{PlatformInput, PlatformMotion, SeatOnPlatform, SinePlatform};
 pub use ride_plant::RidePlant;
 
@@ -123,18 +123,89 @@ pub struct RoadInput {
 pub struct RideModel {
     pub truck: TruckConfig,
     pub seat: SeatModel,
+    /// 1/m_p1, 1/m_p2, 1/m_b, 1/J_b, 1/m_c, 1/J_c, 1/m1, 1/m2: the hot loop multiplies.
+    inverse: [f64; 8],
 }
 
 impl RideModel {
+    /// The truck carrying the seat.
+    pub fn new(truck: TruckConfig, seat: SeatModel) -> Self {
+        let inverse = [
+            truck.mp1_kg,
+            truck.mp2_kg,
+            truck.mb_kg,
+            truck.jb_kg_m2,
+            truck.mc_kg,
+            truck.jc_kg_m2,
+            seat.m1,
+            seat.m2,
+        ]
+        .map(|m| 1.0 / m);
+        Self { truck, seat, inverse }
+    }
+
+    /// The same model with the seat's parameters changed (e.g. c1 at another temperature).
+    pub fn with_seat(&self, seat: SeatModel) -> Self {
+        Self::new(self.truck, seat)
+    }
+
     /// Splits a ride state into the truck's and the seat's.
     #[inline(always)]
     pub fn split(s: &RideState) -> (TruckState, SeatState) {
         (s.fixed_rows::<12>(0).into_owned(), s.fixed_rows::<4>(12).into_owned())
     }
 
-    /// ṡ for road input `road` and controllable force `u` (N).
+    /// ṡ for road input `road` and controllable force `u` (N): Eqs. 21–22 for the truck, Eq. 9
+    /// for the seat on the floor point q0 = z9 − e·z11, written on the 16-vector directly.
     #[inline(always)]
     pub fn derivative(&self, s: &RideState, road: RoadInput, u: f64) -> RideState {
+        let t = &self.truck;
+        let st = &self.seat;
+        let inv = &self.inverse;
+        let e = t.e_m;
+        let (q0, v0) = (s[8] - e * s[10], s[9] - e * s[11]);
+        let suspension = st.k1 * (s[12] - q0) + st.c1 * (s[14] - v0);
+        let cushion = st.k2 * (s[13] - s[12]) + st.c2 * (s[15] - s[14]);
+        let f1 = t.kt1_n_m * (road.front_m - s[0]);
+        let f2 = t.kp1_n_m * (s[0] - (s[4] + t.a_m * s[6])) + t.cp1_ns_m * (s[1] - (s[5] + t.a_m * s[7]));
+        let f3 = t.kt2_n_m * (road.rear_m - s[2]);
+        let f4 = t.kp2_n_m * (s[2] - (s[4] - t.b_m * s[6])) + t.cp2_ns_m * (s[3] - (s[5] - t.b_m * s[7]));
+        let f5 = t.kc1_n_m * ((s[4] + t.a1_m * s[6]) - (s[8] + t.c_m * s[10]))
+            + t.cc1_ns_m * ((s[5] + t.a1_m * s[7]) - (s[9] + t.c_m * s[11]));
+        let f6 = t.kc2_n_m * ((s[4] + t.b1_m * s[6]) - (s[8] - t.d_m * s[10]))
+            + t.cc2_ns_m * ((s[5] + t.b1_m * s[7]) - (s[9] - t.d_m * s[11]));
+        let (mut body_f, mut body_m) = (f2 + f4, t.a_m * f2 - t.b_m * f4);
+        let (mut cab_f, mut cab_m) = (f5 + f6, t.c_m * f5 - t.d_m * f6);
+        if t.coupling == crate::truck::Coupling::TwoWay {
+            let seat_force = suspension + u;
+            body_f -= f5 + f6;
+            body_m -= t.a1_m * f5 + t.b1_m * f6;
+            cab_f += seat_force;
+            cab_m -= e * seat_force;
+        }
+        RideState::from([
+            s[1],
+            (f1 - f2) * inv[0],
+            s[3],
+            (f3 - f4) * inv[1],
+            s[5],
+            body_f * inv[2],
+            s[7],
+            body_m * inv[3],
+            s[9],
+            cab_f * inv[4],
+            s[11],
+            cab_m * inv[5],
+            s[14],
+            s[15],
+            (cushion - suspension - u) * inv[6],
+            -cushion * inv[7],
+        ])
+    }
+
+    /// ṡ assembled from the truck's and the seat's own derivatives (the reference for the fused
+    /// [`derivative`](Self::derivative)).
+    pub fn derivative_by_parts(&self, s: &RideState, road: RoadInput, u: f64) -> RideState {
         let (z, x) = Self::split(s);
         let q0 = z[8] - self.truck.e_m * z[10];
         let v0 = z[9] - self.truck.e_m * z[11];
@@ -188,6 +259,23 @@ mod tests {
         let (e1, e2, e3) = (err(100), err(200), err(400));
         let (r1, r2) = ((e1 / e2).log2(), (e2 / e3).log2());
         assert!((r1 - 4.0).abs() < 0.15 && (r2 - 4.0).abs() < 0.15, "orders {r1} {r2}");
+    }
+
+    #[test]
+    fn fused_ride_derivative_equals_truck_and_seat_by_parts() {
+        for coupling in ["one-way", "two-way"] {
+            let sc = crate::scenario::Scenario::from_toml_str(
+                &format!("[truck]\ncoupling = \"{coupling}\"\n"),
+                "t",
+            )
+            .unwrap();
+            let m = sc.ride_model();
+            let s = RideState::from_fn(|i, _| ((i * 37 % 11) as f64 - 5.0) * 0.013);
+            let road = RoadInput { front_m: 0.012, rear_m: -0.007 };
+            let (a, b) = (m.derivative(&s, road, 23.0), m.derivative_by_parts(&s, road, 23.0));
+            assert!((a - b).norm() <= 1e-12 * b.norm(), "{coupling}");
+            let _ = RideModel::new(m.truck, m.seat).with_seat(m.seat);
+        }
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! The seat on a vibration platform: the floor motion is prescribed (the paper's rig, Fig. 5).
 
-use super::closed_loop::{er_force, Plant};
+use super::closed_loop::{opposing, Plant};
 use crate::control::Observation;
 use crate::damper::ErDamper;
 use crate::seat::{SeatModel, SeatState};
@@ -56,9 +56,14 @@ pub struct SeatOnPlatform<F> {
 
 impl<F: PlatformInput> Plant<4> for SeatOnPlatform<F> {
     #[inline(always)]
-    fn derivative(&self, t: f64, x: &SeatState, field_kv_mm: f64) -> SeatState {
+    fn controllable_force_n(&self, field_kv_mm: f64) -> f64 {
+        self.damper.controllable_force_n(field_kv_mm)
+    }
+
+    #[inline(always)]
+    fn derivative(&self, t: f64, x: &SeatState, f_er_n: f64) -> SeatState {
         let p = self.platform.at(t);
-        let u = er_force(&self.damper, field_kv_mm, x[2] - p.v0_m_s);
+        let u = opposing(f_er_n, x[2] - p.v0_m_s);
         self.seat.derivative(x, p.q0_m, p.v0_m_s, u)
     }
 

@@ -1,7 +1,7 @@
 //! The truck with the seat on a road: the plant of the ride simulation and of the
 //! hardware-in-the-loop model.
 
-use super::closed_loop::{er_force, Plant};
+use super::closed_loop::{opposing, Plant};
 use super::{RideModel, RideState};
 use crate::control::Observation;
 use crate::damper::ErDamper;
@@ -26,9 +26,14 @@ impl RidePlant<'_> {
 
 impl Plant<16> for RidePlant<'_> {
     #[inline(always)]
-    fn derivative(&self, t: f64, s: &RideState, field_kv_mm: f64) -> RideState {
+    fn controllable_force_n(&self, field_kv_mm: f64) -> f64 {
+        self.damper.controllable_force_n(field_kv_mm)
+    }
+
+    #[inline(always)]
+    fn derivative(&self, t: f64, s: &RideState, f_er_n: f64) -> RideState {
         let (_, v0) = self.floor(s);
-        let u = er_force(&self.damper, field_kv_mm, s[14] - v0);
+        let u = opposing(f_er_n, s[14] - v0);
         self.model.derivative(s, self.road.at(t), u)
     }
 

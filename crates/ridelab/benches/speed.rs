@@ -1,0 +1,91 @@
+//! Speed of the hot paths: `cargo bench -p ridelab`.
+//! - one RK4 step of the coupled truck + seat + SMC (with the semi-active stage);
+//! - a 100 s asphalt ride at a 1 ms step with its comfort metrics;
+//! - a Welch PSD of 2^20 samples;
+//! - `compare` throughput on one core and on all cores.
+
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
+use ridelab::control::{AnyController, ControllerKind, SemiActiveActuator};
+use ridelab::experiments::{compare, ride};
+use ridelab::scenario::Scenario;
+use ridelab::signal::welch_psd;
+use ridelab::sim::{ClosedLoop, RidePlant, RideState};
+use std::hint::black_box;
+
+fn coupled_step(c: &mut Criterion) {
+    let s = Scenario::default();
+    let (_, road) = ride::road_signal(&s, None).unwrap();
+    let damper = s.damper_model();
+    let plant = RidePlant { model: s.ride_model(), damper, road: &road };
+    let mut lp = ClosedLoop::new(
+        plant,
+        AnyController::build(ControllerKind::Smc, &s).unwrap(),
+        SemiActiveActuator::new(damper, 0.0),
+        1e-3,
+        1000.0,
+    )
+    .unwrap();
+    let mut g = c.benchmark_group("coupled_rk4_step");
+    const STEPS: u64 = 10_000;
+    g.throughput(Throughput::Elements(STEPS));
+    g.bench_function("truck+seat+smc, 10k steps", |b| {
+        b.iter_batched(
+            RideState::zeros,
+            |mut x| {
+                for i in 0..STEPS {
+                    x = lp.step(i as f64 * 1e-3, &x);
+                }
+                black_box(x)
+            },
+            BatchSize::SmallInput,
+        )
+    });
+    g.finish();
+}
+
+fn ride_100s(c: &mut Criterion) {
+    let mut s = Scenario::default();
+    s.ride.duration_s = 100.0;
+    s.ride.warmup_s = 0.0;
+    let mut g = c.benchmark_group("ride");
+    g.sample_size(20);
+    g.bench_function("asphalt 100 s, smc, with metrics", |b| {
+        b.iter(|| black_box(ride::run(&s, ControllerKind::Smc, None).unwrap().summary.cushion.aw_m_s2))
+    });
+    g.finish();
+}
+
+fn welch(c: &mut Criterion) {
+    let x: Vec<f64> =
+        (0..1 << 20).map(|i| ((i as f64) * 0.001).sin() + ((i * 7919 % 1000) as f64) * 1e-3).collect();
+    let mut g = c.benchmark_group("welch");
+    g.sample_size(20);
+    g.bench_function("2^20 samples, 8192 segment", |b| {
+        b.iter(|| black_box(welch_psd(&x, 1000.0, 8192).unwrap().density[10]))
+    });
+    g.finish();
+}
+
+fn compare_throughput(c: &mut Criterion) {
+    let s = Scenario::default();
+    let grid = compare::CompareGrid {
+        controllers: vec![ControllerKind::Passive, ControllerKind::Skyhook, ControllerKind::Smc],
+        roads: vec!["asphalt".into(), "paved".into()],
+        speeds_m_s: vec![0.0],
+        driver_masses_kg: vec![50.0, 65.0],
+        seeds: 2,
+        duration_s: 20.0,
+    };
+    let mut g = c.benchmark_group("compare");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(grid.rides() as u64));
+    for threads in [1, 2] {
+        g.bench_function(format!("24 rides of 20 s, {threads} thread(s)"), |b| {
+            b.iter(|| black_box(compare::run(&s, &grid, threads, &|| {}).unwrap().len()))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, coupled_step, ride_100s, welch, compare_throughput);
+criterion_main!(benches);
