@@ -189,6 +189,143 @@ pub struct RideResult {
     pub history: Option<RideHistory>,
 }
 
+/// The ride's metrics accumulated sample by sample (shared by the simulated ride and the
+/// hardware-in-the-loop run): only the cushion and floor accelerations are kept.
+#[derive(Debug, Clone)]
+pub struct RideAccumulator {
+    cushion: Vec<f64>,
+    floor: Vec<f64>,
+    travel_limit_m: f64,
+    travel_sq: f64,
+    travel_max: f64,
+    hits: usize,
+    beyond: bool,
+    field_sq: f64,
+    field_sum: f64,
+    saturated: usize,
+    road_sum: f64,
+    road_sq: f64,
+}
+
+impl RideAccumulator {
+    /// For about `capacity` samples and end stops at ±`travel_limit_m`.
+    pub fn new(capacity: usize, travel_limit_m: f64) -> Self {
+        Self {
+            cushion: Vec::with_capacity(capacity),
+            floor: Vec::with_capacity(capacity),
+            travel_limit_m,
+            travel_sq: 0.0,
+            travel_max: 0.0,
+            hits: 0,
+            beyond: false,
+            field_sq: 0.0,
+            field_sum: 0.0,
+            saturated: 0,
+            road_sum: 0.0,
+            road_sq: 0.0,
+        }
+    }
+
+    /// One sample: cushion and floor accelerations (m/s²), travel q1 − q0 (m), applied field
+    /// (kV/mm), whether it saturated, and the front road elevation (m).
+    #[inline]
+    pub fn push(
+        &mut self,
+        cushion_m_s2: f64,
+        floor_m_s2: f64,
+        travel_m: f64,
+        field_kv_mm: f64,
+        saturated: bool,
+        road_m: f64,
+    ) {
+        self.cushion.push(cushion_m_s2);
+        self.floor.push(floor_m_s2);
+        self.travel_sq += travel_m * travel_m;
+        self.travel_max = self.travel_max.max(travel_m.abs());
+        let out = travel_m.abs() > self.travel_limit_m;
+        self.hits += (out && !self.beyond) as usize;
+        self.beyond = out;
+        self.field_sq += field_kv_mm * field_kv_mm;
+        self.field_sum += field_kv_mm;
+        self.saturated += saturated as usize;
+        self.road_sum += road_m;
+        self.road_sq += road_m * road_m;
+    }
+
+    /// The summary and the cushion PSD, for samples at step `dt_s`.
+    pub fn finish(
+        self,
+        scenario: &Scenario,
+        kind: ControllerKind,
+        spec: &RoadSpec,
+        speed: f64,
+        dt_s: f64,
+    ) -> Result<(RideSummary, Psd)> {
+        let cfg = &scenario.ride;
+        let fs = 1.0 / dt_s;
+        let nf = self.cushion.len().max(1) as f64;
+        let c = evaluate(&self.cushion, fs, Weighting::Wk)?;
+        let fl = evaluate(&self.floor, fs, Weighting::Wk)?;
+        let seg = cfg.psd_segment.min(self.cushion.len().next_power_of_two() / 2).max(64);
+        let psd = welch_psd(&self.cushion, fs, seg)?;
+        let limit = FdpLimit::new(cfg.fdp_exposure_h, Boundary::Fdp)?;
+        let (mut max_ratio, mut at) = (0.0, 0.0);
+        for (&f, &g) in psd.freq_hz.iter().zip(&psd.density) {
+            if let Some(l) = limit.psd_limit(f, cfg.fdp_psd_conversion) {
+                if g / l > max_ratio {
+                    max_ratio = g / l;
+                    at = f;
+                }
+            }
+        }
+        let mean_road = self.road_sum / nf;
+        let summary = RideSummary {
+            controller: kind,
+            driver_mass_kg: scenario.seat.driver_mass_kg,
+            duration_s: cfg.duration_s,
+            seed: cfg.seed,
+            cushion: CushionMetrics {
+                rms_m_s2: c.rms_m_s2,
+                aw_m_s2: c.aw_m_s2,
+                vdv_m_s175: c.vdv_m_s175,
+                mtvv_m_s2: c.mtvv_m_s2,
+                crest_factor: c.crest_factor,
+            },
+            floor: FloorMetrics { rms_m_s2: fl.rms_m_s2, aw_m_s2: fl.aw_m_s2 },
+            seat_effective_amplitude_transmissibility: if fl.aw_m_s2 > 0.0 {
+                c.aw_m_s2 / fl.aw_m_s2
+            } else {
+                0.0
+            },
+            travel: TravelMetrics {
+                rms_m: (self.travel_sq / nf).sqrt(),
+                max_abs_m: self.travel_max,
+                limit_m: self.travel_limit_m,
+                end_stop_hits: self.hits,
+            },
+            field: FieldMetrics {
+                rms_kv_mm: (self.field_sq / nf).sqrt(),
+                mean_kv_mm: self.field_sum / nf,
+                saturated_fraction: self.saturated as f64 / nf,
+            },
+            road: RoadMetrics {
+                spec: spec.to_string(),
+                speed_m_s: speed,
+                sample_variance_m2: self.road_sq / nf - mean_road * mean_road,
+                expected_variance_m2: spec.gaussian(&scenario.road).map(|g| g.variance_m2),
+            },
+            fdp_1h: FdpPsdCheck {
+                exposure_h: cfg.fdp_exposure_h,
+                conversion: cfg.fdp_psd_conversion,
+                max_ratio,
+                freq_hz: at,
+                source: FDP_SOURCE,
+            },
+        };
+        Ok((summary, psd))
+    }
+}
+
 /// Samples the scenario's road for the scenario's truck.
 pub fn road_signal(scenario: &Scenario, profile: Option<&MeasuredProfile>) -> Result<(RoadSpec, RoadSignal)> {
     let cfg = &scenario.ride;
@@ -230,12 +367,8 @@ pub fn run_on(
     )?;
     let warm = (cfg.warmup_s / dt).round() as usize;
     let n = (cfg.duration_s / dt).round() as usize;
-    let mut cushion = Vec::with_capacity(n);
-    let mut floor = Vec::with_capacity(n);
+    let mut acc = RideAccumulator::new(n, cfg.travel_limit_m);
     let mut hist = (cfg.history_decimation > 0).then(RideHistory::default);
-    let (mut travel_sq, mut travel_max, mut hits, mut beyond) = (0.0, 0.0f64, 0usize, false);
-    let (mut field_sq, mut field_sum, mut saturated) = (0.0, 0.0, 0usize);
-    let (mut road_sum, mut road_sq) = (0.0, 0.0);
     let e = scenario.truck.e_m;
     let mut s = RideState::zeros();
     for i in 0..warm + n {
@@ -246,19 +379,8 @@ pub fn run_on(
             let travel = s[12] - (s[8] - e * s[10]);
             let acc_c = slope[15];
             let acc_f = slope[9] - e * slope[11];
-            cushion.push(acc_c);
-            floor.push(acc_f);
-            travel_sq += travel * travel;
-            travel_max = travel_max.max(travel.abs());
-            let out = travel.abs() > cfg.travel_limit_m;
-            hits += (out && !beyond) as usize;
-            beyond = out;
-            field_sq += a.field_kv_mm * a.field_kv_mm;
-            field_sum += a.field_kv_mm;
-            saturated += a.saturated as usize;
             let qr = road.at(t).front_m;
-            road_sum += qr;
-            road_sq += qr * qr;
+            acc.push(acc_c, acc_f, travel, a.field_kv_mm, a.saturated, qr);
             if let Some(h) = hist.as_mut() {
                 if (i - warm).is_multiple_of(cfg.history_decimation) {
                     h.time_s.push(t - cfg.warmup_s);
@@ -277,66 +399,7 @@ pub fn run_on(
     if s.iter().any(|v| !v.is_finite()) {
         return Err(Error::Numerical("the ride diverged (non-finite state)".into()));
     }
-    let fs = 1.0 / dt;
-    let nf = n.max(1) as f64;
-    let c = evaluate(&cushion, fs, Weighting::Wk)?;
-    let fl = evaluate(&floor, fs, Weighting::Wk)?;
-    let seg = cfg.psd_segment.min(cushion.len().next_power_of_two() / 2).max(64);
-    let psd = welch_psd(&cushion, fs, seg)?;
-    let limit = FdpLimit::new(cfg.fdp_exposure_h, Boundary::Fdp)?;
-    let (mut max_ratio, mut at) = (0.0, 0.0);
-    for (&f, &g) in psd.freq_hz.iter().zip(&psd.density) {
-        if let Some(l) = limit.psd_limit(f, cfg.fdp_psd_conversion) {
-            if g / l > max_ratio {
-                max_ratio = g / l;
-                at = f;
-            }
-        }
-    }
-    let mean_road = road_sum / nf;
-    let summary = RideSummary {
-        controller: kind,
-        driver_mass_kg: scenario.seat.driver_mass_kg,
-        duration_s: cfg.duration_s,
-        seed: cfg.seed,
-        cushion: CushionMetrics {
-            rms_m_s2: c.rms_m_s2,
-            aw_m_s2: c.aw_m_s2,
-            vdv_m_s175: c.vdv_m_s175,
-            mtvv_m_s2: c.mtvv_m_s2,
-            crest_factor: c.crest_factor,
-        },
-        floor: FloorMetrics { rms_m_s2: fl.rms_m_s2, aw_m_s2: fl.aw_m_s2 },
-        seat_effective_amplitude_transmissibility: if fl.aw_m_s2 > 0.0 {
-            c.aw_m_s2 / fl.aw_m_s2
-        } else {
-            0.0
-        },
-        travel: TravelMetrics {
-            rms_m: (travel_sq / nf).sqrt(),
-            max_abs_m: travel_max,
-            limit_m: cfg.travel_limit_m,
-            end_stop_hits: hits,
-        },
-        field: FieldMetrics {
-            rms_kv_mm: (field_sq / nf).sqrt(),
-            mean_kv_mm: field_sum / nf,
-            saturated_fraction: saturated as f64 / nf,
-        },
-        road: RoadMetrics {
-            spec: spec.to_string(),
-            speed_m_s: speed,
-            sample_variance_m2: road_sq / nf - mean_road * mean_road,
-            expected_variance_m2: spec.gaussian(&scenario.road).map(|g| g.variance_m2),
-        },
-        fdp_1h: FdpPsdCheck {
-            exposure_h: cfg.fdp_exposure_h,
-            conversion: cfg.fdp_psd_conversion,
-            max_ratio,
-            freq_hz: at,
-            source: FDP_SOURCE,
-        },
-    };
+    let (summary, psd) = acc.finish(scenario, kind, spec, speed, dt)?;
     Ok(RideResult { summary, cushion_psd: psd, history: hist })
 }
 

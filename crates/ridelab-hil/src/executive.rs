@@ -1,0 +1,123 @@
+//! A fixed-period real-time executive: absolute deadlines (no drift), sleep until shortly before
+//! each deadline, then spin; timing statistics per tick.
+
+use serde::Serialize;
+use std::time::{Duration, Instant};
+
+/// How long before a deadline to stop sleeping and spin (the kernel's timer slack oversleeps
+/// a plain sleep by tens of microseconds).
+pub const SPIN: Duration = Duration::from_micros(200);
+
+/// The executive.
+#[derive(Debug)]
+pub struct Executive {
+    period: Duration,
+    as_fast_as_possible: bool,
+    start: Instant,
+    tick: u64,
+}
+
+/// Timing of one tick, µs.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct TickTiming {
+    /// Wake-up time after the deadline (≥ 0), µs.
+    pub jitter_us: f64,
+    /// Microseconds since the start.
+    pub elapsed_us: u64,
+}
+
+impl Executive {
+    pub fn new(period: Duration, as_fast_as_possible: bool) -> Self {
+        Self { period, as_fast_as_possible, start: Instant::now(), tick: 0 }
+    }
+
+    /// The deadline of tick `k`.
+    pub fn deadline(&self, k: u64) -> Instant {
+        self.start + self.period.mul_f64(k as f64)
+    }
+
+    /// Waits for the next tick's deadline (at once when as fast as possible).
+    pub fn wait(&mut self) -> TickTiming {
+        let deadline = self.deadline(self.tick);
+        self.tick += 1;
+        if !self.as_fast_as_possible {
+            let now = Instant::now();
+            if deadline > now + SPIN {
+                std::thread::sleep(deadline - now - SPIN);
+            }
+            while Instant::now() < deadline {
+                std::hint::spin_loop();
+            }
+        }
+        let woke = Instant::now();
+        TickTiming {
+            jitter_us: if self.as_fast_as_possible {
+                0.0
+            } else {
+                woke.saturating_duration_since(deadline).as_secs_f64() * 1e6
+            },
+            elapsed_us: woke.duration_since(self.start).as_micros() as u64,
+        }
+    }
+
+    /// Whether the work of the tick just started overran into the next deadline.
+    pub fn missed(&self) -> bool {
+        !self.as_fast_as_possible && Instant::now() > self.deadline(self.tick)
+    }
+
+    /// Time left before the next deadline.
+    pub fn remaining(&self) -> Duration {
+        self.deadline(self.tick).saturating_duration_since(Instant::now())
+    }
+}
+
+/// Period jitter percentiles, µs.
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct Percentiles {
+    pub p50: f64,
+    pub p99: f64,
+    pub max: f64,
+}
+
+impl Percentiles {
+    /// From a set of values (sorted here).
+    pub fn of(values: &mut [f64]) -> Self {
+        if values.is_empty() {
+            return Self::default();
+        }
+        values.sort_by(f64::total_cmp);
+        let at = |q: f64| values[((values.len() - 1) as f64 * q).round() as usize];
+        Self { p50: at(0.5), p99: at(0.99), max: values[values.len() - 1] }
+    }
+}
+
+/// Pins the calling thread to CPU `core`, if the platform allows; returns whether it did.
+pub fn pin_to_core(core: usize) -> bool {
+    core_affinity::get_core_ids()
+        .and_then(|ids| ids.into_iter().find(|c| c.id == core))
+        .map(core_affinity::set_for_current)
+        .unwrap_or(false)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn percentiles() {
+        let mut v: Vec<f64> = (1..=100).map(f64::from).collect();
+        let p = Percentiles::of(&mut v);
+        assert_eq!((p.p50, p.p99, p.max), (51.0, 99.0, 100.0));
+    }
+
+    #[test]
+    fn deadlines_do_not_drift() {
+        let mut e = Executive::new(Duration::from_millis(2), false);
+        for _ in 0..20 {
+            e.wait();
+        }
+        // 20 ticks: the 20th deadline is 38 ms after the start, whatever each wake-up cost.
+        let since = e.start.elapsed();
+        assert!(since >= Duration::from_millis(38) && since < Duration::from_millis(60), "{since:?}");
+    }
+}
