@@ -55,12 +55,18 @@ impl OutputArgs {
         if let Some(dir) = self.dir()? {
             write_file(&dir.join("summary.json"), json.as_bytes())?;
         }
-        if self.json {
-            println!("{}", serde_json::to_string(summary)?);
-        } else {
-            print!("{}", table());
-        }
-        Ok(())
+        let text = if self.json { serde_json::to_string(summary)? + "\n" } else { table() };
+        print_stdout(&text)
+    }
+}
+
+/// Writes to stdout; a closed pipe (`ridelab … | head`) is not an error.
+pub fn print_stdout(text: &str) -> Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => Ok(r?),
     }
 }
 

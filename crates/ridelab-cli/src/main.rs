@@ -7,6 +7,7 @@ mod compare_cmd;
 mod config_cmd;
 mod damper_cmd;
 mod durability_cmd;
+mod hil_cmd;
 mod identify_cmd;
 mod modes_cmd;
 mod plot;
@@ -57,6 +58,10 @@ enum Command {
     Ride(ride_cmd::Args),
     /// Model parameters from measured data: fluid, spring, cushion or damper (Sections 2.1, 4.1).
     Identify(identify_cmd::Args),
+    /// Hardware-in-the-loop: the truck in real time against a seat rig, simulated or over UDP.
+    Hil(hil_cmd::HilArgs),
+    /// A rig emulator serving the rig protocol over UDP (docs/rig-protocol.md).
+    Rig(hil_cmd::RigArgs),
     /// ISO 2631-1 evaluation of an acceleration CSV: a_w, MTVV, VDV, comfort, A(8), FDP boundary.
     Comfort(comfort_cmd::ComfortArgs),
     /// An ISO 2631-1 frequency weighting at the one-third-octave frequencies, with a plot.
@@ -66,6 +71,8 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Hil(a) => return finish(hil_cmd::run_hil(a)),
+        Command::Rig(a) => hil_cmd::run_rig(a),
         Command::Reproduce(a) => reproduce_cmd::run(a),
         Command::Compare(a) => compare_cmd::run(a),
         Command::Config(a) => config_cmd::run(a),
@@ -80,8 +87,12 @@ fn main() -> ExitCode {
         Command::Comfort(a) => comfort_cmd::run_comfort(a),
         Command::Weighting(a) => comfort_cmd::run_weighting(a),
     };
+    finish(result.map(|()| ExitCode::SUCCESS))
+}
+
+fn finish(result: anyhow::Result<ExitCode>) -> ExitCode {
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE

@@ -447,3 +447,102 @@ fn compare_is_deterministic_and_thread_count_independent() {
     let out = ridelab(&["compare", "--controllers", "smc,pid"]);
     assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("\"pid\""));
 }
+
+/// A free UDP port on loopback.
+fn free_port() -> u16 {
+    std::net::UdpSocket::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+}
+
+fn spawn_rig(port: u16) -> std::process::Child {
+    let child = Command::new(env!("CARGO_BIN_EXE_ridelab"))
+        .args(["rig", "--listen", &format!("127.0.0.1:{port}"), "--ideal"])
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    child
+}
+
+#[test]
+fn hil_loopback_against_the_emulator_process() {
+    let port = free_port();
+    let mut rig = spawn_rig(port);
+    let dir = temp_dir("hil");
+    let out = ridelab(&[
+        "hil",
+        "--rig",
+        &format!("udp://127.0.0.1:{port}"),
+        "--road",
+        "paved",
+        "--duration",
+        "2",
+        "--as-fast-as-possible",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let _ = rig.kill();
+    let _ = rig.wait();
+    let v = json(&out);
+    for k in ["p50", "p99", "max"] {
+        assert!(v["timing"]["period_jitter_us"][k].is_f64(), "{k}");
+    }
+    assert!(v["timing"]["deadline_misses"].is_u64());
+    assert_eq!(v["ticks"].as_u64().unwrap(), 7000);
+    for k in ["lost", "malformed", "late"] {
+        assert_eq!(v["faults"][k].as_u64(), Some(0), "{k}");
+    }
+    assert_eq!(v["failsafe"], false);
+    assert!(v["cushion"]["aw_m_s2"].as_f64().unwrap() > 0.1);
+    let log = std::fs::read_to_string(dir.join("hil_log.csv")).unwrap();
+    assert!(log.starts_with("tick,time_s,jitter_us,"));
+    assert_eq!(log.lines().count(), 7001);
+}
+
+#[test]
+fn hil_watchdog_fires_when_the_emulator_is_killed() {
+    let port = free_port();
+    let mut rig = spawn_rig(port);
+    let dir = temp_dir("watchdog");
+    let child = Command::new(env!("CARGO_BIN_EXE_ridelab"))
+        .args([
+            "hil",
+            "--rig",
+            &format!("udp://127.0.0.1:{port}"),
+            "--duration",
+            "20",
+            "--json",
+            "--out",
+            dir.to_str().unwrap(),
+        ])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    rig.kill().unwrap();
+    let _ = rig.wait();
+    let out = child.wait_with_output().unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("watchdog"), "{err}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["failsafe"], true);
+    assert!(v["faults"]["lost"].as_u64().unwrap() >= 50);
+    let log = std::fs::read_to_string(dir.join("hil_log.csv")).unwrap();
+    let last = log.lines().last().unwrap();
+    assert!(last.ends_with(",1"), "the log ends with the fail-safe ramp: {last}");
+    assert!(log.lines().count() > 1000);
+}
+
+#[test]
+fn hil_rejects_a_bad_rig_and_two_way_coupling() {
+    let out = ridelab(&["hil", "--rig", "tcp://x", "--duration", "1"]);
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("--rig must be"));
+    let dir = temp_dir("twoway");
+    let cfg = dir.join("t.toml");
+    std::fs::write(&cfg, "[truck]\ncoupling = \"two-way\"\n").unwrap();
+    let out =
+        ridelab(&["hil", "--config", cfg.to_str().unwrap(), "--duration", "1", "--as-fast-as-possible"]);
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("two-way"));
+}

@@ -286,3 +286,31 @@ mod tests {
         assert_eq!(Message::decode(&buf[..n]), Err(ProtocolError::NonFinite("field_kv_mm")));
     }
 }
+
+#[cfg(test)]
+mod doc_example {
+    use super::*;
+
+    /// The example of docs/rig-protocol.md.
+    #[test]
+    fn the_documented_command_bytes() {
+        let m = Message {
+            seq: 7,
+            timestamp_us: 7000,
+            payload: Payload::Command(Command {
+                platform_m: 0.01,
+                platform_velocity_m_s: 0.1,
+                field_kv_mm: 2.5,
+            }),
+        };
+        let mut buf = [0u8; MAX_LEN];
+        let n = m.encode(&mut buf);
+        let expect: [u8; 44] = [
+            0x52, 0x4c, 0x01, 0x01, 0x07, 0, 0, 0, 0x58, 0x1b, 0, 0, 0, 0, 0, 0, 0x18, 0, 0, 0, 0x7b, 0x14,
+            0xae, 0x47, 0xe1, 0x7a, 0x84, 0x3f, 0x9a, 0x99, 0x99, 0x99, 0x99, 0x99, 0xb9, 0x3f, 0, 0, 0, 0,
+            0, 0, 0x04, 0x40,
+        ];
+        assert_eq!(n, 48);
+        assert_eq!(&buf[..44], &expect);
+    }
+}

@@ -1,0 +1,319 @@
+//! `ridelab hil` and `ridelab rig`: the hardware-in-the-loop run and the rig emulator.
+
+use crate::common::{ControlArgs, OutputArgs, ScenarioArgs};
+use anyhow::{anyhow, bail, Context, Result};
+use ridelab_hil::hil::{self, HilOptions, HilReport, StateSource, TickLog};
+use ridelab_hil::rig::{Rig, SimRig, SimRigConfig};
+use ridelab_hil::udp::{serve, Injection, UdpRig};
+use std::fmt::Write as _;
+use std::io::Write;
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+
+/// Ctrl-C sets the flag once for the process.
+fn interrupt_flag() -> Arc<AtomicBool> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let f = flag.clone();
+    let _ = ctrlc::set_handler(move || f.store(true, Ordering::Relaxed));
+    flag
+}
+
+fn parse_state(s: &str) -> std::result::Result<StateSource, String> {
+    match s {
+        "estimate" => Ok(StateSource::Estimate),
+        "truth" => Ok(StateSource::Truth),
+        _ => Err(format!("state must be estimate or truth, got \"{s}\"")),
+    }
+}
+
+/// Run the truck model in real time against a seat rig, simulated or real.
+#[derive(clap::Args, Debug)]
+#[command(
+    after_help = "Rigs: `sim` (in-process: platform servo, LVDT and accelerometer with noise), `sim-ideal` \
+(no lag, no noise), `udp://HOST:PORT` (a rig speaking docs/rig-protocol.md, e.g. `ridelab rig --listen`).\n\
+Each tick: the rig's sample → state estimate → controller → field and floor command → truck one period ahead. \
+With no valid sample for --watchdog periods, or on Ctrl-C, the loop goes fail-safe (field 0, platform held then \
+ramped to rest), keeps its log and exits non-zero.\n\nExamples:\n  ridelab hil --rig sim --road paved --duration 30 --out results/hil\n  \
+ridelab rig --listen 127.0.0.1:9000 &\n  ridelab hil --rig udp://127.0.0.1:9000 --controller smc --duration 60 --json"
+)]
+pub struct HilArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    #[command(flatten)]
+    control: ControlArgs,
+    /// sim, sim-ideal or udp://HOST:PORT.
+    #[arg(long, default_value = "sim")]
+    rig: String,
+    /// The road (as `ride --road`).
+    #[arg(long, value_name = "ROAD")]
+    road: Option<String>,
+    /// Vehicle speed, m/s (default: the preset's).
+    #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
+    speed: Option<f64>,
+    /// Evaluated time after the run-in (ride.warmup_s), s.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    duration: Option<f64>,
+    /// Road seed.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Loop rate, Hz.
+    #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
+    rate: f64,
+    /// Run the same loop without waiting for the deadlines (offline checks).
+    #[arg(long)]
+    as_fast_as_possible: bool,
+    /// What the controller gets as X: estimate (Kalman filter, default) or truth (simulated rigs).
+    #[arg(long, value_parser = parse_state, default_value = "estimate")]
+    state: StateSource,
+    /// Periods without a valid sample before the fail-safe stop.
+    #[arg(long, default_value_t = 50)]
+    watchdog: u32,
+    /// Pin the loop to this CPU.
+    #[arg(long, value_name = "CPU")]
+    pin_cpu: Option<usize>,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
+    let mut scenario = args.scenario.load()?;
+    crate::ride_cmd::apply_road(&mut scenario, args.road.as_deref(), args.speed, args.duration, args.seed);
+    let kind = args.control.apply(&mut scenario)?;
+    scenario.validate()?;
+    if !(args.rate.is_finite() && args.rate > 0.0) {
+        bail!("--rate must be > 0, got {}", args.rate);
+    }
+    let period = 1.0 / args.rate;
+    let mut rig: Box<dyn Rig> = match args.rig.as_str() {
+        "sim" => Box::new(SimRig::new(
+            SimRigConfig::default(),
+            scenario.seat_actual(),
+            scenario.damper_model(),
+            period,
+        )),
+        "sim-ideal" => Box::new(SimRig::new(
+            SimRigConfig::ideal(),
+            scenario.seat_actual(),
+            scenario.damper_model(),
+            period,
+        )),
+        s => match s.strip_prefix("udp://") {
+            Some(addr) => Box::new(UdpRig::connect(addr)?),
+            None => bail!("--rig must be sim, sim-ideal or udp://HOST:PORT, got \"{s}\""),
+        },
+    };
+    let opts = HilOptions {
+        rate_hz: args.rate,
+        as_fast_as_possible: args.as_fast_as_possible,
+        watchdog_periods: args.watchdog.max(1),
+        state: args.state,
+        pin_cpu: args.pin_cpu,
+        ..Default::default()
+    };
+    let dir = args.output.dir()?;
+    let mut log = match dir {
+        Some(d) => Some(LogFile::create(&d.join("hil_log.csv"))?),
+        None => None,
+    };
+    let interrupt = interrupt_flag();
+    let (report, failure) = hil::run(&scenario, kind, rig.as_mut(), &opts, &interrupt, &mut |t| {
+        if let Some(l) = log.as_mut() {
+            l.row(t);
+        }
+    })?;
+    if let Some(l) = log {
+        l.finish()?;
+    }
+    let summary = serde_json::to_value(&report)?;
+    let mut summary = summary;
+    if let Some(r) = &report.ride {
+        summary["cushion"] = serde_json::to_value(r.cushion)?;
+    }
+    args.output.finish(&summary, || table(&report))?;
+    match failure {
+        None => Ok(ExitCode::SUCCESS),
+        Some(ridelab_hil::HilError::Interrupted) => {
+            eprintln!("interrupted: fail-safe stop done, log kept");
+            Ok(ExitCode::from(130))
+        }
+        Some(e) => Err(anyhow!("{e}; the log up to the fault is kept")),
+    }
+}
+
+/// The per-tick CSV, streamed to `NAME.partial` and renamed when the run ends (also after a fault:
+/// the log up to it is complete).
+struct LogFile {
+    path: std::path::PathBuf,
+    tmp: std::path::PathBuf,
+    w: std::io::BufWriter<std::fs::File>,
+    error: Option<std::io::Error>,
+}
+
+impl LogFile {
+    fn create(path: &std::path::Path) -> Result<Self> {
+        let tmp = path.with_extension("csv.partial");
+        let f = std::fs::File::create(&tmp).with_context(|| format!("cannot write {}", tmp.display()))?;
+        let mut w = std::io::BufWriter::new(f);
+        writeln!(
+            w,
+            "tick,time_s,jitter_us,compute_us,platform_cmd_m,field_kv_mm,lvdt_m,accel_m_s2,platform_m,\
+             est_q1_m,est_q2_m,est_q1dot_m_s,est_q2dot_m_s,true_q1_m,true_q2_m,true_q1dot_m_s,true_q2dot_m_s,failsafe"
+        )?;
+        Ok(Self { path: path.to_path_buf(), tmp, w, error: None })
+    }
+
+    fn row(&mut self, t: &TickLog) {
+        if self.error.is_some() {
+            return;
+        }
+        let (e, x) = (&t.estimate, &t.truth);
+        if let Err(err) = writeln!(
+            self.w,
+            "{},{},{:.1},{:.1},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            t.tick,
+            t.time_s,
+            t.jitter_us,
+            t.compute_us,
+            t.platform_cmd_m,
+            t.field_kv_mm,
+            t.lvdt_m,
+            t.accel_m_s2,
+            t.platform_m,
+            e[0],
+            e[1],
+            e[2],
+            e[3],
+            x[0],
+            x[1],
+            x[2],
+            x[3],
+            t.failsafe as u8
+        ) {
+            self.error = Some(err);
+        }
+    }
+
+    fn finish(mut self) -> Result<()> {
+        if let Some(e) = self.error.take() {
+            return Err(anyhow!("cannot write {}: {e}", self.tmp.display()));
+        }
+        self.w.flush()?;
+        std::fs::rename(&self.tmp, &self.path)
+            .with_context(|| format!("cannot write {}", self.path.display()))?;
+        Ok(())
+    }
+}
+
+fn table(r: &HilReport) -> String {
+    let mut o = String::new();
+    let t = &r.timing;
+    let _ = writeln!(
+        o,
+        "HIL: {} ticks at {} Hz ({}), controller {}, state {:?}",
+        r.ticks,
+        t.rate_hz,
+        if t.real_time { "real time" } else { "as fast as possible" },
+        r.controller,
+        r.state_source
+    );
+    let _ = writeln!(
+        o,
+        "period jitter µs: p50 {:.1}, p99 {:.1}, max {:.1}; compute µs: p50 {:.1}, p99 {:.1}; deadline misses {}",
+        t.period_jitter_us.p50, t.period_jitter_us.p99, t.period_jitter_us.max, t.compute_us.p50, t.compute_us.p99, t.deadline_misses
+    );
+    let f = &r.faults;
+    let _ = writeln!(
+        o,
+        "faults: lost {}, late {}, duplicated {}, out of order {}, malformed {}",
+        f.lost, f.late, f.duplicated, f.out_of_order, f.malformed
+    );
+    if let Some(e) = r.estimation_error_rms {
+        let _ = writeln!(
+            o,
+            "estimation error r.m.s.: q1 {:.2e} m, q2 {:.2e} m, q̇1 {:.2e} m/s, q̇2 {:.2e} m/s",
+            e[0], e[1], e[2], e[3]
+        );
+    }
+    if let Some(s) = &r.ride {
+        let _ = writeln!(
+            o,
+            "cushion a_w {:.4} m/s², r.m.s. {:.4} m/s², VDV {:.4} m/s^1.75; travel r.m.s. {:.5} m",
+            s.cushion.aw_m_s2, s.cushion.rms_m_s2, s.cushion.vdv_m_s175, s.travel.rms_m
+        );
+    }
+    if r.failsafe {
+        let _ = writeln!(o, "FAIL-SAFE: {}", r.failsafe_reason.clone().unwrap_or_default());
+    }
+    o
+}
+
+/// Serve the rig protocol with a simulated rig: a stand-in for a real rig's firmware.
+#[derive(clap::Args, Debug)]
+#[command(
+    after_help = "Answers every command with one sample after stepping the simulated seat one period. \
+Stops on a Stop message or Ctrl-C.\n\nExample:\n  ridelab rig --listen 127.0.0.1:9000 --drop 0.01 --delay-ms 2"
+)]
+pub struct RigArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Address to listen on, HOST:PORT.
+    #[arg(long, value_name = "ADDR")]
+    listen: String,
+    /// The loop rate the commands come at, Hz (one period of physics per command).
+    #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
+    rate: f64,
+    /// No servo lag, no sensor noise.
+    #[arg(long)]
+    ideal: bool,
+    /// Probability of dropping an answer.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    drop: f64,
+    /// Delay of every answer, ms.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    delay_ms: f64,
+    /// Probability of answering twice.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    duplicate: f64,
+    /// Probability of corrupting an answer.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    corrupt: f64,
+    /// Seed of the injected faults.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
+pub fn run_rig(args: RigArgs) -> Result<()> {
+    let scenario = args.scenario.load()?;
+    for (k, p) in [("--drop", args.drop), ("--duplicate", args.duplicate), ("--corrupt", args.corrupt)] {
+        if !(0.0..=1.0).contains(&p) {
+            bail!("{k} must be a probability in [0, 1], got {p}");
+        }
+    }
+    if !(args.delay_ms.is_finite() && args.delay_ms >= 0.0) {
+        bail!("--delay-ms must be >= 0, got {}", args.delay_ms);
+    }
+    if !(args.rate.is_finite() && args.rate > 0.0) {
+        bail!("--rate must be > 0, got {}", args.rate);
+    }
+    let cfg = if args.ideal { SimRigConfig::ideal() } else { SimRigConfig::default() };
+    let rig = SimRig::new(cfg, scenario.seat_actual(), scenario.damper_model(), 1.0 / args.rate);
+    let socket = std::net::UdpSocket::bind(&args.listen)
+        .with_context(|| format!("cannot listen on {}", args.listen))?;
+    eprintln!("ridelab rig: listening on {}", socket.local_addr()?);
+    let stop = interrupt_flag();
+    let inject = Injection {
+        drop: args.drop,
+        delay: Duration::from_secs_f64(args.delay_ms / 1000.0),
+        duplicate: args.duplicate,
+        corrupt: args.corrupt,
+        seed: args.seed,
+    };
+    let stats = serve(&socket, rig, inject, &stop)?;
+    eprintln!(
+        "ridelab rig: {} commands, {} malformed, {} answers dropped",
+        stats.commands, stats.malformed, stats.dropped
+    );
+    Ok(())
+}
