@@ -157,3 +157,40 @@ pub fn write_columns(path: &Path, columns: &[(&str, &[f64])]) -> Result<()> {
 pub fn points(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
     x.iter().copied().zip(y.iter().copied()).collect()
 }
+
+/// `--road`, `--speed`, `--duration`, `--seed`: the ride of a run.
+#[derive(clap::Args, Debug, Clone)]
+pub struct RoadArgs {
+    /// The road (overrides ride.road): asphalt, paved, iso8608:A..H, sine:A:L, step:H, bump:H:L,
+    /// haversine:H:L, pothole:D:L or file:PATH.
+    #[arg(long, value_name = "ROAD")]
+    pub road: Option<String>,
+    /// Vehicle speed, m/s (default: the preset's speed, asphalt 20, paved 7).
+    #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
+    pub speed: Option<f64>,
+    /// Evaluated ride time after the run-in, s (overrides ride.duration_s; default 60).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub duration: Option<f64>,
+    /// Seed of random roads (overrides ride.seed).
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
+}
+
+impl RoadArgs {
+    /// Applies the flags to the scenario (a new road takes its preset's speed unless --speed).
+    pub fn apply(&self, scenario: &mut Scenario) {
+        if let Some(r) = &self.road {
+            scenario.ride.road = r.clone();
+            scenario.ride.speed_m_s = 0.0;
+        }
+        if let Some(v) = self.speed {
+            scenario.ride.speed_m_s = v;
+        }
+        if let Some(d) = self.duration {
+            scenario.ride.duration_s = d;
+        }
+        if let Some(s) = self.seed {
+            scenario.ride.seed = s;
+        }
+    }
+}

@@ -1,6 +1,6 @@
 //! `ridelab hil` and `ridelab rig`: the hardware-in-the-loop run and the rig emulator.
 
-use crate::common::{ControlArgs, OutputArgs, ScenarioArgs};
+use crate::common::{ControlArgs, OutputArgs, RoadArgs, ScenarioArgs};
 use anyhow::{anyhow, bail, Context, Result};
 use ridelab_hil::hil::{self, HilOptions, HilReport, StateSource, TickLog};
 use ridelab_hil::rig::{Rig, SimRig, SimRigConfig};
@@ -46,18 +46,8 @@ pub struct HilArgs {
     /// sim, sim-ideal or udp://HOST:PORT.
     #[arg(long, default_value = "sim")]
     rig: String,
-    /// The road (as `ride --road`).
-    #[arg(long, value_name = "ROAD")]
-    road: Option<String>,
-    /// Vehicle speed, m/s (default: the preset's).
-    #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
-    speed: Option<f64>,
-    /// Evaluated time after the run-in (ride.warmup_s), s.
-    #[arg(long, value_name = "S", allow_hyphen_values = true)]
-    duration: Option<f64>,
-    /// Road seed.
-    #[arg(long)]
-    seed: Option<u64>,
+    #[command(flatten)]
+    ride: RoadArgs,
     /// Loop rate, Hz.
     #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
     rate: f64,
@@ -79,7 +69,7 @@ pub struct HilArgs {
 
 pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
     let mut scenario = args.scenario.load()?;
-    crate::ride_cmd::apply_road(&mut scenario, args.road.as_deref(), args.speed, args.duration, args.seed);
+    args.ride.apply(&mut scenario);
     let kind = args.control.apply(&mut scenario)?;
     scenario.validate()?;
     if !(args.rate.is_finite() && args.rate > 0.0) {

@@ -54,6 +54,27 @@ fn tick(v: f64) -> String {
     }
 }
 
+/// Draws a figure twice, as `DIR/NAME.svg` and `DIR/NAME.png`.
+fn save_both(
+    dir: &Path,
+    name: &str,
+    svg_draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<()>,
+    png_draw: impl FnOnce(&DrawingArea<BitMapBackend, Shift>) -> Result<()>,
+) -> Result<()> {
+    register_font();
+    let svg = dir.join(format!("{name}.svg"));
+    let png = dir.join(format!("{name}.png"));
+    {
+        let root = SVGBackend::new(&svg, (900, 560)).into_drawing_area();
+        svg_draw(&root).with_context(|| format!("cannot draw {}", svg.display()))?;
+        root.present().map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
+    }
+    let root = BitMapBackend::new(&png, (900, 560)).into_drawing_area();
+    png_draw(&root).with_context(|| format!("cannot draw {}", png.display()))?;
+    root.present().map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
+    Ok(())
+}
+
 const COLORS: [RGBColor; 7] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
@@ -99,20 +120,7 @@ impl Figure {
 
     /// Writes `DIR/NAME.svg` and `DIR/NAME.png`.
     pub fn save(&self, dir: &Path, name: &str) -> Result<()> {
-        register_font();
-        let svg = dir.join(format!("{name}.svg"));
-        let png = dir.join(format!("{name}.png"));
-        {
-            let root = SVGBackend::new(&svg, (900, 560)).into_drawing_area();
-            self.draw(&root).with_context(|| format!("cannot draw {}", svg.display()))?;
-            root.present().map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
-        }
-        {
-            let root = BitMapBackend::new(&png, (900, 560)).into_drawing_area();
-            self.draw(&root).with_context(|| format!("cannot draw {}", png.display()))?;
-            root.present().map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
-        }
-        Ok(())
+        save_both(dir, name, |root| self.draw(root), |root| self.draw(root))
     }
 
     fn transform(&self, (x, y): (f64, f64)) -> Option<(f64, f64)> {
@@ -207,20 +215,7 @@ pub struct BarChart {
 impl BarChart {
     /// Writes `DIR/NAME.svg` and `DIR/NAME.png`.
     pub fn save(&self, dir: &Path, name: &str) -> Result<()> {
-        register_font();
-        let svg = dir.join(format!("{name}.svg"));
-        let png = dir.join(format!("{name}.png"));
-        {
-            let root = SVGBackend::new(&svg, (900, 560)).into_drawing_area();
-            self.draw(&root)?;
-            root.present().map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
-        }
-        {
-            let root = BitMapBackend::new(&png, (900, 560)).into_drawing_area();
-            self.draw(&root)?;
-            root.present().map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
-        }
-        Ok(())
+        save_both(dir, name, |root| self.draw(root), |root| self.draw(root))
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>

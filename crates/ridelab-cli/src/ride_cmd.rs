@@ -1,6 +1,6 @@
 //! `ridelab ride`: the truck ride on a road, judged against ISO 2631 (Fig. 11).
 
-use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs};
+use crate::common::{write_columns, ControlArgs, OutputArgs, RoadArgs, ScenarioArgs};
 use crate::plot::{Figure, Series};
 use crate::table_input::Table;
 use anyhow::{bail, Result};
@@ -29,18 +29,8 @@ pub struct Args {
     scenario: ScenarioArgs,
     #[command(flatten)]
     control: ControlArgs,
-    /// The road (overrides ride.road).
-    #[arg(long, value_name = "ROAD")]
-    road: Option<String>,
-    /// Vehicle speed, m/s (default: the preset's speed, asphalt 20, paved 7).
-    #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
-    speed: Option<f64>,
-    /// Evaluated ride time, s (overrides ride.duration_s; default 60).
-    #[arg(long, value_name = "S", allow_hyphen_values = true)]
-    duration: Option<f64>,
-    /// Seed of random roads (overrides ride.seed).
-    #[arg(long, value_name = "N")]
-    seed: Option<u64>,
+    #[command(flatten)]
+    ride: RoadArgs,
     /// A second controller on the same road, for the comparison plot and block.
     #[arg(long, value_name = "NAME", value_parser = |s: &str| s.parse::<ControllerKind>().map_err(|e| e.to_string()))]
     compare: Option<ControllerKind>,
@@ -67,32 +57,9 @@ pub fn load_profile(spec: &RoadSpec) -> Result<Option<MeasuredProfile>> {
     Ok(Some(MeasuredProfile { distance_m: d, elevation_m: z }))
 }
 
-/// Applies the road flags to the scenario.
-pub fn apply_road(
-    scenario: &mut Scenario,
-    road: Option<&str>,
-    speed: Option<f64>,
-    duration: Option<f64>,
-    seed: Option<u64>,
-) {
-    if let Some(r) = road {
-        scenario.ride.road = r.to_string();
-        scenario.ride.speed_m_s = 0.0;
-    }
-    if let Some(v) = speed {
-        scenario.ride.speed_m_s = v;
-    }
-    if let Some(d) = duration {
-        scenario.ride.duration_s = d;
-    }
-    if let Some(s) = seed {
-        scenario.ride.seed = s;
-    }
-}
-
 pub fn run(args: Args) -> Result<()> {
     let mut scenario = args.scenario.load()?;
-    apply_road(&mut scenario, args.road.as_deref(), args.speed, args.duration, args.seed);
+    args.ride.apply(&mut scenario);
     if args.output.out.is_some() {
         scenario.ride.history_decimation = args.history.unwrap_or(10);
     }
