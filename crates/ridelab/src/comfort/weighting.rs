@@ -13,7 +13,7 @@ use serde::Serialize;
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
 /// The weightings by name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 pub enum Weighting {
     /// Vertical z on the seat surface (health, comfort).
     Wk,
@@ -125,12 +125,24 @@ impl Weighting {
 
     /// The analog response W(j2πf).
     pub fn response(self, freq_hz: f64) -> Complex<f64> {
-        let s = Complex::new(0.0, 2.0 * PI * freq_hz);
-        self.sections().iter().fold(Complex::new(1.0, 0.0), |acc, (n, d)| {
-            let num = Complex::new(n[0], 0.0) + s * n[1] + s * s * n[2];
-            let den = Complex::new(d[0], 0.0) + s * d[1] + s * s * d[2];
-            acc * num / den
-        })
+        self.response_fn()(freq_hz)
+    }
+
+    /// W(j2πf) as a function with the sections computed once (for evaluating many frequencies).
+    pub fn response_fn(self) -> impl Fn(f64) -> Complex<f64> {
+        let sections = self.sections();
+        move |freq_hz: f64| {
+            let w = 2.0 * PI * freq_hz;
+            let (num, den) =
+                sections.iter().fold((Complex::new(1.0, 0.0), Complex::new(1.0, 0.0)), |(an, ad), (n, d)| {
+                    // p(jω) = p0 − p2·ω² + j·p1·ω
+                    (
+                        an * Complex::new(n[0] - n[2] * w * w, n[1] * w),
+                        ad * Complex::new(d[0] - d[2] * w * w, d[1] * w),
+                    )
+                });
+            num / den
+        }
     }
 
     /// |W(f)|, the weighting factor at `freq_hz`.
@@ -174,17 +186,30 @@ impl WeightingFilter {
         let f = Self { weighting, fs_hz, sections };
         let (dev, at) = f.max_deviation();
         if dev > MAX_FILTER_DEVIATION {
-            let mut need = fs_hz;
-            while need < 1e6
-                && Self::design(weighting, need)
-                    .map(|s| {
-                        Self { weighting, fs_hz: need, sections: s }.max_deviation().0 > MAX_FILTER_DEVIATION
-                    })
-                    .unwrap_or(true)
-            {
-                need *= 1.25;
-            }
-            return Err(Error::invalid(
+            return Err(Self::too_slow(weighting, fs_hz, dev, at));
+        }
+        Ok(f)
+    }
+
+    /// The filter if it matches |W(f)| within 1 % at this rate, without the search for the rate
+    /// that would (which only the error message needs).
+    pub fn try_new(weighting: Weighting, fs_hz: f64) -> Option<Self> {
+        let f = Self { weighting, fs_hz, sections: Self::design(weighting, fs_hz).ok()? };
+        (f.max_deviation().0 <= MAX_FILTER_DEVIATION).then_some(f)
+    }
+
+    fn too_slow(weighting: Weighting, fs_hz: f64, dev: f64, at: f64) -> Error {
+        let mut need = fs_hz;
+        while need < 1e6
+            && Self::design(weighting, need)
+                .map(|s| {
+                    Self { weighting, fs_hz: need, sections: s }.max_deviation().0 > MAX_FILTER_DEVIATION
+                })
+                .unwrap_or(true)
+        {
+            need *= 1.25;
+        }
+        Error::invalid(
                 "sample rate (Hz)",
                 format!(
                     "high enough for {weighting} over {}–{} Hz: the digital filter deviates from |W(f)| by {:.1} % at {at:.3} Hz (limit {} %); resample to ≥ {:.0} Hz or evaluate from a PSD",
@@ -195,9 +220,7 @@ impl WeightingFilter {
                     need.ceil()
                 ),
                 fs_hz,
-            ));
-        }
-        Ok(f)
+            )
     }
 
     /// Each section by the bilinear transform, pre-warped at the frequency (searched on a
@@ -293,12 +316,32 @@ pub enum WeightingMethod {
     FrequencyDomain,
 }
 
+/// A remembered filter design: weighting, sample rate (bits), the filter if valid.
+type DesignMemo = (Weighting, u64, Option<WeightingFilter>);
+
 /// Weights a record: with the time-domain filter when it matches |W(f)| within 1 % at this
 /// sample rate, otherwise in the frequency domain. Returns the weighted signal and the method.
 pub fn weight_signal(w: Weighting, x: &[f64], fs_hz: f64) -> Result<(Vec<f64>, WeightingMethod)> {
-    match WeightingFilter::new(w, fs_hz) {
-        Ok(f) => Ok((f.apply(x), WeightingMethod::TimeDomain)),
-        Err(_) => Ok((weight_in_frequency_domain(w, x, fs_hz)?, WeightingMethod::FrequencyDomain)),
+    // The filter design (a pre-warp search) is remembered per weighting and sample rate.
+    static DESIGNS: std::sync::OnceLock<std::sync::Mutex<Vec<DesignMemo>>> = std::sync::OnceLock::new();
+    let cache = DESIGNS.get_or_init(Default::default);
+    let known = cache
+        .lock()
+        .ok()
+        .and_then(|c| c.iter().find(|e| e.0 == w && e.1 == fs_hz.to_bits()).map(|e| e.2.clone()));
+    let filter = match known {
+        Some(f) => f,
+        None => {
+            let f = WeightingFilter::try_new(w, fs_hz);
+            if let Ok(mut c) = cache.lock() {
+                c.push((w, fs_hz.to_bits(), f.clone()));
+            }
+            f
+        }
+    };
+    match filter {
+        Some(f) => Ok((f.apply(x), WeightingMethod::TimeDomain)),
+        None => Ok((weight_in_frequency_domain(w, x, fs_hz)?, WeightingMethod::FrequencyDomain)),
     }
 }
 
@@ -312,15 +355,15 @@ pub fn weight_in_frequency_domain(w: Weighting, x: &[f64], fs_hz: f64) -> Result
     let slowest_tau_s = 1.0 / (FRAC_1_SQRT_2 * 2.0 * PI * w.params().f1);
     let pad = (20.0 * slowest_tau_s * fs_hz).ceil() as usize;
     let n = (x.len() + pad).next_power_of_two().max(2);
-    let mut planner = realfft::RealFftPlanner::<f64>::new();
-    let (fwd, inv) = (planner.plan_fft_forward(n), planner.plan_fft_inverse(n));
+    let (fwd, inv) = (crate::signal::forward_fft(n), crate::signal::inverse_fft(n));
     let mut buf = vec![0.0; n];
     buf[..x.len()].copy_from_slice(x);
     let mut spec = fwd.make_output_vec();
     fwd.process(&mut buf, &mut spec).map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
+    let response = w.response_fn();
     for (k, c) in spec.iter_mut().enumerate() {
         let f = k as f64 * fs_hz / n as f64;
-        *c *= if k == 0 { Complex::new(0.0, 0.0) } else { w.response(f) } / n as f64;
+        *c *= if k == 0 { Complex::new(0.0, 0.0) } else { response(f) } / n as f64;
     }
     // The inverse of a real signal's spectrum needs real DC and Nyquist bins.
     spec[0].im = 0.0;

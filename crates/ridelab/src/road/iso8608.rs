@@ -11,7 +11,6 @@ use crate::error::{Error, Result};
 use rand::rngs::ChaCha8Rng;
 use rand::RngExt;
 use realfft::num_complex::Complex;
-use realfft::RealFftPlanner;
 
 /// Gd(n0) of a class, m³ (geometric mean, n0 = 0.1 cycles/m).
 pub fn class_gd_n0(class: char) -> Result<f64> {
@@ -41,8 +40,7 @@ pub fn synthesise(
     let n_fft = n.max(2).next_power_of_two();
     let length = n_fft as f64 * dx_m;
     let dn = 1.0 / length;
-    let mut planner = RealFftPlanner::<f64>::new();
-    let ifft = planner.plan_fft_inverse(n_fft);
+    let ifft = crate::signal::inverse_fft(n_fft);
     let mut spec = ifft.make_input_vec();
     for (k, c) in spec.iter_mut().enumerate() {
         let nk = k as f64 * dn;

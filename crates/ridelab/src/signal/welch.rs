@@ -1,7 +1,6 @@
 //! Welch's power spectral density: Hann window, 50 % overlap, one-sided density.
 
 use crate::error::{Error, Result};
-use realfft::RealFftPlanner;
 use serde::Serialize;
 
 /// A one-sided power spectral density.
@@ -51,8 +50,7 @@ pub fn welch_psd(x: &[f64], fs_hz: f64, segment_len: usize) -> Result<Psd> {
     let window: Vec<f64> =
         (0..n).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()).collect();
     let u: f64 = window.iter().map(|w| w * w).sum();
-    let mut planner = RealFftPlanner::<f64>::new();
-    let fft = planner.plan_fft_forward(n);
+    let fft = super::forward_fft(n);
     let mut input = fft.make_input_vec();
     let mut spectrum = fft.make_output_vec();
     let mut scratch = fft.make_scratch_vec();
