@@ -16,7 +16,7 @@ spring   deflection_m,force_n                         → seat.ks_n_m\n  \
 cushion  time_s,displacement_m,force_n                → seat.k2_n_m, seat.c2_ns_m (Eq. 20, X = amplitude)\n  \
 damper   time_s,field_kv_mm,displacement_m,force_n    → damper.ke_n_m, damper.ce_ns_m, effective α and χ\n\n\
 Examples:\n  ridelab identify --example cushion > cushion.csv\n  ridelab identify cushion cushion.csv\n  \
-ridelab identify damper examples/data/damper.csv --emit-toml >> my.toml\n  ridelab identify fluid examples/data/fluid.csv --out results/fluid --json")]
+ridelab identify damper examples/data/damper.csv --emit-toml > damper.toml\n  ridelab identify fluid examples/data/fluid.csv --out results/fluid --json")]
 pub struct Args {
     /// fluid, spring, cushion or damper.
     #[arg(value_name = "KIND", required_unless_present = "example")]
