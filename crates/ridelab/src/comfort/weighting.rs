@@ -360,11 +360,11 @@ pub fn weight_in_frequency_domain(w: Weighting, x: &[f64], fs_hz: f64) -> Result
     buf[..x.len()].copy_from_slice(x);
     let mut spec = fwd.make_output_vec();
     fwd.process(&mut buf, &mut spec).map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
-    let response = w.response_fn();
-    for (k, c) in spec.iter_mut().enumerate() {
-        let f = k as f64 * fs_hz / n as f64;
-        *c *= if k == 0 { Complex::new(0.0, 0.0) } else { response(f) } / n as f64;
-    }
+    with_response_table(w, fs_hz, n, |table| {
+        for (c, wk) in spec.iter_mut().zip(table) {
+            *c *= *wk;
+        }
+    });
     // The inverse of a real signal's spectrum needs real DC and Nyquist bins.
     spec[0].im = 0.0;
     if let Some(last) = spec.last_mut() {
@@ -373,6 +373,36 @@ pub fn weight_in_frequency_domain(w: Weighting, x: &[f64], fs_hz: f64) -> Result
     inv.process(&mut spec, &mut buf).map_err(|e| Error::Numerical(format!("inverse FFT: {e}")))?;
     buf.truncate(x.len());
     Ok(buf)
+}
+
+/// A W(f)/n table and what it was computed for: weighting, sample rate (bits), FFT length.
+type ResponseTable = (Option<(Weighting, u64, usize)>, Vec<Complex<f64>>);
+
+thread_local! {
+    /// The last W(f)/n table on this thread: a ride weights cushion and floor records of one length.
+    static RESPONSE_TABLE: std::cell::RefCell<ResponseTable> = const { std::cell::RefCell::new((None, Vec::new())) };
+}
+
+/// Calls `f` with W(k·fs/n)/n for k = 0 … n/2 (0 at DC), computed once per (w, fs, n) per thread.
+fn with_response_table(w: Weighting, fs_hz: f64, n: usize, f: impl FnOnce(&[Complex<f64>])) {
+    RESPONSE_TABLE.with(|cell| {
+        let mut cache = cell.borrow_mut();
+        let key = (w, fs_hz.to_bits(), n);
+        if cache.0 != Some(key) {
+            let response = w.response_fn();
+            let table: Vec<Complex<f64>> = (0..=n / 2)
+                .map(|k| {
+                    if k == 0 {
+                        Complex::new(0.0, 0.0)
+                    } else {
+                        response(k as f64 * fs_hz / n as f64) / n as f64
+                    }
+                })
+                .collect();
+            *cache = (Some(key), table);
+        }
+        f(&cache.1);
+    });
 }
 
 /// The nominal one-third-octave frequencies of ISO 2631-1 Table 3, 0.02 to 400 Hz, with the

@@ -296,6 +296,12 @@ impl ErDamper {
         if force_n.is_nan() || force_n <= 0.0 || self.force_coeff_n <= 0.0 {
             return FieldCommand { field_kv_mm: 0.0, saturated: false };
         }
+        if force_n >= self.max_controllable_force_n() {
+            return FieldCommand {
+                field_kv_mm: self.field_max_kv_mm,
+                saturated: force_n > self.max_controllable_force_n(),
+            };
+        }
         let r = force_n / self.force_coeff_n;
         let e = if self.fluid.chi == 1.5 { (r * r).cbrt() } else { r.powf(1.0 / self.fluid.chi) };
         if e > self.field_max_kv_mm {
