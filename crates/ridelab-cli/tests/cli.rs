@@ -453,13 +453,20 @@ fn free_port() -> u16 {
     std::net::UdpSocket::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
 }
 
+/// Starts `ridelab rig` and returns once it says it is listening.
 fn spawn_rig(port: u16) -> std::process::Child {
-    let child = Command::new(env!("CARGO_BIN_EXE_ridelab"))
+    use std::io::BufRead;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ridelab"))
         .args(["rig", "--listen", &format!("127.0.0.1:{port}"), "--ideal"])
-        .stderr(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(300));
+    let mut reader = std::io::BufReader::new(child.stderr.take().unwrap());
+    let mut line = String::new();
+    reader.read_line(&mut line).unwrap();
+    assert!(line.contains("listening"), "{line}");
+    // Keep draining the rig's stderr so that its last words do not meet a closed pipe.
+    std::thread::spawn(move || std::io::copy(&mut reader, &mut std::io::sink()));
     child
 }
 

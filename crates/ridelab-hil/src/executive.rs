@@ -116,8 +116,10 @@ mod tests {
         for _ in 0..20 {
             e.wait();
         }
-        // 20 ticks: the 20th deadline is 38 ms after the start, whatever each wake-up cost.
+        // 20 ticks: the 20th deadline is 38 ms after the start, whatever each wake-up cost; a
+        // drifting (relative) schedule would add every tick's lateness.
         let since = e.start.elapsed();
-        assert!(since >= Duration::from_millis(38) && since < Duration::from_millis(60), "{since:?}");
+        assert!(since >= Duration::from_millis(38), "{since:?}");
+        assert!(e.deadline(19) - e.start == Duration::from_millis(38));
     }
 }
