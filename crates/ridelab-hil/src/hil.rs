@@ -144,7 +144,6 @@ pub fn run<R: Rig + ?Sized>(
     let mut estimator =
         SeatEstimator::new(&nominal, dt, opts.lvdt_var_m2, opts.accel_var, opts.accel_process_m_s2);
     let truck = scenario.truck;
-    let e = truck.e_m;
     let warm = (scenario.ride.warmup_s / dt).round() as u64;
     let n = (scenario.ride.duration_s / dt).round() as u64;
     let mut acc = RideAccumulator::new(n as usize, scenario.ride.travel_limit_m);
@@ -184,7 +183,8 @@ pub fn run<R: Rig + ?Sized>(
                 }
             }
         }
-        let (q0, v0) = (z[8] - e * z[10], z[9] - e * z[11]);
+        let floor = truck.floor(&z, &TruckState::zeros());
+        let (q0, v0) = (floor.q0_m, floor.v0_m_s);
         let x = match (opts.state, truth) {
             (StateSource::Truth, Some(tr)) => tr,
             _ => estimator.state(),
@@ -216,7 +216,7 @@ pub fn run<R: Rig + ?Sized>(
                 status: 0,
             });
             let (a, l) = if s.accel_m_s2.is_finite() { (s.accel_m_s2, s.lvdt_m) } else { (0.0, 0.0) };
-            acc.push(a, dz[9] - e * dz[11], l, act.field_kv_mm, act.saturated, road.at(t).front_m);
+            acc.push(a, truck.floor(&z, &dz).a0_m_s2, l, act.field_kv_mm, act.saturated, road.at(t).front_m);
         }
         z = next;
         let spent = work.elapsed().as_secs_f64() * 1e6;

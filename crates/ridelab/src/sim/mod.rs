@@ -14,7 +14,7 @@ pub use ride_plant::RidePlant;
 
 use crate::error::{Error, Result};
 use crate::seat::{SeatModel, SeatState};
-use crate::truck::{FloorMotion, TruckConfig, TruckState};
+use crate::truck::{TruckConfig, TruckState};
 use nalgebra::{Complex, DMatrix, SVector};
 
 /// One classic RK4 step of ẋ = f(t, x) from `x` at `t` over `dt`.
@@ -216,13 +216,6 @@ impl RideModel {
         out.fixed_rows_mut::<12>(0).copy_from(&dz);
         out.fixed_rows_mut::<4>(12).copy_from(&dx);
         out
-    }
-
-    /// The cabin floor motion for a state and its derivative.
-    pub fn floor(&self, s: &RideState, s_dot: &RideState) -> FloorMotion {
-        let (z, _) = Self::split(s);
-        let (dz, _) = Self::split(s_dot);
-        self.truck.floor(&z, &dz)
     }
 
     /// The state matrix of the linear part (field off), by columns of the derivative.
