@@ -116,8 +116,7 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
     if let Some(l) = log {
         l.finish()?;
     }
-    let summary = serde_json::to_value(&report)?;
-    let mut summary = summary;
+    let mut summary = serde_json::to_value(&report)?;
     if let Some(r) = &report.ride {
         summary["cushion"] = serde_json::to_value(r.cushion)?;
     }

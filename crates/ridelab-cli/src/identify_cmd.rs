@@ -123,10 +123,7 @@ pub fn write(dir: &std::path::Path, id: &Identification, source: &str) -> Result
             format!("{} measured", c.label),
             c.x.iter().copied().zip(c.measured.iter().copied()).collect(),
         ));
-        let mut fitted: Vec<(f64, f64)> = c.x.iter().copied().zip(c.fitted.iter().copied()).collect();
-        if id.kind != "cushion" && id.kind != "damper" {
-            fitted.sort_by(|a, b| a.0.total_cmp(&b.0));
-        }
+        let fitted: Vec<(f64, f64)> = c.x.iter().copied().zip(c.fitted.iter().copied()).collect();
         fig = fig.with(Series::line(format!("{} fit", c.label), fitted));
     }
     fig.save(dir, &format!("identify_{}", id.kind))?;

@@ -112,14 +112,18 @@ mod tests {
 
     #[test]
     fn deadlines_do_not_drift() {
+        // 20 ticks of 2 ms with a 20 ms stall in tick 3: absolute deadlines catch up, so tick 19
+        // still wakes at ≈ 38 ms; a relative schedule (sleep a period after each tick) would wake
+        // at ≥ 58 ms.
         let mut e = Executive::new(Duration::from_millis(2), false);
-        for _ in 0..20 {
+        for k in 0..20 {
             e.wait();
+            if k == 3 {
+                std::thread::sleep(Duration::from_millis(20));
+            }
         }
-        // 20 ticks: the 20th deadline is 38 ms after the start, whatever each wake-up cost; a
-        // drifting (relative) schedule would add every tick's lateness.
         let since = e.start.elapsed();
         assert!(since >= Duration::from_millis(38), "{since:?}");
-        assert!(e.deadline(19) - e.start == Duration::from_millis(38));
+        assert!(since < Duration::from_millis(55), "drifted: {since:?}");
     }
 }

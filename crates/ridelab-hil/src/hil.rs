@@ -111,6 +111,11 @@ pub struct HilReport {
     pub estimation_error_rms: Option<[f64; 4]>,
 }
 
+/// The rig at rest, before the first answer.
+const REST: Sample = Sample { lvdt_m: 0.0, accel_m_s2: 0.0, platform_m: 0.0, status: status::OK };
+/// What the log shows for a tick without a sample.
+const NO_SAMPLE: Sample = Sample { lvdt_m: f64::NAN, accel_m_s2: f64::NAN, platform_m: f64::NAN, status: 0 };
+
 /// Runs the loop against `rig` until the scenario's run-in plus ride time is over, the watchdog
 /// fires or `interrupt` is set. `log` receives every tick. On a fault the report comes back with
 /// `failsafe` set together with the error.
@@ -154,6 +159,7 @@ pub fn run<R: Rig + ?Sized>(
     let mut z = TruckState::zeros();
     let mut last_cmd = 0.0;
     let mut failure: Option<HilError> = None;
+    let mut held = REST;
     let mut tick = 0u64;
     while tick < warm + n {
         let timing = exec.wait();
@@ -164,7 +170,7 @@ pub fn run<R: Rig + ?Sized>(
             break;
         }
         let sample: Option<Sample> = if tick == 0 {
-            Some(Sample { lvdt_m: 0.0, accel_m_s2: 0.0, platform_m: 0.0, status: status::OK })
+            Some(REST)
         } else {
             let wait = if opts.as_fast_as_possible { opts.reply_timeout } else { Duration::ZERO };
             rig.receive((tick - 1) as u32, wait)?.filter(|s| s.status == status::OK)
@@ -208,15 +214,19 @@ pub fn run<R: Rig + ?Sized>(
             let r = road.at(t);
             truck.derivative(z, r.front_m, r.rear_m, 0.0)
         });
+        if let Some(s) = sample {
+            held = s;
+        }
         if tick >= warm {
-            let s = sample.unwrap_or(Sample {
-                lvdt_m: f64::NAN,
-                accel_m_s2: f64::NAN,
-                platform_m: f64::NAN,
-                status: 0,
-            });
-            let (a, l) = if s.accel_m_s2.is_finite() { (s.accel_m_s2, s.lvdt_m) } else { (0.0, 0.0) };
-            acc.push(a, truck.floor(&z, &dz).a0_m_s2, l, act.field_kv_mm, act.saturated, road.at(t).front_m);
+            // A lost sample is held (zero-order) in the metrics; it is counted in `faults.lost`.
+            acc.push(
+                held.accel_m_s2,
+                truck.floor(&z, &dz).a0_m_s2,
+                held.lvdt_m,
+                act.field_kv_mm,
+                act.saturated,
+                road.at(t).front_m,
+            );
         }
         z = next;
         let spent = work.elapsed().as_secs_f64() * 1e6;
@@ -225,12 +235,7 @@ pub fn run<R: Rig + ?Sized>(
         }
         jitter.push(timing.jitter_us);
         compute.push(spent);
-        let s = sample.unwrap_or(Sample {
-            lvdt_m: f64::NAN,
-            accel_m_s2: f64::NAN,
-            platform_m: f64::NAN,
-            status: 0,
-        });
+        let s = sample.unwrap_or(NO_SAMPLE);
         log(&TickLog {
             tick,
             time_s: t,

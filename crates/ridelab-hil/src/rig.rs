@@ -162,6 +162,8 @@ impl SimRig {
 
     /// Advances one period under `cmd` and returns the sample at its end.
     pub fn advance(&mut self, cmd: &Command) -> Sample {
+        // An amplifier saturates at its range; a command outside it is reported, not hidden.
+        let in_range = (0.0..=self.damper.field_max_kv_mm).contains(&cmd.field_kv_mm);
         let f_er = self.damper.controllable_force_n(cmd.field_kv_mm.clamp(0.0, self.damper.field_max_kv_mm));
         let h = self.period_s / self.cfg.substeps as f64;
         let ideal = self.cfg.servo_bandwidth_hz == 0.0;
@@ -223,7 +225,13 @@ impl SimRig {
             lvdt_m: quantise(lvdt, self.cfg.lvdt_quantum_m),
             accel_m_s2: quantise(acc, self.cfg.accel_quantum_m_s2),
             platform_m: self.platform[0],
-            status: if self.x.iter().all(|v| v.is_finite()) { status::OK } else { status::SERVO_FAULT },
+            status: if !self.x.iter().all(|v| v.is_finite()) {
+                status::SERVO_FAULT
+            } else if !in_range {
+                status::AMPLIFIER_FAULT
+            } else {
+                status::OK
+            },
         }
     }
 }

@@ -8,6 +8,13 @@ use std::net::{SocketAddr, UdpSocket};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
+/// A receive that found nothing to read: a timeout, or a peer that went away (ICMP port
+/// unreachable shows as a refused or reset connection on the next receive).
+fn nothing_to_read(e: &std::io::Error) -> bool {
+    use std::io::ErrorKind::*;
+    matches!(e.kind(), WouldBlock | TimedOut | ConnectionReset | ConnectionRefused)
+}
+
 /// A rig reached over UDP.
 pub struct UdpRig {
     socket: UdpSocket,
@@ -83,14 +90,7 @@ impl Rig for UdpRig {
             }
             let n = match self.socket.recv(&mut self.buf) {
                 Ok(n) => n,
-                Err(e)
-                    if matches!(
-                        e.kind(),
-                        std::io::ErrorKind::WouldBlock
-                            | std::io::ErrorKind::TimedOut
-                            | std::io::ErrorKind::ConnectionRefused
-                    ) =>
-                {
+                Err(e) if nothing_to_read(&e) => {
                     if left.is_zero() || Instant::now() >= deadline {
                         self.faults.lost += 1;
                         return Ok(None);
@@ -186,17 +186,7 @@ pub fn serve(
         }
         let (n, from) = match socket.recv_from(&mut buf) {
             Ok(x) => x,
-            Err(e)
-                if matches!(
-                    e.kind(),
-                    std::io::ErrorKind::WouldBlock
-                        | std::io::ErrorKind::TimedOut
-                        | std::io::ErrorKind::ConnectionReset
-                        | std::io::ErrorKind::ConnectionRefused
-                ) =>
-            {
-                continue
-            }
+            Err(e) if nothing_to_read(&e) => continue,
             Err(e) => return Err(e.into()),
         };
         let msg = match Message::decode(&buf[..n]) {

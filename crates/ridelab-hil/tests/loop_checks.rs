@@ -131,11 +131,12 @@ fn injected_loss_delay_duplicates_and_corruption_are_counted() {
 }
 
 #[test]
-fn real_time_loop_keeps_its_deadlines_at_1_khz() {
+fn real_time_loop_runs_at_its_rate_and_reports_timing() {
     let s = scenario(1.0);
     let mut rig = sim_rig(&s, SimRigConfig::default());
     let mut sc = s.clone();
     sc.ride.warmup_s = 0.0;
+    let started = std::time::Instant::now();
     let (rep, err) = hil::run(
         &sc,
         ControllerKind::Smc,
@@ -147,5 +148,8 @@ fn real_time_loop_keeps_its_deadlines_at_1_khz() {
     .unwrap();
     assert!(err.is_none());
     assert_eq!(rep.ticks, 1000);
+    // 1000 ticks at 1 kHz take (at least) a second of wall time: the loop waited for its deadlines.
+    assert!(started.elapsed() >= std::time::Duration::from_millis(999), "{:?}", started.elapsed());
     assert!(rep.timing.real_time && rep.timing.period_jitter_us.max >= 0.0);
+    assert!(rep.timing.compute_us.p50 < 1000.0, "a tick's work fits its period: {:?}", rep.timing.compute_us);
 }

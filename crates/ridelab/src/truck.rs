@@ -190,7 +190,7 @@ impl TruckConfig {
     }
 
     #[inline(always)]
-    fn forces(&self, z: &TruckState, qr1: f64, qr2: f64) -> Forces {
+    fn forces(&self, z: &[f64], qr1: f64, qr2: f64) -> Forces {
         let (a, b, a1, b1, c, d) = (self.a_m, self.b_m, self.a1_m, self.b1_m, self.c_m, self.d_m);
         Forces {
             f1: self.kt1_n_m * (qr1 - z[0]),
@@ -204,10 +204,11 @@ impl TruckConfig {
         }
     }
 
-    /// ż of Eqs. 21–22 for road inputs `qr1`, `qr2` (m) and the seat's force on the cabin floor
-    /// `seat_force_n` (N; used only with two-way coupling).
+    /// The net force or moment on each degree of freedom [q_p1, q_p2, q_bc, φ, q_cc, θ] (N, N·m)
+    /// of Eqs. 21–22, for the truck states `z` (the first 12 entries are used), road inputs `qr1`,
+    /// `qr2` (m) and the seat's force on the cabin floor `seat_force_n` (two-way coupling only).
     #[inline(always)]
-    pub fn derivative(&self, z: &TruckState, qr1: f64, qr2: f64, seat_force_n: f64) -> TruckState {
+    pub fn generalized_forces(&self, z: &[f64], qr1: f64, qr2: f64, seat_force_n: f64) -> [f64; 6] {
         let f = self.forces(z, qr1, qr2);
         let (mut body_f, mut body_m) = (f.f2 + f.f4, self.a_m * f.f2 - self.b_m * f.f4);
         let (mut cab_f, mut cab_m) = (f.f5 + f.f6, self.c_m * f.f5 - self.d_m * f.f6);
@@ -217,20 +218,16 @@ impl TruckConfig {
             cab_f += seat_force_n;
             cab_m -= self.e_m * seat_force_n;
         }
-        TruckState::from_column_slice(&[
-            z[1],
-            (f.f1 - f.f2) / self.mp1_kg,
-            z[3],
-            (f.f3 - f.f4) / self.mp2_kg,
-            z[5],
-            body_f / self.mb_kg,
-            z[7],
-            body_m / self.jb_kg_m2,
-            z[9],
-            cab_f / self.mc_kg,
-            z[11],
-            cab_m / self.jc_kg_m2,
-        ])
+        [f.f1 - f.f2, f.f3 - f.f4, body_f, body_m, cab_f, cab_m]
+    }
+
+    /// ż of Eqs. 21–22 for road inputs `qr1`, `qr2` (m) and the seat's force on the cabin floor
+    /// `seat_force_n` (N; used only with two-way coupling).
+    #[inline(always)]
+    pub fn derivative(&self, z: &TruckState, qr1: f64, qr2: f64, seat_force_n: f64) -> TruckState {
+        let g = self.generalized_forces(z.as_slice(), qr1, qr2, seat_force_n);
+        let m = [self.mp1_kg, self.mp2_kg, self.mb_kg, self.jb_kg_m2, self.mc_kg, self.jc_kg_m2];
+        TruckState::from_fn(|i, _| if i % 2 == 0 { z[i + 1] } else { g[i / 2] / m[i / 2] })
     }
 
     /// The cabin floor point under the seat, from the state and its derivative.

@@ -5,7 +5,6 @@
 use super::ride;
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
-use crate::road::RoadSpec;
 use crate::scenario::Scenario;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -139,7 +138,6 @@ fn run_cell(
 ) -> Result<Vec<CompareRow>> {
     let s = grid.scenario_for(base, c);
     let (spec, road) = ride::road_signal(&s, None)?;
-    let spec: RoadSpec = spec;
     let passive = ride::run_on(&s, ControllerKind::Passive, &spec, &road)?.summary;
     progress();
     let mut rows = Vec::with_capacity(grid.controllers.len());

@@ -28,13 +28,24 @@ fn param(key: &str, value: f64, stderr: f64) -> Param {
     Param { key: key.into(), value, stderr }
 }
 
-/// Data against fit, for the plot: x, measured y, fitted y, and the series' label.
+/// Data against fit, for the plot: x, measured y, fitted y, and the series' label. The points
+/// are in the order the fitted line is drawn (ascending x for a line fit; time order for a loop).
 #[derive(Debug, Clone, Serialize)]
 pub struct FitCurve {
     pub label: String,
     pub x: Vec<f64>,
     pub measured: Vec<f64>,
     pub fitted: Vec<f64>,
+}
+
+impl FitCurve {
+    /// A line fit's points in ascending x.
+    fn sorted(label: String, x: Vec<f64>, measured: Vec<f64>, fitted: Vec<f64>) -> Self {
+        let mut idx: Vec<usize> = (0..x.len()).collect();
+        idx.sort_by(|&a, &b| x[a].total_cmp(&x[b]));
+        let pick = |v: &[f64]| idx.iter().map(|&i| v[i]).collect();
+        Self { label, x: pick(&x), measured: pick(&measured), fitted: pick(&fitted) }
+    }
 }
 
 /// The result of an identification.
@@ -166,7 +177,7 @@ fn power_law(fields: &[f64], values: &[f64], stderrs: &[f64]) -> Result<PowerLaw
 pub fn fluid(field_kv_mm: &[f64], shear_rate_1_s: &[f64], stress_pa: &[f64]) -> Result<Identification> {
     let g = groups(field_kv_mm);
     if g.len() < 2 {
-        return Err(Error::invalid("field_kv_mm", "at least 3 distinct fields (one given)", g.len()));
+        return Err(Error::invalid("number of distinct fields in field_kv_mm", ">= 3", g.len()));
     }
     let (mut fields, mut tau, mut tau_se, mut table, mut curves, mut etas, mut r2s) =
         (vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
@@ -184,7 +195,7 @@ pub fn fluid(field_kv_mm: &[f64], shear_rate_1_s: &[f64], stress_pa: &[f64]) -> 
         tau_se.push(f.stderr[1]);
         etas.push((f.coef[0], f.stderr[0]));
         r2s.push(f.r2);
-        curves.push(FitCurve { label: format!("E = {e} kV/mm"), x, measured: y, fitted: f.fitted });
+        curves.push(FitCurve::sorted(format!("E = {e} kV/mm"), x, y, f.fitted));
     }
     let pl = power_law(&fields, &tau, &tau_se)?;
     let w: f64 = etas.iter().map(|(_, s)| 1.0 / (s * s).max(1e-300)).sum();
@@ -219,12 +230,7 @@ pub fn spring(deflection_m: &[f64], force_n: &[f64]) -> Result<Identification> {
         r2: f.r2,
         notes: vec![format!("intercept (preload) {:.4} ± {:.4} N", f.coef[1], f.stderr[1])],
         table: vec![],
-        curves: vec![FitCurve {
-            label: "force".into(),
-            x: deflection_m.to_vec(),
-            measured: force_n.to_vec(),
-            fitted: f.fitted,
-        }],
+        curves: vec![FitCurve::sorted("force".into(), deflection_m.to_vec(), force_n.to_vec(), f.fitted)],
         x_label: "deflection (m)".into(),
         y_label: "force (N)".into(),
     })
@@ -337,7 +343,11 @@ pub fn damper(
 ) -> Result<Identification> {
     let g = groups(field_kv_mm);
     if g.len() < 2 {
-        return Err(Error::invalid("field_kv_mm", "at least 4 distinct fields (one given)", g.len()));
+        return Err(Error::invalid(
+            "number of distinct fields in field_kv_mm",
+            ">= 4 (3 of them > 0)",
+            g.len(),
+        ));
     }
     let n = t.len();
     let mut v = vec![0.0; n];

@@ -155,47 +155,31 @@ impl RideModel {
         (s.fixed_rows::<12>(0).into_owned(), s.fixed_rows::<4>(12).into_owned())
     }
 
-    /// ṡ for road input `road` and controllable force `u` (N): Eqs. 21–22 for the truck, Eq. 9
-    /// for the seat on the floor point q0 = z9 − e·z11, written on the 16-vector directly.
+    /// ṡ for road input `road` and controllable force `u` (N): Eqs. 21–22 for the truck (its
+    /// [`generalized_forces`](TruckConfig::generalized_forces)), Eq. 9 for the seat on the floor
+    /// point q0 = z9 − e·z11, on the 16-vector without copies.
     #[inline(always)]
     pub fn derivative(&self, s: &RideState, road: RoadInput, u: f64) -> RideState {
-        let t = &self.truck;
         let st = &self.seat;
         let inv = &self.inverse;
-        let e = t.e_m;
+        let e = self.truck.e_m;
         let (q0, v0) = (s[8] - e * s[10], s[9] - e * s[11]);
         let suspension = st.k1 * (s[12] - q0) + st.c1 * (s[14] - v0);
         let cushion = st.k2 * (s[13] - s[12]) + st.c2 * (s[15] - s[14]);
-        let f1 = t.kt1_n_m * (road.front_m - s[0]);
-        let f2 = t.kp1_n_m * (s[0] - (s[4] + t.a_m * s[6])) + t.cp1_ns_m * (s[1] - (s[5] + t.a_m * s[7]));
-        let f3 = t.kt2_n_m * (road.rear_m - s[2]);
-        let f4 = t.kp2_n_m * (s[2] - (s[4] - t.b_m * s[6])) + t.cp2_ns_m * (s[3] - (s[5] - t.b_m * s[7]));
-        let f5 = t.kc1_n_m * ((s[4] + t.a1_m * s[6]) - (s[8] + t.c_m * s[10]))
-            + t.cc1_ns_m * ((s[5] + t.a1_m * s[7]) - (s[9] + t.c_m * s[11]));
-        let f6 = t.kc2_n_m * ((s[4] + t.b1_m * s[6]) - (s[8] - t.d_m * s[10]))
-            + t.cc2_ns_m * ((s[5] + t.b1_m * s[7]) - (s[9] - t.d_m * s[11]));
-        let (mut body_f, mut body_m) = (f2 + f4, t.a_m * f2 - t.b_m * f4);
-        let (mut cab_f, mut cab_m) = (f5 + f6, t.c_m * f5 - t.d_m * f6);
-        if t.coupling == crate::truck::Coupling::TwoWay {
-            let seat_force = suspension + u;
-            body_f -= f5 + f6;
-            body_m -= t.a1_m * f5 + t.b1_m * f6;
-            cab_f += seat_force;
-            cab_m -= e * seat_force;
-        }
+        let g = self.truck.generalized_forces(s.as_slice(), road.front_m, road.rear_m, suspension + u);
         RideState::from([
             s[1],
-            (f1 - f2) * inv[0],
+            g[0] * inv[0],
             s[3],
-            (f3 - f4) * inv[1],
+            g[1] * inv[1],
             s[5],
-            body_f * inv[2],
+            g[2] * inv[2],
             s[7],
-            body_m * inv[3],
+            g[3] * inv[3],
             s[9],
-            cab_f * inv[4],
+            g[4] * inv[4],
             s[11],
-            cab_m * inv[5],
+            g[5] * inv[5],
             s[14],
             s[15],
             (cushion - suspension - u) * inv[6],
