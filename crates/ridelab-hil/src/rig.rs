@@ -257,3 +257,27 @@ impl Rig for SimRig {
         Some(self.truth_at_sample)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ridelab::scenario::Scenario;
+
+    #[test]
+    fn an_out_of_range_field_is_flagged_not_hidden() {
+        let s = Scenario::default();
+        let mut rig = SimRig::new(SimRigConfig::ideal(), s.seat_actual(), s.damper_model(), 1e-3);
+        let cmd = |e: f64| Command { platform_m: 0.0, platform_velocity_m_s: 0.1, field_kv_mm: e };
+        assert_eq!(rig.advance(&cmd(2.0)).status, status::OK);
+        assert_eq!(rig.advance(&cmd(7.0)).status, status::AMPLIFIER_FAULT);
+        assert_eq!(rig.advance(&cmd(-1.0)).status, status::AMPLIFIER_FAULT);
+    }
+
+    #[test]
+    fn the_ideal_platform_follows_the_command() {
+        let s = Scenario::default();
+        let mut rig = SimRig::new(SimRigConfig::ideal(), s.seat_actual(), s.damper_model(), 1e-3);
+        let a = rig.advance(&Command { platform_m: 0.01, platform_velocity_m_s: 0.0, field_kv_mm: 0.0 });
+        assert!((a.platform_m - 0.01).abs() < 1e-15);
+    }
+}
