@@ -50,14 +50,9 @@ pub fn run_rig(
         let t = i as f64 * dt;
         x = lp.step(t, &x);
         let t1 = (i + 1) as f64 * dt;
-        let accel = lp.plant.derivative(t1, &x, lp.held_force_n())[3];
-        on_step(&RigSample {
-            t_s: t1,
-            x,
-            accel_m_s2: accel,
-            platform: lp.plant.platform.at(t1),
-            actuation: *lp.actuation(),
-        });
+        let platform = lp.plant.platform.at(t1);
+        let accel = lp.plant.derivative(&platform, &x, lp.held_force_n())[3];
+        on_step(&RigSample { t_s: t1, x, accel_m_s2: accel, platform, actuation: *lp.actuation() });
     }
 }
 

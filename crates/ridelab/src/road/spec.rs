@@ -300,7 +300,7 @@ impl RoadSpec {
         } else {
             None
         };
-        Ok(RoadSignal { t0_s: t0, dt_s, front_m: front, rear_m: rear, delay_s: delay })
+        Ok(RoadSignal::new(t0, dt_s, front, rear, delay))
     }
 }
 

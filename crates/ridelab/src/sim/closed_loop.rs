@@ -1,21 +1,27 @@
 //! A plant under a sampled controller: the controller runs at its own rate (zero-order hold of
 //! the field), the plant is integrated by RK4 at the integration step.
 
-use super::rk4_step_with_slope;
+use super::rk4_step_with_inputs;
 use crate::control::{Actuation, AnyController, Controller, Observation, SemiActiveActuator};
 use crate::damper::ErDamper;
 use crate::error::{Error, Result};
 use nalgebra::SVector;
 
 /// A plant with the ER damper in it: its dynamics for a held field, and what the controller sees.
+/// Time enters through an exogenous input (road, platform motion) evaluated once per RK4 stage
+/// time.
 pub trait Plant<const N: usize> {
+    /// The exogenous input at an instant.
+    type Input: Copy;
+    /// The input at time `t`, s.
+    fn input(&self, t: f64) -> Self::Input;
     /// F_ER(E) of the plant's damper (at its present state, e.g. temperature), N (Eq. 8).
     fn controllable_force_n(&self, field_kv_mm: f64) -> f64;
-    /// ṡ at time `t` with the controllable force of magnitude `f_er_n` (N) in the damper; it
-    /// acts against the relative velocity.
-    fn derivative(&self, t: f64, s: &SVector<f64, N>, f_er_n: f64) -> SVector<f64, N>;
-    /// The controller's view of the state at time `t`.
-    fn observe(&self, t: f64, s: &SVector<f64, N>) -> Observation;
+    /// ṡ under input `u` with the controllable force of magnitude `f_er_n` (N) in the damper;
+    /// it acts against the relative velocity.
+    fn derivative(&self, u: &Self::Input, s: &SVector<f64, N>, f_er_n: f64) -> SVector<f64, N>;
+    /// The controller's view of the state under input `u`.
+    fn observe(&self, u: &Self::Input, s: &SVector<f64, N>) -> Observation;
 }
 
 /// The controllable damper force for a field and relative velocity: F_ER(E)·sgn(q̇1 − q̇0) (Eq. 8).
@@ -118,16 +124,17 @@ impl<P> ClosedLoop<P> {
     where
         P: Plant<N>,
     {
+        let plant = &self.plant;
+        let inputs = [plant.input(t), plant.input(t + 0.5 * self.dt_s), plant.input(t + self.dt_s)];
         if self.step_index.is_multiple_of(self.hold_steps) {
-            let obs = self.plant.observe(t, s);
+            let obs = plant.observe(&inputs[0], s);
             let demand = self.controller.demand(&obs);
             self.last =
                 self.actuator.actuate(demand, obs.relative_velocity(), self.dt_s * self.hold_steps as f64);
-            self.held_force_n = self.plant.controllable_force_n(self.last.field_kv_mm);
+            self.held_force_n = plant.controllable_force_n(self.last.field_kv_mm);
         }
         self.step_index += 1;
         let force = self.held_force_n;
-        let plant = &self.plant;
-        rk4_step_with_slope(s, t, self.dt_s, |t, s| plant.derivative(t, s, force))
+        rk4_step_with_inputs(s, self.dt_s, inputs, |u, s| plant.derivative(u, s, force))
     }
 }

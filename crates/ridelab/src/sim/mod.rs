@@ -38,12 +38,35 @@ pub fn rk4_step_with_slope<const N: usize, F>(
 where
     F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
 {
-    let h2 = 0.5 * dt;
-    let k1 = f(t, x);
-    let k2 = f(t + h2, &(x + k1 * h2));
-    let k3 = f(t + h2, &(x + k2 * h2));
-    let k4 = f(t + dt, &(x + k3 * dt));
-    (x + (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0), k1)
+    rk4_step_with_inputs(x, dt, [t, t + 0.5 * dt, t + dt], |&t, x| f(t, x))
+}
+
+/// One RK4 step of ẋ = f(u, x) where the time enters only through an input u known at the
+/// step's start, middle and end (`inputs`): the two middle stages share one evaluation of it.
+/// Returns the new state and the slope at the start (k1).
+#[inline(always)]
+pub fn rk4_step_with_inputs<const N: usize, U, F>(
+    x: &SVector<f64, N>,
+    dt: f64,
+    inputs: [U; 3],
+    mut f: F,
+) -> (SVector<f64, N>, SVector<f64, N>)
+where
+    F: FnMut(&U, &SVector<f64, N>) -> SVector<f64, N>,
+{
+    // The four stages in one loop: one call site of `f`, which the compiler then inlines.
+    const NODE: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
+    const INPUT: [usize; 4] = [0, 1, 1, 2];
+    const WEIGHT: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
+    let (mut sum, mut k, mut k1) = (*x, SVector::zeros(), SVector::zeros());
+    for stage in 0..4 {
+        k = f(&inputs[INPUT[stage]], &(x + k * (NODE[stage] * dt)));
+        sum += k * (WEIGHT[stage] * dt);
+        if stage == 0 {
+            k1 = k;
+        }
+    }
+    (sum, k1)
 }
 
 /// |R(z)| of RK4, R(z) = 1 + z + z²/2 + z³/6 + z⁴/24: the step multiplies a mode by R(λ·dt).

@@ -55,21 +55,26 @@ pub struct SeatOnPlatform<F> {
 }
 
 impl<F: PlatformInput> Plant<4> for SeatOnPlatform<F> {
+    type Input = PlatformMotion;
+
+    #[inline(always)]
+    fn input(&self, t: f64) -> PlatformMotion {
+        self.platform.at(t)
+    }
+
     #[inline(always)]
     fn controllable_force_n(&self, field_kv_mm: f64) -> f64 {
         self.damper.controllable_force_n(field_kv_mm)
     }
 
     #[inline(always)]
-    fn derivative(&self, t: f64, x: &SeatState, f_er_n: f64) -> SeatState {
-        let p = self.platform.at(t);
+    fn derivative(&self, p: &PlatformMotion, x: &SeatState, f_er_n: f64) -> SeatState {
         let u = opposing(f_er_n, x[2] - p.v0_m_s);
         self.seat.derivative(x, p.q0_m, p.v0_m_s, u)
     }
 
     #[inline(always)]
-    fn observe(&self, t: f64, x: &SeatState) -> Observation {
-        let p = self.platform.at(t);
+    fn observe(&self, p: &PlatformMotion, x: &SeatState) -> Observation {
         Observation { x: *x, q0: p.q0_m, v0: p.v0_m_s }
     }
 }

@@ -2,7 +2,7 @@
 //! hardware-in-the-loop model.
 
 use super::closed_loop::{opposing, Plant};
-use super::{RideModel, RideState};
+use super::{RideModel, RideState, RoadInput};
 use crate::control::Observation;
 use crate::damper::ErDamper;
 use crate::road::RoadSignal;
@@ -25,20 +25,27 @@ impl RidePlant<'_> {
 }
 
 impl Plant<16> for RidePlant<'_> {
+    type Input = RoadInput;
+
+    #[inline(always)]
+    fn input(&self, t: f64) -> RoadInput {
+        self.road.at(t)
+    }
+
     #[inline(always)]
     fn controllable_force_n(&self, field_kv_mm: f64) -> f64 {
         self.damper.controllable_force_n(field_kv_mm)
     }
 
     #[inline(always)]
-    fn derivative(&self, t: f64, s: &RideState, f_er_n: f64) -> RideState {
+    fn derivative(&self, road: &RoadInput, s: &RideState, f_er_n: f64) -> RideState {
         let (_, v0) = self.floor(s);
         let u = opposing(f_er_n, s[14] - v0);
-        self.model.derivative(s, self.road.at(t), u)
+        self.model.derivative(s, *road, u)
     }
 
     #[inline(always)]
-    fn observe(&self, _t: f64, s: &RideState) -> Observation {
+    fn observe(&self, _road: &RoadInput, s: &RideState) -> Observation {
         let (q0, v0) = self.floor(s);
         Observation { x: s.fixed_rows::<4>(12).into_owned(), q0, v0 }
     }
