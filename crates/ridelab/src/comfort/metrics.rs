@@ -95,6 +95,7 @@ fn running_rms_max(x: &[f64], fs_hz: f64, tau_s: f64) -> (f64, f64) {
     let w = (tau_s * fs_hz).round().max(1.0) as usize;
     let dt = 1.0 / fs_hz;
     let mut sum = 0.0;
+    // Maxima of the mean squares; the root is monotonic, so it is taken once at the end.
     let (mut lin_max, mut exp_max, mut e) = (0.0f64, 0.0f64, 0.0f64);
     let decay = (-dt / tau_s).exp();
     for (i, &v) in x.iter().enumerate() {
@@ -105,11 +106,11 @@ fn running_rms_max(x: &[f64], fs_hz: f64, tau_s: f64) -> (f64, f64) {
         // Exact recursion of (1/τ)∫ a²(ξ)·exp((ξ − t)/τ) dξ with a² held over each sample.
         e = e * decay + v * v * (1.0 - decay);
         if i + 1 >= w {
-            lin_max = lin_max.max((sum.max(0.0) / w as f64).sqrt());
-            exp_max = exp_max.max(e.sqrt());
+            lin_max = lin_max.max(sum);
+            exp_max = exp_max.max(e);
         }
     }
-    (lin_max, exp_max)
+    ((lin_max.max(0.0) / w as f64).sqrt(), exp_max.sqrt())
 }
 
 /// Multiplying factors of the vibration total value (ISO 2631-1 7.2.3, 8.2.3).

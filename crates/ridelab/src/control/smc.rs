@@ -217,7 +217,8 @@ pub struct SlidingModeController {
     c_abar: RowVector4<f64>,
     gain: f64,
     k: f64,
-    epsilon: f64,
+    /// 1/ε, in the units of 1/S (the law multiplies).
+    inv_epsilon: f64,
 }
 
 impl SlidingModeController {
@@ -230,7 +231,7 @@ impl SlidingModeController {
             c_abar: c * design.a_bar,
             gain: 1.0 / ((1.0 - design.phi) * design.cb_used),
             k: design.k,
-            epsilon,
+            inv_epsilon: 1.0 / epsilon,
         }
     }
 
@@ -245,7 +246,7 @@ impl SlidingModeController {
     pub fn active_force(&self, x: &Vector4<f64>) -> f64 {
         let s = self.surface(x);
         let mag = (self.c_a0 * x)[0].abs() + (self.c_abar * x)[0].abs() + self.k;
-        -self.gain * mag * sat(s / self.epsilon)
+        -self.gain * mag * sat(s * self.inv_epsilon)
     }
 }
 

@@ -51,7 +51,8 @@ pub struct ClosedLoop<P> {
     pub actuator: SemiActiveActuator,
     dt_s: f64,
     hold_steps: usize,
-    step_index: usize,
+    /// Steps until the controller samples again (0 = this step).
+    steps_to_sample: usize,
     last: Actuation,
     /// F_ER of the held field, N.
     held_force_n: f64,
@@ -82,7 +83,7 @@ impl<P> ClosedLoop<P> {
             actuator,
             dt_s,
             hold_steps: hold as usize,
-            step_index: 0,
+            steps_to_sample: 0,
             last: Actuation::default(),
             held_force_n: 0.0,
         })
@@ -126,14 +127,15 @@ impl<P> ClosedLoop<P> {
     {
         let plant = &self.plant;
         let inputs = [plant.input(t), plant.input(t + 0.5 * self.dt_s), plant.input(t + self.dt_s)];
-        if self.step_index.is_multiple_of(self.hold_steps) {
+        if self.steps_to_sample == 0 {
+            self.steps_to_sample = self.hold_steps;
             let obs = plant.observe(&inputs[0], s);
             let demand = self.controller.demand(&obs);
             self.last =
                 self.actuator.actuate(demand, obs.relative_velocity(), self.dt_s * self.hold_steps as f64);
             self.held_force_n = plant.controllable_force_n(self.last.field_kv_mm);
         }
-        self.step_index += 1;
+        self.steps_to_sample -= 1;
         let force = self.held_force_n;
         rk4_step_with_inputs(s, self.dt_s, inputs, |u, s| plant.derivative(u, s, force))
     }
