@@ -230,14 +230,18 @@ impl TruckConfig {
         TruckState::from_fn(|i, _| if i % 2 == 0 { z[i + 1] } else { g[i / 2] / m[i / 2] })
     }
 
+    /// The cabin floor point under the seat, q0 = z9 − e·z11 (q_cc − e·θ), and its rate q̇0, from
+    /// the truck's states `z` (the first 12 entries are used; m, m/s). Given ż it gives q̇0, q̈0.
+    #[inline(always)]
+    pub fn floor_point(&self, z: &[f64]) -> (f64, f64) {
+        (z[8] - self.e_m * z[10], z[9] - self.e_m * z[11])
+    }
+
     /// The cabin floor point under the seat, from the state and its derivative.
     #[inline(always)]
     pub fn floor(&self, z: &TruckState, z_dot: &TruckState) -> FloorMotion {
-        FloorMotion {
-            q0_m: z[8] - self.e_m * z[10],
-            v0_m_s: z[9] - self.e_m * z[11],
-            a0_m_s2: z_dot[9] - self.e_m * z_dot[11],
-        }
+        let (q0_m, v0_m_s) = self.floor_point(z.as_slice());
+        FloorMotion { q0_m, v0_m_s, a0_m_s2: self.floor_point(z_dot.as_slice()).1 }
     }
 
     /// Mass matrix of the six degrees of freedom [q_p1, q_p2, q_bc, φ, q_cc, θ].

@@ -369,23 +369,24 @@ pub fn run_on(
     let n = (cfg.duration_s / dt).round() as usize;
     let mut acc = RideAccumulator::new(n, cfg.travel_limit_m);
     let mut hist = (cfg.history_decimation > 0).then(RideHistory::default);
-    let e = scenario.truck.e_m;
+    let truck = scenario.truck;
     let mut s = RideState::zeros();
     for i in 0..warm + n {
         let t = i as f64 * dt;
         let (next, slope) = lp.step_with_slope(t, &s);
         if i >= warm {
             let a = *lp.actuation();
-            let travel = s[12] - (s[8] - e * s[10]);
+            let q0 = truck.floor_point(s.as_slice()).0;
+            let travel = s[12] - q0;
             let acc_c = slope[15];
-            let acc_f = slope[9] - e * slope[11];
+            let acc_f = truck.floor_point(slope.as_slice()).1;
             let qr = road.at(t).front_m;
             acc.push(acc_c, acc_f, travel, a.field_kv_mm, a.saturated, qr);
             if let Some(h) = hist.as_mut() {
                 if (i - warm).is_multiple_of(cfg.history_decimation) {
                     h.time_s.push(t - cfg.warmup_s);
                     h.road_front_m.push(qr);
-                    h.floor_m.push(s[8] - e * s[10]);
+                    h.floor_m.push(q0);
                     h.q2_m.push(s[13]);
                     h.travel_m.push(travel);
                     h.cushion_accel_m_s2.push(acc_c);

@@ -185,8 +185,7 @@ impl RideModel {
     pub fn derivative(&self, s: &RideState, road: RoadInput, u: f64) -> RideState {
         let st = &self.seat;
         let inv = &self.inverse;
-        let e = self.truck.e_m;
-        let (q0, v0) = (s[8] - e * s[10], s[9] - e * s[11]);
+        let (q0, v0) = self.truck.floor_point(s.as_slice());
         let suspension = st.k1 * (s[12] - q0) + st.c1 * (s[14] - v0);
         let cushion = st.k2 * (s[13] - s[12]) + st.c2 * (s[15] - s[14]);
         let g = self.truck.generalized_forces(s.as_slice(), road.front_m, road.rear_m, suspension + u);
@@ -214,8 +213,7 @@ impl RideModel {
     /// [`derivative`](Self::derivative)).
     pub fn derivative_by_parts(&self, s: &RideState, road: RoadInput, u: f64) -> RideState {
         let (z, x) = Self::split(s);
-        let q0 = z[8] - self.truck.e_m * z[10];
-        let v0 = z[9] - self.truck.e_m * z[11];
+        let (q0, v0) = self.truck.floor_point(z.as_slice());
         let seat_force = self.seat.floor_force(&x, q0, v0, u);
         let dz = self.truck.derivative(&z, road.front_m, road.rear_m, seat_force);
         let dx = self.seat.derivative(&x, q0, v0, u);

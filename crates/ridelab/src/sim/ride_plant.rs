@@ -19,8 +19,7 @@ impl RidePlant<'_> {
     /// Floor displacement and velocity under the seat.
     #[inline(always)]
     pub fn floor(&self, s: &RideState) -> (f64, f64) {
-        let e = self.model.truck.e_m;
-        (s[8] - e * s[10], s[9] - e * s[11])
+        self.model.truck.floor_point(s.as_slice())
     }
 }
 
