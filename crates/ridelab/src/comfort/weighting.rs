@@ -358,51 +358,70 @@ pub fn weight_in_frequency_domain(w: Weighting, x: &[f64], fs_hz: f64) -> Result
     let (fwd, inv) = (crate::signal::forward_fft(n), crate::signal::inverse_fft(n));
     let mut buf = vec![0.0; n];
     buf[..x.len()].copy_from_slice(x);
-    let mut spec = fwd.make_output_vec();
-    fwd.process(&mut buf, &mut spec).map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
-    with_response_table(w, fs_hz, n, |table| {
-        for (c, wk) in spec.iter_mut().zip(table) {
+    WORKSPACE.with(|cell| -> Result<()> {
+        let ws = &mut *cell.borrow_mut();
+        ws.prepare(w, fs_hz, n, fwd.get_scratch_len().max(inv.get_scratch_len()));
+        let (spec, scratch) = (&mut ws.spectrum, &mut ws.scratch);
+        fwd.process_with_scratch(&mut buf, spec, scratch)
+            .map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
+        for (c, wk) in spec.iter_mut().zip(&ws.table) {
             *c *= *wk;
         }
-    });
-    // The inverse of a real signal's spectrum needs real DC and Nyquist bins.
-    spec[0].im = 0.0;
-    if let Some(last) = spec.last_mut() {
-        last.im = 0.0;
-    }
-    inv.process(&mut spec, &mut buf).map_err(|e| Error::Numerical(format!("inverse FFT: {e}")))?;
+        // The inverse of a real signal's spectrum needs real DC and Nyquist bins.
+        spec[0].im = 0.0;
+        if let Some(last) = spec.last_mut() {
+            last.im = 0.0;
+        }
+        let done = inv
+            .process_with_scratch(spec, &mut buf, scratch)
+            .map_err(|e| Error::Numerical(format!("inverse FFT: {e}")));
+        ws.release_if_large();
+        done
+    })?;
     buf.truncate(x.len());
     Ok(buf)
 }
 
-/// A W(f)/n table and what it was computed for: weighting, sample rate (bits), FFT length.
-type ResponseTable = (Option<(Weighting, u64, usize)>, Vec<Complex<f64>>);
-
-thread_local! {
-    /// The last W(f)/n table on this thread: a ride weights cushion and floor records of one length.
-    static RESPONSE_TABLE: std::cell::RefCell<ResponseTable> = const { std::cell::RefCell::new((None, Vec::new())) };
+/// This thread's frequency-domain weighting workspace: the W(f)/n table of the last (weighting,
+/// sample rate, FFT length), and spectrum and FFT scratch buffers kept between calls (a ride
+/// weights cushion and floor records of one length; a sweep runs many rides on each thread).
+#[derive(Default)]
+struct Workspace {
+    key: Option<(Weighting, u64, usize)>,
+    table: Vec<Complex<f64>>,
+    spectrum: Vec<Complex<f64>>,
+    scratch: Vec<Complex<f64>>,
 }
 
-/// Calls `f` with W(k·fs/n)/n for k = 0 … n/2 (0 at DC), computed once per (w, fs, n) per thread.
-fn with_response_table(w: Weighting, fs_hz: f64, n: usize, f: impl FnOnce(&[Complex<f64>])) {
-    RESPONSE_TABLE.with(|cell| {
-        let mut cache = cell.borrow_mut();
+impl Workspace {
+    /// Complex values kept between calls at most (16 MiB per buffer).
+    const KEEP_MAX: usize = 1 << 20;
+
+    /// Sizes the buffers for FFT length `n` and fills the table W(k·fs/n)/n, k = 0 … n/2 (0 at
+    /// DC), unless it is already the one for (w, fs, n).
+    fn prepare(&mut self, w: Weighting, fs_hz: f64, n: usize, scratch_len: usize) {
+        self.spectrum.resize(n / 2 + 1, Complex::new(0.0, 0.0));
+        self.scratch.resize(scratch_len, Complex::new(0.0, 0.0));
         let key = (w, fs_hz.to_bits(), n);
-        if cache.0 != Some(key) {
+        if self.key != Some(key) {
             let response = w.response_fn();
-            let table: Vec<Complex<f64>> = (0..=n / 2)
-                .map(|k| {
-                    if k == 0 {
-                        Complex::new(0.0, 0.0)
-                    } else {
-                        response(k as f64 * fs_hz / n as f64) / n as f64
-                    }
-                })
-                .collect();
-            *cache = (Some(key), table);
+            self.table.clear();
+            self.table.push(Complex::new(0.0, 0.0));
+            self.table.extend((1..=n / 2).map(|k| response(k as f64 * fs_hz / n as f64) / n as f64));
+            self.key = Some(key);
         }
-        f(&cache.1);
-    });
+    }
+
+    /// Gives the buffers back after a record longer than `KEEP_MAX` (hours at 1 kHz).
+    fn release_if_large(&mut self) {
+        if self.spectrum.len() > Self::KEEP_MAX {
+            *self = Self::default();
+        }
+    }
+}
+
+thread_local! {
+    static WORKSPACE: std::cell::RefCell<Workspace> = std::cell::RefCell::new(Workspace::default());
 }
 
 /// The nominal one-third-octave frequencies of ISO 2631-1 Table 3, 0.02 to 400 Hz, with the
