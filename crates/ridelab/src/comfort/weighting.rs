@@ -540,6 +540,11 @@ mod tests {
         let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
         let diff: Vec<f64> = a.iter().zip(&b).map(|(p, q)| p - q).collect();
         assert!(rms(&diff) / rms(&a) < 0.02, "{}", rms(&diff) / rms(&a));
+        // The thread's workspace carries nothing from one call to the next: the same record
+        // weighted again, after others of other lengths, weightings and rates, is the same.
+        let _ = weight_in_frequency_domain(Weighting::Wd, &x[..7000], 500.0).unwrap();
+        let _ = weight_in_frequency_domain(Weighting::Wk, &x[..30_000], fs).unwrap();
+        assert_eq!(weight_in_frequency_domain(Weighting::Wk, &x, fs).unwrap(), b);
     }
 
     #[test]
