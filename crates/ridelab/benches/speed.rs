@@ -2,7 +2,7 @@
 //! - one RK4 step of the coupled truck + seat + SMC (with the semi-active stage);
 //! - a 100 s asphalt ride at a 1 ms step with its comfort metrics;
 //! - a Welch PSD of 2^20 samples;
-//! - `compare` throughput on one core and on all cores.
+//! - `compare` throughput on one core and on all cores, and the scaling between them.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use ridelab::control::{AnyController, ControllerKind, SemiActiveActuator};
@@ -85,6 +85,23 @@ fn compare_throughput(c: &mut Criterion) {
         });
     }
     g.finish();
+    scaling(&s, &grid);
+}
+
+/// One-to-two-core scaling of `compare` from alternating pairs of runs, so that the host's slow
+/// spells (this machine is a virtual one) fall on both sides of a ratio alike; prints the median.
+fn scaling(s: &Scenario, grid: &compare::CompareGrid) {
+    let time = |threads| {
+        let t0 = std::time::Instant::now();
+        black_box(compare::run(s, grid, threads, &|| {}).unwrap().len());
+        t0.elapsed().as_secs_f64()
+    };
+    let mut ratios: Vec<f64> = (0..9).map(|_| time(1) / time(2)).collect();
+    ratios.sort_by(f64::total_cmp);
+    eprintln!(
+        "compare scaling, 1 → 2 threads, 9 alternating pairs: median {:.2}×, range {:.2}–{:.2}×",
+        ratios[4], ratios[0], ratios[8]
+    );
 }
 
 criterion_group!(benches, coupled_step, ride_100s, welch, compare_throughput);

@@ -11,6 +11,7 @@ use crate::error::{Error, Result};
 use nalgebra::Complex;
 use serde::Serialize;
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// The weightings by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -323,7 +324,7 @@ type DesignMemo = (Weighting, u64, Option<WeightingFilter>);
 /// sample rate, otherwise in the frequency domain. Returns the weighted signal and the method.
 pub fn weight_signal(w: Weighting, x: &[f64], fs_hz: f64) -> Result<(Vec<f64>, WeightingMethod)> {
     // The filter design (a pre-warp search) is remembered per weighting and sample rate.
-    static DESIGNS: std::sync::OnceLock<std::sync::Mutex<Vec<DesignMemo>>> = std::sync::OnceLock::new();
+    static DESIGNS: OnceLock<Mutex<Vec<DesignMemo>>> = OnceLock::new();
     let cache = DESIGNS.get_or_init(Default::default);
     let known = cache
         .lock()
@@ -358,13 +359,14 @@ pub fn weight_in_frequency_domain(w: Weighting, x: &[f64], fs_hz: f64) -> Result
     let (fwd, inv) = (crate::signal::forward_fft(n), crate::signal::inverse_fft(n));
     let mut buf = vec![0.0; n];
     buf[..x.len()].copy_from_slice(x);
+    let table = response_table(w, fs_hz, n);
     WORKSPACE.with(|cell| -> Result<()> {
         let ws = &mut *cell.borrow_mut();
-        ws.prepare(w, fs_hz, n, fwd.get_scratch_len().max(inv.get_scratch_len()));
+        ws.prepare(n, fwd.get_scratch_len().max(inv.get_scratch_len()));
         let (spec, scratch) = (&mut ws.spectrum, &mut ws.scratch);
         fwd.process_with_scratch(&mut buf, spec, scratch)
             .map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
-        for (c, wk) in spec.iter_mut().zip(&ws.table) {
+        for (c, wk) in spec.iter_mut().zip(table.iter()) {
             *c *= *wk;
         }
         // The inverse of a real signal's spectrum needs real DC and Nyquist bins.
@@ -382,13 +384,36 @@ pub fn weight_in_frequency_domain(w: Weighting, x: &[f64], fs_hz: f64) -> Result
     Ok(buf)
 }
 
-/// This thread's frequency-domain weighting workspace: the W(f)/n table of the last (weighting,
-/// sample rate, FFT length), and spectrum and FFT scratch buffers kept between calls (a ride
-/// weights cushion and floor records of one length; a sweep runs many rides on each thread).
+/// A W(f)/n table and what it is for: weighting, sample rate (bits), FFT length.
+type ResponseTable = ((Weighting, u64, usize), Arc<[Complex<f64>]>);
+
+/// W(k·fs/n)/n for k = 0 … n/2 (0 at DC), computed once per (w, fs, n) in the process and
+/// shared by its threads; the last few are kept.
+fn response_table(w: Weighting, fs_hz: f64, n: usize) -> Arc<[Complex<f64>]> {
+    const KEPT: usize = 8;
+    static TABLES: OnceLock<Mutex<Vec<ResponseTable>>> = OnceLock::new();
+    let key = (w, fs_hz.to_bits(), n);
+    let tables = TABLES.get_or_init(Default::default);
+    if let Some(t) = tables.lock().ok().and_then(|t| t.iter().find(|e| e.0 == key).map(|e| e.1.clone())) {
+        return t;
+    }
+    let response = w.response_fn();
+    let table: Arc<[Complex<f64>]> = std::iter::once(Complex::new(0.0, 0.0))
+        .chain((1..=n / 2).map(|k| response(k as f64 * fs_hz / n as f64) / n as f64))
+        .collect();
+    if let Ok(mut t) = tables.lock() {
+        if t.len() == KEPT {
+            t.remove(0);
+        }
+        t.push((key, table.clone()));
+    }
+    table
+}
+
+/// This thread's frequency-domain weighting buffers, kept between calls (a ride weights
+/// cushion and floor records of one length; a sweep runs many rides on each thread).
 #[derive(Default)]
 struct Workspace {
-    key: Option<(Weighting, u64, usize)>,
-    table: Vec<Complex<f64>>,
     spectrum: Vec<Complex<f64>>,
     scratch: Vec<Complex<f64>>,
 }
@@ -397,19 +422,10 @@ impl Workspace {
     /// Complex values kept between calls at most (16 MiB per buffer).
     const KEEP_MAX: usize = 1 << 20;
 
-    /// Sizes the buffers for FFT length `n` and fills the table W(k·fs/n)/n, k = 0 … n/2 (0 at
-    /// DC), unless it is already the one for (w, fs, n).
-    fn prepare(&mut self, w: Weighting, fs_hz: f64, n: usize, scratch_len: usize) {
+    /// Sizes the buffers for FFT length `n`.
+    fn prepare(&mut self, n: usize, scratch_len: usize) {
         self.spectrum.resize(n / 2 + 1, Complex::new(0.0, 0.0));
         self.scratch.resize(scratch_len, Complex::new(0.0, 0.0));
-        let key = (w, fs_hz.to_bits(), n);
-        if self.key != Some(key) {
-            let response = w.response_fn();
-            self.table.clear();
-            self.table.push(Complex::new(0.0, 0.0));
-            self.table.extend((1..=n / 2).map(|k| response(k as f64 * fs_hz / n as f64) / n as f64));
-            self.key = Some(key);
-        }
     }
 
     /// Gives the buffers back after a record longer than `KEEP_MAX` (hours at 1 kHz).

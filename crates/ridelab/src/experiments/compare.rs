@@ -138,17 +138,24 @@ fn run_cell(
 ) -> Result<Vec<CompareRow>> {
     let s = grid.scenario_for(base, c);
     let (spec, road) = ride::road_signal(&s, None)?;
-    let passive = ride::run_on(&s, ControllerKind::Passive, &spec, &road)?.summary;
-    progress();
-    let mut rows = Vec::with_capacity(grid.controllers.len());
-    for &k in &grid.controllers {
-        let r = if k == ControllerKind::Passive {
-            passive.clone()
-        } else {
-            let r = ride::run_on(&s, k, &spec, &road)?.summary;
+    // The cell's rides run in parallel too (passive first, for the relative values), so that the
+    // two cores stay busy to the end of a grid with few cells.
+    let kinds: Vec<ControllerKind> = std::iter::once(ControllerKind::Passive)
+        .chain(grid.controllers.iter().copied().filter(|&k| k != ControllerKind::Passive))
+        .collect();
+    let summaries: Vec<Result<ride::RideSummary>> = kinds
+        .par_iter()
+        .map(|&k| {
+            let r = ride::run_on(&s, k, &spec, &road).map(|r| r.summary);
             progress();
             r
-        };
+        })
+        .collect();
+    let summaries = summaries.into_iter().collect::<Result<Vec<_>>>()?;
+    let passive = &summaries[0];
+    let mut rows = Vec::with_capacity(grid.controllers.len());
+    for &k in &grid.controllers {
+        let r = &summaries[kinds.iter().position(|&q| q == k).unwrap_or(0)];
         let rel = |a: f64, b: f64| if b > 0.0 { a / b } else { f64::NAN };
         rows.push(CompareRow {
             controller: k,
