@@ -60,9 +60,14 @@ pub struct HilArgs {
     /// Periods without a valid sample before the fail-safe stop.
     #[arg(long, default_value_t = 50)]
     watchdog: u32,
-    /// Pin the loop to this CPU.
+    /// Pin the loop to this CPU (an error if there is no such CPU).
     #[arg(long, value_name = "CPU")]
     pin_cpu: Option<usize>,
+    /// Run the loop under the real-time FIFO policy at this priority, 1–99 (Linux; needs root,
+    /// CAP_SYS_NICE or an rtprio limit; an error if refused). Lowers the period jitter when other
+    /// work shares the CPU.
+    #[arg(long, value_name = "1-99")]
+    rt_priority: Option<i32>,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -72,9 +77,16 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
     args.ride.apply(&mut scenario);
     let kind = args.control.apply(&mut scenario)?;
     scenario.validate()?;
-    if !(args.rate.is_finite() && args.rate > 0.0) {
-        bail!("--rate must be > 0, got {}", args.rate);
-    }
+    let opts = HilOptions {
+        rate_hz: args.rate,
+        as_fast_as_possible: args.as_fast_as_possible,
+        watchdog_periods: args.watchdog,
+        state: args.state,
+        pin_cpu: args.pin_cpu,
+        rt_priority: args.rt_priority,
+        ..Default::default()
+    };
+    opts.validate()?;
     let period = 1.0 / args.rate;
     let mut rig: Box<dyn Rig> = match args.rig.as_str() {
         "sim" => Box::new(SimRig::new(
@@ -93,14 +105,6 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
             Some(addr) => Box::new(UdpRig::connect(addr)?),
             None => bail!("--rig must be sim, sim-ideal or udp://HOST:PORT, got \"{s}\""),
         },
-    };
-    let opts = HilOptions {
-        rate_hz: args.rate,
-        as_fast_as_possible: args.as_fast_as_possible,
-        watchdog_periods: args.watchdog.max(1),
-        state: args.state,
-        pin_cpu: args.pin_cpu,
-        ..Default::default()
     };
     let dir = args.output.dir()?;
     let mut log = match dir {
@@ -207,6 +211,9 @@ fn table(r: &HilReport) -> String {
         r.controller,
         r.state_source
     );
+    let pinned = t.pinned_cpu.map_or("not pinned".to_string(), |c| format!("pinned to CPU {c}"));
+    let policy = t.rt_priority.map_or("normal priority".to_string(), |p| format!("SCHED_FIFO priority {p}"));
+    let _ = writeln!(o, "loop thread: {pinned}, {policy}");
     let _ = writeln!(
         o,
         "period jitter µs: p50 {:.1}, p99 {:.1}, max {:.1}; compute µs: p50 {:.1}, p99 {:.1}; deadline misses {}",

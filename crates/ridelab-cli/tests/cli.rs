@@ -543,6 +543,23 @@ fn hil_watchdog_fires_when_the_emulator_is_killed() {
 }
 
 #[test]
+fn hil_rejects_a_zero_watchdog_a_missing_cpu_and_a_bad_priority() {
+    for (args, says) in [
+        (&["--watchdog", "0"][..], "--watchdog must be at least 1 period, got 0"),
+        (&["--pin-cpu", "100000"][..], "--pin-cpu 100000: no CPU 100000 (this machine has 0"),
+        (&["--rt-priority", "0"][..], "--rt-priority 0: priority must be 1–99, got 0"),
+        (&["--rt-priority", "100"][..], "--rt-priority 100: priority must be 1–99, got 100"),
+    ] {
+        let out = ridelab(
+            &[&["hil", "--rig", "sim", "--duration", "1", "--as-fast-as-possible"][..], args].concat(),
+        );
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.contains(says), "{args:?}: {err}");
+        assert!(out.stdout.is_empty(), "{args:?}: no partial output");
+    }
+}
+
+#[test]
 fn hil_rejects_a_bad_rig_and_two_way_coupling() {
     let out = ridelab(&["hil", "--rig", "tcp://x", "--duration", "1"]);
     assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("--rig must be"));

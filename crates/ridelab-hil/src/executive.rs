@@ -91,12 +91,46 @@ impl Percentiles {
     }
 }
 
-/// Pins the calling thread to CPU `core`, if the platform allows; returns whether it did.
-pub fn pin_to_core(core: usize) -> bool {
-    core_affinity::get_core_ids()
-        .and_then(|ids| ids.into_iter().find(|c| c.id == core))
-        .map(core_affinity::set_for_current)
-        .unwrap_or(false)
+/// The CPU `core` if the machine has it; the error lists the CPUs it has.
+pub fn check_core(core: usize) -> Result<core_affinity::CoreId, String> {
+    let ids = core_affinity::get_core_ids().ok_or("the platform does not report its CPUs")?;
+    ids.iter().copied().find(|c| c.id == core).ok_or_else(|| {
+        let known: Vec<String> = ids.iter().map(|c| c.id.to_string()).collect();
+        format!("no CPU {core} (this machine has {})", known.join(", "))
+    })
+}
+
+/// Pins the calling thread to CPU `core`; the error says why not (no such CPU, or refused).
+pub fn pin_to_core(core: usize) -> Result<(), String> {
+    if core_affinity::set_for_current(check_core(core)?) {
+        Ok(())
+    } else {
+        Err(format!("the system refused to pin the thread to CPU {core}"))
+    }
+}
+
+/// Runs the calling thread under the real-time FIFO policy at `priority` (1–99, higher first):
+/// the kernel then runs it before every normal task on its CPU. Linux only; needs root or
+/// CAP_SYS_NICE (or an `rtprio` limit). The error says why not.
+pub fn set_realtime_priority(priority: i32) -> Result<(), String> {
+    if !(1..=99).contains(&priority) {
+        return Err(format!("priority must be 1–99, got {priority}"));
+    }
+    #[cfg(target_os = "linux")]
+    {
+        let param = libc::sched_param { sched_priority: priority };
+        // SAFETY: pid 0 is the calling thread; `param` is a valid sched_param for the call.
+        if unsafe { libc::sched_setscheduler(0, libc::SCHED_FIFO, &param) } == 0 {
+            Ok(())
+        } else {
+            let e = std::io::Error::last_os_error();
+            Err(format!("SCHED_FIFO refused: {e} (needs root, CAP_SYS_NICE or an rtprio limit)"))
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    {
+        Err("real-time priority is implemented for Linux only".into())
+    }
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 
 use crate::error::HilError;
 use crate::estimator::SeatEstimator;
-use crate::executive::{pin_to_core, Executive, Percentiles};
+use crate::executive::{pin_to_core, set_realtime_priority, Executive, Percentiles};
 use crate::protocol::{status, Command, Sample};
 use crate::rig::{FaultCounters, Rig};
 use ridelab::control::{AnyController, Controller, ControllerKind, Observation, SemiActiveActuator};
@@ -40,6 +40,8 @@ pub struct HilOptions {
     pub state: StateSource,
     /// Pin the loop thread to this CPU.
     pub pin_cpu: Option<usize>,
+    /// Run the loop thread under SCHED_FIFO at this priority (1–99; Linux, needs privileges).
+    pub rt_priority: Option<i32>,
     /// How long to wait for a sample when running as fast as possible.
     pub reply_timeout: Duration,
     /// Sensor noise variances the estimator assumes (m², (m/s²)²), and its process noise, m/s².
@@ -57,11 +59,32 @@ impl Default for HilOptions {
             ramp_s: 1.0,
             state: StateSource::Estimate,
             pin_cpu: None,
+            rt_priority: None,
             reply_timeout: Duration::from_millis(200),
             lvdt_var_m2: 1e-10,
             accel_var: 1e-4,
             accel_process_m_s2: 5.0,
         }
+    }
+}
+
+impl HilOptions {
+    /// Checks the options before anything runs or is written: rate, watchdog, priority range
+    /// and that the CPU to pin to exists.
+    pub fn validate(&self) -> Result<(), HilError> {
+        if !(self.rate_hz.is_finite() && self.rate_hz > 0.0) {
+            return Err(HilError::Config(format!("--rate must be > 0, got {}", self.rate_hz)));
+        }
+        if self.watchdog_periods == 0 {
+            return Err(HilError::Config("--watchdog must be at least 1 period, got 0".into()));
+        }
+        if let Some(p) = self.rt_priority.filter(|p| !(1..=99).contains(p)) {
+            return Err(HilError::Config(format!("--rt-priority {p}: priority must be 1–99, got {p}")));
+        }
+        if let Some(c) = self.pin_cpu {
+            crate::executive::check_core(c).map_err(|e| HilError::Config(format!("--pin-cpu {c}: {e}")))?;
+        }
+        Ok(())
     }
 }
 
@@ -90,6 +113,8 @@ pub struct Timing {
     pub rate_hz: f64,
     pub real_time: bool,
     pub pinned_cpu: Option<usize>,
+    /// SCHED_FIFO priority of the loop thread, if it ran under it.
+    pub rt_priority: Option<i32>,
     pub period_jitter_us: Percentiles,
     pub compute_us: Percentiles,
     pub deadline_misses: u64,
@@ -132,14 +157,17 @@ pub fn run<R: Rig + ?Sized>(
             "truck.coupling = \"two-way\" cannot run in the loop: the rig's seat does not load the simulated cabin (use one-way)".into(),
         ));
     }
-    if !(opts.rate_hz.is_finite() && opts.rate_hz > 0.0) {
-        return Err(HilError::Config(format!("--rate must be > 0, got {}", opts.rate_hz)));
-    }
+    opts.validate()?;
     let dt = 1.0 / opts.rate_hz;
     let eigs =
         ridelab::linear::eigenvalues(&ridelab::experiments::modes::truck_state_matrix(&scenario.truck));
     ridelab::sim::check_step("truck (loop period)", dt, &eigs)?;
-    let pinned = opts.pin_cpu.filter(|&c| pin_to_core(c));
+    if let Some(c) = opts.pin_cpu {
+        pin_to_core(c).map_err(|e| HilError::Config(format!("--pin-cpu {c}: {e}")))?;
+    }
+    if let Some(p) = opts.rt_priority {
+        set_realtime_priority(p).map_err(|e| HilError::Config(format!("--rt-priority {p}: {e}")))?;
+    }
     let (spec, road) = ride::road_signal(scenario, None)?;
     let (_, speed) = scenario.ride.road_and_speed(&scenario.road)?;
     let damper = scenario.damper_model();
@@ -287,7 +315,8 @@ pub fn run<R: Rig + ?Sized>(
         timing: Timing {
             rate_hz: opts.rate_hz,
             real_time: !opts.as_fast_as_possible,
-            pinned_cpu: pinned,
+            pinned_cpu: opts.pin_cpu,
+            rt_priority: opts.rt_priority,
             period_jitter_us: Percentiles::of(&mut jitter),
             compute_us: Percentiles::of(&mut compute),
             deadline_misses: misses,
