@@ -138,10 +138,15 @@ fn run_cell(
 ) -> Result<Vec<CompareRow>> {
     let s = grid.scenario_for(base, c);
     let (spec, road) = ride::road_signal(&s, None)?;
-    // The cell's rides run in parallel too (passive first, for the relative values), so that the
-    // two cores stay busy to the end of a grid with few cells.
-    let kinds: Vec<ControllerKind> = std::iter::once(ControllerKind::Passive)
-        .chain(grid.controllers.iter().copied().filter(|&k| k != ControllerKind::Passive))
+    // The cell's rides run in parallel too, so that the two cores stay busy to the end of a grid
+    // with few cells; passive is added when the grid leaves it out (the relative values need it).
+    let n = grid.controllers.len();
+    let passive_at = grid.controllers.iter().position(|&k| k == ControllerKind::Passive).unwrap_or(n);
+    let kinds: Vec<ControllerKind> = grid
+        .controllers
+        .iter()
+        .copied()
+        .chain((passive_at == n).then_some(ControllerKind::Passive))
         .collect();
     let summaries: Vec<Result<ride::RideSummary>> = kinds
         .par_iter()
@@ -152,10 +157,9 @@ fn run_cell(
         })
         .collect();
     let summaries = summaries.into_iter().collect::<Result<Vec<_>>>()?;
-    let passive = &summaries[0];
-    let mut rows = Vec::with_capacity(grid.controllers.len());
-    for &k in &grid.controllers {
-        let r = &summaries[kinds.iter().position(|&q| q == k).unwrap_or(0)];
+    let passive = &summaries[passive_at];
+    let mut rows = Vec::with_capacity(n);
+    for (&k, r) in grid.controllers.iter().zip(&summaries) {
         let rel = |a: f64, b: f64| if b > 0.0 { a / b } else { f64::NAN };
         rows.push(CompareRow {
             controller: k,
@@ -225,5 +229,25 @@ mod tests {
         assert_eq!(row.vdv_m_s175, r.cushion.vdv_m_s175);
         assert_eq!(row.travel_rms_m, r.travel.rms_m);
         assert_eq!(row.aw_rel_passive, 1.0);
+    }
+
+    #[test]
+    fn the_passive_reference_is_the_same_wherever_passive_is_listed_or_not() {
+        let s = Scenario::default();
+        let small = |controllers| CompareGrid {
+            controllers,
+            roads: vec!["paved".into()],
+            driver_masses_kg: vec![50.0],
+            seeds: 1,
+            ..grid()
+        };
+        let without = run(&s, &small(vec![ControllerKind::Smc]), 0, &|| {}).unwrap();
+        let after = run(&s, &small(vec![ControllerKind::Smc, ControllerKind::Passive]), 0, &|| {}).unwrap();
+        assert_eq!(without.len(), 1);
+        assert_eq!(after.len(), 2);
+        assert_eq!(after[1].controller, ControllerKind::Passive);
+        assert_eq!(without[0].aw_rel_passive, after[0].aw_rel_passive);
+        assert_eq!(after[0].aw_rel_passive, after[0].aw_m_s2 / after[1].aw_m_s2);
+        assert_ne!(after[0].aw_rel_passive, 1.0);
     }
 }
