@@ -109,13 +109,20 @@ pub fn pin_to_core(core: usize) -> Result<(), String> {
     }
 }
 
+/// A SCHED_FIFO priority is 1–99.
+pub fn check_priority(priority: i32) -> Result<(), String> {
+    if (1..=99).contains(&priority) {
+        Ok(())
+    } else {
+        Err(format!("priority must be 1–99, got {priority}"))
+    }
+}
+
 /// Runs the calling thread under the real-time FIFO policy at `priority` (1–99, higher first):
 /// the kernel then runs it before every normal task on its CPU. Linux only; needs root or
 /// CAP_SYS_NICE (or an `rtprio` limit). The error says why not.
 pub fn set_realtime_priority(priority: i32) -> Result<(), String> {
-    if !(1..=99).contains(&priority) {
-        return Err(format!("priority must be 1–99, got {priority}"));
-    }
+    check_priority(priority)?;
     #[cfg(target_os = "linux")]
     {
         let param = libc::sched_param { sched_priority: priority };

@@ -78,8 +78,9 @@ impl HilOptions {
         if self.watchdog_periods == 0 {
             return Err(HilError::Config("--watchdog must be at least 1 period, got 0".into()));
         }
-        if let Some(p) = self.rt_priority.filter(|p| !(1..=99).contains(p)) {
-            return Err(HilError::Config(format!("--rt-priority {p}: priority must be 1–99, got {p}")));
+        if let Some(p) = self.rt_priority {
+            crate::executive::check_priority(p)
+                .map_err(|e| HilError::Config(format!("--rt-priority {p}: {e}")))?;
         }
         if let Some(c) = self.pin_cpu {
             crate::executive::check_core(c).map_err(|e| HilError::Config(format!("--pin-cpu {c}: {e}")))?;
