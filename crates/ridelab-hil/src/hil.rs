@@ -10,7 +10,7 @@ use ridelab::control::{AnyController, Controller, ControllerKind, Observation, S
 use ridelab::experiments::ride::{self, RideAccumulator, RideSummary};
 use ridelab::scenario::Scenario;
 use ridelab::seat::SeatState;
-use ridelab::sim::{opposing, rk4_step_with_slope};
+use ridelab::sim::{opposing, rk4_step_with_inputs};
 use ridelab::truck::{Coupling, TruckState};
 use serde::Serialize;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -239,10 +239,9 @@ pub fn run<R: Rig + ?Sized>(
         last_cmd = q0;
         let u = opposing(damper.controllable_force_n(act.field_kv_mm), x[2] - v0);
         estimator.predict(q0, v0, u);
-        let (next, dz) = rk4_step_with_slope(&z, t, dt, |t, z| {
-            let r = road.at(t);
-            truck.derivative(z, r.front_m, r.rear_m, 0.0)
-        });
+        let inputs = [road.at(t), road.at(t + 0.5 * dt), road.at(t + dt)];
+        let (next, dz) =
+            rk4_step_with_inputs(&z, dt, inputs, |r, z| truck.derivative(z, r.front_m, r.rear_m, 0.0));
         if let Some(s) = sample {
             held = s;
         }

@@ -119,16 +119,23 @@ impl SeatModel {
     /// damper force `u` (N).
     #[inline(always)]
     pub fn derivative(&self, x: &SeatState, q0: f64, q0_dot: f64, u: f64) -> SeatState {
-        let suspension = self.k1 * (x[0] - q0) + self.c1 * (x[2] - q0_dot);
-        let cushion = self.k2 * (x[1] - x[0]) + self.c2 * (x[3] - x[2]);
+        let (suspension, cushion) = self.forces(x.as_slice(), q0, q0_dot);
         Vector4::new(x[2], x[3], (cushion - suspension - u) / self.m1, -cushion / self.m2)
+    }
+
+    /// The passive forces of Eq. 9 for the seat states `x` = [q1, q2, q̇1, q̇2] (the first 4
+    /// entries are used; m, m/s) on the floor at `q0` (m), `q0_dot` (m/s): the suspension's
+    /// k1·(q1 − q0) + c1·(q̇1 − q̇0) and the cushion's k2·(q2 − q1) + c2·(q̇2 − q̇1), N.
+    #[inline(always)]
+    pub fn forces(&self, x: &[f64], q0: f64, q0_dot: f64) -> (f64, f64) {
+        (self.k1 * (x[0] - q0) + self.c1 * (x[2] - q0_dot), self.k2 * (x[1] - x[0]) + self.c2 * (x[3] - x[2]))
     }
 
     /// Force of the seat suspension on the cabin floor, N: the reaction of the spring, the
     /// viscous damping and the controllable force (used by the two-way coupled truck).
     #[inline(always)]
     pub fn floor_force(&self, x: &SeatState, q0: f64, q0_dot: f64, u: f64) -> f64 {
-        self.k1 * (x[0] - q0) + self.c1 * (x[2] - q0_dot) + u
+        self.forces(x.as_slice(), q0, q0_dot).0 + u
     }
 
     /// A of Eq. 10.

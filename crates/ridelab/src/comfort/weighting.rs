@@ -317,8 +317,29 @@ pub enum WeightingMethod {
     FrequencyDomain,
 }
 
-/// A remembered filter design: weighting, sample rate (bits), the filter if valid.
-type DesignMemo = (Weighting, u64, Option<WeightingFilter>);
+/// A process-wide memo: the value for `key` from `cache`, or `compute`d and kept (the oldest
+/// entry makes room once `keep` are kept). A poisoned lock only costs a recomputation.
+fn remembered<K: PartialEq, V: Clone>(
+    cache: &Mutex<Vec<(K, V)>>,
+    key: K,
+    keep: usize,
+    compute: impl FnOnce() -> V,
+) -> V {
+    if let Some(v) = cache.lock().ok().and_then(|c| c.iter().find(|e| e.0 == key).map(|e| e.1.clone())) {
+        return v;
+    }
+    let v = compute();
+    if let Ok(mut c) = cache.lock() {
+        if c.len() >= keep {
+            c.remove(0);
+        }
+        c.push((key, v.clone()));
+    }
+    v
+}
+
+/// Filter designs remembered: (weighting, sample rate bits) → the filter if valid.
+type DesignMemo = ((Weighting, u64), Option<WeightingFilter>);
 
 /// Weights a record: with the time-domain filter when it matches |W(f)| within 1 % at this
 /// sample rate, otherwise in the frequency domain. Returns the weighted signal and the method.
@@ -326,21 +347,7 @@ pub fn weight_signal(w: Weighting, x: &[f64], fs_hz: f64) -> Result<(Vec<f64>, W
     // The filter design (a pre-warp search) is remembered per weighting and sample rate.
     static DESIGNS: OnceLock<Mutex<Vec<DesignMemo>>> = OnceLock::new();
     let cache = DESIGNS.get_or_init(Default::default);
-    let known = cache
-        .lock()
-        .ok()
-        .and_then(|c| c.iter().find(|e| e.0 == w && e.1 == fs_hz.to_bits()).map(|e| e.2.clone()));
-    let filter = match known {
-        Some(f) => f,
-        None => {
-            let f = WeightingFilter::try_new(w, fs_hz);
-            if let Ok(mut c) = cache.lock() {
-                c.push((w, fs_hz.to_bits(), f.clone()));
-            }
-            f
-        }
-    };
-    match filter {
+    match remembered(cache, (w, fs_hz.to_bits()), 64, || WeightingFilter::try_new(w, fs_hz)) {
         Some(f) => Ok((f.apply(x), WeightingMethod::TimeDomain)),
         None => Ok((weight_in_frequency_domain(w, x, fs_hz)?, WeightingMethod::FrequencyDomain)),
     }
@@ -390,24 +397,13 @@ type ResponseTable = ((Weighting, u64, usize), Arc<[Complex<f64>]>);
 /// W(k·fs/n)/n for k = 0 … n/2 (0 at DC), computed once per (w, fs, n) in the process and
 /// shared by its threads; the last few are kept.
 fn response_table(w: Weighting, fs_hz: f64, n: usize) -> Arc<[Complex<f64>]> {
-    const KEPT: usize = 8;
     static TABLES: OnceLock<Mutex<Vec<ResponseTable>>> = OnceLock::new();
-    let key = (w, fs_hz.to_bits(), n);
-    let tables = TABLES.get_or_init(Default::default);
-    if let Some(t) = tables.lock().ok().and_then(|t| t.iter().find(|e| e.0 == key).map(|e| e.1.clone())) {
-        return t;
-    }
-    let response = w.response_fn();
-    let table: Arc<[Complex<f64>]> = std::iter::once(Complex::new(0.0, 0.0))
-        .chain((1..=n / 2).map(|k| response(k as f64 * fs_hz / n as f64) / n as f64))
-        .collect();
-    if let Ok(mut t) = tables.lock() {
-        if t.len() == KEPT {
-            t.remove(0);
-        }
-        t.push((key, table.clone()));
-    }
-    table
+    remembered(TABLES.get_or_init(Default::default), (w, fs_hz.to_bits(), n), 8, || {
+        let response = w.response_fn();
+        std::iter::once(Complex::new(0.0, 0.0))
+            .chain((1..=n / 2).map(|k| response(k as f64 * fs_hz / n as f64) / n as f64))
+            .collect()
+    })
 }
 
 /// This thread's frequency-domain weighting buffers, kept between calls (a ride weights

@@ -183,11 +183,9 @@ impl RideModel {
     /// point q0 = z9 − e·z11, on the 16-vector without copies.
     #[inline(always)]
     pub fn derivative(&self, s: &RideState, road: RoadInput, u: f64) -> RideState {
-        let st = &self.seat;
         let inv = &self.inverse;
         let (q0, v0) = self.truck.floor_point(s.as_slice());
-        let suspension = st.k1 * (s[12] - q0) + st.c1 * (s[14] - v0);
-        let cushion = st.k2 * (s[13] - s[12]) + st.c2 * (s[15] - s[14]);
+        let (suspension, cushion) = self.seat.forces(&s.as_slice()[12..], q0, v0);
         let g = self.truck.generalized_forces(s.as_slice(), road.front_m, road.rear_m, suspension + u);
         RideState::from([
             s[1],
