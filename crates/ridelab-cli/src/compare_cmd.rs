@@ -67,9 +67,10 @@ pub fn run(args: Args) -> Result<()> {
         seeds: args.seeds,
         duration_s: args.duration,
     };
-    grid.validate(&scenario)?;
+    let system = scenario.system()?;
+    grid.validate(&system, &scenario.ride)?;
     let bar = progress_bar(grid.rides() as u64, "rides");
-    let rows = compare::run(&scenario, &grid, args.threads, &|| bar.inc(1))?;
+    let rows = compare::run(&system, &scenario.ride, &grid, args.threads, &|| bar.inc(1))?;
     bar.finish_and_clear();
     if let Some(dir) = args.output.dir()? {
         write(dir, &rows)?;

@@ -30,9 +30,9 @@ pub fn run(args: Args) -> Result<()> {
         scenario.durability.duration_s = d;
     }
     let kind = args.control.apply(&mut scenario)?;
-    scenario.validate()?;
+    let system = scenario.system()?;
     let bar = progress_bar(1000, "durability");
-    let r = durability::run(&scenario, kind, &|f| bar.set_position((f * 1000.0) as u64))?;
+    let r = durability::run(&system, &scenario.durability, kind, &|f| bar.set_position((f * 1000.0) as u64))?;
     bar.finish_and_clear();
     if let Some(dir) = args.output.dir()? {
         write(dir, &r)?;

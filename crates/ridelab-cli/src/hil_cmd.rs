@@ -5,6 +5,7 @@ use anyhow::{anyhow, bail, Context, Result};
 use ridelab_hil::hil::{self, HilOptions, HilReport, StateSource, TickLog};
 use ridelab_hil::rig::{Rig, SimRig, SimRigConfig};
 use ridelab_hil::udp::{serve, Injection, UdpRig};
+use ridelab_hil::{error::HilOption, HilError};
 use std::fmt::Write as _;
 use std::io::Write;
 use std::process::ExitCode;
@@ -76,7 +77,7 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
     let mut scenario = args.scenario.load()?;
     args.ride.apply(&mut scenario);
     let kind = args.control.apply(&mut scenario)?;
-    scenario.validate()?;
+    let system = scenario.system()?;
     let opts = HilOptions {
         rate_hz: args.rate,
         as_fast_as_possible: args.as_fast_as_possible,
@@ -86,23 +87,13 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         rt_priority: args.rt_priority,
         ..Default::default()
     };
-    opts.validate()?;
+    opts.validate().map_err(flags)?;
     let period = 1.0 / args.rate;
     let mut rig: Box<dyn Rig> = match args.rig.as_str() {
-        "sim" => Box::new(SimRig::new(
-            SimRigConfig::default(),
-            scenario.seat_actual(),
-            scenario.damper_model(),
-            period,
-        )),
-        "sim-ideal" => Box::new(SimRig::new(
-            SimRigConfig::ideal(),
-            scenario.seat_actual(),
-            scenario.damper_model(),
-            period,
-        )),
+        "sim" => Box::new(SimRig::new(SimRigConfig::default(), system.seat(), period)?),
+        "sim-ideal" => Box::new(SimRig::new(SimRigConfig::ideal(), system.seat(), period)?),
         s => match s.strip_prefix("udp://") {
-            Some(addr) => Box::new(UdpRig::connect(addr)?),
+            Some(addr) => Box::new(UdpRig::connect(addr).map_err(flags)?),
             None => bail!("--rig must be sim, sim-ideal or udp://HOST:PORT, got \"{s}\""),
         },
     };
@@ -112,11 +103,14 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         None => None,
     };
     let interrupt = interrupt_flag();
-    let (report, failure) = hil::run(&scenario, kind, rig.as_mut(), &opts, &interrupt, &mut |t| {
-        if let Some(l) = log.as_mut() {
-            l.row(t);
-        }
-    })?;
+    let controller = system.controller(kind)?;
+    let (report, failure) =
+        hil::run(&system, &scenario.ride, controller, rig.as_mut(), &opts, &interrupt, &mut |t| {
+            if let Some(l) = log.as_mut() {
+                l.row(t);
+            }
+        })
+        .map_err(flags)?;
     if let Some(l) = log {
         l.finish()?;
     }
@@ -132,6 +126,23 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
             Ok(ExitCode::from(130))
         }
         Some(e) => Err(anyhow!("{e}; the log up to the fault is kept")),
+    }
+}
+
+/// The loop's errors with its options named as this command's flags.
+fn flags(e: HilError) -> anyhow::Error {
+    match e {
+        HilError::InvalidOption { option, problem } => {
+            let flag = match option {
+                HilOption::RateHz => "--rate",
+                HilOption::WatchdogPeriods => "--watchdog",
+                HilOption::RtPriority => "--rt-priority",
+                HilOption::PinCpu => "--pin-cpu",
+                HilOption::RigAddress => "--rig udp://ADDRESS:",
+            };
+            anyhow!("{flag} {problem}")
+        }
+        e => e.into(),
     }
 }
 
@@ -294,7 +305,7 @@ pub fn run_rig(args: RigArgs) -> Result<()> {
         bail!("--rate must be > 0, got {}", args.rate);
     }
     let cfg = if args.ideal { SimRigConfig::ideal() } else { SimRigConfig::default() };
-    let rig = SimRig::new(cfg, scenario.seat_actual(), scenario.damper_model(), 1.0 / args.rate);
+    let rig = SimRig::new(cfg, scenario.system()?.seat(), 1.0 / args.rate)?;
     let socket = std::net::UdpSocket::bind(&args.listen)
         .with_context(|| format!("cannot listen on {}", args.listen))?;
     eprintln!("ridelab rig: listening on {}", socket.local_addr()?);

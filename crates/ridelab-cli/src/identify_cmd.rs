@@ -46,7 +46,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let scenario = args.scenario.load()?;
     if let Some(kind) = &args.example {
-        let d = examples::make(kind, &scenario, args.seed)?;
+        let d = examples::make(kind, &scenario.system()?, args.seed)?;
         let mut text = format!(
             "# synthetic {kind} measurement made by ridelab: {}; seed {}\n",
             d.description, args.seed
@@ -90,7 +90,7 @@ pub fn run(args: Args) -> Result<()> {
             t.column("field_kv_mm")?,
             t.column("displacement_m")?,
             t.column("force_n")?,
-            &scenario.damper_model(),
+            &scenario.system()?.damper,
         ),
         other => bail!("unknown kind \"{other}\": one of {}", examples::KINDS.join(", ")),
     }

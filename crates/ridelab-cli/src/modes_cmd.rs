@@ -23,9 +23,10 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let mut scenario = args.scenario.load()?;
     apply_driver_mass(&mut scenario, args.driver_mass)?;
-    let report = modes::run(&scenario)?;
+    let system = scenario.system()?;
+    let report = modes::run(&system)?;
     if let Some(dir) = args.output.dir()? {
-        let seat = scenario.seat_actual();
+        let seat = system.linear_seat();
         let rows = (0..=400).map(|i| {
             let f = 0.1 * 1000f64.powf(i as f64 / 400.0);
             let h = seat_transmissibility(&seat, f);

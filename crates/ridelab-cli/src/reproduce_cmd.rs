@@ -32,7 +32,9 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let scenario = args.scenario.load()?;
     let bar = progress_bar(reproduce::STEPS, "reproduce");
-    let rep = reproduce::run(&scenario, args.quick, &|label| {
+    let system = scenario.system()?;
+    let (cfg, differs) = scenario.reproduce_plan(args.quick);
+    let rep = reproduce::run(&system, &cfg, differs, args.quick, &|label| {
         bar.set_message(label.to_string());
         bar.inc(1);
     })?;
@@ -79,9 +81,7 @@ fn write_all(
     crate::durability_cmd::write(&sub("fig8")?, &rep.durability)?;
     for f in &rep.rides {
         let d = sub(&format!("fig11_{}_{}kg", f.road, f.driver_mass_kg))?;
-        let mut s = scenario.clone();
-        s.ride.road = f.road.clone();
-        crate::ride_cmd::write_outputs(&d, &s, &f.smc, Some(&f.passive))?;
+        crate::ride_cmd::write_outputs(&d, &scenario.ride, &f.smc, Some(&f.passive))?;
     }
     let mut figs = Vec::new();
     for entry in walk(dir)? {

@@ -6,9 +6,8 @@ use crate::table_input::Table;
 use anyhow::{bail, Result};
 use ridelab::comfort::fdp::{Boundary, FdpLimit};
 use ridelab::control::ControllerKind;
-use ridelab::experiments::ride::{self, RideResult, RideSummary};
+use ridelab::experiments::ride::{self, RideConfig, RideResult, RideSummary};
 use ridelab::road::{MeasuredProfile, RoadSpec};
-use ridelab::scenario::Scenario;
 use serde_json::json;
 use std::fmt::Write;
 use std::path::Path;
@@ -64,31 +63,32 @@ pub fn run(args: Args) -> Result<()> {
         scenario.ride.history_decimation = args.history.unwrap_or(10);
     }
     let kind = args.control.apply(&mut scenario)?;
-    scenario.validate()?;
-    let (spec, _) = scenario.ride.road_and_speed(&scenario.road)?;
+    let system = scenario.system()?;
+    let cfg = &scenario.ride;
+    let (spec, _) = cfg.road_and_speed(&system.roads)?;
     let profile = load_profile(&spec)?;
-    let (spec, road) = ride::road_signal(&scenario, profile.as_ref())?;
-    let main = ride::run_on(&scenario, kind, &spec, &road)?;
-    let other = args.compare.map(|k| ride::run_on(&scenario, k, &spec, &road)).transpose()?;
+    let (spec, road) = ride::road_signal(&system, cfg, profile.as_ref())?;
+    let main = ride::run_on(&system, cfg, kind, &spec, &road)?;
+    let other = args.compare.map(|k| ride::run_on(&system, cfg, k, &spec, &road)).transpose()?;
     if let Some(dir) = args.output.dir()? {
-        write_outputs(dir, &scenario, &main, other.as_ref())?;
+        write_outputs(dir, cfg, &main, other.as_ref())?;
     }
     let mut summary = serde_json::to_value(&main.summary)?;
     if let Some(o) = &other {
         summary["compare"] = serde_json::to_value(&o.summary)?;
     }
-    summary["passive_prediction_rms_m_s2"] = json!(ride::passive_cushion_rms_prediction(&scenario)?);
+    summary["passive_prediction_rms_m_s2"] = json!(ride::passive_cushion_rms_prediction(&system, cfg)?);
     args.output.finish(&summary, || table(&main.summary, other.as_ref().map(|o| &o.summary)))
 }
 
 pub fn write_outputs(
     dir: &Path,
-    scenario: &Scenario,
+    cfg: &RideConfig,
     main: &RideResult,
     other: Option<&RideResult>,
 ) -> Result<()> {
-    let limit = FdpLimit::new(scenario.ride.fdp_exposure_h, Boundary::Fdp)?;
-    let conv = scenario.ride.fdp_psd_conversion;
+    let limit = FdpLimit::new(cfg.fdp_exposure_h, Boundary::Fdp)?;
+    let conv = cfg.fdp_psd_conversion;
     let f = &main.cushion_psd.freq_hz;
     let lim: Vec<f64> = f.iter().map(|&f| limit.psd_limit(f, conv).unwrap_or(f64::NAN)).collect();
     let name = |r: &RideResult| format!("{}_cushion_psd_m2_s4_hz", r.summary.controller);
@@ -127,10 +127,7 @@ pub fn write_outputs(
         .map(|i| 10f64.powf(i as f64 / 100.0 * 1.903))
         .filter_map(|f| limit.psd_limit(f, conv).map(|l| (f, l)))
         .collect();
-    fig = fig.with(Series::line(
-        format!("ISO 2631 FDP {} h limit (withdrawn)", scenario.ride.fdp_exposure_h),
-        lim_pts,
-    ));
+    fig = fig.with(Series::line(format!("ISO 2631 FDP {} h limit (withdrawn)", cfg.fdp_exposure_h), lim_pts));
     fig.save(dir, "cushion_psd")?;
     for r in std::iter::once(main).chain(other) {
         if let Some(h) = &r.history {
@@ -139,7 +136,7 @@ pub fn write_outputs(
                 &[
                     ("time_s", &h.time_s),
                     ("road_front_m", &h.road_front_m),
-                    ("floor_q0_m", &h.floor_m),
+                    ("floor_m", &h.floor_m),
                     ("q2_m", &h.q2_m),
                     ("travel_m", &h.travel_m),
                     ("cushion_accel_m_s2", &h.cushion_accel_m_s2),

@@ -41,8 +41,7 @@ pub fn run(args: Args) -> Result<()> {
         scenario.sine.duration_s = d;
     }
     let kind = args.control.apply(&mut scenario)?;
-    scenario.validate()?;
-    let r = resonance::run(&scenario, kind)?;
+    let r = resonance::run(&scenario.system()?, &scenario.sine, kind)?;
     if let Some(dir) = args.output.dir()? {
         write(dir, &r)?;
     }

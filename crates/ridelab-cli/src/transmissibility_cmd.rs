@@ -33,10 +33,10 @@ pub fn run(args: Args) -> Result<()> {
         scenario.transmissibility.amplitude_m = a;
     }
     let kind = args.control.apply(&mut scenario)?;
-    scenario.validate()?;
+    let system = scenario.system()?;
     let runs = if kind == ridelab::control::ControllerKind::Passive { 1 } else { 2 };
     let bar = progress_bar((runs * scenario.transmissibility.points) as u64, "stepped sine");
-    let r = transmissibility::run(&scenario, kind, &|| bar.inc(1))?;
+    let r = transmissibility::run(&system, &scenario.transmissibility, kind, &|| bar.inc(1))?;
     bar.finish_and_clear();
     if let Some(dir) = args.output.dir()? {
         write(dir, &r)?;

@@ -2,7 +2,7 @@
 //! nominal seat model (Eq. 10) from the LVDT (q1 − q0) and the cushion accelerometer (q̈2).
 
 use nalgebra::{DMatrix, Matrix2, Matrix4, Matrix4x2, Matrix4x3, RowVector4, Vector2, Vector3};
-use ridelab::seat::{SeatModel, SeatState};
+use ridelab::seat::{LinearSeat, PaperState};
 
 /// A steady-state Kalman filter: x⁻ = Φ·x + Γ·[q0, q̇0, u], x = x⁻ + K·(z − H·x⁻), with
 /// z = [LVDT + q0, accel] and H = [e1; row 4 of A].
@@ -12,14 +12,14 @@ pub struct SeatEstimator {
     gamma: Matrix4x3<f64>,
     h: nalgebra::Matrix2x4<f64>,
     k: Matrix4x2<f64>,
-    x: SeatState,
+    x: PaperState,
 }
 
 impl SeatEstimator {
     /// The filter for the `nominal` seat, period `dt_s`, sensor noise variances (m², (m/s²)²) and
     /// an acceleration process noise `accel_process_m_s2` (model mismatch, floor motion).
     pub fn new(
-        nominal: &SeatModel,
+        nominal: &LinearSeat,
         dt_s: f64,
         lvdt_var_m2: f64,
         accel_var: f64,
@@ -69,11 +69,11 @@ impl SeatEstimator {
             k = pm * h.transpose() * s_inv;
             p = (Matrix4::identity() - k * h) * pm;
         }
-        Self { phi, gamma, h, k, x: SeatState::zeros() }
+        Self { phi, gamma, h, k, x: PaperState::zeros() }
     }
 
     /// The current estimate X̂ = [q1, q2, q̇1, q̇2].
-    pub fn state(&self) -> SeatState {
+    pub fn state(&self) -> PaperState {
         self.x
     }
 

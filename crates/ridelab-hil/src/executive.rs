@@ -27,6 +27,7 @@ pub struct TickTiming {
 }
 
 impl Executive {
+    /// An executive of `period`; `as_fast_as_possible` runs the ticks without waiting.
     pub fn new(period: Duration, as_fast_as_possible: bool) -> Self {
         Self { period, as_fast_as_possible, start: Instant::now(), tick: 0 }
     }
@@ -74,8 +75,11 @@ impl Executive {
 /// Period jitter percentiles, µs.
 #[derive(Debug, Clone, Copy, Default, Serialize)]
 pub struct Percentiles {
+    /// Median.
     pub p50: f64,
+    /// 99th percentile.
     pub p99: f64,
+    /// Largest.
     pub max: f64,
 }
 

@@ -1,17 +1,19 @@
 //! The hardware-in-the-loop run: the truck model in real time, its cabin floor sent to a seat
 //! rig, the rig's sensors through the state estimate into the controller, and the field back.
 
-use crate::error::HilError;
+use crate::error::{HilError, HilOption};
 use crate::estimator::SeatEstimator;
 use crate::executive::{pin_to_core, set_realtime_priority, Executive, Percentiles};
 use crate::protocol::{status, Command, Sample};
 use crate::rig::{FaultCounters, Rig};
-use ridelab::control::{AnyController, Controller, ControllerKind, Observation, SemiActiveActuator};
-use ridelab::experiments::ride::{self, RideAccumulator, RideSummary};
-use ridelab::scenario::Scenario;
-use ridelab::seat::SeatState;
-use ridelab::sim::{opposing, rk4_step_with_inputs};
-use ridelab::truck::{Coupling, TruckState};
+use ridelab::comfort::{RideMetrics, RideSample};
+use ridelab::control::{actuate, Controller, Observation};
+use ridelab::damper::Damper;
+use ridelab::experiments::ride::{self, RideConfig, RideSummary};
+use ridelab::seat::PaperState;
+use ridelab::sim::{rk4_step_with_inputs, Base, TruckOnRoad};
+use ridelab::truck::{self, Coupling, TruckState};
+use ridelab::System;
 use serde::Serialize;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -37,6 +39,7 @@ pub struct HilOptions {
     pub watchdog_periods: u32,
     /// Time to ramp the held platform command to rest in the fail-safe stop, s.
     pub ramp_s: f64,
+    /// What the controller is given as X.
     pub state: StateSource,
     /// Pin the loop thread to this CPU.
     pub pin_cpu: Option<usize>,
@@ -44,9 +47,11 @@ pub struct HilOptions {
     pub rt_priority: Option<i32>,
     /// How long to wait for a sample when running as fast as possible.
     pub reply_timeout: Duration,
-    /// Sensor noise variances the estimator assumes (m², (m/s²)²), and its process noise, m/s².
+    /// LVDT noise variance the estimator assumes, m².
     pub lvdt_var_m2: f64,
+    /// Accelerometer noise variance the estimator assumes, (m/s²)².
     pub accel_var: f64,
+    /// The estimator's process noise, m/s².
     pub accel_process_m_s2: f64,
 }
 
@@ -73,17 +78,18 @@ impl HilOptions {
     /// and that the CPU to pin to exists.
     pub fn validate(&self) -> Result<(), HilError> {
         if !(self.rate_hz.is_finite() && self.rate_hz > 0.0) {
-            return Err(HilError::Config(format!("--rate must be > 0, got {}", self.rate_hz)));
+            return Err(HilError::option(HilOption::RateHz, format!("must be > 0, got {}", self.rate_hz)));
         }
         if self.watchdog_periods == 0 {
-            return Err(HilError::Config("--watchdog must be at least 1 period, got 0".into()));
+            return Err(HilError::option(HilOption::WatchdogPeriods, "must be at least 1 period, got 0"));
         }
         if let Some(p) = self.rt_priority {
             crate::executive::check_priority(p)
-                .map_err(|e| HilError::Config(format!("--rt-priority {p}: {e}")))?;
+                .map_err(|e| HilError::option(HilOption::RtPriority, format!("{p}: {e}")))?;
         }
         if let Some(c) = self.pin_cpu {
-            crate::executive::check_core(c).map_err(|e| HilError::Config(format!("--pin-cpu {c}: {e}")))?;
+            crate::executive::check_core(c)
+                .map_err(|e| HilError::option(HilOption::PinCpu, format!("{c}: {e}")))?;
         }
         Ok(())
     }
@@ -92,44 +98,67 @@ impl HilOptions {
 /// One line of the per-tick log.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct TickLog {
+    /// The tick.
     pub tick: u64,
+    /// Its time in the simulation, s.
     pub time_s: f64,
+    /// Wake-up after the deadline, µs.
     pub jitter_us: f64,
+    /// Work of the tick, µs.
     pub compute_us: f64,
+    /// Platform command (the cabin floor), m.
     pub platform_cmd_m: f64,
+    /// The damper command sent (field, kV/mm, for ER).
     pub field_kv_mm: f64,
-    /// The sample used this tick (NaN when none arrived).
+    /// The LVDT of the sample used this tick (NaN when none arrived), m.
     pub lvdt_m: f64,
+    /// The accelerometer of that sample, m/s².
     pub accel_m_s2: f64,
+    /// The measured platform of that sample, m.
     pub platform_m: f64,
-    pub estimate: SeatState,
+    /// The state estimate X̂.
+    pub estimate: PaperState,
     /// The simulated rig's true state (NaN for a real rig).
-    pub truth: SeatState,
+    pub truth: PaperState,
+    /// The tick is part of the fail-safe stop.
     pub failsafe: bool,
 }
 
 /// Timing statistics of a run.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct Timing {
+    /// Loop rate, Hz.
     pub rate_hz: f64,
+    /// Whether the loop waited for its deadlines.
     pub real_time: bool,
+    /// The CPU the loop was pinned to.
     pub pinned_cpu: Option<usize>,
     /// SCHED_FIFO priority of the loop thread, if it ran under it.
     pub rt_priority: Option<i32>,
+    /// Wake-up after the deadline, µs.
     pub period_jitter_us: Percentiles,
+    /// Work per tick, µs.
     pub compute_us: Percentiles,
+    /// Ticks whose work overran the next deadline.
     pub deadline_misses: u64,
 }
 
 /// Result of a run.
 #[derive(Debug, Clone, Serialize)]
 pub struct HilReport {
+    /// Ticks run (before any fail-safe stop).
     pub ticks: u64,
-    pub controller: ControllerKind,
+    /// The controller's name.
+    pub controller: String,
+    /// What the controller was given as X.
     pub state_source: StateSource,
+    /// Timing statistics.
     pub timing: Timing,
+    /// What went wrong on the link.
     pub faults: FaultCounters,
+    /// Whether the run ended in the fail-safe stop.
     pub failsafe: bool,
+    /// Why.
     pub failsafe_reason: Option<String>,
     /// The same comfort summary as `ridelab ride` (absent when the run ended in its run-in).
     pub ride: Option<RideSummary>,
@@ -142,45 +171,52 @@ const REST: Sample = Sample { lvdt_m: 0.0, accel_m_s2: 0.0, platform_m: 0.0, sta
 /// What the log shows for a tick without a sample.
 const NO_SAMPLE: Sample = Sample { lvdt_m: f64::NAN, accel_m_s2: f64::NAN, platform_m: f64::NAN, status: 0 };
 
-/// Runs the loop against `rig` until the scenario's run-in plus ride time is over, the watchdog
-/// fires or `interrupt` is set. `log` receives every tick. On a fault the report comes back with
-/// `failsafe` set together with the error.
-pub fn run<R: Rig + ?Sized>(
-    scenario: &Scenario,
-    kind: ControllerKind,
+/// Runs the loop against `rig` until the ride's run-in plus ride time is over, the watchdog
+/// fires or `interrupt` is set: the system's truck in real time on the road of `ride`, the
+/// controller on the state estimate through the semi-active stage for the system's damper.
+/// `log` receives every tick. On a fault the report comes back with `failsafe` set together with
+/// the error.
+pub fn run<C: Controller, R: Rig + ?Sized>(
+    system: &System,
+    ride_cfg: &RideConfig,
+    mut controller: C,
     rig: &mut R,
     opts: &HilOptions,
     interrupt: &AtomicBool,
     log: &mut dyn FnMut(&TickLog),
 ) -> Result<(HilReport, Option<HilError>), HilError> {
-    if scenario.truck.coupling == Coupling::TwoWay {
+    if system.truck.config.coupling == Coupling::TwoWay {
         return Err(HilError::Config(
             "truck.coupling = \"two-way\" cannot run in the loop: the rig's seat does not load the simulated cabin (use one-way)".into(),
         ));
     }
     opts.validate()?;
     let dt = 1.0 / opts.rate_hz;
-    let eigs =
-        ridelab::linear::eigenvalues(&ridelab::experiments::modes::truck_state_matrix(&scenario.truck));
+    let eigs = ridelab::linear::eigenvalues(&truck::state_matrix(&system.truck));
     ridelab::sim::check_step("truck (loop period)", dt, &eigs)?;
     if let Some(c) = opts.pin_cpu {
-        pin_to_core(c).map_err(|e| HilError::Config(format!("--pin-cpu {c}: {e}")))?;
+        pin_to_core(c).map_err(|e| HilError::option(HilOption::PinCpu, format!("{c}: {e}")))?;
     }
     if let Some(p) = opts.rt_priority {
-        set_realtime_priority(p).map_err(|e| HilError::Config(format!("--rt-priority {p}: {e}")))?;
+        set_realtime_priority(p).map_err(|e| HilError::option(HilOption::RtPriority, format!("{p}: {e}")))?;
     }
-    let (spec, road) = ride::road_signal(scenario, None)?;
-    let (_, speed) = scenario.ride.road_and_speed(&scenario.road)?;
-    let damper = scenario.damper_model();
-    let nominal = scenario.seat_nominal();
-    let mut controller = AnyController::build(kind, scenario)?;
-    let mut actuator = SemiActiveActuator::new(damper, scenario.control.field_lag_s);
-    let mut estimator =
-        SeatEstimator::new(&nominal, dt, opts.lvdt_var_m2, opts.accel_var, opts.accel_process_m_s2);
-    let truck = scenario.truck;
-    let warm = (scenario.ride.warmup_s / dt).round() as u64;
-    let n = (scenario.ride.duration_s / dt).round() as u64;
-    let mut acc = RideAccumulator::new(n as usize, scenario.ride.travel_limit_m);
+    let (spec, road) = ride::road_signal(system, ride_cfg, None)?;
+    let (_, speed) = ride_cfg.road_and_speed(&system.roads)?;
+    // The host's model of the damper: the semi-active stage inverts it and the estimator
+    // predicts with it; the damper itself is on the rig.
+    let damper = system.damper;
+    let mut damper_state = damper.initial_state();
+    let mut estimator = SeatEstimator::new(
+        &system.nominal_seat(),
+        dt,
+        opts.lvdt_var_m2,
+        opts.accel_var,
+        opts.accel_process_m_s2,
+    );
+    let base = TruckOnRoad { truck: system.truck, road: &road };
+    let warm = (ride_cfg.warmup_s / dt).round() as u64;
+    let n = (ride_cfg.duration_s / dt).round() as u64;
+    let mut metrics = RideMetrics::new(ride::metrics_config(ride_cfg, dt), n as usize);
     let mut exec = Executive::new(Duration::from_secs_f64(dt), opts.as_fast_as_possible);
     let (mut jitter, mut compute) =
         (Vec::with_capacity((warm + n) as usize), Vec::with_capacity((warm + n) as usize));
@@ -218,8 +254,8 @@ pub fn run<R: Rig + ?Sized>(
                 }
             }
         }
-        let floor = truck.floor(&z, &TruckState::zeros());
-        let (q0, v0) = (floor.q0_m, floor.v0_m_s);
+        let inputs = [base.input(t), base.input(t + 0.5 * dt), base.input(t + dt)];
+        let (q0, v0) = base.floor(&inputs[0], &z);
         let x = match (opts.state, truth) {
             (StateSource::Truth, Some(tr)) => tr,
             _ => estimator.state(),
@@ -231,30 +267,29 @@ pub fn run<R: Rig + ?Sized>(
             }
             err_n += 1;
         }
-        let obs = Observation { x, q0, v0 };
+        let obs = Observation { t_s: t, x, q0, v0 };
         let demand = controller.demand(&obs);
-        let act = actuator.actuate(demand, obs.relative_velocity(), dt);
-        let cmd = Command { platform_m: q0, platform_velocity_m_s: v0, field_kv_mm: act.field_kv_mm };
+        let act = actuate(&damper, &mut damper_state, obs.stroke(), demand);
+        damper.begin_step(&mut damper_state, dt);
+        let applied = damper.applied_command(&damper_state);
+        let cmd = Command { platform_m: q0, platform_velocity_m_s: v0, field_kv_mm: act.command };
         rig.send(tick as u32, timing.elapsed_us, &cmd)?;
         last_cmd = q0;
-        let u = opposing(damper.controllable_force_n(act.field_kv_mm), x[2] - v0);
-        estimator.predict(q0, v0, u);
-        let inputs = [road.at(t), road.at(t + 0.5 * dt), road.at(t + dt)];
-        let (next, dz) =
-            rk4_step_with_inputs(&z, dt, inputs, |r, z| truck.derivative(z, r.front_m, r.rear_m, 0.0));
+        estimator.predict(q0, v0, damper.controllable_force_n(&damper_state, obs.stroke(), applied));
+        let (next, dz) = rk4_step_with_inputs(&z, dt, inputs, |r, z| base.derivative(r, z, 0.0));
         if let Some(s) = sample {
             held = s;
         }
         if tick >= warm {
             // A lost sample is held (zero-order) in the metrics; it is counted in `faults.lost`.
-            acc.push(
-                held.accel_m_s2,
-                truck.floor(&z, &dz).a0_m_s2,
-                held.lvdt_m,
-                act.field_kv_mm,
-                act.saturated,
-                road.at(t).front_m,
-            );
+            metrics.push(&RideSample {
+                cushion_m_s2: held.accel_m_s2,
+                floor_m_s2: base.floor_accel(&inputs[0], &z, &dz),
+                travel_m: held.lvdt_m,
+                command: applied,
+                saturated: act.saturated,
+                road_m: inputs[0].front_m,
+            });
         }
         z = next;
         let spent = work.elapsed().as_secs_f64() * 1e6;
@@ -270,12 +305,12 @@ pub fn run<R: Rig + ?Sized>(
             jitter_us: timing.jitter_us,
             compute_us: spent,
             platform_cmd_m: q0,
-            field_kv_mm: act.field_kv_mm,
+            field_kv_mm: act.command,
             lvdt_m: s.lvdt_m,
             accel_m_s2: s.accel_m_s2,
             platform_m: s.platform_m,
             estimate: estimator.state(),
-            truth: truth.unwrap_or(SeatState::repeat(f64::NAN)),
+            truth: truth.unwrap_or(PaperState::repeat(f64::NAN)),
             failsafe: false,
         });
         tick += 1;
@@ -299,18 +334,24 @@ pub fn run<R: Rig + ?Sized>(
                 lvdt_m: f64::NAN,
                 accel_m_s2: f64::NAN,
                 platform_m: f64::NAN,
-                estimate: SeatState::repeat(f64::NAN),
-                truth: SeatState::repeat(f64::NAN),
+                estimate: PaperState::repeat(f64::NAN),
+                truth: PaperState::repeat(f64::NAN),
                 ..Default::default()
             });
         }
     }
     rig.stop();
-    let ride_summary =
-        if tick >= warm + n { Some(acc.finish(scenario, kind, &spec, speed, dt)?.0) } else { None };
+    let name = controller.name().to_string();
+    let ride_summary = if tick >= warm + n {
+        let report = metrics.finish()?;
+        let mass = system.seat.driver_mass_kg;
+        Some(ride::summarize(&name, mass, ride_cfg, &system.roads, &spec, speed, &report))
+    } else {
+        None
+    };
     let report = HilReport {
         ticks: tick,
-        controller: kind,
+        controller: name,
         state_source: opts.state,
         timing: Timing {
             rate_hz: opts.rate_hz,
@@ -328,4 +369,20 @@ pub fn run<R: Rig + ?Sized>(
         estimation_error_rms: (err_n > 0).then(|| err_sq.map(|s| (s / err_n as f64).sqrt())),
     };
     Ok((report, failure))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_options_are_named_as_the_library_names_them() {
+        let e = HilOptions { rate_hz: 0.0, ..Default::default() }.validate().unwrap_err();
+        assert_eq!(e.to_string(), "rate_hz must be > 0, got 0");
+        assert!(matches!(e, HilError::InvalidOption { option: HilOption::RateHz, .. }));
+        let e = HilOptions { watchdog_periods: 0, ..Default::default() }.validate().unwrap_err();
+        assert_eq!(e.to_string(), "watchdog_periods must be at least 1 period, got 0");
+        let e = HilOptions { rt_priority: Some(0), ..Default::default() }.validate().unwrap_err();
+        assert!(e.to_string().starts_with("rt_priority 0: "), "{e}");
+    }
 }

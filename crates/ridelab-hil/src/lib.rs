@@ -6,6 +6,8 @@
 //! field. The rig is either simulated in-process ([`rig::SimRig`]) or reached over UDP with the
 //! protocol of `docs/rig-protocol.md` ([`udp::UdpRig`]); [`udp::serve`] is the rig emulator.
 
+#![warn(missing_docs)]
+
 pub mod error;
 pub mod estimator;
 pub mod executive;

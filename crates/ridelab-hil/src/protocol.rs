@@ -17,9 +17,13 @@
 
 use thiserror::Error;
 
+/// The first two bytes of every message.
 pub const MAGIC: [u8; 2] = *b"RL";
+/// The protocol version this implements.
 pub const VERSION: u8 = 1;
+/// Header bytes.
 pub const HEADER_LEN: usize = 20;
+/// Checksum bytes.
 pub const CRC_LEN: usize = 4;
 /// The longest valid message.
 pub const MAX_LEN: usize = HEADER_LEN + SAMPLE_PAYLOAD + CRC_LEN;
@@ -64,7 +68,9 @@ pub struct Sample {
 /// A message.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Payload {
+    /// Host → rig.
     Command(Command),
+    /// Rig → host.
     Sample(Sample),
     /// End of the session.
     Stop,
@@ -73,8 +79,11 @@ pub enum Payload {
 /// A message with its header fields.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Message {
+    /// Sequence number (the tick).
     pub seq: u32,
+    /// µs since the host's loop started (echoed by the rig).
     pub timestamp_us: u64,
+    /// The payload.
     pub payload: Payload,
 }
 
@@ -82,22 +91,48 @@ pub struct Message {
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 pub enum ProtocolError {
     #[error("message of {0} bytes is shorter than header and checksum ({min})", min = HEADER_LEN + CRC_LEN)]
+    /// Too short.
     TooShort(usize),
     #[error("bad magic {0:02x?} (expected \"RL\")")]
+    /// Wrong magic.
     BadMagic([u8; 2]),
     #[error("unsupported protocol version {0} (this is version {VERSION})")]
+    /// Wrong version.
     BadVersion(u8),
     #[error("unknown message type {0}")]
+    /// Unknown type.
     BadType(u8),
     #[error("payload length {got} does not fit message type {kind} (expects {expected})")]
-    BadPayloadLength { kind: u8, got: usize, expected: usize },
+    /// The payload length does not fit the type.
+    BadPayloadLength {
+        /// The message type.
+        kind: u8,
+        /// The length in the header.
+        got: usize,
+        /// The type's length.
+        expected: usize,
+    },
     #[error("message length {got} does not match its header ({expected})")]
-    BadLength { got: usize, expected: usize },
+    /// The length does not match the header.
+    BadLength {
+        /// The datagram's length.
+        got: usize,
+        /// The header's.
+        expected: usize,
+    },
     #[error("checksum mismatch (message {got:08x}, computed {computed:08x})")]
-    BadChecksum { got: u32, computed: u32 },
+    /// The CRC does not match.
+    BadChecksum {
+        /// In the message.
+        got: u32,
+        /// Of its bytes.
+        computed: u32,
+    },
     #[error("reserved header bytes are not zero")]
+    /// Reserved bytes not zero.
     Reserved,
     #[error("non-finite value in field {0}")]
+    /// A non-finite float.
     NonFinite(&'static str),
 }
 

@@ -7,9 +7,11 @@ use crate::protocol::{status, Command, Sample};
 use nalgebra::Vector2;
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal};
-use ridelab::damper::ErDamper;
-use ridelab::seat::{SeatModel, SeatState};
-use ridelab::sim::{opposing, rk4_step};
+use ridelab::control::classic::ConstantField;
+use ridelab::damper::{Damper, ErDamper};
+use ridelab::occupant::{Occupant, RigidOccupant};
+use ridelab::seat::{PaperState, Seat};
+use ridelab::sim::{Base, ClosedLoop, PlatformInput, PlatformMotion, SeatOn, Trajectory};
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
 
@@ -37,7 +39,7 @@ pub trait Rig {
     /// The link's fault counters.
     fn faults(&self) -> FaultCounters;
     /// The true seat state, for a simulated rig (to report the estimation error).
-    fn truth(&self) -> Option<SeatState> {
+    fn truth(&self) -> Option<PaperState> {
         None
     }
     /// Ends the session (tells a remote rig to stop).
@@ -94,6 +96,7 @@ impl SimRigConfig {
         }
     }
 
+    /// Checks every parameter.
     pub fn validate(&self) -> Result<(), HilError> {
         let bad =
             |k: &str, req: &str, v: f64| HilError::Config(format!("hil.rig.{k} must be {req}, got {v}"));
@@ -118,19 +121,64 @@ impl SimRigConfig {
     }
 }
 
-/// The simulated rig's physics and sensors, stepped one period per command.
+/// The rig's hydraulic platform: a second-order servo to the commanded position, or (ideal) the
+/// commanded trajectory itself.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigPlatform {
+    /// ωn and ζ of the servo; `None`: the platform follows the command exactly.
+    servo: Option<(f64, f64)>,
+    /// The command of the current period, extrapolated over it.
+    command: Trajectory,
+}
+
+impl Base for RigPlatform {
+    /// Platform displacement and velocity (m, m/s) for the servo; unused when ideal.
+    type State = Vector2<f64>;
+    type Input = PlatformMotion;
+
+    #[inline(always)]
+    fn input(&self, t: f64) -> PlatformMotion {
+        self.command.at(t)
+    }
+
+    #[inline(always)]
+    fn floor(&self, u: &PlatformMotion, s: &Vector2<f64>) -> (f64, f64) {
+        match self.servo {
+            Some(_) => (s[0], s[1]),
+            None => (u.q0_m, u.v0_m_s),
+        }
+    }
+
+    /// p̈ = ωn²·(p_cmd − p) − 2ζωn·ṗ, p_cmd held over the period.
+    #[inline(always)]
+    fn derivative(&self, _: &PlatformMotion, s: &Vector2<f64>, _: f64) -> Vector2<f64> {
+        match self.servo {
+            Some((wn, zeta)) => {
+                Vector2::new(s[1], wn * wn * (self.command.start.q0_m - s[0]) - 2.0 * zeta * wn * s[1])
+            }
+            None => Vector2::zeros(),
+        }
+    }
+
+    #[inline(always)]
+    fn floor_accel(&self, u: &PlatformMotion, _: &Vector2<f64>, ds: &Vector2<f64>) -> f64 {
+        match self.servo {
+            Some(_) => ds[1],
+            None => u.a0_m_s2,
+        }
+    }
+}
+
+/// The simulated rig: the seat block on the rig's platform, its damper commanded by the host,
+/// with the rig's sensors. One period of physics per command.
 #[derive(Debug)]
-pub struct SimRig {
+pub struct SimRig<D: Damper = ErDamper, O: Occupant = RigidOccupant> {
     cfg: SimRigConfig,
-    seat: SeatModel,
-    damper: ErDamper,
+    lp: ClosedLoop<SeatOn<RigPlatform, D, O>, ConstantField>,
     period_s: f64,
-    x: SeatState,
-    /// Platform displacement and velocity.
-    platform: Vector2<f64>,
     rng: rand::rngs::ChaCha8Rng,
     pending: Option<(u32, Command)>,
-    truth_at_sample: SeatState,
+    truth_at_sample: PaperState,
     /// The previous command's platform velocity, for the ideal platform's acceleration.
     last_velocity: Option<f64>,
 }
@@ -143,74 +191,52 @@ fn quantise(v: f64, q: f64) -> f64 {
     }
 }
 
-impl SimRig {
-    /// A rig with the seat `seat` (the actual driver) and damper, stepped `period_s` per command.
-    pub fn new(cfg: SimRigConfig, seat: SeatModel, damper: ErDamper, period_s: f64) -> Self {
-        Self {
+impl<D: Damper, O: Occupant> SimRig<D, O> {
+    /// A rig with `seat` (the actual occupant and damper), stepped `period_s` per command.
+    pub fn new(cfg: SimRigConfig, seat: Seat<D, O>, period_s: f64) -> Result<Self, HilError> {
+        cfg.validate()?;
+        let servo = (cfg.servo_bandwidth_hz > 0.0)
+            .then_some((2.0 * std::f64::consts::PI * cfg.servo_bandwidth_hz, cfg.servo_damping_ratio));
+        let platform = RigPlatform { servo, command: Trajectory::default() };
+        let h = period_s / cfg.substeps as f64;
+        let lp =
+            ClosedLoop::new(SeatOn { base: platform, seat }, ConstantField { command: 0.0 }, h, 1.0 / h)?;
+        Ok(Self {
             cfg,
-            seat,
-            damper,
+            lp,
             period_s,
-            x: SeatState::zeros(),
-            platform: Vector2::zeros(),
             rng: rand::rngs::ChaCha8Rng::seed_from_u64(cfg.seed),
             pending: None,
-            truth_at_sample: SeatState::zeros(),
+            truth_at_sample: PaperState::zeros(),
             last_velocity: None,
-        }
+        })
     }
 
     /// Advances one period under `cmd` and returns the sample at its end.
     pub fn advance(&mut self, cmd: &Command) -> Sample {
-        // An amplifier saturates at its range; a command outside it is reported, not hidden.
-        let in_range = (0.0..=self.damper.field_max_kv_mm).contains(&cmd.field_kv_mm);
-        let f_er = self.damper.controllable_force_n(cmd.field_kv_mm.clamp(0.0, self.damper.field_max_kv_mm));
-        let h = self.period_s / self.cfg.substeps as f64;
-        let ideal = self.cfg.servo_bandwidth_hz == 0.0;
-        let wn = 2.0 * std::f64::consts::PI * self.cfg.servo_bandwidth_hz;
-        let zeta = self.cfg.servo_damping_ratio;
+        // An amplifier saturates at its range (the stage holds the command within it); a command
+        // outside it is reported, not hidden.
+        let (lo, hi) = self.lp.plant.seat.damper.command_range();
+        let in_range = (lo..=hi).contains(&cmd.field_kv_mm);
         // The ideal platform follows the commanded trajectory, extrapolated over the period with
         // the acceleration of the last two commands (a velocity held over the period would bias
         // the viscous force c1·(q̇1 − q̇0) by O(period)).
         let accel = self.last_velocity.map_or(0.0, |v| (cmd.platform_velocity_m_s - v) / self.period_s);
         self.last_velocity = Some(cmd.platform_velocity_m_s);
-        let floor = |t: f64| {
-            (
-                cmd.platform_m + cmd.platform_velocity_m_s * t + 0.5 * accel * t * t,
-                cmd.platform_velocity_m_s + accel * t,
-            )
+        self.lp.plant.base.command = Trajectory {
+            t0_s: self.lp.time_s(),
+            start: PlatformMotion { q0_m: cmd.platform_m, v0_m_s: cmd.platform_velocity_m_s, a0_m_s2: accel },
         };
-        for i in 0..self.cfg.substeps {
-            let t0 = i as f64 * h;
-            let seat = self.seat;
-            if ideal {
-                self.x = rk4_step(&self.x, t0, h, |t, x| {
-                    let (q0, v0) = floor(t);
-                    seat.derivative(x, q0, v0, opposing(f_er, x[2] - v0))
-                });
-                let (p, v) = floor(t0 + h);
-                self.platform = Vector2::new(p, v);
-            } else {
-                // Platform and seat together: p̈ = ωn²(p_cmd − p) − 2ζωn·ṗ.
-                let mut s = nalgebra::SVector::<f64, 6>::zeros();
-                s.fixed_rows_mut::<4>(0).copy_from(&self.x);
-                s[4] = self.platform[0];
-                s[5] = self.platform[1];
-                s = rk4_step(&s, t0, h, |_, s| {
-                    let x = s.fixed_rows::<4>(0).into_owned();
-                    let (q0, v0) = (s[4], s[5]);
-                    let dx = seat.derivative(&x, q0, v0, opposing(f_er, x[2] - v0));
-                    let mut d = nalgebra::SVector::<f64, 6>::zeros();
-                    d.fixed_rows_mut::<4>(0).copy_from(&dx);
-                    d[4] = v0;
-                    d[5] = wn * wn * (cmd.platform_m - q0) - 2.0 * zeta * wn * v0;
-                    d
-                });
-                self.x = s.fixed_rows::<4>(0).into_owned();
-                self.platform = Vector2::new(s[4], s[5]);
-            }
+        self.lp.controller.command = cmd.field_kv_mm;
+        for _ in 0..self.cfg.substeps {
+            self.lp.step();
         }
-        let accel = self.seat.derivative(&self.x, self.platform[0], self.platform[1], 0.0)[3];
+        let t = self.lp.time_s();
+        let plant = &self.lp.plant;
+        let state = self.lp.state();
+        let (p, _) = plant.base.floor(&plant.base.input(t), &state.base);
+        let accel = plant.seat.occupant.contact_accel(&self.lp.slope_now().seat.occupant);
+        let x = plant.seat.paper_state(&state.seat);
         let mut n = |sd: f64| {
             if sd > 0.0 {
                 Normal::new(0.0, sd).map(|d| d.sample(&mut self.rng)).unwrap_or(0.0)
@@ -218,14 +244,14 @@ impl SimRig {
                 0.0
             }
         };
-        let lvdt = self.x[0] - self.platform[0] + n(self.cfg.lvdt_noise_m);
+        let lvdt = x[0] - p + n(self.cfg.lvdt_noise_m);
         let acc = accel + n(self.cfg.accel_noise_m_s2);
-        self.truth_at_sample = self.x;
+        self.truth_at_sample = x;
         Sample {
             lvdt_m: quantise(lvdt, self.cfg.lvdt_quantum_m),
             accel_m_s2: quantise(acc, self.cfg.accel_quantum_m_s2),
-            platform_m: self.platform[0],
-            status: if !self.x.iter().all(|v| v.is_finite()) {
+            platform_m: p,
+            status: if !self.lp.is_finite() {
                 status::SERVO_FAULT
             } else if !in_range {
                 status::AMPLIFIER_FAULT
@@ -236,7 +262,7 @@ impl SimRig {
     }
 }
 
-impl Rig for SimRig {
+impl<D: Damper, O: Occupant> Rig for SimRig<D, O> {
     fn send(&mut self, seq: u32, _timestamp_us: u64, cmd: &Command) -> Result<(), HilError> {
         self.pending = Some((seq, *cmd));
         Ok(())
@@ -253,7 +279,7 @@ impl Rig for SimRig {
         FaultCounters::default()
     }
 
-    fn truth(&self) -> Option<SeatState> {
+    fn truth(&self) -> Option<PaperState> {
         Some(self.truth_at_sample)
     }
 }
@@ -261,12 +287,12 @@ impl Rig for SimRig {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use ridelab::scenario::Scenario;
+    use ridelab::System;
 
     #[test]
     fn an_out_of_range_field_is_flagged_not_hidden() {
-        let s = Scenario::default();
-        let mut rig = SimRig::new(SimRigConfig::ideal(), s.seat_actual(), s.damper_model(), 1e-3);
+        let s = System::default();
+        let mut rig = SimRig::new(SimRigConfig::ideal(), s.seat(), 1e-3).unwrap();
         let cmd = |e: f64| Command { platform_m: 0.0, platform_velocity_m_s: 0.1, field_kv_mm: e };
         assert_eq!(rig.advance(&cmd(2.0)).status, status::OK);
         assert_eq!(rig.advance(&cmd(7.0)).status, status::AMPLIFIER_FAULT);
@@ -275,8 +301,8 @@ mod tests {
 
     #[test]
     fn the_ideal_platform_follows_the_command() {
-        let s = Scenario::default();
-        let mut rig = SimRig::new(SimRigConfig::ideal(), s.seat_actual(), s.damper_model(), 1e-3);
+        let s = System::default();
+        let mut rig = SimRig::new(SimRigConfig::ideal(), s.seat(), 1e-3).unwrap();
         let a = rig.advance(&Command { platform_m: 0.01, platform_velocity_m_s: 0.0, field_kv_mm: 0.0 });
         assert!((a.platform_m - 0.01).abs() < 1e-15);
     }

@@ -1,6 +1,6 @@
 //! The rig over UDP: the client the loop uses, and the emulator server (`ridelab rig`).
 
-use crate::error::HilError;
+use crate::error::{HilError, HilOption};
 use crate::protocol::{Command, Message, Payload, Sample, MAX_LEN};
 use crate::rig::{FaultCounters, Rig, SimRig};
 use rand::{RngExt, SeedableRng};
@@ -29,7 +29,7 @@ impl UdpRig {
     /// Connects to the rig at `addr` (`HOST:PORT`).
     pub fn connect(addr: &str) -> Result<Self, HilError> {
         let target: SocketAddr = addr.parse().map_err(|_| {
-            HilError::Config(format!("--rig udp://{addr}: \"{addr}\" is not a HOST:PORT socket address"))
+            HilError::option(HilOption::RigAddress, format!("\"{addr}\" is not a HOST:PORT socket address"))
         })?;
         let bind = if target.is_ipv4() { "0.0.0.0:0" } else { "[::]:0" };
         let socket = UdpSocket::bind(bind)?;
@@ -150,21 +150,25 @@ pub struct Injection {
     pub duplicate: f64,
     /// Probability of flipping a byte of an answer.
     pub corrupt: f64,
+    /// Seed of the injected faults.
     pub seed: u64,
 }
 
 /// What the emulator saw.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct ServeStats {
+    /// Commands answered.
     pub commands: u64,
+    /// Datagrams that failed to decode.
     pub malformed: u64,
+    /// Answers dropped by the injection.
     pub dropped: u64,
 }
 
 /// Serves the protocol on `socket` with the simulated rig until a Stop message or `stop` is set.
-pub fn serve(
+pub fn serve<D: ridelab::damper::Damper, O: ridelab::occupant::Occupant>(
     socket: &UdpSocket,
-    mut rig: SimRig,
+    mut rig: SimRig<D, O>,
     inject: Injection,
     stop: &AtomicBool,
 ) -> Result<ServeStats, HilError> {

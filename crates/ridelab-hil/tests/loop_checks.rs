@@ -2,25 +2,42 @@
 //! with injected faults.
 
 use ridelab::control::ControllerKind;
-use ridelab::experiments::ride;
-use ridelab::scenario::Scenario;
-use ridelab_hil::hil::{self, HilOptions, StateSource};
-use ridelab_hil::rig::{SimRig, SimRigConfig};
+use ridelab::experiments::ride::{self, RideConfig};
+use ridelab::System;
+use ridelab_hil::hil::{self, HilOptions, HilReport, StateSource};
+use ridelab_hil::rig::{Rig, SimRig, SimRigConfig};
 use ridelab_hil::udp::{serve, Injection, UdpRig};
+use ridelab_hil::HilError;
 use std::net::UdpSocket;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 use std::time::Duration;
 
+/// The paper's system on the paved road for `duration` s.
+struct Scenario {
+    system: System,
+    ride: RideConfig,
+}
+
 fn scenario(duration: f64) -> Scenario {
-    let mut s = Scenario::default();
-    s.ride.road = "paved".into();
-    s.ride.duration_s = duration;
-    s
+    Scenario {
+        system: System::default(),
+        ride: RideConfig { road: "paved".into(), duration_s: duration, ..Default::default() },
+    }
 }
 
 fn sim_rig(s: &Scenario, cfg: SimRigConfig) -> SimRig {
-    SimRig::new(cfg, s.seat_actual(), s.damper_model(), 1e-3)
+    SimRig::new(cfg, s.system.seat(), 1e-3).unwrap()
+}
+
+fn run_loop<R: Rig>(
+    s: &Scenario,
+    kind: ControllerKind,
+    rig: &mut R,
+    opts: &HilOptions,
+) -> (HilReport, Option<HilError>) {
+    let c = s.system.controller(kind).unwrap();
+    hil::run(&s.system, &s.ride, c, rig, opts, &AtomicBool::new(false), &mut |_| {}).unwrap()
 }
 
 fn afap() -> HilOptions {
@@ -33,10 +50,10 @@ fn ideal_rig_with_the_true_state_gives_the_ride_results() {
     for kind in [ControllerKind::Passive, ControllerKind::Smc, ControllerKind::Skyhook] {
         let mut rig = sim_rig(&s, SimRigConfig::ideal());
         let opts = HilOptions { state: StateSource::Truth, ..afap() };
-        let (rep, err) = hil::run(&s, kind, &mut rig, &opts, &AtomicBool::new(false), &mut |_| {}).unwrap();
+        let (rep, err) = run_loop(&s, kind, &mut rig, &opts);
         assert!(err.is_none() && !rep.failsafe);
         let h = rep.ride.unwrap();
-        let r = ride::run(&s, kind, None).unwrap().summary;
+        let r = ride::run(&s.system, &s.ride, kind, None).unwrap().summary;
         for (name, a, b) in [
             ("a_w", h.cushion.aw_m_s2, r.cushion.aw_m_s2),
             ("rms", h.cushion.rms_m_s2, r.cushion.rms_m_s2),
@@ -54,14 +71,13 @@ fn ideal_rig_with_the_true_state_gives_the_ride_results() {
 fn the_estimator_tracks_the_seat_from_lvdt_and_accelerometer() {
     let s = scenario(20.0);
     let mut rig = sim_rig(&s, SimRigConfig::default());
-    let (rep, _) =
-        hil::run(&s, ControllerKind::Smc, &mut rig, &afap(), &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let (rep, _) = run_loop(&s, ControllerKind::Smc, &mut rig, &afap());
     let err = rep.estimation_error_rms.unwrap();
     // The paved road moves the seat by centimetres at ~0.1 m/s: errors well below that.
     assert!(err[0] < 1e-3 && err[1] < 2e-3, "position errors {err:?}");
     assert!(err[2] < 0.02 && err[3] < 0.03, "velocity errors {err:?}");
     let with_est = rep.ride.unwrap().cushion.aw_m_s2;
-    let truth = ride::run(&s, ControllerKind::Smc, None).unwrap().summary.cushion.aw_m_s2;
+    let truth = ride::run(&s.system, &s.ride, ControllerKind::Smc, None).unwrap().summary.cushion.aw_m_s2;
     assert!((with_est / truth - 1.0).abs() < 0.1, "{with_est} vs {truth}");
 }
 
@@ -82,15 +98,13 @@ fn loopback_udp_run_equals_the_in_process_rig() {
     let s = scenario(5.0);
     let (addr, stop, h) = emulator(&s, Injection::default());
     let mut udp = UdpRig::connect(&addr).unwrap();
-    let (rep, err) =
-        hil::run(&s, ControllerKind::Smc, &mut udp, &afap(), &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut udp, &afap());
     stop.store(true, std::sync::atomic::Ordering::Relaxed);
     h.join().unwrap();
     assert!(err.is_none(), "{err:?}");
     assert_eq!(rep.faults.lost + rep.faults.malformed + rep.faults.late, 0);
     let mut local = sim_rig(&s, SimRigConfig::ideal());
-    let (lrep, _) =
-        hil::run(&s, ControllerKind::Smc, &mut local, &afap(), &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let (lrep, _) = run_loop(&s, ControllerKind::Smc, &mut local, &afap());
     assert_eq!(rep.ride.unwrap().cushion.aw_m_s2, lrep.ride.unwrap().cushion.aw_m_s2);
 }
 
@@ -102,8 +116,7 @@ fn injected_loss_delay_duplicates_and_corruption_are_counted() {
     let (addr, stop, h) = emulator(&s, inject);
     let mut udp = UdpRig::connect(&addr).unwrap();
     let opts = HilOptions { reply_timeout: Duration::from_millis(5), ..afap() };
-    let (rep, err) =
-        hil::run(&s, ControllerKind::Smc, &mut udp, &opts, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut udp, &opts);
     stop.store(true, std::sync::atomic::Ordering::Relaxed);
     h.join().unwrap();
     assert!(err.is_none(), "{err:?}");
@@ -121,11 +134,10 @@ fn injected_loss_delay_duplicates_and_corruption_are_counted() {
     let opts =
         HilOptions { reply_timeout: Duration::from_millis(10), watchdog_periods: 5, ramp_s: 0.01, ..afap() };
     // (30 ms delay against a 10 ms wait: the samples of earlier ticks arrive while later ones wait.)
-    let (rep, err) =
-        hil::run(&s, ControllerKind::Smc, &mut udp, &opts, &AtomicBool::new(false), &mut |_| {}).unwrap();
+    let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut udp, &opts);
     stop.store(true, std::sync::atomic::Ordering::Relaxed);
     h.join().unwrap();
-    assert!(rep.failsafe && matches!(err, Some(ridelab_hil::HilError::Watchdog { .. })), "{err:?}");
+    assert!(rep.failsafe && matches!(err, Some(HilError::Watchdog { .. })), "{err:?}");
     assert!(rep.faults.lost >= 5);
     assert!(rep.faults.late >= 1, "{:?}", rep.faults);
 }
@@ -134,18 +146,10 @@ fn injected_loss_delay_duplicates_and_corruption_are_counted() {
 fn real_time_loop_runs_at_its_rate_and_reports_timing() {
     let s = scenario(1.0);
     let mut rig = sim_rig(&s, SimRigConfig::default());
-    let mut sc = s.clone();
+    let mut sc = scenario(1.0);
     sc.ride.warmup_s = 0.0;
     let started = std::time::Instant::now();
-    let (rep, err) = hil::run(
-        &sc,
-        ControllerKind::Smc,
-        &mut rig,
-        &HilOptions::default(),
-        &AtomicBool::new(false),
-        &mut |_| {},
-    )
-    .unwrap();
+    let (rep, err) = run_loop(&sc, ControllerKind::Smc, &mut rig, &HilOptions::default());
     assert!(err.is_none());
     assert_eq!(rep.ticks, 1000);
     // 1000 ticks at 1 kHz take (at least) a second of wall time: the loop waited for its deadlines.

@@ -5,37 +5,30 @@
 //! - `compare` throughput on one core and on all cores, and the scaling between them.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
-use ridelab::control::{AnyController, ControllerKind, SemiActiveActuator};
-use ridelab::experiments::{compare, ride};
-use ridelab::scenario::Scenario;
+use ridelab::control::ControllerKind;
+use ridelab::experiments::compare;
+use ridelab::experiments::ride::{self, RideConfig};
 use ridelab::signal::welch_psd;
-use ridelab::sim::{ClosedLoop, RidePlant, RideState};
+use ridelab::sim::ClosedLoop;
+use ridelab::System;
 use std::hint::black_box;
 
 fn coupled_step(c: &mut Criterion) {
-    let s = Scenario::default();
-    let (_, road) = ride::road_signal(&s, None).unwrap();
-    let damper = s.damper_model();
-    let plant = RidePlant { model: s.ride_model(), damper, road: &road };
-    let mut lp = ClosedLoop::new(
-        plant,
-        AnyController::build(ControllerKind::Smc, &s).unwrap(),
-        SemiActiveActuator::new(damper, 0.0),
-        1e-3,
-        1000.0,
-    )
-    .unwrap();
+    let s = System::default();
+    let (_, road) = ride::road_signal(&s, &RideConfig::default(), None).unwrap();
+    let lp = ClosedLoop::new(s.ride_plant(&road), s.controller(ControllerKind::Smc).unwrap(), 1e-3, 1000.0)
+        .unwrap();
     let mut g = c.benchmark_group("coupled_rk4_step");
     const STEPS: u64 = 10_000;
     g.throughput(Throughput::Elements(STEPS));
     g.bench_function("truck+seat+smc, 10k steps", |b| {
         b.iter_batched(
-            RideState::zeros,
-            |mut x| {
-                for i in 0..STEPS {
-                    x = lp.step(i as f64 * 1e-3, &x);
+            || lp.clone(),
+            |mut lp| {
+                for _ in 0..STEPS {
+                    lp.step();
                 }
-                black_box(x)
+                black_box(*lp.state())
             },
             BatchSize::SmallInput,
         )
@@ -44,13 +37,12 @@ fn coupled_step(c: &mut Criterion) {
 }
 
 fn ride_100s(c: &mut Criterion) {
-    let mut s = Scenario::default();
-    s.ride.duration_s = 100.0;
-    s.ride.warmup_s = 0.0;
+    let s = System::default();
+    let cfg = RideConfig { duration_s: 100.0, warmup_s: 0.0, ..Default::default() };
     let mut g = c.benchmark_group("ride");
     g.sample_size(20);
     g.bench_function("asphalt 100 s, smc, with metrics", |b| {
-        b.iter(|| black_box(ride::run(&s, ControllerKind::Smc, None).unwrap().summary.cushion.aw_m_s2))
+        b.iter(|| black_box(ride::run(&s, &cfg, ControllerKind::Smc, None).unwrap().summary.cushion.aw_m_s2))
     });
     g.finish();
 }
@@ -67,7 +59,7 @@ fn welch(c: &mut Criterion) {
 }
 
 fn compare_throughput(c: &mut Criterion) {
-    let s = Scenario::default();
+    let (s, base) = (System::default(), RideConfig::default());
     let grid = compare::CompareGrid {
         controllers: vec![ControllerKind::Passive, ControllerKind::Skyhook, ControllerKind::Smc],
         roads: vec!["asphalt".into(), "paved".into()],
@@ -81,19 +73,19 @@ fn compare_throughput(c: &mut Criterion) {
     g.throughput(Throughput::Elements(grid.rides() as u64));
     for threads in [1, 2] {
         g.bench_function(format!("24 rides of 20 s, {threads} thread(s)"), |b| {
-            b.iter(|| black_box(compare::run(&s, &grid, threads, &|| {}).unwrap().len()))
+            b.iter(|| black_box(compare::run(&s, &base, &grid, threads, &|| {}).unwrap().len()))
         });
     }
     g.finish();
-    scaling(&s, &grid);
+    scaling(&s, &base, &grid);
 }
 
 /// One-to-two-core scaling of `compare` from alternating pairs of runs, so that the host's slow
 /// spells (this machine is a virtual one) fall on both sides of a ratio alike; prints the median.
-fn scaling(s: &Scenario, grid: &compare::CompareGrid) {
+fn scaling(s: &System, base: &RideConfig, grid: &compare::CompareGrid) {
     let time = |threads| {
         let t0 = std::time::Instant::now();
-        black_box(compare::run(s, grid, threads, &|| {}).unwrap().len());
+        black_box(compare::run(s, base, grid, threads, &|| {}).unwrap().len());
         t0.elapsed().as_secs_f64()
     };
     let mut ratios: Vec<f64> = (0..9).map(|_| time(1) / time(2)).collect();

@@ -5,7 +5,14 @@
 pub enum Error {
     /// A parameter is outside its valid range: `key` is its scenario name.
     #[error("{key} must be {requirement}, got {value}")]
-    InvalidParameter { key: String, requirement: String, value: String },
+    InvalidParameter {
+        /// The scenario key (or the option) at fault.
+        key: String,
+        /// What it must be.
+        requirement: String,
+        /// What it was.
+        value: String,
+    },
     /// A scenario file could not be parsed.
     #[error("{0}")]
     Parse(String),
@@ -14,7 +21,16 @@ pub enum Error {
         "step size {dt_s} s is unstable for the fastest mode of the {model} model \
          (|λ| = {fastest_rad_s:.1} rad/s); the largest stable RK4 step is {max_dt_s:.3e} s"
     )]
-    UnstableStep { model: String, dt_s: f64, max_dt_s: f64, fastest_rad_s: f64 },
+    UnstableStep {
+        /// The model whose step it is.
+        model: String,
+        /// The step, s.
+        dt_s: f64,
+        /// The largest stable step, s.
+        max_dt_s: f64,
+        /// |λ| of the fastest mode, rad/s.
+        fastest_rad_s: f64,
+    },
     /// A numerical operation failed (singular matrix and the like).
     #[error("numerical failure: {0}")]
     Numerical(String),

@@ -1,26 +1,41 @@
 //! # ridelab
 //!
-//! Models, controllers and tests of the semi-active electrorheological (ER) seat suspension of
-//! Choi & Han, "Vibration Control of an ER Seat Suspension for a Commercial Vehicle",
-//! ASME J. Dyn. Sys., Meas., Control 125 (2003).
+//! Models, controllers and tests of semi-active seat suspensions, after the electrorheological
+//! (ER) seat of Choi & Han, "Vibration Control of an ER Seat Suspension for a Commercial
+//! Vehicle", ASME J. Dyn. Sys., Meas., Control 125 (2003).
 //!
-//! Data flows road → [`truck`] → cabin floor → [`seat`] ↔ [`damper`] ↔ controller → metrics.
-//! Every quantity is in SI units (m, s, kg, N) except the electric field, which is in kV/mm as in
-//! the paper. Equation numbers in the doc comments refer to the paper.
+//! Data flows road → [`truck`] → cabin floor → [`seat`] ↔ [`damper`] ↔ [`control`] → [`comfort`].
+//! Each extension is one file behind one trait: a damper ([`damper::Damper`]), an occupant
+//! ([`occupant::Occupant`]), a controller ([`control::Controller`]); [`sim`] integrates the seat
+//! on its base under any controller, [`cosim`] makes it a block with named inputs and outputs
+//! ([`cosim::Block`]). A [`System`] holds the built models of a run; the experiments take it
+//! with their own settings; [`scenario::Scenario`] is the TOML schema that builds it.
+//!
+//! Every quantity is in SI units (m, s, kg, N) except the electric field, in kV/mm as in the
+//! paper; signal names carry their unit ([`signals`]). Equation numbers in the doc comments
+//! refer to the paper.
+
+#![warn(missing_docs)]
 
 pub mod comfort;
 pub mod control;
+pub mod cosim;
 pub mod damper;
 pub mod error;
 pub mod experiments;
 pub mod fluid;
 pub mod identify;
 pub mod linear;
+pub mod occupant;
 pub mod road;
 pub mod scenario;
 pub mod seat;
 pub mod signal;
+pub mod signals;
 pub mod sim;
+pub mod state;
+pub mod system;
 pub mod truck;
 
 pub use error::{Error, Result};
+pub use system::{PaperSeat, System};

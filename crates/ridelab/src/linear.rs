@@ -2,7 +2,7 @@
 //! frequencies from mass and stiffness, and frequency responses at s = jω.
 
 use crate::error::{Error, Result};
-use crate::seat::SeatModel;
+use crate::seat::LinearSeat;
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -74,7 +74,7 @@ pub fn response(
 
 /// The passive (field-off) seat's displacement transmissibility q2/q0 at `freq_hz` (Eq. 10 with
 /// u = 0, q̇0 = jω·q0). For a sinusoid the acceleration transmissibility q̈2/q̈0 is the same.
-pub fn seat_transmissibility(seat: &SeatModel, freq_hz: f64) -> Complex<f64> {
+pub fn seat_transmissibility(seat: &LinearSeat, freq_hz: f64) -> Complex<f64> {
     let w = 2.0 * PI * freq_hz;
     let s = Complex::new(0.0, w);
     // Closed form of the two equations of Eq. 9 in the frequency domain.
@@ -90,7 +90,9 @@ pub fn seat_transmissibility(seat: &SeatModel, freq_hz: f64) -> Complex<f64> {
 /// A peak of |H(f)|: its frequency and value.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Peak {
+    /// Where, Hz.
     pub freq_hz: f64,
+    /// The value there.
     pub value: f64,
 }
 
@@ -117,16 +119,10 @@ pub fn peak(lo_hz: f64, hi_hz: f64, g: impl Fn(f64) -> f64) -> Peak {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::damper::{DamperConfig, ErDamper};
-    use crate::fluid::BinghamFluid;
-    use crate::seat::SeatConfig;
     use approx::assert_relative_eq;
 
-    fn seat() -> SeatModel {
-        SeatModel::actual(
-            &SeatConfig::default(),
-            &ErDamper::new(&DamperConfig::default(), &BinghamFluid::default()),
-        )
+    fn seat() -> LinearSeat {
+        crate::system::System::default().linear_seat()
     }
 
     #[test]

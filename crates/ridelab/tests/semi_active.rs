@@ -2,10 +2,10 @@
 //! field never leaves the amplifier's range.
 
 use rand::{RngExt, SeedableRng};
-use ridelab::control::{AnyController, ControllerKind, SemiActiveActuator};
-use ridelab::scenario::Scenario;
-use ridelab::seat::SeatState;
-use ridelab::sim::{er_force, ClosedLoop, PlatformMotion, SeatOnPlatform};
+use ridelab::control::ControllerKind;
+use ridelab::damper::{Damper, Stroke};
+use ridelab::sim::{ClosedLoop, PlatformMotion, Prescribed, SeatOn};
+use ridelab::System;
 use std::f64::consts::PI;
 
 /// A random multisine floor: 12 components between 0.5 and 8 Hz, random phases.
@@ -33,41 +33,41 @@ fn random_floor(seed: u64) -> impl Fn(f64) -> PlatformMotion + Copy {
 
 #[test]
 fn no_controller_puts_energy_in_and_fields_stay_in_range() {
-    let scenario = Scenario::default();
-    let damper = scenario.damper_model();
+    let system = System::default();
+    let damper = system.damper;
     for kind in ControllerKind::ALL {
         for seed in [1, 2] {
             let floor = random_floor(seed);
-            let plant = SeatOnPlatform { seat: scenario.seat_actual(), damper, platform: floor };
-            let ctl = AnyController::build(kind, &scenario).unwrap();
-            let mut lp =
-                ClosedLoop::new(plant, ctl, SemiActiveActuator::new(damper, 0.0), 1e-3, 1000.0).unwrap();
-            let mut x = SeatState::zeros();
+            let plant = SeatOn { base: Prescribed { motion: floor }, seat: system.seat() };
+            let ctl = system.controller(kind).unwrap();
+            let mut lp = ClosedLoop::new(plant, ctl, 1e-3, 1000.0).unwrap();
             let (mut dissipated, mut active_steps) = (0.0, 0usize);
             for i in 0..20_000 {
                 let t = i as f64 * 1e-3;
+                let x = lp.plant.seat.paper_state(&lp.state().seat);
                 let v_rel = x[2] - floor(t).v0_m_s;
-                x = lp.step(t, &x);
+                lp.step();
                 let a = *lp.actuation();
-                assert!(
-                    (0.0..=damper.field_max_kv_mm).contains(&a.field_kv_mm),
-                    "{kind}: field {}",
-                    a.field_kv_mm
-                );
+                assert!((0.0..=damper.field_max_kv_mm).contains(&a.applied), "{kind}: field {}", a.applied);
                 assert!(
                     a.force_n * v_rel >= 0.0,
                     "{kind}: commanded force {} against v_rel {v_rel}",
                     a.force_n
                 );
-                // The force the damper produced at the sample: F_ER(E)·sgn(v_rel).
-                let p = er_force(&damper, a.field_kv_mm, v_rel) * v_rel;
-                assert!(p >= 0.0);
+                // The force the held field adds in the damper at the sample's velocity.
+                let held = damper.controllable_force_n(
+                    lp.damper_state(),
+                    Stroke { x_m: 0.0, v_m_s: v_rel },
+                    a.applied,
+                );
+                let p = held * v_rel;
+                assert!(p >= 0.0, "{kind}: the held field adds {held} N against {v_rel} m/s");
                 dissipated += p * 1e-3;
-                if a.field_kv_mm > 0.0 {
+                if a.applied > 0.0 {
                     active_steps += 1;
                 }
             }
-            assert!(x.iter().all(|v| v.is_finite()));
+            assert!(lp.is_finite());
             if kind != ControllerKind::Passive {
                 assert!(active_steps > 100 && dissipated > 0.0, "{kind} never acted");
             }

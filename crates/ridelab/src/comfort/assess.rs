@@ -15,8 +15,11 @@ use serde::Serialize;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Axis {
+    /// Fore-and-aft.
     X,
+    /// Lateral.
     Y,
+    /// Vertical.
     Z,
 }
 
@@ -33,36 +36,47 @@ impl Axis {
 /// One axis' evaluation.
 #[derive(Debug, Clone, Serialize)]
 pub struct AxisReport {
+    /// The axis.
     pub axis: Axis,
     #[serde(flatten)]
+    /// Its evaluation.
     pub report: ComfortReport,
 }
 
 /// The FDP boundary check of the vertical axis.
 #[derive(Debug, Clone, Serialize)]
 pub struct FdpCheck {
+    /// Where the boundary's values come from.
     pub source: &'static str,
+    /// Exposure of the boundary, h.
     pub exposure_h: f64,
+    /// Which boundary.
     pub boundary: Boundary,
     /// The largest band r.m.s. over the band's limit, and the band's nominal frequency (Hz).
     pub max_ratio: f64,
+    /// The band of the largest ratio, Hz.
     pub max_ratio_freq_hz: f64,
     /// Bands whose r.m.s. exceeds the limit.
     pub exceeded_bands_hz: Vec<f64>,
+    /// Every band against its limit.
     pub bands: Vec<FdpBand>,
 }
 
 /// One band against the FDP limit.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct FdpBand {
+    /// Nominal centre frequency, Hz.
     pub freq_hz: f64,
+    /// Band r.m.s., m/s².
     pub rms_m_s2: f64,
+    /// The boundary's r.m.s. in the band, m/s².
     pub limit_m_s2: f64,
 }
 
 /// The whole assessment.
 #[derive(Debug, Clone, Serialize)]
 pub struct Assessment {
+    /// Per axis.
     pub axes: Vec<AxisReport>,
     /// a_v with the comfort factors (all 1), m/s².
     pub vibration_total_value_comfort_m_s2: f64,
@@ -85,6 +99,7 @@ pub struct AssessOptions {
     pub exposure_h: f64,
     /// Exposure time of the FDP boundary, h (a standard time).
     pub fdp_exposure_h: f64,
+    /// Which boundary (FDP, exposure limit, reduced comfort).
     pub fdp_boundary: Boundary,
 }
 

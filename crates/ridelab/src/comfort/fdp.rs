@@ -66,7 +66,9 @@ pub enum PsdConversion {
 /// The boundary for a standard exposure time.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FdpLimit {
+    /// Exposure time, h.
     pub exposure_h: f64,
+    /// Which boundary.
     pub boundary: Boundary,
     /// The 4–8 Hz plateau, m/s² r.m.s.
     pub plateau_m_s2: f64,

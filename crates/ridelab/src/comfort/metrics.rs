@@ -21,6 +21,7 @@ pub const CREST_FACTOR_BASIC_LIMIT: f64 = 9.0;
 /// The evaluation of one weighted acceleration signal.
 #[derive(Debug, Clone, Serialize)]
 pub struct ComfortReport {
+    /// The weighting applied.
     pub weighting: Weighting,
     /// How the signal was weighted: the recursive filter where it matches |W(f)| within 1 % at
     /// the sample rate, otherwise exactly in the frequency domain.
@@ -116,8 +117,11 @@ fn running_rms_max(x: &[f64], fs_hz: f64, tau_s: f64) -> (f64, f64) {
 /// Multiplying factors of the vibration total value (ISO 2631-1 7.2.3, 8.2.3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct AxisFactors {
+    /// k_x.
     pub kx: f64,
+    /// k_y.
     pub ky: f64,
+    /// k_z.
     pub kz: f64,
 }
 
@@ -154,11 +158,17 @@ pub fn daily_exposure_a8(aw_m_s2: f64, exposure_h: f64) -> f64 {
 /// A(8) against the EU 2002/44/EC whole-body values.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct EuExposure {
+    /// Daily exposure, h.
     pub exposure_h: f64,
+    /// A(8), m/s².
     pub a8_m_s2: f64,
+    /// The action value, m/s².
     pub action_value_m_s2: f64,
+    /// The limit value, m/s².
     pub limit_value_m_s2: f64,
+    /// A(8) above the action value.
     pub above_action: bool,
+    /// A(8) above the limit value.
     pub above_limit: bool,
 }
 
@@ -184,6 +194,7 @@ pub struct BandLevel {
     pub freq_hz: f64,
     /// Band edges 10^((n ∓ ½)/10) Hz.
     pub lower_hz: f64,
+    /// Upper band edge, Hz.
     pub upper_hz: f64,
     /// Band r.m.s., unit of the signal.
     pub rms: f64,

@@ -5,6 +5,7 @@ pub mod assess;
 mod biquad;
 pub mod fdp;
 pub mod metrics;
+mod ride_metrics;
 pub mod weighting;
 
 pub use assess::{assess, AssessOptions, Assessment, Axis};
@@ -12,6 +13,10 @@ pub use metrics::{
     analysis_psd, aw_from_psd, band_rms, comfort_reaction, daily_exposure_a8, evaluate,
     vibration_total_value, AxisFactors, BandLevel, ComfortReport, EuExposure, EU_ACTION_AW_M_S2,
     EU_ACTION_VDV, EU_LIMIT_AW_M_S2, EU_LIMIT_VDV,
+};
+pub use ride_metrics::{
+    CommandMetrics, CushionMetrics, FdpPsdCheck, FloorMetrics, RideMetrics, RideMetricsConfig,
+    RideMetricsReport, RideSample, TravelMetrics,
 };
 pub use weighting::{
     nominal_third_octaves, weight_in_frequency_domain, weight_signal, Weighting, WeightingFilter,

@@ -35,21 +35,32 @@ pub enum Weighting {
 /// The parameters of a weighting (∞ = that factor is 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WeightingParams {
+    /// f1, high-pass corner, Hz.
     pub f1: f64,
+    /// f2, low-pass corner, Hz.
     pub f2: f64,
+    /// f3, a-v transition numerator, Hz.
     pub f3: f64,
+    /// f4, a-v transition denominator, Hz.
     pub f4: f64,
+    /// Q4.
     pub q4: f64,
+    /// f5, upward step numerator, Hz.
     pub f5: f64,
+    /// Q5.
     pub q5: f64,
+    /// f6, upward step denominator, Hz.
     pub f6: f64,
+    /// Q6.
     pub q6: f64,
+    /// K, the gain.
     pub k: f64,
 }
 
 const INF: f64 = f64::INFINITY;
 
 impl Weighting {
+    /// Every weighting.
     pub const ALL: [Weighting; 7] = [
         Weighting::Wk,
         Weighting::Wd,
@@ -174,7 +185,9 @@ pub const MAX_FILTER_DEVIATION: f64 = 0.01;
 /// analog response over the weighting's band at construction.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WeightingFilter {
+    /// The weighting.
     pub weighting: Weighting,
+    /// Sample rate, Hz.
     pub fs_hz: f64,
     sections: Vec<Biquad>,
 }

@@ -1,10 +1,10 @@
 //! The sliding-mode controller of the paper's Section 3 (Eqs. 14–17) with the boundary layer
 //! that the text describes.
 
+use super::controller::{Controller, Demand, Observation};
 use super::surface::{design_surface, parse_poles, sliding_poles, Pole};
-use super::{Controller, Observation};
 use crate::error::{require_non_negative, require_positive, Error, Result};
-use crate::seat::SeatModel;
+use crate::seat::LinearSeat;
 use nalgebra::{Matrix4, RowVector4, Vector4};
 use serde::{Deserialize, Serialize};
 
@@ -88,6 +88,7 @@ pub struct SmcDesign {
     pub poles_requested: Vec<Pole>,
     /// Sliding poles of the designed and used C on the nominal model.
     pub poles_designed: Vec<Pole>,
+    /// Sliding poles of the C in use on the nominal model.
     pub poles_used: Vec<Pole>,
     /// Sliding poles of the used C on the model with the actual driver mass.
     pub poles_used_actual: Vec<Pole>,
@@ -95,9 +96,11 @@ pub struct SmcDesign {
     pub cb_used: f64,
     /// Ā and φ in use.
     pub a_bar: Matrix4<f64>,
+    /// φ in use.
     pub phi: f64,
     /// K in use and the bound |C·D̄| of Eq. 16 for ψ1, ψ2.
     pub k: f64,
+    /// The bound |C·D̄| of Eq. 16 for ψ1, ψ2.
     pub k_bound: f64,
 }
 
@@ -137,7 +140,7 @@ impl SmcConfig {
     }
 
     /// Ā and φ: printed, or from the driver-mass range against the nominal model.
-    pub fn uncertainty_bound(&self, nominal: &SeatModel) -> Result<(Matrix4<f64>, f64)> {
+    pub fn uncertainty_bound(&self, nominal: &LinearSeat) -> Result<(Matrix4<f64>, f64)> {
         match self.uncertainty {
             UncertaintyChoice::Printed => {
                 let mut a = Matrix4::zeros();
@@ -168,8 +171,8 @@ impl SmcConfig {
     /// the actual driver mass; `c_override` replaces the C in use.
     pub fn design(
         &self,
-        nominal: &SeatModel,
-        actual: &SeatModel,
+        nominal: &LinearSeat,
+        actual: &LinearSeat,
         c_override: Option<Vector4<f64>>,
     ) -> Result<SmcDesign> {
         let (a0, b) = (nominal.a_matrix(), nominal.b_vector());
@@ -198,7 +201,7 @@ impl SmcConfig {
 }
 
 /// K = |C·D̄| of Eq. 16, D̄ = [0, 0, (k1/m1)·ψ1 + (c1/m1)·ψ2, 0].
-pub fn k_bound(c: &Vector4<f64>, nominal: &SeatModel, psi1_m: f64, psi2_m_s: f64) -> f64 {
+pub fn k_bound(c: &Vector4<f64>, nominal: &LinearSeat, psi1_m: f64, psi2_m_s: f64) -> f64 {
     (c[2] * (nominal.k1 * psi1_m + nominal.c1 * psi2_m_s) / nominal.m1).abs()
 }
 
@@ -223,7 +226,7 @@ pub struct SlidingModeController {
 
 impl SlidingModeController {
     /// The controller of a design.
-    pub fn new(design: &SmcDesign, nominal: &SeatModel, epsilon: f64) -> Self {
+    pub fn new(design: &SmcDesign, nominal: &LinearSeat, epsilon: f64) -> Self {
         let c = design.c_used.transpose();
         Self {
             c,
@@ -252,28 +255,31 @@ impl SlidingModeController {
 
 impl Controller for SlidingModeController {
     #[inline(always)]
-    fn demand(&mut self, obs: &Observation) -> f64 {
-        self.active_force(&obs.x)
+    fn demand(&mut self, obs: &Observation) -> Demand {
+        Demand::Force(self.active_force(&obs.x))
+    }
+    fn name(&self) -> &str {
+        "smc"
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::Scenario;
+    use crate::system::System;
     use approx::assert_relative_eq;
 
     #[test]
     fn printed_uncertainty_is_half_of_the_nominal_row() {
-        let s = Scenario::default();
+        let s = System::default();
         let cfg = SmcConfig {
             uncertainty: UncertaintyChoice::MassRange,
             driver_mass_range_kg: [100.0 / 3.0, 100.0],
             ..Default::default()
         };
-        let (a, phi) = cfg.uncertainty_bound(&s.seat_nominal()).unwrap();
+        let (a, phi) = cfg.uncertainty_bound(&s.nominal_seat()).unwrap();
         assert_relative_eq!(phi, 0.5, max_relative = 1e-12);
-        let printed = SmcConfig::default().uncertainty_bound(&s.seat_nominal()).unwrap().0;
+        let printed = SmcConfig::default().uncertainty_bound(&s.nominal_seat()).unwrap().0;
         for j in 0..4 {
             assert_relative_eq!(a[(3, j)], printed[(3, j)], max_relative = 2e-3);
         }
@@ -281,19 +287,19 @@ mod tests {
 
     #[test]
     fn eq11_full_range_violates_the_matching_condition() {
-        let s = Scenario::default();
+        let s = System::default();
         let cfg = SmcConfig {
             uncertainty: UncertaintyChoice::MassRange,
             driver_mass_range_kg: [25.0, 75.0],
             ..Default::default()
         };
-        let e = cfg.uncertainty_bound(&s.seat_nominal()).unwrap_err().to_string();
+        let e = cfg.uncertainty_bound(&s.nominal_seat()).unwrap_err().to_string();
         assert!(e.contains("φ = 1.000"), "{e}");
     }
 
     #[test]
     fn k_bound_by_hand() {
-        let s = Scenario::default().seat_nominal();
+        let s = System::default().nominal_seat();
         let c = Vector4::new(-1137.63, 739.726, -20.0, -126.279);
         let expect = 20.0 * (7414.86 * 0.02 + 1429.84 * 0.2) / 20.0;
         assert_relative_eq!(k_bound(&c, &s, 0.02, 0.2), expect, max_relative = 1e-12);
@@ -305,8 +311,7 @@ mod tests {
     #[test]
     fn reaching_condition_holds_outside_the_boundary_layer() {
         use rand::{RngExt, SeedableRng};
-        let s = Scenario::default();
-        let nominal = s.seat_nominal();
+        let nominal = System::default().nominal_seat();
         let cfg = SmcConfig::default();
         let mut design = cfg.design(&nominal, &nominal, None).unwrap();
         design.k = design.k_bound;

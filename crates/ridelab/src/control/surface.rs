@@ -149,10 +149,10 @@ pub fn sort_poles(p: &mut [Pole]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::Scenario;
+    use crate::system::System;
 
     fn nominal() -> (Matrix4<f64>, Vector4<f64>) {
-        let s = Scenario::default().seat_nominal();
+        let s = System::default().nominal_seat();
         (s.a_matrix(), s.b_vector())
     }
 

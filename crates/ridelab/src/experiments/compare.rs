@@ -2,44 +2,62 @@
 //! roads, speeds, driver masses and seeds, run in parallel, each cell reduced to its metrics at
 //! once (no histories kept) and set against passive on the same road, speed, mass and seed.
 
-use super::ride;
+use super::ride::{self, RideConfig};
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
-use crate::scenario::Scenario;
+use crate::system::System;
 use rayon::prelude::*;
 use serde::Serialize;
 
 /// The grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CompareGrid {
+    /// The controllers.
     pub controllers: Vec<ControllerKind>,
+    /// The roads (as `ride.road`).
     pub roads: Vec<String>,
     /// Speeds, m/s; 0 = each road preset's own speed.
     pub speeds_m_s: Vec<f64>,
+    /// Driver masses, kg.
     pub driver_masses_kg: Vec<f64>,
     /// Seeds 1..=seeds.
     pub seeds: u64,
+    /// Evaluated time of each ride, s.
     pub duration_s: f64,
 }
 
 /// One cell of the grid.
 #[derive(Debug, Clone, Serialize)]
 pub struct CompareRow {
+    /// The controller.
     pub controller: ControllerKind,
+    /// The road.
     pub road: String,
+    /// Speed, m/s.
     pub speed_m_s: f64,
+    /// Driver mass, kg.
     pub driver_mass_kg: f64,
+    /// Road seed.
     pub seed: u64,
+    /// Cushion a_w (Wk), m/s².
     pub aw_m_s2: f64,
+    /// Cushion VDV, m/s^1.75.
     pub vdv_m_s175: f64,
+    /// Cushion r.m.s., m/s².
     pub rms_m_s2: f64,
+    /// Travel r.m.s., m.
     pub travel_rms_m: f64,
+    /// End-stop hits.
     pub end_stop_hits: usize,
+    /// Mean applied field, kV/mm.
     pub field_mean_kv_mm: f64,
-    /// Ratios to passive on the same road, speed, mass and seed.
+    /// a_w over passive's on the same road, speed, mass and seed.
     pub aw_rel_passive: f64,
+    /// VDV over passive's.
     pub vdv_rel_passive: f64,
+    /// r.m.s. over passive's.
     pub rms_rel_passive: f64,
+    /// Travel r.m.s. over passive's.
     pub travel_rel_passive: f64,
 }
 
@@ -53,8 +71,8 @@ struct Cell {
 }
 
 impl CompareGrid {
-    /// Checks the grid against the scenario.
-    pub fn validate(&self, scenario: &Scenario) -> Result<()> {
+    /// Checks the grid against the system and the ride settings.
+    pub fn validate(&self, system: &System, base: &RideConfig) -> Result<()> {
         if self.controllers.is_empty()
             || self.roads.is_empty()
             || self.speeds_m_s.is_empty()
@@ -70,7 +88,10 @@ impl CompareGrid {
             return Err(Error::invalid("--seeds", ">= 1", 0));
         }
         for c in self.cells() {
-            self.scenario_for(scenario, &c).validate()?;
+            self.ride_for(base, &c).validate("ride", &system.roads)?;
+        }
+        for &m in &self.driver_masses_kg {
+            system.with_driver_mass(m).map_err(|e| Error::Parse(format!("--driver-masses {m}: {e}")))?;
         }
         Ok(())
     }
@@ -89,15 +110,15 @@ impl CompareGrid {
         out
     }
 
-    fn scenario_for(&self, base: &Scenario, c: &Cell) -> Scenario {
-        let mut s = base.clone();
-        s.ride.road = c.road.clone();
-        s.ride.speed_m_s = c.speed;
-        s.ride.seed = c.seed;
-        s.ride.duration_s = self.duration_s;
-        s.ride.history_decimation = 0;
-        s.seat.driver_mass_kg = c.mass;
-        s
+    fn ride_for(&self, base: &RideConfig, c: &Cell) -> RideConfig {
+        RideConfig {
+            road: c.road.clone(),
+            speed_m_s: c.speed,
+            seed: c.seed,
+            duration_s: self.duration_s,
+            history_decimation: 0,
+            ..base.clone()
+        }
     }
 
     /// Number of rides (passive is always run as the reference).
@@ -110,19 +131,20 @@ impl CompareGrid {
 /// Runs the grid on `threads` threads (0 = all cores), calling `progress` after each ride.
 /// Rows come in grid order (road, speed, mass, seed, controller) whatever the thread count.
 pub fn run(
-    base: &Scenario,
+    system: &System,
+    base: &RideConfig,
     grid: &CompareGrid,
     threads: usize,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<CompareRow>> {
-    grid.validate(base)?;
+    grid.validate(system, base)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| Error::Numerical(format!("thread pool: {e}")))?;
     let cells = grid.cells();
     let per_cell: Vec<Result<Vec<CompareRow>>> =
-        pool.install(|| cells.par_iter().map(|c| run_cell(base, grid, c, progress)).collect());
+        pool.install(|| cells.par_iter().map(|c| run_cell(system, base, grid, c, progress)).collect());
     let mut rows = Vec::new();
     for r in per_cell {
         rows.extend(r?);
@@ -131,13 +153,17 @@ pub fn run(
 }
 
 fn run_cell(
-    base: &Scenario,
+    system: &System,
+    base: &RideConfig,
     grid: &CompareGrid,
     c: &Cell,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<CompareRow>> {
-    let s = grid.scenario_for(base, c);
-    let (spec, road) = ride::road_signal(&s, None)?;
+    let cfg = grid.ride_for(base, c);
+    // The masses were checked with the grid.
+    let mut sys = system.clone();
+    sys.seat.driver_mass_kg = c.mass;
+    let (spec, road) = ride::road_signal(&sys, &cfg, None)?;
     // The cell's rides run in parallel too, so that the two cores stay busy to the end of a grid
     // with few cells; passive is added when the grid leaves it out (the relative values need it).
     let n = grid.controllers.len();
@@ -151,7 +177,7 @@ fn run_cell(
     let summaries: Vec<Result<ride::RideSummary>> = kinds
         .par_iter()
         .map(|&k| {
-            let r = ride::run_on(&s, k, &spec, &road).map(|r| r.summary);
+            let r = ride::run_on(&sys, &cfg, k, &spec, &road).map(|r| r.summary);
             progress();
             r
         })
@@ -199,17 +225,17 @@ mod tests {
 
     #[test]
     fn one_thread_and_all_threads_give_identical_numbers() {
-        let s = Scenario::default();
-        let a = run(&s, &grid(), 1, &|| {}).unwrap();
-        let b = run(&s, &grid(), 0, &|| {}).unwrap();
+        let (s, r) = (System::default(), RideConfig::default());
+        let a = run(&s, &r, &grid(), 1, &|| {}).unwrap();
+        let b = run(&s, &r, &grid(), 0, &|| {}).unwrap();
         assert_eq!(serde_json::to_string(&a).unwrap(), serde_json::to_string(&b).unwrap());
         assert_eq!(a.len(), 2 * 2 * 2 * 3);
     }
 
     #[test]
     fn passive_rows_are_exactly_the_rides() {
-        let s = Scenario::default();
-        let rows = run(&s, &grid(), 0, &|| {}).unwrap();
+        let (s, base) = (System::default(), RideConfig::default());
+        let rows = run(&s, &base, &grid(), 0, &|| {}).unwrap();
         let row = rows
             .iter()
             .find(|r| {
@@ -219,12 +245,10 @@ mod tests {
                     && r.seed == 2
             })
             .unwrap();
-        let mut one = s.clone();
-        one.ride.road = "paved".into();
-        one.ride.seed = 2;
-        one.ride.duration_s = 10.0;
-        one.seat.driver_mass_kg = 65.0;
-        let r = ride::run(&one, ControllerKind::Passive, None).unwrap().summary;
+        let one = RideConfig { road: "paved".into(), seed: 2, duration_s: 10.0, ..base };
+        let r = ride::run(&s.with_driver_mass(65.0).unwrap(), &one, ControllerKind::Passive, None)
+            .unwrap()
+            .summary;
         assert_eq!(row.aw_m_s2, r.cushion.aw_m_s2);
         assert_eq!(row.vdv_m_s175, r.cushion.vdv_m_s175);
         assert_eq!(row.travel_rms_m, r.travel.rms_m);
@@ -233,7 +257,7 @@ mod tests {
 
     #[test]
     fn the_passive_reference_is_the_same_wherever_passive_is_listed_or_not() {
-        let s = Scenario::default();
+        let (s, r) = (System::default(), RideConfig::default());
         let small = |controllers| CompareGrid {
             controllers,
             roads: vec!["paved".into()],
@@ -241,8 +265,9 @@ mod tests {
             seeds: 1,
             ..grid()
         };
-        let without = run(&s, &small(vec![ControllerKind::Smc]), 0, &|| {}).unwrap();
-        let after = run(&s, &small(vec![ControllerKind::Smc, ControllerKind::Passive]), 0, &|| {}).unwrap();
+        let without = run(&s, &r, &small(vec![ControllerKind::Smc]), 0, &|| {}).unwrap();
+        let after =
+            run(&s, &r, &small(vec![ControllerKind::Smc, ControllerKind::Passive]), 0, &|| {}).unwrap();
         assert_eq!(without.len(), 1);
         assert_eq!(after.len(), 2);
         assert_eq!(after[1].controller, ControllerKind::Passive);

@@ -6,13 +6,12 @@
 //!
 //! Memory stays bounded: one record per excitation cycle, not per step.
 
-use super::rig::sine_rig;
-use crate::control::ControllerKind;
+use super::rig::{sine_rig, RigTiming};
+use crate::control::{Controller, ControllerKind};
 use crate::damper::thermal::ThermalModel;
 use crate::error::{require_positive, Result};
-use crate::scenario::Scenario;
-use crate::seat::SeatState;
 use crate::sim::{PlatformInput, SinePlatform};
+use crate::system::System;
 use serde::{Deserialize, Serialize};
 
 /// Scenario section `durability`.
@@ -25,6 +24,7 @@ pub struct DurabilityConfig {
     pub amplitude_m: f64,
     /// Simulated time, s (paper: not given; 30 min).
     pub duration_s: f64,
+    /// The damper's lumped thermal model.
     pub thermal: ThermalModel,
 }
 
@@ -35,6 +35,7 @@ impl Default for DurabilityConfig {
 }
 
 impl DurabilityConfig {
+    /// Checks the section; `p` is its scenario name.
     pub fn validate(&self, p: &str) -> Result<()> {
         require_positive(&format!("{p}.freq_hz"), self.freq_hz)?;
         require_positive(&format!("{p}.amplitude_m"), self.amplitude_m)?;
@@ -65,14 +66,19 @@ pub struct CycleRecord {
 /// One controller's durability run.
 #[derive(Debug, Clone, Serialize)]
 pub struct DurabilityRun {
-    pub controller: ControllerKind,
+    /// The controller's name.
+    pub controller: String,
     /// q2 amplitude of the first complete cycle after 10 s and of the last cycle, m.
     pub q2_amplitude_start_m: f64,
+    /// q2 amplitude of the last cycle, m.
     pub q2_amplitude_end_m: f64,
     /// Relative change of the q2 amplitude from start to end, %.
     pub q2_amplitude_change_percent: f64,
+    /// Fluid temperature at the end, °C.
     pub temp_end_c: f64,
+    /// c_e at the end, N·s/m.
     pub ce_end_ns_m: f64,
+    /// Every cycle.
     #[serde(skip)]
     pub cycles: Vec<CycleRecord>,
 }
@@ -80,43 +86,50 @@ pub struct DurabilityRun {
 /// Result of `ridelab durability`.
 #[derive(Debug, Clone, Serialize)]
 pub struct DurabilityResult {
+    /// Excitation frequency, Hz.
     pub freq_hz: f64,
+    /// Excitation amplitude, m.
     pub amplitude_m: f64,
+    /// Test length, s.
     pub duration_s: f64,
+    /// C/G of the thermal model, s.
     pub thermal_time_constant_s: f64,
+    /// Field off.
     pub passive: DurabilityRun,
+    /// Under the chosen controller.
     pub controlled: DurabilityRun,
 }
 
-/// Runs one controller; `progress(fraction)` is called once per cycle.
-pub fn run_one(
-    scenario: &Scenario,
-    kind: ControllerKind,
+/// Runs one controller on the system's seat with its ER damper warmed by the thermal model;
+/// `progress(fraction)` is called once per cycle.
+pub fn run_one<C: Controller>(
+    system: &System,
+    cfg: &DurabilityConfig,
+    controller: C,
     progress: &(dyn Fn(f64) + Sync),
 ) -> Result<DurabilityRun> {
-    let cfg = &scenario.durability;
     let platform = SinePlatform { amplitude_m: cfg.amplitude_m, freq_hz: cfg.freq_hz };
-    let mut lp = sine_rig(scenario, kind, platform)?;
-    let base = scenario.damper_model();
-    let dt = scenario.sim.dt_s;
+    let name = controller.name().to_string();
+    let seat = system.seat().with_damper(system.damper.with_thermal(cfg.thermal));
+    let mut rig = sine_rig(seat, controller, platform, RigTiming::of(system))?;
+    let dt = system.dt_s;
     let n = (cfg.duration_s / dt).round() as usize;
     let period = 1.0 / cfg.freq_hz;
-    let mut temp = cfg.thermal.initial_temp_c;
-    let mut x = SeatState::zeros();
     let mut cycles = Vec::with_capacity((cfg.duration_s / period) as usize + 1);
     let (mut q2_lo, mut q2_hi, mut tr_lo, mut tr_hi) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
     let (mut energy, mut field_sq, mut samples, mut cycle_start, mut next_end) =
         (0.0, 0.0, 0usize, 0.0, period);
-    for i in 0..n {
-        let t = i as f64 * dt;
-        x = lp.step(t, &x);
-        let t1 = (i + 1) as f64 * dt;
-        let field = lp.actuation().field_kv_mm;
-        let p = lp.plant.platform.at(t1);
-        let power = lp.plant.damper.dissipated_power_w(x[2] - p.v0_m_s, field);
-        temp = cfg.thermal.step(temp, power, dt);
-        lp.plant.damper = base.at_temperature(temp);
-        lp.plant.seat.c1 = lp.plant.damper.ce_ns_m;
+    for _ in 0..n {
+        let start = rig.advance();
+        let t1 = rig.lp.time_s();
+        let field = start.damper.field_kv_mm;
+        let p = rig.lp.plant.base.motion.at(t1);
+        let seat = &rig.lp.plant.seat;
+        let x = seat.paper_state(&rig.lp.state().seat);
+        // The power the step dissipated, as the thermal model took it: the state held over the
+        // step at the velocity of its end.
+        let power = seat.damper.dissipated_power_w(&start.damper, x[2] - p.v0_m_s);
+        let warm = *rig.lp.damper_state();
         q2_lo = q2_lo.min(x[1]);
         q2_hi = q2_hi.max(x[1]);
         let travel = x[0] - p.q0_m;
@@ -130,8 +143,8 @@ pub fn run_one(
                 time_s: t1,
                 q2_amplitude_m: 0.5 * (q2_hi - q2_lo),
                 travel_amplitude_m: 0.5 * (tr_hi - tr_lo),
-                temp_c: temp,
-                ce_ns_m: lp.plant.damper.ce_ns_m,
+                temp_c: warm.temp_c,
+                ce_ns_m: warm.ce_ns_m,
                 power_w: energy / (t1 - cycle_start),
                 field_rms_kv_mm: (field_sq / samples as f64).sqrt(),
             });
@@ -144,31 +157,32 @@ pub fn run_one(
     let start =
         cycles.iter().find(|c| c.time_s >= 10.0).or(cycles.first()).map(|c| c.q2_amplitude_m).unwrap_or(0.0);
     let end = cycles.last().map(|c| c.q2_amplitude_m).unwrap_or(0.0);
+    let last = *rig.lp.damper_state();
     Ok(DurabilityRun {
-        controller: kind,
+        controller: name,
         q2_amplitude_start_m: start,
         q2_amplitude_end_m: end,
         q2_amplitude_change_percent: if start > 0.0 { 100.0 * (end / start - 1.0) } else { 0.0 },
-        temp_end_c: temp,
-        ce_end_ns_m: lp.plant.damper.ce_ns_m,
+        temp_end_c: last.temp_c,
+        ce_end_ns_m: last.ce_ns_m,
         cycles,
     })
 }
 
-/// Passive against `kind`.
+/// Passive against the built-in controller `kind`.
 pub fn run(
-    scenario: &Scenario,
+    system: &System,
+    cfg: &DurabilityConfig,
     kind: ControllerKind,
     progress: &(dyn Fn(f64) + Sync),
 ) -> Result<DurabilityResult> {
-    let cfg = &scenario.durability;
     Ok(DurabilityResult {
         freq_hz: cfg.freq_hz,
         amplitude_m: cfg.amplitude_m,
         duration_s: cfg.duration_s,
         thermal_time_constant_s: cfg.thermal.time_constant_s(),
-        passive: run_one(scenario, ControllerKind::Passive, &|f| progress(0.5 * f))?,
-        controlled: run_one(scenario, kind, &|f| progress(0.5 + 0.5 * f))?,
+        passive: run_one(system, cfg, system.controller(ControllerKind::Passive)?, &|f| progress(0.5 * f))?,
+        controlled: run_one(system, cfg, system.controller(kind)?, &|f| progress(0.5 + 0.5 * f))?,
     })
 }
 
@@ -178,34 +192,33 @@ mod tests {
 
     #[test]
     fn without_a_temperature_law_the_amplitude_stays_flat() {
-        let mut s = Scenario::default();
-        s.fluid.viscosity_temp_coeff_per_k = 0.0;
-        s.fluid.yield_temp_coeff_per_k = 0.0;
-        s.durability.duration_s = 120.0;
-        let r = run_one(&s, ControllerKind::Passive, &|_| {}).unwrap();
+        let mut s = System::default();
+        s.damper.fluid.viscosity_temp_coeff_per_k = 0.0;
+        s.damper.fluid.yield_temp_coeff_per_k = 0.0;
+        let cfg = DurabilityConfig { duration_s: 120.0, ..Default::default() };
+        let r = run_one(&s, &cfg, s.controller(ControllerKind::Passive).unwrap(), &|_| {}).unwrap();
         let late: Vec<f64> = r.cycles.iter().filter(|c| c.time_s > 10.0).map(|c| c.q2_amplitude_m).collect();
         let (lo, hi) = late.iter().fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(*v), b.max(*v)));
         assert!((hi - lo) / hi < 1e-6, "amplitude moved: {lo} .. {hi}");
-        assert!(r.temp_end_c > s.durability.thermal.initial_temp_c, "the damper still warms");
+        assert!(r.temp_end_c > cfg.thermal.initial_temp_c, "the damper still warms");
     }
 
     #[test]
     fn heated_passive_amplitude_follows_the_warm_linear_seat() {
         // The fluid warms slowly against the seat's dynamics, so the passive amplitude at any
         // time is the linear steady state with the c_e of that temperature.
-        let mut s = Scenario::default();
-        s.durability.duration_s = 600.0;
-        let r = run_one(&s, ControllerKind::Passive, &|_| {}).unwrap();
+        let s = System::default();
+        let cfg = DurabilityConfig { duration_s: 600.0, ..Default::default() };
+        let r = run_one(&s, &cfg, s.controller(ControllerKind::Passive).unwrap(), &|_| {}).unwrap();
         assert!(
             r.ce_end_ns_m < s.damper.ce_ns_m && r.temp_end_c > 30.0,
             "{} {}",
             r.ce_end_ns_m,
             r.temp_end_c
         );
-        let mut warm = s.seat_actual();
+        let mut warm = s.linear_seat();
         warm.c1 = r.ce_end_ns_m;
-        let expected = s.durability.amplitude_m
-            * crate::linear::seat_transmissibility(&warm, s.durability.freq_hz).norm();
+        let expected = cfg.amplitude_m * crate::linear::seat_transmissibility(&warm, cfg.freq_hz).norm();
         let got = r.q2_amplitude_end_m;
         assert!((got / expected - 1.0).abs() < 2e-3, "{got} vs {expected}");
     }

@@ -1,5 +1,6 @@
-//! The paper's analyses and tests as functions: each takes a [`Scenario`](crate::scenario::Scenario)
-//! and returns a typed result that the command-line tool writes.
+//! The paper's analyses and tests as functions: each takes the models it uses (a
+//! [`System`](crate::system::System), or a seat, a damper) and its own settings, and returns a
+//! typed result that the command-line tool writes.
 
 pub mod compare;
 pub mod damper_test;

@@ -2,10 +2,10 @@
 
 use crate::error::Result;
 use crate::linear::{self, Mode, Peak};
-use crate::scenario::Scenario;
-use crate::seat::SeatModel;
+use crate::seat::LinearSeat;
 use crate::sim::max_stable_step;
-use crate::truck::{Coupling, TruckConfig, TruckState};
+use crate::system::System;
+use crate::truck::{self, Coupling, Truck, TruckConfig};
 use nalgebra::DMatrix;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -33,6 +33,7 @@ pub struct SeatModes {
 /// Modes of the truck.
 #[derive(Debug, Clone, Serialize)]
 pub struct TruckModes {
+    /// How the cabin and seat load what carries them.
     pub coupling: Coupling,
     /// √eig(M⁻¹K)/2π, Hz, ascending.
     pub undamped_freqs_hz: Vec<f64>,
@@ -43,13 +44,15 @@ pub struct TruckModes {
 /// Result of `ridelab modes`.
 #[derive(Debug, Clone, Serialize)]
 pub struct ModesReport {
+    /// The seat with the actual driver mass.
     pub seat: SeatModes,
     /// The truck with the coupling of the scenario.
     pub truck: TruckModes,
     /// The truck with two-way coupling, for comparison with the printed one-way model.
     pub truck_two_way: TruckModes,
-    /// The largest stable RK4 step of the coupled truck + seat, s, and the step in use.
+    /// The largest stable RK4 step of the coupled truck + seat, s.
     pub max_stable_dt_s: f64,
+    /// The step in use, s.
     pub dt_s: f64,
 }
 
@@ -58,7 +61,7 @@ fn dmat<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> DMa
 }
 
 /// Modal analysis of a seat.
-pub fn seat_modes(seat: &SeatModel) -> Result<SeatModes> {
+pub fn seat_modes(seat: &LinearSeat) -> Result<SeatModes> {
     let undamped =
         linear::undamped_frequencies_hz(&dmat(&seat.mass_matrix()), &dmat(&seat.stiffness_matrix()))?;
     let peak = linear::peak(0.05, 50.0, |f| linear::seat_transmissibility(seat, f).norm());
@@ -72,15 +75,6 @@ pub fn seat_modes(seat: &SeatModel) -> Result<SeatModes> {
     })
 }
 
-/// The truck's 12 × 12 state matrix, by columns of Eq. 21–22.
-pub fn truck_state_matrix(truck: &TruckConfig) -> DMatrix<f64> {
-    DMatrix::from_fn(12, 12, |i, j| {
-        let mut z = TruckState::zeros();
-        z[j] = 1.0;
-        truck.derivative(&z, 0.0, 0.0, 0.0)[i]
-    })
-}
-
 /// Modal analysis of a truck.
 pub fn truck_modes(truck: &TruckConfig) -> Result<TruckModes> {
     Ok(TruckModes {
@@ -89,20 +83,19 @@ pub fn truck_modes(truck: &TruckConfig) -> Result<TruckModes> {
             &dmat(&truck.mass_matrix()),
             &dmat(&truck.stiffness_matrix()),
         )?,
-        modes: linear::modes(&truck_state_matrix(truck)),
+        modes: linear::modes(&truck::state_matrix(&Truck::new(*truck))),
     })
 }
 
 /// `ridelab modes`: the seat (actual driver mass), the truck as configured and two-way.
-pub fn run(scenario: &Scenario) -> Result<ModesReport> {
-    let two_way = TruckConfig { coupling: Coupling::TwoWay, ..scenario.truck };
-    let ride = scenario.ride_model();
+pub fn run(system: &System) -> Result<ModesReport> {
+    let two_way = TruckConfig { coupling: Coupling::TwoWay, ..system.truck.config };
     Ok(ModesReport {
-        seat: seat_modes(&scenario.seat_actual())?,
-        truck: truck_modes(&scenario.truck)?,
+        seat: seat_modes(&system.linear_seat())?,
+        truck: truck_modes(&system.truck.config)?,
         truck_two_way: truck_modes(&two_way)?,
-        max_stable_dt_s: max_stable_step(&linear::eigenvalues(&ride.state_matrix())),
-        dt_s: scenario.sim.dt_s,
+        max_stable_dt_s: max_stable_step(&linear::eigenvalues(&system.ride_state_matrix())),
+        dt_s: system.dt_s,
     })
 }
 
@@ -156,14 +149,14 @@ mod tests {
     fn passive_peak_is_where_the_paper_measured_its_resonance() {
         // Paper, Section 4.2: "the natural frequency of 1.6 Hz without control voltage", read
         // off the measured transmissibility of Fig. 6.
-        let r = run(&Scenario::default()).unwrap();
+        let r = run(&System::default()).unwrap();
         let peak = r.seat.transmissibility_peak.freq_hz;
         assert!((peak - PAPER_SEAT_NATURAL_FREQ_HZ).abs() < 0.05, "peak at {peak} Hz");
     }
 
     #[test]
     fn default_step_is_stable() {
-        let r = run(&Scenario::default()).unwrap();
+        let r = run(&System::default()).unwrap();
         assert!(r.max_stable_dt_s > r.dt_s);
         assert_eq!(r.truck.undamped_freqs_hz.len(), 6);
         assert!(r.seat.undamped_freqs_hz[0] < r.seat.undamped_freqs_hz[1]);

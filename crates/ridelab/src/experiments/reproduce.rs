@@ -1,11 +1,16 @@
 //! The whole paper redone from its models (`ridelab reproduce`), with an audit that sets each
 //! statement of the paper beside what the models give.
 
-use super::{damper_test, durability, modes, resonance, ride, surface, transmissibility};
+use super::damper_test::{self, DamperTestConfig};
+use super::durability::{self, DurabilityConfig};
+use super::resonance::{self, SineTestConfig};
+use super::ride::{self, RideConfig};
+use super::transmissibility::{self, TransmissibilityConfig};
+use super::{modes, surface};
 use crate::control::ControllerKind;
 use crate::error::Result;
 use crate::identify::{self, examples, Identification};
-use crate::scenario::Scenario;
+use crate::system::System;
 use crate::truck::{Coupling, TruckConfig};
 use serde::Serialize;
 
@@ -14,8 +19,11 @@ use serde::Serialize;
 pub struct AuditRow {
     /// Where in the paper.
     pub source: String,
+    /// What the paper states.
     pub statement: String,
+    /// The paper's value.
     pub paper: String,
+    /// What the models give.
     pub model: String,
     /// `agrees`, `differs` or `info`.
     pub verdict: &'static str,
@@ -24,25 +32,38 @@ pub struct AuditRow {
 /// One ride of Fig. 11.
 #[derive(Debug, Clone)]
 pub struct Fig11Ride {
+    /// The road.
     pub road: String,
+    /// Driver mass, kg.
     pub driver_mass_kg: f64,
+    /// Field off.
     pub passive: ride::RideResult,
+    /// Under the sliding-mode controller.
     pub smc: ride::RideResult,
 }
 
 /// Everything `reproduce` computes.
 #[derive(Debug, Clone)]
 pub struct Reproduction {
+    /// The shortened runs.
     pub quick: bool,
+    /// `ridelab modes`.
     pub modes: modes::ModesReport,
+    /// `ridelab surface`.
     pub surface: surface::SurfaceReport,
+    /// Fig. 2b.
     pub damper: damper_test::DamperTestResult,
+    /// Fig. 4: every identification on its synthetic example.
     pub identification: Vec<Identification>,
     /// Fig. 6 at the nominal and at the nominal + 15 kg driver mass.
     pub transmissibility: Vec<transmissibility::TransmissibilityResult>,
+    /// Fig. 7.
     pub sine: resonance::SineResult,
+    /// Fig. 8.
     pub durability: durability::DurabilityResult,
+    /// Fig. 11: both roads, both driver masses.
     pub rides: Vec<Fig11Ride>,
+    /// The paper's statements against the models.
     pub audit: Vec<AuditRow>,
     /// Scenario keys whose value differs from the paper's print.
     pub differs_from_print: Vec<String>,
@@ -54,29 +75,52 @@ pub const STEPS: u64 = 16;
 /// The paper's Δm of Section 4.2, kg.
 pub const PAPER_DELTA_M_KG: f64 = 15.0;
 
-/// Runs every experiment on `scenario`; `quick` shortens the long ones. `progress(label)` is
-/// called after each of the [`STEPS`] steps.
-pub fn run(base: &Scenario, quick: bool, progress: &(dyn Fn(&str) + Sync)) -> Result<Reproduction> {
-    let mut s = base.clone();
-    if quick {
-        s.transmissibility.points = 14;
-        s.durability.duration_s = 300.0;
-        s.ride.duration_s = 20.0;
+/// The experiments' own sections.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ReproduceConfig {
+    /// Fig. 2b.
+    pub damper_test: DamperTestConfig,
+    /// Fig. 6.
+    pub transmissibility: TransmissibilityConfig,
+    /// Fig. 7.
+    pub sine: SineTestConfig,
+    /// Fig. 8.
+    pub durability: DurabilityConfig,
+    /// Fig. 11.
+    pub ride: RideConfig,
+}
+
+impl ReproduceConfig {
+    /// The shortened runs of `--quick`.
+    pub fn quick(&self) -> Self {
+        let mut c = self.clone();
+        c.transmissibility.points = 14;
+        c.durability.duration_s = 300.0;
+        c.ride.duration_s = 20.0;
+        c
     }
-    let heavy_mass = s.seat.nominal_driver_mass_kg + PAPER_DELTA_M_KG;
-    let with_mass = |m: f64| {
-        let mut x = s.clone();
-        x.seat.driver_mass_kg = m;
-        x
-    };
-    let modes = modes::run(&s)?;
-    let surface = surface::run(&s, None)?;
+}
+
+/// Runs every experiment on `system` with the sections `cfg` (already shortened when `quick`);
+/// `differs_from_print` lists the scenario keys that are not the paper's. `progress(label)` is
+/// called after each of the [`STEPS`] steps.
+pub fn run(
+    system: &System,
+    cfg: &ReproduceConfig,
+    differs_from_print: Vec<String>,
+    quick: bool,
+    progress: &(dyn Fn(&str) + Sync),
+) -> Result<Reproduction> {
+    let heavy_mass = system.seat.nominal_driver_mass_kg + PAPER_DELTA_M_KG;
+    let with_mass = |m: f64| system.with_driver_mass(m);
+    let modes = modes::run(system)?;
+    let surface = surface::run(system, None)?;
     progress("modes, surface");
-    let damper = damper_test::run(&s)?;
+    let damper = damper_test::run(&system.damper, &cfg.damper_test)?;
     progress("damper (Fig. 2b)");
     let mut identification = Vec::new();
     for kind in examples::KINDS {
-        let d = examples::make(kind, &s, 1)?;
+        let d = examples::make(kind, system, 1)?;
         let col = |name: &str| -> Vec<f64> {
             let j = d.headers.iter().position(|h| *h == name).unwrap_or(0);
             d.rows.iter().map(|r| r[j]).collect()
@@ -90,30 +134,29 @@ pub fn run(base: &Scenario, quick: bool, progress: &(dyn Fn(&str) + Sync)) -> Re
                 &col("field_kv_mm"),
                 &col("displacement_m"),
                 &col("force_n"),
-                &s.damper_model(),
+                &system.damper,
             )?,
         });
     }
     progress("identification (Fig. 4)");
     let mut tr = Vec::new();
-    for m in [s.seat.driver_mass_kg, heavy_mass] {
-        tr.push(transmissibility::run(&with_mass(m), ControllerKind::Smc, &|| {})?);
+    for m in [system.seat.driver_mass_kg, heavy_mass] {
+        tr.push(transmissibility::run(&with_mass(m)?, &cfg.transmissibility, ControllerKind::Smc, &|| {})?);
         progress("transmissibility (Fig. 6)");
     }
-    let sine = resonance::run(&s, ControllerKind::Smc)?;
+    let sine = resonance::run(system, &cfg.sine, ControllerKind::Smc)?;
     progress("resonance (Fig. 7)");
-    let durability = durability::run(&s, ControllerKind::Smc, &|_| {})?;
+    let durability = durability::run(system, &cfg.durability, ControllerKind::Smc, &|_| {})?;
     progress("durability (Fig. 8)");
     let mut rides = Vec::new();
     for road in ["asphalt", "paved"] {
-        for m in [s.seat.driver_mass_kg, heavy_mass] {
-            let mut r = with_mass(m);
-            r.ride.road = road.into();
-            r.ride.speed_m_s = 0.0;
-            let (spec, sig) = ride::road_signal(&r, None)?;
-            let passive = ride::run_on(&r, ControllerKind::Passive, &spec, &sig)?;
+        for m in [system.seat.driver_mass_kg, heavy_mass] {
+            let sys = with_mass(m)?;
+            let r = RideConfig { road: road.into(), speed_m_s: 0.0, ..cfg.ride.clone() };
+            let (spec, sig) = ride::road_signal(&sys, &r, None)?;
+            let passive = ride::run_on(&sys, &r, ControllerKind::Passive, &spec, &sig)?;
             progress("rides (Fig. 11)");
-            let smc = ride::run_on(&r, ControllerKind::Smc, &spec, &sig)?;
+            let smc = ride::run_on(&sys, &r, ControllerKind::Smc, &spec, &sig)?;
             progress("rides (Fig. 11)");
             rides.push(Fig11Ride { road: road.into(), driver_mass_kg: m, passive, smc });
         }
@@ -129,44 +172,18 @@ pub fn run(base: &Scenario, quick: bool, progress: &(dyn Fn(&str) + Sync)) -> Re
         durability,
         rides,
         audit: Vec::new(),
-        differs_from_print: differs_from_print(&s),
+        differs_from_print,
     };
-    rep.audit = audit(&s, &rep);
+    rep.audit = audit(system, &rep);
     progress("audit");
     Ok(rep)
-}
-
-/// Scenario keys whose value differs from the default (the paper as printed), as `key = value`.
-pub fn differs_from_print(s: &Scenario) -> Vec<String> {
-    let (a, b) = (toml::Value::try_from(s).ok(), toml::Value::try_from(Scenario::default()).ok());
-    let mut out = Vec::new();
-    if let (Some(a), Some(b)) = (a, b) {
-        diff("", &a, &b, &mut out);
-    }
-    out
-}
-
-fn diff(prefix: &str, a: &toml::Value, b: &toml::Value, out: &mut Vec<String>) {
-    match (a, b) {
-        (toml::Value::Table(x), toml::Value::Table(y)) => {
-            for (k, v) in x {
-                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
-                match y.get(k) {
-                    Some(w) => diff(&key, v, w, out),
-                    None => out.push(format!("{key} = {v}")),
-                }
-            }
-        }
-        _ if a != b => out.push(format!("{prefix} = {a} (print: {b})")),
-        _ => {}
-    }
 }
 
 fn pct(a: f64, b: f64) -> f64 {
     100.0 * (a / b - 1.0)
 }
 
-fn audit(s: &Scenario, r: &Reproduction) -> Vec<AuditRow> {
+fn audit(s: &System, r: &Reproduction) -> Vec<AuditRow> {
     let row = |source: &str, statement: &str, paper: String, model: String, verdict: &'static str| AuditRow {
         source: source.into(),
         statement: statement.into(),
@@ -259,7 +276,7 @@ fn audit(s: &Scenario, r: &Reproduction) -> Vec<AuditRow> {
         ),
         "differs",
     ));
-    let design_ce = s.damper_model().design_damping_ns_m(s.fluid.viscosity_pa_s);
+    let design_ce = s.damper.design_damping_ns_m(s.damper.fluid.viscosity_pa_s);
     out.push(row(
         "2.2, 4.1",
         "c1 = c_e of Eq. 7",
@@ -310,7 +327,7 @@ fn audit(s: &Scenario, r: &Reproduction) -> Vec<AuditRow> {
         "uncontrolled grows, controlled flat".into(),
         format!(
             "{} s: passive {:+.1} % (fluid {:.1} °C, c_e {:.0} N·s/m), SMC {:+.1} % (thermal model and β = {} 1/K are documented estimates)",
-            d.duration_s, d.passive.q2_amplitude_change_percent, d.passive.temp_end_c, d.passive.ce_end_ns_m, d.controlled.q2_amplitude_change_percent, s.fluid.viscosity_temp_coeff_per_k
+            d.duration_s, d.passive.q2_amplitude_change_percent, d.passive.temp_end_c, d.passive.ce_end_ns_m, d.controlled.q2_amplitude_change_percent, s.damper.fluid.viscosity_temp_coeff_per_k
         ),
         if d.passive.q2_amplitude_change_percent > 0.0 && d.controlled.q2_amplitude_change_percent.abs() < d.passive.q2_amplitude_change_percent { "agrees" } else { "differs" },
     ));
@@ -327,7 +344,7 @@ fn audit(s: &Scenario, r: &Reproduction) -> Vec<AuditRow> {
             if p.fdp_1h.max_ratio > 1.0 && c.fdp_1h.max_ratio <= 1.0 { "agrees" } else { "differs" },
         ));
     }
-    let two = TruckConfig { coupling: Coupling::TwoWay, ..s.truck };
+    let two = TruckConfig { coupling: Coupling::TwoWay, ..s.truck.config };
     let f2 = modes::truck_modes(&two).map(|m| m.undamped_freqs_hz).unwrap_or_default();
     let f1 = &r.modes.truck.undamped_freqs_hz;
     let list = |v: &[f64]| v.iter().map(|f| format!("{f:.2}")).collect::<Vec<_>>().join(", ");
@@ -339,7 +356,7 @@ fn audit(s: &Scenario, r: &Reproduction) -> Vec<AuditRow> {
             "truck undamped frequencies, one-way: {} Hz; two-way: {} Hz (in use: {})",
             list(f1),
             list(&f2),
-            s.truck.coupling
+            s.truck.config.coupling
         ),
         "info",
     ));

@@ -1,11 +1,14 @@
 //! The response at resonance (the paper's Fig. 7): time histories of the driver displacement,
 //! acceleration and field, uncontrolled against controlled.
 
-use super::rig::sine_response;
-use crate::control::ControllerKind;
+use super::rig::{sine_response, RigTiming};
+use crate::control::{Controller, ControllerKind};
+use crate::damper::Damper;
 use crate::error::{require_positive, Result};
-use crate::scenario::Scenario;
+use crate::occupant::Occupant;
+use crate::seat::Seat;
 use crate::sim::SinePlatform;
+use crate::system::System;
 use serde::{Deserialize, Serialize};
 
 /// Scenario section `sine`.
@@ -27,6 +30,7 @@ impl Default for SineTestConfig {
 }
 
 impl SineTestConfig {
+    /// Checks the section; `p` is its scenario name.
     pub fn validate(&self, p: &str) -> Result<()> {
         require_positive(&format!("{p}.freq_hz"), self.freq_hz)?;
         require_positive(&format!("{p}.amplitude_m"), self.amplitude_m)?;
@@ -46,23 +50,32 @@ impl SineTestConfig {
 /// Time histories of one run, decimated to at most ~5000 points.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct History {
+    /// s.
     pub time_s: Vec<f64>,
+    /// Platform, m.
     pub q0_m: Vec<f64>,
+    /// Occupant's seat-contact point, m.
     pub q2_m: Vec<f64>,
+    /// Its acceleration, m/s².
     pub accel_m_s2: Vec<f64>,
+    /// Applied field, kV/mm.
     pub field_kv_mm: Vec<f64>,
 }
 
 /// Steady-state summary of one run.
 #[derive(Debug, Clone, Serialize)]
 pub struct SineSummary {
-    pub controller: ControllerKind,
+    /// The controller's name.
+    pub controller: String,
     /// Fundamental amplitude of q2, m.
     pub q2_amplitude_m: f64,
     /// Fundamental amplitude of q̈2, m/s².
     pub accel_amplitude_m_s2: f64,
+    /// r.m.s. applied field over the fitted periods, kV/mm.
     pub field_rms_kv_mm: f64,
+    /// Fraction of the fitted periods' samples at which the demand saturated the field.
     pub field_saturated_fraction: f64,
+    /// The time histories.
     #[serde(skip)]
     pub history: History,
 }
@@ -70,34 +83,45 @@ pub struct SineSummary {
 /// Result of `ridelab sine`.
 #[derive(Debug, Clone, Serialize)]
 pub struct SineResult {
+    /// Platform frequency, Hz.
     pub freq_hz: f64,
+    /// Platform amplitude, m.
     pub amplitude_m: f64,
+    /// The occupant's mass, kg.
     pub driver_mass_kg: f64,
+    /// Field off.
     pub passive: SineSummary,
+    /// Under the chosen controller.
     pub controlled: SineSummary,
 }
 
-fn one(scenario: &Scenario, kind: ControllerKind) -> Result<SineSummary> {
-    let cfg = &scenario.sine;
+/// One run of any seat under any controller.
+pub fn one<D: Damper, O: Occupant, C: Controller>(
+    seat: Seat<D, O>,
+    controller: C,
+    timing: RigTiming,
+    cfg: &SineTestConfig,
+) -> Result<SineSummary> {
     let platform = SinePlatform { amplitude_m: cfg.amplitude_m, freq_hz: cfg.freq_hz };
-    let steps = (cfg.duration_s / scenario.sim.dt_s) as usize;
+    let steps = (cfg.duration_s / timing.dt_s) as usize;
     let every = (steps / 5000).max(1);
     let mut h = History::default();
     let mut i = 0usize;
     let periods = (cfg.duration_s * cfg.freq_hz / 2.0).floor() as usize;
     let settle = cfg.duration_s - periods as f64 / cfg.freq_hz;
-    let r = sine_response(scenario, kind, platform, settle, periods, |s| {
+    let name = controller.name().to_string();
+    let r = sine_response(seat, controller, timing, platform, settle, periods, |s| {
         if i.is_multiple_of(every) {
             h.time_s.push(s.t_s);
             h.q0_m.push(s.platform.q0_m);
             h.q2_m.push(s.x[1]);
             h.accel_m_s2.push(s.accel_m_s2);
-            h.field_kv_mm.push(s.actuation.field_kv_mm);
+            h.field_kv_mm.push(s.actuation.applied);
         }
         i += 1;
     })?;
     Ok(SineSummary {
-        controller: kind,
+        controller: name,
         q2_amplitude_m: r.q2.amplitude,
         accel_amplitude_m_s2: r.accel.amplitude,
         field_rms_kv_mm: r.field_rms_kv_mm,
@@ -106,13 +130,14 @@ fn one(scenario: &Scenario, kind: ControllerKind) -> Result<SineSummary> {
     })
 }
 
-/// Passive against `kind` at the configured frequency and amplitude.
-pub fn run(scenario: &Scenario, kind: ControllerKind) -> Result<SineResult> {
+/// Passive against the built-in controller `kind` at the configured frequency and amplitude.
+pub fn run(system: &System, cfg: &SineTestConfig, kind: ControllerKind) -> Result<SineResult> {
+    let timing = RigTiming::of(system);
     Ok(SineResult {
-        freq_hz: scenario.sine.freq_hz,
-        amplitude_m: scenario.sine.amplitude_m,
-        driver_mass_kg: scenario.seat.driver_mass_kg,
-        passive: one(scenario, ControllerKind::Passive)?,
-        controlled: one(scenario, kind)?,
+        freq_hz: cfg.freq_hz,
+        amplitude_m: cfg.amplitude_m,
+        driver_mass_kg: system.seat.driver_mass_kg,
+        passive: one(system.seat(), system.controller(ControllerKind::Passive)?, timing, cfg)?,
+        controlled: one(system.seat(), system.controller(kind)?, timing, cfg)?,
     })
 }

@@ -1,84 +1,105 @@
 //! The seat on the vibration platform under a controller: the paper's rig (Fig. 5) in
 //! simulation, shared by the transmissibility, resonance and durability tests.
 
-use crate::control::{Actuation, AnyController, ControllerKind, SemiActiveActuator};
+use crate::control::{Actuation, Controller};
+use crate::cosim::SeatBlock;
+use crate::damper::Damper;
 use crate::error::Result;
-use crate::scenario::Scenario;
-use crate::seat::SeatState;
+use crate::occupant::Occupant;
+use crate::seat::{PaperState, Seat};
 use crate::signal::{fit_sine, SineFit};
-use crate::sim::{ClosedLoop, Plant, PlatformInput, PlatformMotion, SeatOnPlatform, SinePlatform};
+use crate::sim::{PlatformInput, PlatformMotion, Prescribed, SinePlatform};
+use crate::system::System;
+
+/// The seat block on a sine platform.
+pub type SineRig<D, O, C> = SeatBlock<Prescribed<SinePlatform>, D, O, C>;
 
 /// What one integration step produced.
 #[derive(Debug, Clone, Copy)]
 pub struct RigSample {
     /// Time at the end of the step, s.
     pub t_s: f64,
-    pub x: SeatState,
-    /// Driver (cushion) acceleration q̈2, m/s².
+    /// The paper's X = [q1, q2, q̇1, q̇2] at that time.
+    pub x: PaperState,
+    /// Cushion (seat-contact) acceleration q̈2, m/s².
     pub accel_m_s2: f64,
+    /// The platform at that time.
     pub platform: PlatformMotion,
+    /// What the stage did at the last sample.
     pub actuation: Actuation,
 }
 
-/// Builds the closed loop: the actual seat (plant), the controller `kind` (its model nominal).
-pub fn sine_rig(
-    scenario: &Scenario,
-    kind: ControllerKind,
-    platform: SinePlatform,
-) -> Result<ClosedLoop<SeatOnPlatform<SinePlatform>>> {
-    let damper = scenario.damper_model();
-    let plant = SeatOnPlatform { seat: scenario.seat_actual(), damper, platform };
-    ClosedLoop::new(
-        plant,
-        AnyController::build(kind, scenario)?,
-        SemiActiveActuator::new(damper, scenario.control.field_lag_s),
-        scenario.sim.dt_s,
-        scenario.control.sample_rate_hz,
-    )
+/// How a rig test is run: the integration step and the controller's rate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigTiming {
+    /// RK4 step, s.
+    pub dt_s: f64,
+    /// Controller sample rate, Hz.
+    pub sample_rate_hz: f64,
 }
 
-/// Steps the loop from rest for `duration_s`, calling `on_step` after every step.
-pub fn run_rig(
-    lp: &mut ClosedLoop<SeatOnPlatform<SinePlatform>>,
+impl RigTiming {
+    /// The system's step and controller rate.
+    pub fn of(system: &System) -> Self {
+        Self { dt_s: system.dt_s, sample_rate_hz: system.control.sample_rate_hz }
+    }
+}
+
+/// The seat on a sine platform under `controller`.
+pub fn sine_rig<D: Damper, O: Occupant, C: Controller>(
+    seat: Seat<D, O>,
+    controller: C,
+    platform: SinePlatform,
+    timing: RigTiming,
+) -> Result<SineRig<D, O, C>> {
+    SeatBlock::new(seat, Prescribed { motion: platform }, controller, timing.dt_s, timing.sample_rate_hz)
+}
+
+/// Steps the rig from rest for `duration_s`, calling `on_step` after every step.
+pub fn run_rig<D: Damper, O: Occupant, C: Controller>(
+    rig: &mut SineRig<D, O, C>,
     duration_s: f64,
     mut on_step: impl FnMut(&RigSample),
 ) {
-    let dt = lp.dt_s();
-    let n = (duration_s / dt).round() as usize;
-    let mut x = SeatState::zeros();
-    for i in 0..n {
-        let t = i as f64 * dt;
-        x = lp.step(t, &x);
-        let t1 = (i + 1) as f64 * dt;
-        let platform = lp.plant.platform.at(t1);
-        let accel = lp.plant.derivative(&platform, &x, lp.held_force_n())[3];
-        on_step(&RigSample { t_s: t1, x, accel_m_s2: accel, platform, actuation: *lp.actuation() });
+    let n = (duration_s / rig.lp.dt_s()).round() as usize;
+    for _ in 0..n {
+        rig.advance();
+        let t1 = rig.lp.time_s();
+        let platform = rig.lp.plant.base.motion.at(t1);
+        let seat = &rig.lp.plant.seat;
+        let accel = seat.occupant.contact_accel(&rig.lp.slope_now().seat.occupant);
+        let x = seat.paper_state(&rig.lp.state().seat);
+        on_step(&RigSample { t_s: t1, x, accel_m_s2: accel, platform, actuation: *rig.lp.actuation() });
     }
 }
 
 /// Fundamentals of a steady-state sine response.
 #[derive(Debug, Clone, Copy)]
 pub struct SineResponse {
+    /// Of q2.
     pub q2: SineFit,
+    /// Of q̈2.
     pub accel: SineFit,
-    /// r.m.s. of the applied field over the fit window, kV/mm.
+    /// r.m.s. of the applied command over the fit window (kV/mm for ER).
     pub field_rms_kv_mm: f64,
-    /// Fraction of the fit window's samples at which the demand saturated the field.
+    /// Fraction of the fit window's samples at which the demand saturated the damper.
     pub field_saturated_fraction: f64,
 }
 
 /// Runs the rig at `platform` for `settle_s` plus `measure_periods` whole periods and fits the
 /// fundamentals over the measured periods. `history` receives every step.
-pub fn sine_response(
-    scenario: &Scenario,
-    kind: ControllerKind,
+#[allow(clippy::too_many_arguments)]
+pub fn sine_response<D: Damper, O: Occupant, C: Controller>(
+    seat: Seat<D, O>,
+    controller: C,
+    timing: RigTiming,
     platform: SinePlatform,
     settle_s: f64,
     measure_periods: usize,
     mut history: impl FnMut(&RigSample),
 ) -> Result<SineResponse> {
-    let mut lp = sine_rig(scenario, kind, platform)?;
-    let dt = scenario.sim.dt_s;
+    let mut rig = sine_rig(seat, controller, platform, timing)?;
+    let dt = timing.dt_s;
     let period = 1.0 / platform.freq_hz;
     let settle = (settle_s / period).ceil() * period;
     let total = settle + measure_periods as f64 * period;
@@ -86,13 +107,13 @@ pub fn sine_response(
     let (mut t, mut q2, mut acc) =
         (Vec::with_capacity(cap), Vec::with_capacity(cap), Vec::with_capacity(cap));
     let (mut field_sq, mut saturated) = (0.0, 0usize);
-    run_rig(&mut lp, total, |s| {
+    run_rig(&mut rig, total, |s| {
         history(s);
         if s.t_s > settle + 0.5 * dt {
             t.push(s.t_s);
             q2.push(s.x[1]);
             acc.push(s.accel_m_s2);
-            field_sq += s.actuation.field_kv_mm.powi(2);
+            field_sq += s.actuation.applied.powi(2);
             saturated += s.actuation.saturated as usize;
         }
     });

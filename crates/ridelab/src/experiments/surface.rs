@@ -4,14 +4,16 @@
 use crate::control::smc::{SmcDesign, SurfaceChoice, UncertaintyChoice};
 use crate::control::surface::Pole;
 use crate::error::Result;
-use crate::scenario::Scenario;
+use crate::system::System;
 use nalgebra::Vector4;
 use serde::Serialize;
 
 /// A pole as `{re, im}`, 1/s.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PoleJson {
+    /// Real part, 1/s.
     pub re: f64,
+    /// Imaginary part, rad/s.
     pub im: f64,
 }
 
@@ -22,28 +24,41 @@ fn poles(p: &[Pole]) -> Vec<PoleJson> {
 /// Result of `ridelab surface`.
 #[derive(Debug, Clone, Serialize)]
 pub struct SurfaceReport {
+    /// The requested sliding poles.
     pub poles_requested: Vec<PoleJson>,
+    /// C designed from them (C·B = 1).
     pub c_designed: [f64; 4],
+    /// C in use.
     pub c_used: [f64; 4],
     /// Where the C in use comes from: `printed`, `designed` or `given`.
     pub c_source: String,
+    /// C·B of the C in use.
     pub cb_used: f64,
     /// Sliding poles on the nominal model (driver mass m20).
     pub poles_designed: Vec<PoleJson>,
+    /// Sliding poles of the C in use on the nominal model.
     pub poles_used: Vec<PoleJson>,
     /// Sliding poles of the C in use with the actual driver mass.
     pub poles_used_actual: Vec<PoleJson>,
+    /// m20, kg.
     pub nominal_driver_mass_kg: f64,
+    /// m2, kg.
     pub actual_driver_mass_kg: f64,
     /// Ā row 4 and φ in use, and where they come from (`printed` or `mass-range`).
     pub a_bar_row4: [f64; 4],
+    /// φ in use.
     pub phi: f64,
+    /// `printed` or `mass-range`.
     pub uncertainty_source: String,
     /// γ_u of Eq. 12 for the actual driver mass; |γ_u| ≤ φ is what the proof of Eq. 17 needs.
     pub gamma_actual: f64,
+    /// K in use.
     pub k: f64,
+    /// The bound |C·D̄| of Eq. 16.
     pub k_bound: f64,
+    /// ψ1, m.
     pub psi1_m: f64,
+    /// ψ2, m/s.
     pub psi2_m_s: f64,
     /// The paper's claim: the printed C places the poles at −10 ± 10i, −60.
     pub paper_claim: String,
@@ -54,10 +69,10 @@ fn arr(v: &Vector4<f64>) -> [f64; 4] {
 }
 
 /// Builds the report; `c_given` replaces the C in use.
-pub fn run(scenario: &Scenario, c_given: Option<Vector4<f64>>) -> Result<SurfaceReport> {
-    let cfg = &scenario.control.smc;
-    let nominal = scenario.seat_nominal();
-    let actual = scenario.seat_actual();
+pub fn run(system: &System, c_given: Option<Vector4<f64>>) -> Result<SurfaceReport> {
+    let cfg = &system.control.smc;
+    let nominal = system.nominal_seat();
+    let actual = system.linear_seat();
     let d: SmcDesign = cfg.design(&nominal, &actual, c_given)?;
     let c_source = match (c_given, cfg.surface) {
         (Some(_), _) => "given",

@@ -1,12 +1,15 @@
 //! Transmissibility by stepped sine (the paper's Fig. 6): at each frequency the rig runs to
 //! steady state and the fundamentals of q2 and q̈2 are fitted over whole periods.
 
-use super::rig::sine_response;
-use crate::control::ControllerKind;
+use super::rig::{sine_response, RigTiming};
+use crate::control::{Controller, ControllerKind};
+use crate::damper::Damper;
 use crate::error::{require_positive, Error, Result};
 use crate::linear::{seat_transmissibility, Peak};
-use crate::scenario::Scenario;
+use crate::occupant::Occupant;
+use crate::seat::Seat;
 use crate::sim::SinePlatform;
+use crate::system::System;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -42,6 +45,7 @@ impl Default for TransmissibilityConfig {
 }
 
 impl TransmissibilityConfig {
+    /// Checks the section; `p` is its scenario name.
     pub fn validate(&self, p: &str) -> Result<()> {
         require_positive(&format!("{p}.f_min_hz"), self.f_min_hz)?;
         require_positive(&format!("{p}.f_max_hz"), self.f_max_hz)?;
@@ -73,7 +77,9 @@ impl TransmissibilityConfig {
 /// A transmissibility curve of one controller.
 #[derive(Debug, Clone, Serialize)]
 pub struct Curve {
-    pub controller: ControllerKind,
+    /// The controller's name.
+    pub controller: String,
+    /// The frequencies, Hz.
     pub freq_hz: Vec<f64>,
     /// |q2|/|q0| of the fundamentals.
     pub displacement: Vec<f64>,
@@ -88,24 +94,37 @@ pub struct Curve {
 /// Result of `ridelab transmissibility`.
 #[derive(Debug, Clone, Serialize)]
 pub struct TransmissibilityResult {
+    /// Platform amplitude, m.
     pub amplitude_m: f64,
+    /// The occupant's mass, kg.
     pub driver_mass_kg: f64,
+    /// The controller's model's driver mass, kg.
     pub nominal_driver_mass_kg: f64,
     /// The passive (field-off) seat's analytic |q2/q0| on the same grid.
     pub analytic_passive: Vec<f64>,
+    /// Field off.
     pub passive: Curve,
     /// The chosen controller (absent when it is `passive`).
     pub controlled: Option<Curve>,
 }
 
-/// The stepped-sine curve of `kind`; `progress` is called after each frequency.
-pub fn curve(scenario: &Scenario, kind: ControllerKind, progress: &(dyn Fn() + Sync)) -> Result<Curve> {
-    let cfg = &scenario.transmissibility;
+/// The stepped-sine curve of any seat under any controller (`controller` makes a fresh one
+/// for each frequency); `progress` is called after each frequency.
+pub fn curve_with<D: Damper + Clone, O: Occupant + Clone, C: Controller>(
+    seat: &Seat<D, O>,
+    mut controller: impl FnMut() -> Result<C>,
+    timing: RigTiming,
+    cfg: &TransmissibilityConfig,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Curve> {
     let freqs = cfg.grid();
     let (mut d, mut a, mut e) = (Vec::new(), Vec::new(), Vec::new());
+    let mut name = String::new();
     for &f in &freqs {
         let platform = SinePlatform { amplitude_m: cfg.amplitude_m, freq_hz: f };
-        let r = sine_response(scenario, kind, platform, cfg.settle_s, cfg.measure_periods, |_| {})?;
+        let c = controller()?;
+        name = c.name().to_string();
+        let r = sine_response(seat.clone(), c, timing, platform, cfg.settle_s, cfg.measure_periods, |_| {})?;
         let w = 2.0 * PI * f;
         d.push(r.q2.amplitude / cfg.amplitude_m);
         a.push(r.accel.amplitude / (cfg.amplitude_m * w * w));
@@ -114,7 +133,7 @@ pub fn curve(scenario: &Scenario, kind: ControllerKind, progress: &(dyn Fn() + S
     }
     let k = (0..d.len()).max_by(|&i, &j| d[i].total_cmp(&d[j])).unwrap_or(0);
     Ok(Curve {
-        controller: kind,
+        controller: name,
         peak: Peak { freq_hz: freqs[k], value: d[k] },
         freq_hz: freqs,
         displacement: d,
@@ -123,24 +142,35 @@ pub fn curve(scenario: &Scenario, kind: ControllerKind, progress: &(dyn Fn() + S
     })
 }
 
+/// The stepped-sine curve of the built-in controller `kind` on the system's seat.
+pub fn curve(
+    system: &System,
+    cfg: &TransmissibilityConfig,
+    kind: ControllerKind,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Curve> {
+    curve_with(&system.seat(), || system.controller(kind), RigTiming::of(system), cfg, progress)
+}
+
 /// Passive and `kind` curves with the analytic passive curve.
 pub fn run(
-    scenario: &Scenario,
+    system: &System,
+    cfg: &TransmissibilityConfig,
     kind: ControllerKind,
     progress: &(dyn Fn() + Sync),
 ) -> Result<TransmissibilityResult> {
-    let seat = scenario.seat_actual();
-    let grid = scenario.transmissibility.grid();
+    let seat = system.linear_seat();
+    let grid = cfg.grid();
     Ok(TransmissibilityResult {
-        amplitude_m: scenario.transmissibility.amplitude_m,
-        driver_mass_kg: scenario.seat.driver_mass_kg,
-        nominal_driver_mass_kg: scenario.seat.nominal_driver_mass_kg,
+        amplitude_m: cfg.amplitude_m,
+        driver_mass_kg: system.seat.driver_mass_kg,
+        nominal_driver_mass_kg: system.seat.nominal_driver_mass_kg,
         analytic_passive: grid.iter().map(|&f| seat_transmissibility(&seat, f).norm()).collect(),
-        passive: curve(scenario, ControllerKind::Passive, progress)?,
+        passive: curve(system, cfg, ControllerKind::Passive, progress)?,
         controlled: if kind == ControllerKind::Passive {
             None
         } else {
-            Some(curve(scenario, kind, progress)?)
+            Some(curve(system, cfg, kind, progress)?)
         },
     })
 }
@@ -151,9 +181,8 @@ mod tests {
 
     #[test]
     fn passive_stepped_sine_equals_the_analytic_response() {
-        let mut s = Scenario::default();
-        s.transmissibility.points = 12;
-        let r = run(&s, ControllerKind::Passive, &|| {}).unwrap();
+        let cfg = TransmissibilityConfig { points: 12, ..Default::default() };
+        let r = run(&System::default(), &cfg, ControllerKind::Passive, &|| {}).unwrap();
         for (i, f) in r.passive.freq_hz.iter().enumerate() {
             let (sim, exact) = (r.passive.displacement[i], r.analytic_passive[i]);
             assert!((sim / exact - 1.0).abs() < 0.005, "{f} Hz: {sim} vs {exact}");
@@ -164,11 +193,8 @@ mod tests {
 
     #[test]
     fn smc_lowers_the_resonance_peak() {
-        let mut s = Scenario::default();
-        s.transmissibility.points = 6;
-        s.transmissibility.f_min_hz = 1.0;
-        s.transmissibility.f_max_hz = 2.5;
-        let r = run(&s, ControllerKind::Smc, &|| {}).unwrap();
+        let cfg = TransmissibilityConfig { points: 6, f_min_hz: 1.0, f_max_hz: 2.5, ..Default::default() };
+        let r = run(&System::default(), &cfg, ControllerKind::Smc, &|| {}).unwrap();
         let c = r.controlled.unwrap();
         assert!(c.peak.value < r.passive.peak.value, "{} vs {}", c.peak.value, r.passive.peak.value);
     }

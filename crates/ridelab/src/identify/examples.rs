@@ -2,7 +2,7 @@
 //! try every kind of identification (`ridelab identify --example KIND`).
 
 use crate::error::{Error, Result};
-use crate::scenario::Scenario;
+use crate::system::System;
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal};
 use std::f64::consts::PI;
@@ -13,23 +13,28 @@ pub const KINDS: [&str; 4] = ["fluid", "spring", "cushion", "damper"];
 /// A synthetic data file: column names (with units) and rows.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExampleData {
+    /// Column names, units in them.
     pub headers: Vec<&'static str>,
+    /// The rows.
     pub rows: Vec<Vec<f64>>,
     /// What was used to make it.
     pub description: String,
 }
 
-/// Noise levels (standard deviations) of the examples.
+/// Noise (standard deviation) of the fluid example, Pa.
 pub const FLUID_NOISE_PA: f64 = 2.0;
+/// Noise of the spring example, N.
 pub const SPRING_NOISE_N: f64 = 2.0;
+/// Noise of the cushion example, N.
 pub const CUSHION_NOISE_N: f64 = 1.0;
+/// Noise of the damper example, N.
 pub const DAMPER_NOISE_N: f64 = 3.0;
 
-/// Makes the example of `kind` from the scenario's parameters with seeded Gaussian noise.
-pub fn make(kind: &str, scenario: &Scenario, seed: u64) -> Result<ExampleData> {
+/// Makes the example of `kind` from the system's parameters with seeded Gaussian noise.
+pub fn make(kind: &str, system: &System, seed: u64) -> Result<ExampleData> {
     let mut rng = rand::rngs::ChaCha8Rng::seed_from_u64(seed);
     let mut noise = |sd: f64| Normal::new(0.0, sd).map(|n| n.sample(&mut rng)).unwrap_or(0.0);
-    let fl = &scenario.fluid;
+    let fl = &system.damper.fluid;
     Ok(match kind {
         "fluid" => {
             // Viscometer sweep as in Section 2.1: 0.5 to 5 kV/mm, shear rates up to ~1000 1/s.
@@ -52,7 +57,7 @@ pub fn make(kind: &str, scenario: &Scenario, seed: u64) -> Result<ExampleData> {
             }
         }
         "spring" => {
-            let k = scenario.seat.ks_n_m;
+            let k = system.seat.ks_n_m;
             let rows = (0..=25).map(|i| {
                 let d = 0.002 * i as f64;
                 vec![d, k * d + noise(SPRING_NOISE_N)]
@@ -64,7 +69,7 @@ pub fn make(kind: &str, scenario: &Scenario, seed: u64) -> Result<ExampleData> {
             }
         }
         "cushion" => {
-            let (k2, c2) = (scenario.seat.k2_n_m, scenario.seat.c2_ns_m);
+            let (k2, c2) = (system.seat.k2_n_m, system.seat.c2_ns_m);
             let (f, x0, fs) = (2.0, 0.01, 500.0);
             let w = 2.0 * PI * f;
             let rows = (0..(5.0 * fs) as usize).map(|i| {
@@ -79,7 +84,7 @@ pub fn make(kind: &str, scenario: &Scenario, seed: u64) -> Result<ExampleData> {
             }
         }
         "damper" => {
-            let d = scenario.damper_model();
+            let d = system.damper;
             let (f, x0, fs, per_field) = (1.5, 0.02, 200.0, 4.0);
             let w = 2.0 * PI * f;
             let mut rows = Vec::new();
@@ -87,7 +92,7 @@ pub fn make(kind: &str, scenario: &Scenario, seed: u64) -> Result<ExampleData> {
                 for i in 0..(per_field * fs) as usize {
                     let t = j as f64 * per_field + i as f64 / fs;
                     let (x, v) = (x0 * (w * t).sin(), x0 * w * (w * t).cos());
-                    rows.push(vec![t, e, x, d.force_n(x, v, e) + noise(DAMPER_NOISE_N)]);
+                    rows.push(vec![t, e, x, d.force_at_field_n(x, v, e) + noise(DAMPER_NOISE_N)]);
                 }
             }
             ExampleData {
@@ -132,7 +137,7 @@ mod tests {
 
     #[test]
     fn synthetic_data_give_back_the_parameters() {
-        let s = Scenario::default();
+        let s = System::default();
         for seed in [1, 2, 3] {
             let d = make("fluid", &s, seed).unwrap();
             let id = identify::fluid(
@@ -161,7 +166,7 @@ mod tests {
                 &col(&d, "field_kv_mm"),
                 &col(&d, "displacement_m"),
                 &col(&d, "force_n"),
-                &s.damper_model(),
+                &s.damper,
             )
             .unwrap();
             within(&id, "damper.ke_n_m", 1114.86);

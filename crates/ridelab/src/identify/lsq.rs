@@ -6,6 +6,7 @@ use nalgebra::{DMatrix, DVector};
 /// y ≈ X·β.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearFit {
+    /// The coefficients, one per column.
     pub coef: Vec<f64>,
     /// Standard errors of the coefficients: √diag(s²·(XᵀX)⁻¹), s² = RSS/(n − p).
     pub stderr: Vec<f64>,

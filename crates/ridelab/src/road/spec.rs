@@ -62,6 +62,7 @@ impl Default for RoadConfig {
 }
 
 impl RoadConfig {
+    /// Checks the section; `p` is its scenario name.
     pub fn validate(&self, p: &str) -> Result<()> {
         for (name, g) in [("asphalt", &self.asphalt), ("paved", &self.paved)] {
             require_positive(&format!("{p}.{name}.roughness_1_m"), g.roughness_1_m)?;
@@ -91,15 +92,38 @@ pub enum RoadSpec {
     /// ISO 8608 class A–H.
     Iso8608(char),
     /// `sine:AMPLITUDE_M:WAVELENGTH_M`.
-    Sine { amplitude_m: f64, wavelength_m: f64 },
+    Sine {
+        /// m.
+        amplitude_m: f64,
+        /// m.
+        wavelength_m: f64,
+    },
     /// `step:HEIGHT_M`.
-    Step { height_m: f64 },
+    Step {
+        /// m.
+        height_m: f64,
+    },
     /// `bump:HEIGHT_M:LENGTH_M`, a half-sine.
-    Bump { height_m: f64, length_m: f64 },
+    Bump {
+        /// m.
+        height_m: f64,
+        /// m.
+        length_m: f64,
+    },
     /// `haversine:HEIGHT_M:LENGTH_M`, a (1 − cos)/2 bump.
-    Haversine { height_m: f64, length_m: f64 },
+    Haversine {
+        /// m.
+        height_m: f64,
+        /// m.
+        length_m: f64,
+    },
     /// `pothole:DEPTH_M:LENGTH_M`, a half-sine dip.
-    Pothole { depth_m: f64, length_m: f64 },
+    Pothole {
+        /// m.
+        depth_m: f64,
+        /// m.
+        length_m: f64,
+    },
     /// `file:PATH`: a measured profile, a CSV with `distance_m,elevation_m`.
     File(String),
 }
@@ -182,7 +206,9 @@ impl std::fmt::Display for RoadSpec {
 /// A measured profile: distances (m, increasing) and elevations (m).
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeasuredProfile {
+    /// Distances along the road, m (increasing).
     pub distance_m: Vec<f64>,
+    /// Elevations, m.
     pub elevation_m: Vec<f64>,
 }
 

@@ -1,92 +1,65 @@
 //! A plant under a sampled controller: the controller runs at its own rate (zero-order hold of
-//! the field), the plant is integrated by RK4 at the integration step.
+//! the damper's command), the semi-active stage turns its demand into a command for any damper,
+//! the plant is integrated by RK4 at the integration step with the damper's state held over it.
 
-use super::rk4_step_with_inputs;
-use crate::control::{Actuation, AnyController, Controller, Observation, SemiActiveActuator};
-use crate::damper::ErDamper;
-use crate::error::{Error, Result};
-use nalgebra::SVector;
+use super::plant::Plant;
+use super::rk4::rk4_step_with_inputs;
+use crate::control::{actuate, Actuation, Controller, Sampler};
+use crate::damper::Damper;
+use crate::error::Result;
+use crate::state::StateVector;
 
-/// A plant with the ER damper in it: its dynamics for a held field, and what the controller sees.
-/// Time enters through an exogenous input (road, platform motion) evaluated once per RK4 stage
-/// time.
-pub trait Plant<const N: usize> {
-    /// The exogenous input at an instant.
-    type Input: Copy;
-    /// The input at time `t`, s.
-    fn input(&self, t: f64) -> Self::Input;
-    /// F_ER(E) of the plant's damper (at its present state, e.g. temperature), N (Eq. 8).
-    fn controllable_force_n(&self, field_kv_mm: f64) -> f64;
-    /// ṡ under input `u` with the controllable force of magnitude `f_er_n` (N) in the damper;
-    /// it acts against the relative velocity.
-    fn derivative(&self, u: &Self::Input, s: &SVector<f64, N>, f_er_n: f64) -> SVector<f64, N>;
-    /// The controller's view of the state under input `u`.
-    fn observe(&self, u: &Self::Input, s: &SVector<f64, N>) -> Observation;
+/// The damper state of a plant.
+pub type DamperStateOf<P> = <<P as Plant>::Damper as Damper>::State;
+
+/// What one step started from: the time, the input, the state and its slope with the damper's
+/// command held over the step (the accelerations at the step's start at no extra cost).
+pub struct StepStart<P: Plant> {
+    /// Time at the step's start, s.
+    pub t_s: f64,
+    /// The input at that time.
+    pub input: P::Input,
+    /// The state at that time.
+    pub state: P::State,
+    /// ṡ at that time.
+    pub slope: P::State,
+    /// The damper's state held over the step.
+    pub damper: DamperStateOf<P>,
 }
 
-/// The controllable damper force for a field and relative velocity: F_ER(E)·sgn(q̇1 − q̇0) (Eq. 8).
-/// It always opposes the relative velocity: the ER damper never adds energy.
-#[inline(always)]
-pub fn er_force(damper: &ErDamper, field_kv_mm: f64, v_rel_m_s: f64) -> f64 {
-    damper.controllable_force_n(field_kv_mm) * v_rel_m_s.signum()
-}
-
-/// The signed controllable force for a magnitude `f_er_n` and relative velocity: F·sgn(v_rel).
-#[inline(always)]
-pub fn opposing(f_er_n: f64, v_rel_m_s: f64) -> f64 {
-    if v_rel_m_s > 0.0 {
-        f_er_n
-    } else if v_rel_m_s < 0.0 {
-        -f_er_n
-    } else {
-        0.0
-    }
-}
-
-/// A plant, a controller and the semi-active actuator, stepped together.
+/// A plant, a controller and the semi-active stage, stepped together. Generic over both: no
+/// dynamic dispatch in the step.
 #[derive(Debug, Clone)]
-pub struct ClosedLoop<P> {
+pub struct ClosedLoop<P: Plant, C> {
+    /// The plant.
     pub plant: P,
-    pub controller: AnyController,
-    pub actuator: SemiActiveActuator,
+    /// The controller.
+    pub controller: C,
+    state: P::State,
+    damper: DamperStateOf<P>,
+    sampler: Sampler,
     dt_s: f64,
-    hold_steps: usize,
-    /// Steps until the controller samples again (0 = this step).
-    steps_to_sample: usize,
+    steps: u64,
     last: Actuation,
-    /// F_ER of the held field, N.
-    held_force_n: f64,
 }
 
-impl<P> ClosedLoop<P> {
-    /// Integration step `dt_s`; the controller samples every `1/sample_rate_hz`, which must be a
-    /// whole number of steps.
-    pub fn new(
-        plant: P,
-        controller: AnyController,
-        actuator: SemiActiveActuator,
-        dt_s: f64,
-        sample_rate_hz: f64,
-    ) -> Result<Self> {
-        let ratio = 1.0 / (sample_rate_hz * dt_s);
-        let hold = ratio.round();
-        if hold < 1.0 || (ratio - hold).abs() > 1e-6 * ratio {
-            return Err(Error::invalid(
-                "control.sample_rate_hz",
-                format!("such that 1/(rate·sim.dt_s) is a whole number ≥ 1 (sim.dt_s = {dt_s})"),
-                sample_rate_hz,
-            ));
-        }
-        Ok(Self {
-            plant,
-            controller,
-            actuator,
-            dt_s,
-            hold_steps: hold as usize,
-            steps_to_sample: 0,
-            last: Actuation::default(),
-            held_force_n: 0.0,
-        })
+impl<P: Plant, C: Controller> ClosedLoop<P, C> {
+    /// The loop at rest: integration step `dt_s`; the controller samples every
+    /// `1/sample_rate_hz`, which must be a whole number of steps.
+    pub fn new(plant: P, controller: C, dt_s: f64, sample_rate_hz: f64) -> Result<Self> {
+        let sampler = Sampler::new(dt_s, sample_rate_hz)?;
+        let (state, damper) = (plant.rest(), plant.damper().initial_state());
+        Ok(Self { plant, controller, state, damper, sampler, dt_s, steps: 0, last: Actuation::default() })
+    }
+
+    /// Back to rest at t = 0 (controller reset too).
+    pub fn reset(&mut self) {
+        self.state = self.plant.rest();
+        self.damper = self.plant.damper().initial_state();
+        self.sampler.reset();
+        self.controller.reset();
+        self.steps = 0;
+        self.last = Actuation::default();
     }
 
     /// The integration step, s.
@@ -94,49 +67,71 @@ impl<P> ClosedLoop<P> {
         self.dt_s
     }
 
-    /// F_ER of the field currently held, N.
-    pub fn held_force_n(&self) -> f64 {
-        self.held_force_n
+    /// Steps taken since rest.
+    pub fn steps(&self) -> u64 {
+        self.steps
     }
 
-    /// The actuation currently held.
+    /// The time, s (steps × dt, so that no rounding accumulates).
+    pub fn time_s(&self) -> f64 {
+        self.steps as f64 * self.dt_s
+    }
+
+    /// The plant's state now.
+    pub fn state(&self) -> &P::State {
+        &self.state
+    }
+
+    /// The damper's state now.
+    pub fn damper_state(&self) -> &DamperStateOf<P> {
+        &self.damper
+    }
+
+    /// The damper's state, to change (e.g. its temperature in a test).
+    pub fn damper_state_mut(&mut self) -> &mut DamperStateOf<P> {
+        &mut self.damper
+    }
+
+    /// What the stage did at the last sample, with the command applied over the last step.
     pub fn actuation(&self) -> &Actuation {
         &self.last
     }
 
-    /// One integration step from `s` at `t`: samples the controller when due, then integrates.
-    /// Returns the new state; [`actuation`](Self::actuation) tells what was held over the step.
-    #[inline]
-    pub fn step<const N: usize>(&mut self, t: f64, s: &SVector<f64, N>) -> SVector<f64, N>
-    where
-        P: Plant<N>,
-    {
-        self.step_with_slope(t, s).0
+    /// ṡ now, with the damper's state as it is.
+    pub fn slope_now(&self) -> P::State {
+        let u = self.plant.input(self.time_s());
+        self.plant.derivative(&u, &self.state, &self.damper)
     }
 
-    /// As [`step`](Self::step), also returning ṡ at the start of the step with the field held
-    /// over it (accelerations at `t` at no extra cost).
+    /// One integration step: samples the controller when due, then integrates. Returns what the
+    /// step started from.
     #[inline]
-    pub fn step_with_slope<const N: usize>(
-        &mut self,
-        t: f64,
-        s: &SVector<f64, N>,
-    ) -> (SVector<f64, N>, SVector<f64, N>)
-    where
-        P: Plant<N>,
-    {
+    pub fn step(&mut self) -> StepStart<P> {
+        let dt = self.dt_s;
+        let t = self.steps as f64 * dt;
         let plant = &self.plant;
-        let inputs = [plant.input(t), plant.input(t + 0.5 * self.dt_s), plant.input(t + self.dt_s)];
-        if self.steps_to_sample == 0 {
-            self.steps_to_sample = self.hold_steps;
-            let obs = plant.observe(&inputs[0], s);
+        let inputs = [plant.input(t), plant.input(t + 0.5 * dt), plant.input(t + dt)];
+        if self.sampler.due() {
+            let obs = plant.observe(t, &inputs[0], &self.state);
             let demand = self.controller.demand(&obs);
-            self.last =
-                self.actuator.actuate(demand, obs.relative_velocity(), self.dt_s * self.hold_steps as f64);
-            self.held_force_n = plant.controllable_force_n(self.last.field_kv_mm);
+            self.last = actuate(plant.damper(), &mut self.damper, obs.stroke(), demand);
         }
-        self.steps_to_sample -= 1;
-        let force = self.held_force_n;
-        rk4_step_with_inputs(s, self.dt_s, inputs, |u, s| plant.derivative(u, s, force))
+        let damper = plant.damper();
+        damper.begin_step(&mut self.damper, dt);
+        self.last.applied = damper.applied_command(&self.damper);
+        let held = self.damper;
+        let from = plant.stroke(&inputs[0], &self.state);
+        let start = self.state;
+        let (next, slope) =
+            rk4_step_with_inputs(&self.state, dt, inputs, |u, s| plant.derivative(u, s, &held));
+        damper.end_step(&mut self.damper, from, plant.stroke(&inputs[2], &next), dt);
+        self.state = next;
+        self.steps += 1;
+        StepStart { t_s: t, input: inputs[0], state: start, slope, damper: held }
+    }
+
+    /// True while every state is finite.
+    pub fn is_finite(&self) -> bool {
+        self.state.all_finite()
     }
 }

@@ -1,15 +1,14 @@
-//! The seat on a vibration platform: the floor motion is prescribed (the paper's rig, Fig. 5).
-
-use super::closed_loop::{opposing, Plant};
-use crate::control::Observation;
-use crate::damper::ErDamper;
-use crate::seat::{SeatModel, SeatState};
+//! Prescribed floor motions: the vibration platform of the paper's rig (Fig. 5), or a floor held
+//! by an external driver over each step.
 
 /// Platform (floor) motion at an instant: displacement m, velocity m/s, acceleration m/s².
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PlatformMotion {
+    /// q0, m.
     pub q0_m: f64,
+    /// q̇0, m/s.
     pub v0_m_s: f64,
+    /// q̈0, m/s².
     pub a0_m_s2: f64,
 }
 
@@ -29,7 +28,9 @@ impl<F: Fn(f64) -> PlatformMotion> PlatformInput for F {
 /// A sinusoidal platform: q0 = X·sin(2πf·t).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SinePlatform {
+    /// X, m.
     pub amplitude_m: f64,
+    /// f, Hz.
     pub freq_hz: f64,
 }
 
@@ -46,35 +47,37 @@ impl PlatformInput for SinePlatform {
     }
 }
 
-/// The seat with its ER damper on a platform whose motion is `platform(t)`.
-#[derive(Debug, Clone, Copy)]
-pub struct SeatOnPlatform<F> {
-    pub seat: SeatModel,
-    pub damper: ErDamper,
-    pub platform: F,
+/// A floor motion held over each step by an external driver (another simulator, Python, the
+/// FMU's importer): the value set before the step is seen at every stage of it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Held(pub PlatformMotion);
+
+impl PlatformInput for Held {
+    #[inline(always)]
+    fn at(&self, _t: f64) -> PlatformMotion {
+        self.0
+    }
 }
 
-impl<F: PlatformInput> Plant<4> for SeatOnPlatform<F> {
-    type Input = PlatformMotion;
+/// A commanded trajectory over one period: the motion extrapolated from `t0_s` with constant
+/// acceleration (a rig that follows its command exactly).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Trajectory {
+    /// Start of the period, s.
+    pub t0_s: f64,
+    /// The motion at `t0_s`.
+    pub start: PlatformMotion,
+}
 
+impl PlatformInput for Trajectory {
     #[inline(always)]
-    fn input(&self, t: f64) -> PlatformMotion {
-        self.platform.at(t)
-    }
-
-    #[inline(always)]
-    fn controllable_force_n(&self, field_kv_mm: f64) -> f64 {
-        self.damper.controllable_force_n(field_kv_mm)
-    }
-
-    #[inline(always)]
-    fn derivative(&self, p: &PlatformMotion, x: &SeatState, f_er_n: f64) -> SeatState {
-        let u = opposing(f_er_n, x[2] - p.v0_m_s);
-        self.seat.derivative(x, p.q0_m, p.v0_m_s, u)
-    }
-
-    #[inline(always)]
-    fn observe(&self, p: &PlatformMotion, x: &SeatState) -> Observation {
-        Observation { x: *x, q0: p.q0_m, v0: p.v0_m_s }
+    fn at(&self, t: f64) -> PlatformMotion {
+        let tau = t - self.t0_s;
+        let s = &self.start;
+        PlatformMotion {
+            q0_m: s.q0_m + s.v0_m_s * tau + 0.5 * s.a0_m_s2 * tau * tau,
+            v0_m_s: s.v0_m_s + s.a0_m_s2 * tau,
+            a0_m_s2: s.a0_m_s2,
+        }
     }
 }

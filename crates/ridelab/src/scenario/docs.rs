@@ -1,60 +1,10 @@
-//! Scenario files: one TOML schema for every parameter, with the paper's values as defaults.
-//!
-//! `Scenario::default()` is the paper as printed. [`Scenario::to_commented_toml`] writes the
-//! complete default scenario with a comment (unit, meaning, source) on every key;
-//! [`Scenario::from_toml_str`] parses and validates one, rejecting unknown keys and invalid values
-//! with an error that names the key and the value.
+//! The documentation of every key: the comment `ridelab config` prints after it (unit, meaning,
+//! source), and the commented TOML of a scenario.
 
-use crate::control::ControlConfig;
-use crate::damper::{DamperConfig, ErDamper};
-use crate::error::{Error, Result};
-use crate::experiments::damper_test::DamperTestConfig;
-use crate::experiments::durability::DurabilityConfig;
-use crate::experiments::resonance::SineTestConfig;
-use crate::experiments::ride::RideConfig;
-use crate::experiments::transmissibility::TransmissibilityConfig;
-use crate::fluid::BinghamFluid;
-use crate::linear;
-use crate::road::RoadConfig;
-use crate::seat::{SeatConfig, SeatModel};
-use crate::sim::{check_step, RideModel};
-use crate::truck::TruckConfig;
-use serde::{Deserialize, Serialize};
-
-/// Integration settings.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct SimConfig {
-    /// Fixed RK4 step, s. Checked against the fastest mode of the model.
-    pub dt_s: f64,
-}
-
-impl Default for SimConfig {
-    fn default() -> Self {
-        Self { dt_s: 1.0e-3 }
-    }
-}
-
-/// Every parameter of a run.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields, default)]
-pub struct Scenario {
-    pub fluid: BinghamFluid,
-    pub damper: DamperConfig,
-    pub seat: SeatConfig,
-    pub truck: TruckConfig,
-    pub control: ControlConfig,
-    pub damper_test: DamperTestConfig,
-    pub transmissibility: TransmissibilityConfig,
-    pub sine: SineTestConfig,
-    pub durability: DurabilityConfig,
-    pub road: RoadConfig,
-    pub ride: RideConfig,
-    pub sim: SimConfig,
-}
+use super::schema::Scenario;
 
 /// The comment printed after each key of the default scenario: unit, meaning, source.
-const KEY_DOCS: &[(&str, &str)] = &[
+pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("fluid.alpha_pa", "Pa; α of Eq. 1, τ_y = α·E^χ (paper 2.1: 35.19)"),
     ("fluid.chi", "1; χ of Eq. 1 (paper 2.1: 1.5)"),
     ("fluid.viscosity_pa_s", "Pa·s; η at the reference temperature (paper 2.1: base oil 0.0027)"),
@@ -200,50 +150,6 @@ pub fn key_doc(key: &str) -> Option<&'static str> {
 }
 
 impl Scenario {
-    /// Parses and validates a scenario; `source` names the file in errors.
-    pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
-        let s: Scenario = toml::from_str(text).map_err(|e| Error::Parse(format!("{source}: {e}")))?;
-        s.validate()?;
-        Ok(s)
-    }
-
-    /// Checks every parameter and the step size against the model.
-    pub fn validate(&self) -> Result<()> {
-        self.fluid.validate("fluid")?;
-        self.damper.validate("damper")?;
-        self.seat.validate("seat")?;
-        self.truck.validate("truck")?;
-        self.control.validate(self.damper.field_max_kv_mm)?;
-        self.damper_test.validate("damper_test", self.damper.field_max_kv_mm)?;
-        self.transmissibility.validate("transmissibility")?;
-        self.sine.validate("sine")?;
-        self.durability.validate("durability")?;
-        self.road.validate("road")?;
-        self.ride.validate("ride", &self.road)?;
-        let eigs = linear::eigenvalues(&self.ride_model().state_matrix());
-        check_step("truck + seat", self.sim.dt_s, &eigs)
-    }
-
-    /// The damper model.
-    pub fn damper_model(&self) -> ErDamper {
-        ErDamper::new(&self.damper, &self.fluid)
-    }
-
-    /// The seat with the actual driver mass (the plant).
-    pub fn seat_actual(&self) -> SeatModel {
-        SeatModel::actual(&self.seat, &self.damper_model())
-    }
-
-    /// The seat with the nominal driver mass (the controller's model).
-    pub fn seat_nominal(&self) -> SeatModel {
-        SeatModel::nominal(&self.seat, &self.damper_model())
-    }
-
-    /// The truck carrying the actual seat.
-    pub fn ride_model(&self) -> RideModel {
-        RideModel::new(self.truck, self.seat_actual())
-    }
-
     /// The complete scenario as TOML, with a comment giving the unit, meaning and source of
     /// every key. Parsing it gives back `self`.
     pub fn to_commented_toml(&self) -> String {
@@ -278,68 +184,5 @@ impl Scenario {
             }
         }
         out
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn printed_default_round_trips() {
-        let text = Scenario::default().to_commented_toml();
-        let parsed = Scenario::from_toml_str(&text, "default").unwrap();
-        assert_eq!(parsed, Scenario::default());
-        assert_eq!(parsed.to_commented_toml(), text);
-    }
-
-    #[test]
-    fn every_printed_key_has_a_doc_and_every_doc_a_key() {
-        let text = Scenario::default().to_commented_toml();
-        let mut section = String::new();
-        let mut seen = Vec::new();
-        for line in text.lines() {
-            if let Some(name) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
-                section = name.into();
-            } else if let Some((key, _)) = line.split_once(" = ") {
-                let full = format!("{section}.{}", key.trim());
-                assert!(key_doc(&full).is_some(), "{full} has no doc");
-                seen.push(full);
-            }
-        }
-        for (k, _) in KEY_DOCS {
-            assert!(seen.iter().any(|s| s == k), "doc for {k} but no such key");
-        }
-    }
-
-    #[test]
-    fn unknown_key_is_named() {
-        let e = Scenario::from_toml_str("[seat]\nmass_kg = 3\n", "s.toml").unwrap_err().to_string();
-        assert!(e.contains("s.toml") && e.contains("mass_kg"), "{e}");
-    }
-
-    #[test]
-    fn negative_mass_is_named_with_its_value() {
-        let e = Scenario::from_toml_str("[seat]\ndriver_mass_kg = -5\n", "s.toml").unwrap_err().to_string();
-        assert_eq!(e, "seat.driver_mass_kg must be > 0, got -5");
-    }
-
-    #[test]
-    fn wrong_type_and_bad_enum_are_errors() {
-        assert!(Scenario::from_toml_str("[seat]\nm1_kg = \"heavy\"\n", "s").is_err());
-        let e = Scenario::from_toml_str("[truck]\ncoupling = \"both\"\n", "s").unwrap_err().to_string();
-        assert!(e.contains("coupling") || e.contains("both"), "{e}");
-    }
-
-    #[test]
-    fn unstable_step_is_rejected() {
-        let e = Scenario::from_toml_str("[sim]\ndt_s = 0.1\n", "s").unwrap_err().to_string();
-        assert!(e.contains("largest stable RK4 step"), "{e}");
-    }
-
-    #[test]
-    fn nan_is_rejected() {
-        let e = Scenario::from_toml_str("[fluid]\nalpha_pa = nan\n", "s").unwrap_err().to_string();
-        assert_eq!(e, "fluid.alpha_pa must be > 0, got NaN");
     }
 }

@@ -1,23 +1,7 @@
-//! The pitch-plane truck of the paper's Section 5.1 (Eqs. 21–22, Table 1): two axles with
-//! tyres and primary suspensions, the body, and the cabin on its own suspension.
-//!
-//! State z (Eq. 21): [q_p1, q̇_p1, q_p2, q̇_p2, q_bc, q̇_bc, φ, φ̇, q_cc, q̇_cc, θ, θ̇] (m, m/s,
-//! rad, rad/s) around static equilibrium; road inputs q_r1 (front tyre) and q_r2 (rear tyre), m.
-//! The seat stands on the cabin floor point q0 = z9 − e·z11.
-//!
-//! ## As printed
-//! - Eq. 21 gives the body no reaction from the cabin mounts f5, f6, and the cabin none from the
-//!   seat: the coupling is one-way (body → cabin → seat). That is the default
-//!   ([`Coupling::OneWay`]); [`Coupling::TwoWay`] adds −f5, −f6 to the body (forces and moments
-//!   about the body's centre of gravity) and the seat's floor force to the cabin.
-//! - Both cabin mounts use "+" lever arms: front mount at z5 + a1·z7, rear mount at z5 + b1·z7,
-//!   with a1 = 1.8 m and b1 = 3.4 m. Kept as printed.
-//! - The tyre stiffness is k_r in Eq. 22 and k_t in Table 1; there is no tyre damping.
-//! - The primary springs (40 kN/m) deflect ≈ 0.4 m statically under the body: the model is about
-//!   motion around equilibrium and gravity does not appear.
+//! The truck's scenario section (Table 1) and the forces of Eq. 22.
 
 use crate::error::{require_non_negative, require_positive, Result};
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 /// Truck state z of Eq. 21.
@@ -221,15 +205,6 @@ impl TruckConfig {
         [f.f1 - f.f2, f.f3 - f.f4, body_f, body_m, cab_f, cab_m]
     }
 
-    /// ż of Eqs. 21–22 for road inputs `qr1`, `qr2` (m) and the seat's force on the cabin floor
-    /// `seat_force_n` (N; used only with two-way coupling).
-    #[inline(always)]
-    pub fn derivative(&self, z: &TruckState, qr1: f64, qr2: f64, seat_force_n: f64) -> TruckState {
-        let g = self.generalized_forces(z.as_slice(), qr1, qr2, seat_force_n);
-        let m = [self.mp1_kg, self.mp2_kg, self.mb_kg, self.jb_kg_m2, self.mc_kg, self.jc_kg_m2];
-        TruckState::from_fn(|i, _| if i % 2 == 0 { z[i + 1] } else { g[i / 2] / m[i / 2] })
-    }
-
     /// The cabin floor point under the seat, q0 = z9 − e·z11 (q_cc − e·θ), and its rate q̇0, from
     /// the truck's states `z` (the first 12 entries are used; m, m/s). Given ż it gives q̇0, q̈0.
     #[inline(always)]
@@ -242,129 +217,5 @@ impl TruckConfig {
     pub fn floor(&self, z: &TruckState, z_dot: &TruckState) -> FloorMotion {
         let (q0_m, v0_m_s) = self.floor_point(z.as_slice());
         FloorMotion { q0_m, v0_m_s, a0_m_s2: self.floor_point(z_dot.as_slice()).1 }
-    }
-
-    /// Mass matrix of the six degrees of freedom [q_p1, q_p2, q_bc, φ, q_cc, θ].
-    pub fn mass_matrix(&self) -> SMatrix<f64, 6, 6> {
-        SMatrix::<f64, 6, 6>::from_diagonal(&SVector::<f64, 6>::from_column_slice(&[
-            self.mp1_kg,
-            self.mp2_kg,
-            self.mb_kg,
-            self.jb_kg_m2,
-            self.mc_kg,
-            self.jc_kg_m2,
-        ]))
-    }
-
-    /// Stiffness matrix of the six degrees of freedom, built element by element from the
-    /// springs' end points (independent of [`derivative`](Self::derivative)); with one-way
-    /// coupling the cabin mounts' reactions are left out of the body's rows.
-    pub fn stiffness_matrix(&self) -> SMatrix<f64, 6, 6> {
-        self.assemble([
-            (self.kt1_n_m, false),
-            (self.kp1_n_m, false),
-            (self.kt2_n_m, false),
-            (self.kp2_n_m, false),
-            (self.kc1_n_m, true),
-            (self.kc2_n_m, true),
-        ])
-    }
-
-    /// Damping matrix of the six degrees of freedom, as [`stiffness_matrix`](Self::stiffness_matrix).
-    pub fn damping_matrix(&self) -> SMatrix<f64, 6, 6> {
-        self.assemble([
-            (0.0, false),
-            (self.cp1_ns_m, false),
-            (0.0, false),
-            (self.cp2_ns_m, false),
-            (self.cc1_ns_m, true),
-            (self.cc2_ns_m, true),
-        ])
-    }
-
-    /// Σ k·g·gᵀ over the elements, g the element's elongation per unit DOF displacement.
-    fn assemble(&self, coeffs: [(f64, bool); 6]) -> SMatrix<f64, 6, 6> {
-        let g = |v: [f64; 6]| SVector::<f64, 6>::from_column_slice(&v);
-        let (a, b, a1, b1, c, d) = (self.a_m, self.b_m, self.a1_m, self.b1_m, self.c_m, self.d_m);
-        let elements = [
-            g([1.0, 0.0, 0.0, 0.0, 0.0, 0.0]), // tyre 1: q_p1 against the road
-            g([1.0, 0.0, -1.0, -a, 0.0, 0.0]), // primary 1
-            g([0.0, 1.0, 0.0, 0.0, 0.0, 0.0]), // tyre 2
-            g([0.0, 1.0, -1.0, b, 0.0, 0.0]),  // primary 2
-            g([0.0, 0.0, 1.0, a1, -1.0, -c]),  // cabin mount 1
-            g([0.0, 0.0, 1.0, b1, -1.0, d]),   // cabin mount 2
-        ];
-        let mut k = SMatrix::<f64, 6, 6>::zeros();
-        for (gv, (coef, is_mount)) in elements.iter().zip(coeffs) {
-            let mut contribution = *gv * gv.transpose() * coef;
-            if is_mount && self.coupling == Coupling::OneWay {
-                for j in 0..6 {
-                    contribution[(2, j)] = 0.0;
-                    contribution[(3, j)] = 0.0;
-                }
-            }
-            k += contribution;
-        }
-        k
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use approx::assert_relative_eq;
-
-    /// The first-order matrix built from M, K, C against the columns of `derivative`.
-    fn check_derivative_against_mkc(cfg: &TruckConfig) {
-        let m_inv = cfg.mass_matrix().try_inverse().unwrap();
-        let (mk, mc) = (m_inv * cfg.stiffness_matrix(), m_inv * cfg.damping_matrix());
-        for j in 0..12 {
-            let mut z = TruckState::zeros();
-            z[j] = 1.0;
-            let col = cfg.derivative(&z, 0.0, 0.0, 0.0);
-            for dof in 0..6 {
-                let expected_vel = if j == 2 * dof + 1 { 1.0 } else { 0.0 };
-                assert_relative_eq!(col[2 * dof], expected_vel);
-                let expected_acc = if j % 2 == 0 { -mk[(dof, j / 2)] } else { -mc[(dof, j / 2)] };
-                assert_relative_eq!(col[2 * dof + 1], expected_acc, epsilon = 1e-9, max_relative = 1e-12);
-            }
-        }
-    }
-
-    #[test]
-    fn eq22_matches_the_assembled_matrices_one_way() {
-        check_derivative_against_mkc(&TruckConfig::default());
-    }
-
-    #[test]
-    fn eq22_matches_the_assembled_matrices_two_way() {
-        let cfg = TruckConfig { coupling: Coupling::TwoWay, ..Default::default() };
-        check_derivative_against_mkc(&cfg);
-        // Two-way coupling is reciprocal: K and C are symmetric.
-        let k = cfg.stiffness_matrix();
-        assert_relative_eq!(k, k.transpose(), max_relative = 1e-12);
-    }
-
-    #[test]
-    fn static_road_lift_moves_everything_rigidly() {
-        // A constant road lift of both tyres is a rigid heave: the derivative vanishes.
-        let cfg = TruckConfig::default();
-        let mut z = TruckState::zeros();
-        for i in [0, 2, 4, 8] {
-            z[i] = 0.05;
-        }
-        let dz = cfg.derivative(&z, 0.05, 0.05, 0.0);
-        assert!(dz.norm() < 1e-12, "{dz}");
-    }
-
-    #[test]
-    fn one_way_body_ignores_the_cabin() {
-        let cfg = TruckConfig::default();
-        let mut z = TruckState::zeros();
-        z[8] = 0.1; // lift the cabin only
-        let dz = cfg.derivative(&z, 0.0, 0.0, 500.0);
-        assert_eq!(dz[5], 0.0);
-        assert_eq!(dz[7], 0.0);
-        assert!(dz[9] < 0.0);
     }
 }

@@ -1,78 +1,18 @@
-//! The 2-DOF ER seat suspension of the paper's Section 2.3 (Eqs. 9–13).
-//!
-//! State X = [q1, q2, q̇1, q̇2]: seat-frame and driver displacements (m) and velocities (m/s),
-//! measured from static equilibrium. The input is the cabin floor (platform) displacement q0
-//! and velocity q̇0, and the controllable damper force u (N, Eq. 8, positive when it opposes a
-//! positive relative velocity q̇1 − q̇0).
-//!
-//! ## The paper's 1.6 Hz
-//! The paper reports a natural frequency of 1.6 Hz for the uncontrolled seat (Section 4.2). With
-//! the printed parameters (m1 = 20 kg, m2 = 50 kg, k1 = k_s + k_e = 7414.86 N/m,
-//! k2 = 8228.78 N/m, c1 = 1429.84 N·s/m, c2 = 152.8 N·s/m) the model gives:
-//! - undamped natural frequencies 1.33 Hz and 4.71 Hz (floor held still);
-//! - damped modes: one oscillatory pair at 1.77 Hz (ζ = 0.33) and two real poles, because c1 is
-//!   large;
-//! - the peak of the passive transmissibility |q2/q0| at 1.60 Hz (|q2/q0| = 2.07), the number the
-//!   paper reads off its measured Fig. 6;
-//! - 1.64 Hz for √(k1/(m1 + m2))/2π, the seat with a rigid cushion.
-//!
-//! So "1.6 Hz" matches the transmissibility peak, not an undamped natural frequency.
-//! `ridelab modes` prints all of these; nothing is tuned.
+//! The paper's linear seat model (Eqs. 9–13): the matrices of Eq. 10 and the driver-mass
+//! uncertainty of the sliding-mode design.
 
-use crate::damper::ErDamper;
-use crate::error::{require_non_negative, require_positive, Result};
+use super::config::SeatConfig;
+use crate::damper::LinearCoefficients;
 use nalgebra::{Matrix2, Matrix4, Vector4};
-use serde::{Deserialize, Serialize};
 
-/// Seat state X = [q1, q2, q̇1, q̇2] (m, m, m/s, m/s).
-pub type SeatState = Vector4<f64>;
+/// Seat state of the paper, X = [q1, q2, q̇1, q̇2] (m, m, m/s, m/s).
+pub type PaperState = Vector4<f64>;
 
-/// Scenario section of the seat (paper, Section 4.1).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct SeatConfig {
-    /// m1, mass of the seat frame, kg (paper: 20).
-    pub m1_kg: f64,
-    /// m2, the actual driver mass on the seat (the plant), kg (paper: 50; its test adds 15).
-    pub driver_mass_kg: f64,
-    /// m20, the nominal driver mass that the controller's model assumes, kg (paper: 50).
-    pub nominal_driver_mass_kg: f64,
-    /// k_s, suspension spring, N/m (paper: 6300). k1 = k_s + k_e.
-    pub ks_n_m: f64,
-    /// k2, cushion stiffness, N/m (paper: 8228.78).
-    pub k2_n_m: f64,
-    /// c2, cushion damping, N·s/m (paper: 152.8).
-    pub c2_ns_m: f64,
-}
-
-impl Default for SeatConfig {
-    fn default() -> Self {
-        Self {
-            m1_kg: 20.0,
-            driver_mass_kg: 50.0,
-            nominal_driver_mass_kg: 50.0,
-            ks_n_m: 6300.0,
-            k2_n_m: 8228.78,
-            c2_ns_m: 152.8,
-        }
-    }
-}
-
-impl SeatConfig {
-    /// Checks every parameter; `p` is the scenario section (`seat`).
-    pub fn validate(&self, p: &str) -> Result<()> {
-        require_positive(&format!("{p}.m1_kg"), self.m1_kg)?;
-        require_positive(&format!("{p}.driver_mass_kg"), self.driver_mass_kg)?;
-        require_positive(&format!("{p}.nominal_driver_mass_kg"), self.nominal_driver_mass_kg)?;
-        require_non_negative(&format!("{p}.ks_n_m"), self.ks_n_m)?;
-        require_positive(&format!("{p}.k2_n_m"), self.k2_n_m)?;
-        require_non_negative(&format!("{p}.c2_ns_m"), self.c2_ns_m)
-    }
-}
-
-/// The seat suspension of Eq. 9 with resolved coefficients.
+/// The paper's seat as a linear model (Eqs. 9–10): a rigid driver on the cushion and the
+/// damper's passive part folded into k1 and c1. The controller's model, the estimator's and the
+/// linear analyses use it; the simulations use [`Seat`](super::Seat).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SeatModel {
+pub struct LinearSeat {
     /// m1, kg.
     pub m1: f64,
     /// m2, kg.
@@ -87,27 +27,18 @@ pub struct SeatModel {
     pub c2: f64,
 }
 
-impl SeatModel {
-    /// The seat with the given driver mass, its suspension made of k_s and the damper's k_e, c_e.
-    pub fn new(cfg: &SeatConfig, damper: &ErDamper, driver_mass_kg: f64) -> Self {
+impl LinearSeat {
+    /// The seat of `cfg` with the driver mass `driver_mass_kg`, its suspension made of k_s and
+    /// the damper's passive linear part (k_e, c_e for the ER damper).
+    pub fn new(cfg: &SeatConfig, damper: &LinearCoefficients, driver_mass_kg: f64) -> Self {
         Self {
             m1: cfg.m1_kg,
             m2: driver_mass_kg,
-            k1: cfg.ks_n_m + damper.ke_n_m,
-            c1: damper.ce_ns_m,
+            k1: cfg.ks_n_m + damper.stiffness_n_m,
+            c1: damper.damping_ns_m,
             k2: cfg.k2_n_m,
             c2: cfg.c2_ns_m,
         }
-    }
-
-    /// The plant: the actual driver mass.
-    pub fn actual(cfg: &SeatConfig, damper: &ErDamper) -> Self {
-        Self::new(cfg, damper, cfg.driver_mass_kg)
-    }
-
-    /// The controller's model: the nominal driver mass m20.
-    pub fn nominal(cfg: &SeatConfig, damper: &ErDamper) -> Self {
-        Self::new(cfg, damper, cfg.nominal_driver_mass_kg)
     }
 
     /// The same seat with another driver mass.
@@ -118,7 +49,7 @@ impl SeatModel {
     /// Ẋ of Eq. 9 for floor displacement `q0` (m), velocity `q0_dot` (m/s) and controllable
     /// damper force `u` (N).
     #[inline(always)]
-    pub fn derivative(&self, x: &SeatState, q0: f64, q0_dot: f64, u: f64) -> SeatState {
+    pub fn derivative(&self, x: &PaperState, q0: f64, q0_dot: f64, u: f64) -> PaperState {
         let (suspension, cushion) = self.forces(x.as_slice(), q0, q0_dot);
         Vector4::new(x[2], x[3], (cushion - suspension - u) / self.m1, -cushion / self.m2)
     }
@@ -134,7 +65,7 @@ impl SeatModel {
     /// Force of the seat suspension on the cabin floor, N: the reaction of the spring, the
     /// viscous damping and the controllable force (used by the two-way coupled truck).
     #[inline(always)]
-    pub fn floor_force(&self, x: &SeatState, q0: f64, q0_dot: f64, u: f64) -> f64 {
+    pub fn floor_force(&self, x: &PaperState, q0: f64, q0_dot: f64, u: f64) -> f64 {
         self.forces(x.as_slice(), q0, q0_dot).0 + u
     }
 
@@ -189,7 +120,7 @@ pub struct MassUncertainty {
 
 impl MassUncertainty {
     /// The uncertainty of an actual driver mass `m2_kg` against the nominal model.
-    pub fn new(nominal: &SeatModel, m2_kg: f64) -> Self {
+    pub fn new(nominal: &LinearSeat, m2_kg: f64) -> Self {
         let a0 = nominal.a_matrix();
         let actual = nominal.with_driver_mass(m2_kg).a_matrix();
         Self { a0, delta_a: actual - a0, gamma: nominal.m2 / m2_kg - 1.0 }
@@ -199,13 +130,13 @@ impl MassUncertainty {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::damper::DamperConfig;
+    use crate::damper::{Damper, DamperConfig, ErDamper};
     use crate::fluid::BinghamFluid;
     use approx::assert_relative_eq;
 
-    fn paper_seat() -> SeatModel {
+    fn paper_seat() -> LinearSeat {
         let d = ErDamper::new(&DamperConfig::default(), &BinghamFluid::default());
-        SeatModel::actual(&SeatConfig::default(), &d)
+        LinearSeat::new(&SeatConfig::default(), &d.linear(), 50.0)
     }
 
     #[test]

@@ -1,0 +1,239 @@
+//! The metrics of a ride as a sink that takes one sample at a time: the ISO 2631-1 quantities of
+//! the cushion and the floor, SEAT, the suspension travel against its end stops, the command's
+//! statistics and the cushion PSD against the withdrawn FDP boundary. Nothing here knows the
+//! models that made the samples.
+
+use super::fdp::{Boundary, FdpLimit, PsdConversion, FDP_SOURCE};
+use super::metrics::evaluate;
+use super::weighting::Weighting;
+use crate::error::Result;
+use crate::signal::{welch_psd, Psd};
+use serde::Serialize;
+
+/// What the sink needs to know.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RideMetricsConfig {
+    /// Sample interval, s.
+    pub dt_s: f64,
+    /// |travel| at the end stops, m.
+    pub travel_limit_m: f64,
+    /// Welch segment of the cushion PSD, samples (a power of two).
+    pub psd_segment: usize,
+    /// Exposure of the FDP boundary drawn over the PSD, h.
+    pub fdp_exposure_h: f64,
+    /// How the boundary's band r.m.s. becomes a PSD.
+    pub fdp_psd_conversion: PsdConversion,
+}
+
+/// One sample of a ride.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RideSample {
+    /// Cushion (seat-contact) acceleration, m/s².
+    pub cushion_m_s2: f64,
+    /// Floor acceleration, m/s².
+    pub floor_m_s2: f64,
+    /// Suspension travel, m.
+    pub travel_m: f64,
+    /// The damper's command in effect (field, kV/mm, for ER).
+    pub command: f64,
+    /// Whether the demand saturated the damper.
+    pub saturated: bool,
+    /// Road elevation under the front tyre, m.
+    pub road_m: f64,
+}
+
+/// ISO 2631 quantities of the cushion.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct CushionMetrics {
+    /// Unweighted r.m.s., m/s².
+    pub rms_m_s2: f64,
+    /// Wk-weighted r.m.s., m/s².
+    pub aw_m_s2: f64,
+    /// Vibration dose value, m/s^1.75.
+    pub vdv_m_s175: f64,
+    /// Maximum transient vibration value, m/s².
+    pub mtvv_m_s2: f64,
+    /// Peak over r.m.s. of the weighted signal.
+    pub crest_factor: f64,
+}
+
+/// The cabin floor under the seat.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct FloorMetrics {
+    /// Unweighted r.m.s., m/s².
+    pub rms_m_s2: f64,
+    /// Wk-weighted r.m.s., m/s².
+    pub aw_m_s2: f64,
+}
+
+/// Suspension travel q1 − q0.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct TravelMetrics {
+    /// r.m.s., m.
+    pub rms_m: f64,
+    /// Largest |travel|, m.
+    pub max_abs_m: f64,
+    /// The end stops' |travel|, m.
+    pub limit_m: f64,
+    /// Times |q1 − q0| went beyond the limit.
+    pub end_stop_hits: usize,
+}
+
+/// The command's statistics.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct CommandMetrics {
+    /// r.m.s. of the command in effect.
+    pub rms: f64,
+    /// Mean of the command in effect.
+    pub mean: f64,
+    /// Fraction of samples at which the demand saturated the damper.
+    pub saturated_fraction: f64,
+}
+
+/// The cushion PSD against the FDP boundary drawn as a PSD.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct FdpPsdCheck {
+    /// Exposure, h.
+    pub exposure_h: f64,
+    /// How the boundary became a PSD.
+    pub conversion: PsdConversion,
+    /// The largest PSD-to-limit ratio over 1–80 Hz.
+    pub max_ratio: f64,
+    /// Where it is, Hz.
+    pub freq_hz: f64,
+    /// Where the boundary's values come from.
+    pub source: &'static str,
+}
+
+/// What a ride's samples add up to.
+#[derive(Debug, Clone)]
+pub struct RideMetricsReport {
+    /// The cushion.
+    pub cushion: CushionMetrics,
+    /// The floor.
+    pub floor: FloorMetrics,
+    /// SEAT = a_w(cushion)/a_w(floor) (ISO 10326-1), 0 when the floor is still.
+    pub seat_effective_amplitude_transmissibility: f64,
+    /// The travel.
+    pub travel: TravelMetrics,
+    /// The command.
+    pub command: CommandMetrics,
+    /// Sample variance of the road under the front tyre, m².
+    pub road_variance_m2: f64,
+    /// The cushion PSD against the FDP boundary.
+    pub fdp: FdpPsdCheck,
+    /// The cushion PSD.
+    pub cushion_psd: Psd,
+}
+
+/// The sink: the cushion and floor accelerations are kept (for the weighting and the PSD), the
+/// rest is accumulated.
+#[derive(Debug, Clone)]
+pub struct RideMetrics {
+    cfg: RideMetricsConfig,
+    cushion: Vec<f64>,
+    floor: Vec<f64>,
+    travel_sq: f64,
+    travel_max: f64,
+    hits: usize,
+    beyond: bool,
+    command_sq: f64,
+    command_sum: f64,
+    saturated: usize,
+    road_sum: f64,
+    road_sq: f64,
+}
+
+impl RideMetrics {
+    /// A sink for about `capacity` samples.
+    pub fn new(cfg: RideMetricsConfig, capacity: usize) -> Self {
+        Self {
+            cfg,
+            cushion: Vec::with_capacity(capacity),
+            floor: Vec::with_capacity(capacity),
+            travel_sq: 0.0,
+            travel_max: 0.0,
+            hits: 0,
+            beyond: false,
+            command_sq: 0.0,
+            command_sum: 0.0,
+            saturated: 0,
+            road_sum: 0.0,
+            road_sq: 0.0,
+        }
+    }
+
+    /// One sample.
+    #[inline]
+    pub fn push(&mut self, s: &RideSample) {
+        self.cushion.push(s.cushion_m_s2);
+        self.floor.push(s.floor_m_s2);
+        self.travel_sq += s.travel_m * s.travel_m;
+        self.travel_max = self.travel_max.max(s.travel_m.abs());
+        let out = s.travel_m.abs() > self.cfg.travel_limit_m;
+        self.hits += (out && !self.beyond) as usize;
+        self.beyond = out;
+        self.command_sq += s.command * s.command;
+        self.command_sum += s.command;
+        self.saturated += s.saturated as usize;
+        self.road_sum += s.road_m;
+        self.road_sq += s.road_m * s.road_m;
+    }
+
+    /// The report over every sample pushed.
+    pub fn finish(self) -> Result<RideMetricsReport> {
+        let cfg = &self.cfg;
+        let fs = 1.0 / cfg.dt_s;
+        let nf = self.cushion.len().max(1) as f64;
+        let c = evaluate(&self.cushion, fs, Weighting::Wk)?;
+        let fl = evaluate(&self.floor, fs, Weighting::Wk)?;
+        let seg = cfg.psd_segment.min(self.cushion.len().next_power_of_two() / 2).max(64);
+        let psd = welch_psd(&self.cushion, fs, seg)?;
+        let limit = FdpLimit::new(cfg.fdp_exposure_h, Boundary::Fdp)?;
+        let (mut max_ratio, mut at) = (0.0, 0.0);
+        for (&f, &g) in psd.freq_hz.iter().zip(&psd.density) {
+            if let Some(l) = limit.psd_limit(f, cfg.fdp_psd_conversion) {
+                if g / l > max_ratio {
+                    max_ratio = g / l;
+                    at = f;
+                }
+            }
+        }
+        let mean_road = self.road_sum / nf;
+        Ok(RideMetricsReport {
+            cushion: CushionMetrics {
+                rms_m_s2: c.rms_m_s2,
+                aw_m_s2: c.aw_m_s2,
+                vdv_m_s175: c.vdv_m_s175,
+                mtvv_m_s2: c.mtvv_m_s2,
+                crest_factor: c.crest_factor,
+            },
+            floor: FloorMetrics { rms_m_s2: fl.rms_m_s2, aw_m_s2: fl.aw_m_s2 },
+            seat_effective_amplitude_transmissibility: if fl.aw_m_s2 > 0.0 {
+                c.aw_m_s2 / fl.aw_m_s2
+            } else {
+                0.0
+            },
+            travel: TravelMetrics {
+                rms_m: (self.travel_sq / nf).sqrt(),
+                max_abs_m: self.travel_max,
+                limit_m: cfg.travel_limit_m,
+                end_stop_hits: self.hits,
+            },
+            command: CommandMetrics {
+                rms: (self.command_sq / nf).sqrt(),
+                mean: self.command_sum / nf,
+                saturated_fraction: self.saturated as f64 / nf,
+            },
+            road_variance_m2: self.road_sq / nf - mean_road * mean_road,
+            fdp: FdpPsdCheck {
+                exposure_h: cfg.fdp_exposure_h,
+                conversion: cfg.fdp_psd_conversion,
+                max_ratio,
+                freq_hz: at,
+                source: FDP_SOURCE,
+            },
+            cushion_psd: psd,
+        })
+    }
+}

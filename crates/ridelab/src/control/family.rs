@@ -1,0 +1,288 @@
+//! The built-in controllers by name: their scenario section and one enum that dispatches to
+//! them by `match` (no dynamic dispatch per step). A user's own controller does not need them.
+
+use super::classic::{ConstantField, Groundhook, Hybrid, Passive, SkyReference, Skyhook, SkyhookOnOff};
+use super::controller::{Controller, Demand, Observation};
+use super::smc::{SlidingModeController, SmcConfig};
+use crate::error::{require_non_negative, Error, Result};
+use crate::seat::LinearSeat;
+use serde::{Deserialize, Serialize};
+
+/// The controllers by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControllerKind {
+    /// Field off (E = 0).
+    Passive,
+    /// Constant field E0.
+    Constant,
+    /// Continuous skyhook.
+    Skyhook,
+    /// On–off skyhook.
+    SkyhookOnoff,
+    /// Groundhook.
+    Groundhook,
+    /// Hybrid skyhook–groundhook.
+    Hybrid,
+    /// The paper's sliding-mode controller (default).
+    #[default]
+    Smc,
+}
+
+impl ControllerKind {
+    /// Every controller, in the order of the comparison tables.
+    pub const ALL: [ControllerKind; 7] = [
+        ControllerKind::Passive,
+        ControllerKind::Constant,
+        ControllerKind::Skyhook,
+        ControllerKind::SkyhookOnoff,
+        ControllerKind::Groundhook,
+        ControllerKind::Hybrid,
+        ControllerKind::Smc,
+    ];
+
+    /// The name used on the command line and in scenario files.
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Passive => "passive",
+            ControllerKind::Constant => "constant",
+            ControllerKind::Skyhook => "skyhook",
+            ControllerKind::SkyhookOnoff => "skyhook-onoff",
+            ControllerKind::Groundhook => "groundhook",
+            ControllerKind::Hybrid => "hybrid",
+            ControllerKind::Smc => "smc",
+        }
+    }
+}
+
+impl std::fmt::Display for ControllerKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for ControllerKind {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s).ok_or_else(|| {
+            let names: Vec<&str> = Self::ALL.iter().map(|k| k.name()).collect();
+            Error::invalid("controller", format!("one of {}", names.join(", ")), format!("\"{s}\""))
+        })
+    }
+}
+
+/// `control.constant`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ConstantConfig {
+    /// E0, kV/mm.
+    pub field_kv_mm: f64,
+}
+
+impl Default for ConstantConfig {
+    fn default() -> Self {
+        Self { field_kv_mm: 2.5 }
+    }
+}
+
+/// `control.skyhook` (continuous and on–off).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SkyhookConfig {
+    /// c_sky of the continuous law, N·s/m. Default 1000: about 0.7 of the critical damping
+    /// 2·√(k1·(m1 + m2)) of the seat as one mass.
+    pub c_sky_ns_m: f64,
+    /// Field of the on–off law when on, kV/mm (default: the amplifier's maximum).
+    pub field_on_kv_mm: f64,
+    /// `frame` (q̇1, default) or `driver` (q̇2).
+    pub reference: SkyReference,
+}
+
+impl Default for SkyhookConfig {
+    fn default() -> Self {
+        Self { c_sky_ns_m: 1000.0, field_on_kv_mm: 5.0, reference: SkyReference::Frame }
+    }
+}
+
+/// `control.groundhook`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GroundhookConfig {
+    /// c_gnd, N·s/m.
+    pub c_ground_ns_m: f64,
+}
+
+impl Default for GroundhookConfig {
+    fn default() -> Self {
+        Self { c_ground_ns_m: 1000.0 }
+    }
+}
+
+/// `control.hybrid`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct HybridConfig {
+    /// G, N·s/m.
+    pub gain_ns_m: f64,
+    /// α: 1 = pure skyhook, 0 = pure groundhook.
+    pub alpha: f64,
+}
+
+impl Default for HybridConfig {
+    fn default() -> Self {
+        Self { gain_ns_m: 1000.0, alpha: 0.5 }
+    }
+}
+
+/// Scenario section `control`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControlConfig {
+    /// The controller of a run.
+    pub controller: ControllerKind,
+    /// Controller sample rate, Hz (zero-order hold between samples).
+    pub sample_rate_hz: f64,
+    /// Time constant of the field's first-order lag, s (0 = instantaneous, as the paper).
+    pub field_lag_s: f64,
+    /// The sliding-mode controller.
+    pub smc: SmcConfig,
+    /// The constant field.
+    pub constant: ConstantConfig,
+    /// Skyhook, continuous and on–off.
+    pub skyhook: SkyhookConfig,
+    /// Groundhook.
+    pub groundhook: GroundhookConfig,
+    /// Hybrid skyhook–groundhook.
+    pub hybrid: HybridConfig,
+}
+
+impl Default for ControlConfig {
+    fn default() -> Self {
+        Self {
+            controller: ControllerKind::Smc,
+            sample_rate_hz: 1000.0,
+            field_lag_s: 0.0,
+            smc: SmcConfig::default(),
+            constant: ConstantConfig::default(),
+            skyhook: SkyhookConfig::default(),
+            groundhook: GroundhookConfig::default(),
+            hybrid: HybridConfig::default(),
+        }
+    }
+}
+
+impl ControlConfig {
+    /// Checks the section; `field_max` is the damper's maximum field.
+    pub fn validate(&self, field_max_kv_mm: f64) -> Result<()> {
+        crate::error::require_positive("control.sample_rate_hz", self.sample_rate_hz)?;
+        require_non_negative("control.field_lag_s", self.field_lag_s)?;
+        self.smc.validate("control.smc")?;
+        let in_range = |key: &str, e: f64| {
+            if e.is_finite() && (0.0..=field_max_kv_mm).contains(&e) {
+                Ok(())
+            } else {
+                Err(Error::invalid(key, format!("in [0, damper.field_max_kv_mm = {field_max_kv_mm}]"), e))
+            }
+        };
+        in_range("control.constant.field_kv_mm", self.constant.field_kv_mm)?;
+        in_range("control.skyhook.field_on_kv_mm", self.skyhook.field_on_kv_mm)?;
+        require_non_negative("control.skyhook.c_sky_ns_m", self.skyhook.c_sky_ns_m)?;
+        require_non_negative("control.groundhook.c_ground_ns_m", self.groundhook.c_ground_ns_m)?;
+        require_non_negative("control.hybrid.gain_ns_m", self.hybrid.gain_ns_m)?;
+        if !(0.0..=1.0).contains(&self.hybrid.alpha) {
+            return Err(Error::invalid("control.hybrid.alpha", "in [0, 1]", self.hybrid.alpha));
+        }
+        Ok(())
+    }
+}
+
+/// Any controller of [`ControllerKind`], dispatched by `match` (no dynamic dispatch per step).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AnyController {
+    /// Field off.
+    Passive(Passive),
+    /// A constant field.
+    Constant(ConstantField),
+    /// Continuous skyhook.
+    Skyhook(Skyhook),
+    /// On–off skyhook.
+    SkyhookOnOff(SkyhookOnOff),
+    /// Groundhook.
+    Groundhook(Groundhook),
+    /// Hybrid skyhook–groundhook.
+    Hybrid(Hybrid),
+    /// The paper's sliding-mode controller.
+    Smc(SlidingModeController),
+}
+
+impl AnyController {
+    /// Builds the controller `kind` from its parameters; the sliding-mode controller's model is
+    /// the `nominal` seat (driver mass m20), `actual` is the plant it reports its poles for.
+    pub fn build(
+        kind: ControllerKind,
+        cfg: &ControlConfig,
+        nominal: &LinearSeat,
+        actual: &LinearSeat,
+    ) -> Result<Self> {
+        Ok(match kind {
+            ControllerKind::Passive => AnyController::Passive(Passive),
+            ControllerKind::Constant => {
+                AnyController::Constant(ConstantField { command: cfg.constant.field_kv_mm })
+            }
+            ControllerKind::Skyhook => AnyController::Skyhook(Skyhook {
+                c_sky_ns_m: cfg.skyhook.c_sky_ns_m,
+                reference: cfg.skyhook.reference,
+            }),
+            ControllerKind::SkyhookOnoff => AnyController::SkyhookOnOff(SkyhookOnOff {
+                command_on: cfg.skyhook.field_on_kv_mm,
+                reference: cfg.skyhook.reference,
+            }),
+            ControllerKind::Groundhook => {
+                AnyController::Groundhook(Groundhook { c_ground_ns_m: cfg.groundhook.c_ground_ns_m })
+            }
+            ControllerKind::Hybrid => AnyController::Hybrid(Hybrid {
+                gain_ns_m: cfg.hybrid.gain_ns_m,
+                alpha: cfg.hybrid.alpha,
+                reference: cfg.skyhook.reference,
+            }),
+            ControllerKind::Smc => {
+                let design = cfg.smc.design(nominal, actual, None)?;
+                AnyController::Smc(SlidingModeController::new(&design, nominal, cfg.smc.epsilon))
+            }
+        })
+    }
+}
+
+impl AnyController {
+    /// Which of the family this is.
+    pub fn kind(&self) -> ControllerKind {
+        match self {
+            AnyController::Passive(_) => ControllerKind::Passive,
+            AnyController::Constant(_) => ControllerKind::Constant,
+            AnyController::Skyhook(_) => ControllerKind::Skyhook,
+            AnyController::SkyhookOnOff(_) => ControllerKind::SkyhookOnoff,
+            AnyController::Groundhook(_) => ControllerKind::Groundhook,
+            AnyController::Hybrid(_) => ControllerKind::Hybrid,
+            AnyController::Smc(_) => ControllerKind::Smc,
+        }
+    }
+}
+
+impl Controller for AnyController {
+    fn name(&self) -> &str {
+        self.kind().name()
+    }
+
+    #[inline(always)]
+    fn demand(&mut self, obs: &Observation) -> Demand {
+        match self {
+            AnyController::Passive(c) => c.demand(obs),
+            AnyController::Constant(c) => c.demand(obs),
+            AnyController::Skyhook(c) => c.demand(obs),
+            AnyController::SkyhookOnOff(c) => c.demand(obs),
+            AnyController::Groundhook(c) => c.demand(obs),
+            AnyController::Hybrid(c) => c.demand(obs),
+            AnyController::Smc(c) => c.demand(obs),
+        }
+    }
+}

@@ -1,0 +1,165 @@
+//! What the seat, the semi-active stage and the controllers need of a damper: its force for a
+//! stroke and its state, what a command can change of it, and the inverse that turns a demanded
+//! force into a command.
+
+use crate::signals::Signal;
+
+/// The motion across the damper: the suspension travel x = q1 − q0 (m, extension positive) and
+/// its rate v = q̇1 − q̇0 (m/s).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Stroke {
+    /// x = q1 − q0, m.
+    pub x_m: f64,
+    /// v = q̇1 − q̇0, m/s.
+    pub v_m_s: f64,
+}
+
+/// The passive linear part of a damper (its stiffness and viscous damping at the minimum
+/// command and the reference state): the controller's model and the linear analyses use it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearCoefficients {
+    /// Stiffness, N/m.
+    pub stiffness_n_m: f64,
+    /// Viscous damping, N·s/m.
+    pub damping_ns_m: f64,
+}
+
+/// The sign of a force that opposes the velocity `v_m_s`: +1, −1, or 0 at rest.
+#[inline(always)]
+pub fn opposing(force_n: f64, v_m_s: f64) -> f64 {
+    if v_m_s > 0.0 {
+        force_n
+    } else if v_m_s < 0.0 {
+        -force_n
+    } else {
+        0.0
+    }
+}
+
+/// A damper of the seat suspension: one file behind this trait is all a new damper needs (the
+/// ER damper of the paper is [`ErDamper`](super::ErDamper); an MR damper, a passive one or a
+/// user's own plug in the same way, with every controller through the same semi-active stage).
+///
+/// The damper's force resists the stroke: positive when it opposes a positive v = q̇1 − q̇0; the
+/// seat frame feels −F, the cabin floor +F. The *controllable* force of a command is the force
+/// it adds to the one at the minimum command; a controller's demand (u of Eq. 9) is such a force.
+///
+/// The damper keeps its own state (a field lag, a temperature, a hysteresis variable), held
+/// over each integration step and advanced by [`begin_step`](Damper::begin_step) and
+/// [`end_step`](Damper::end_step) around it.
+///
+/// # Example: a passive linear damper written by a user
+/// ```
+/// use ridelab::damper::{Damper, LinearCoefficients, Stroke};
+/// use ridelab::signals::{self, Signal};
+///
+/// /// F = k·x + c·v: no command, nothing to control.
+/// struct Viscous { k_n_m: f64, c_ns_m: f64 }
+///
+/// impl Damper for Viscous {
+///     type State = ();
+///     fn command_signal(&self) -> &'static Signal { &signals::FIELD_KV_MM }
+///     fn command_range(&self) -> (f64, f64) { (0.0, 0.0) }
+///     fn initial_state(&self) {}
+///     fn force_n(&self, _: &(), s: Stroke) -> f64 { self.k_n_m * s.x_m + self.c_ns_m * s.v_m_s }
+///     fn controllable_force_n(&self, _: &(), _: Stroke, _: f64) -> f64 { 0.0 }
+///     fn command_for(&self, _: &(), _: Stroke, _: f64) -> f64 { 0.0 }
+///     fn hold(&self, _: &mut (), _: f64) {}
+///     fn applied_command(&self, _: &()) -> f64 { 0.0 }
+///     fn linear(&self) -> LinearCoefficients {
+///         LinearCoefficients { stiffness_n_m: self.k_n_m, damping_ns_m: self.c_ns_m }
+///     }
+/// }
+///
+/// let d = Viscous { k_n_m: 1114.86, c_ns_m: 1429.84 };
+/// let f = d.force_n(&(), Stroke { x_m: 0.01, v_m_s: 0.1 });
+/// assert!((f - (11.1486 + 142.984)).abs() < 1e-9);
+/// // Plugged into the paper's seat: the passive transmissibility peak near 1.6 Hz.
+/// let system = ridelab::System::default();
+/// let seat = system.seat().with_damper(d);
+/// let peak = ridelab::linear::peak(0.5, 10.0, |f| {
+///     ridelab::linear::seat_transmissibility(&seat.linear_model(), f).norm()
+/// });
+/// assert!((peak.freq_hz - 1.6).abs() < 0.05);
+/// ```
+pub trait Damper {
+    /// The damper's own state: command dynamics, temperature, internal variables.
+    type State: Copy + std::fmt::Debug;
+    /// The signal the damper is commanded with (`field_kv_mm` for ER, `coil_voltage_v` for MR).
+    fn command_signal(&self) -> &'static Signal;
+    /// The admissible commands [min, max] in the command's unit; the minimum is the passive one.
+    fn command_range(&self) -> (f64, f64);
+    /// The state at rest with the minimum command.
+    fn initial_state(&self) -> Self::State;
+    /// The force for the stroke `stroke` in state `state`, N.
+    fn force_n(&self, state: &Self::State, stroke: Stroke) -> f64;
+    /// The force `command` would add at this instant to the force of the minimum command, N
+    /// (positive opposing a positive stroke velocity).
+    fn controllable_force_n(&self, state: &Self::State, stroke: Stroke, command: f64) -> f64;
+    /// The range [lo, hi] of controllable forces at this instant, N: what the semi-active stage
+    /// clips a demand to (Eq. 18 for the ER damper).
+    fn controllable_range_n(&self, state: &Self::State, stroke: Stroke) -> (f64, f64) {
+        let (lo, hi) = self.command_range();
+        let (a, b) =
+            (self.controllable_force_n(state, stroke, lo), self.controllable_force_n(state, stroke, hi));
+        (a.min(b), a.max(b))
+    }
+    /// The command that best produces the controllable force `force_n` (within
+    /// [`controllable_range_n`](Damper::controllable_range_n)) at this instant (Eq. 19 for ER).
+    fn command_for(&self, state: &Self::State, stroke: Stroke, force_n: f64) -> f64;
+    /// Holds `command` from now on; the damper's command dynamics (a lag) move towards it.
+    fn hold(&self, state: &mut Self::State, command: f64);
+    /// The command in effect (after any lag), in the command's unit.
+    fn applied_command(&self, state: &Self::State) -> f64;
+    /// At the start of an integration step of `dt_s`: the command dynamics advance.
+    fn begin_step(&self, _state: &mut Self::State, _dt_s: f64) {}
+    /// At the end of an integration step of `dt_s` that moved the stroke from `from` to `to`: the
+    /// internal variables (temperature, hysteresis) advance.
+    fn end_step(&self, _state: &mut Self::State, _from: Stroke, _to: Stroke, _dt_s: f64) {}
+    /// The passive linear part at the reference state.
+    fn linear(&self) -> LinearCoefficients;
+}
+
+/// A passive linear damper with the given coefficients: the linearisation of any damper.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearDamper {
+    /// The coefficients.
+    pub coefficients: LinearCoefficients,
+    /// The command signal of the damper it stands for.
+    pub command: &'static Signal,
+}
+
+impl LinearDamper {
+    /// The linearisation of `damper`.
+    pub fn of<D: Damper>(damper: &D) -> Self {
+        Self { coefficients: damper.linear(), command: damper.command_signal() }
+    }
+}
+
+impl Damper for LinearDamper {
+    type State = ();
+    fn command_signal(&self) -> &'static Signal {
+        self.command
+    }
+    fn command_range(&self) -> (f64, f64) {
+        (0.0, 0.0)
+    }
+    fn initial_state(&self) {}
+    #[inline(always)]
+    fn force_n(&self, _: &(), s: Stroke) -> f64 {
+        self.coefficients.stiffness_n_m * s.x_m + self.coefficients.damping_ns_m * s.v_m_s
+    }
+    fn controllable_force_n(&self, _: &(), _: Stroke, _: f64) -> f64 {
+        0.0
+    }
+    fn command_for(&self, _: &(), _: Stroke, _: f64) -> f64 {
+        0.0
+    }
+    fn hold(&self, _: &mut (), _: f64) {}
+    fn applied_command(&self, _: &()) -> f64 {
+        0.0
+    }
+    fn linear(&self) -> LinearCoefficients {
+        self.coefficients
+    }
+}

@@ -1,0 +1,57 @@
+//! The paper's driver: a rigid mass m2 on the cushion (Eq. 9).
+
+use super::interface::{Cushion, Occupant};
+use nalgebra::Vector2;
+
+/// A rigid occupant of mass m2: state [q2, q̇2] (m, m/s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigidOccupant {
+    mass_kg: f64,
+    inverse_mass: f64,
+}
+
+impl RigidOccupant {
+    /// An occupant of `mass_kg` (> 0).
+    pub fn new(mass_kg: f64) -> Self {
+        Self { mass_kg, inverse_mass: 1.0 / mass_kg }
+    }
+}
+
+impl Occupant for RigidOccupant {
+    type State = Vector2<f64>;
+
+    fn mass_kg(&self) -> f64 {
+        self.mass_kg
+    }
+
+    #[inline(always)]
+    fn contact(&self, s: &Vector2<f64>) -> (f64, f64) {
+        (s[0], s[1])
+    }
+
+    /// m2·q̈2 = −k2·(q2 − q1) − c2·(q̇2 − q̇1) (Eq. 9).
+    #[inline(always)]
+    fn derivative(&self, s: &Vector2<f64>, q1: f64, v1: f64, cushion: &Cushion) -> (Vector2<f64>, f64) {
+        let f = cushion.force_n(s[0] - q1, s[1] - v1);
+        (Vector2::new(s[1], -f * self.inverse_mass), f)
+    }
+
+    #[inline(always)]
+    fn contact_accel(&self, ds: &Vector2<f64>) -> f64 {
+        ds[1]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_stretched_cushion_pulls_the_occupant_down_and_the_frame_up() {
+        let o = RigidOccupant::new(50.0);
+        let c = Cushion { stiffness_n_m: 8000.0, damping_ns_m: 150.0 };
+        let (ds, on_frame) = o.derivative(&Vector2::new(0.01, 0.0), 0.0, 0.0, &c);
+        assert_eq!(on_frame, 80.0);
+        assert_eq!(o.contact_accel(&ds), -80.0 / 50.0);
+    }
+}

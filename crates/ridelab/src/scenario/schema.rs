@@ -1,0 +1,117 @@
+//! The scenario schema: every section of a run, parsed and checked, and the [`System`] it builds.
+
+use crate::control::ControlConfig;
+use crate::damper::DamperConfig;
+use crate::error::{Error, Result};
+use crate::experiments::damper_test::DamperTestConfig;
+use crate::experiments::durability::DurabilityConfig;
+use crate::experiments::reproduce::ReproduceConfig;
+use crate::experiments::resonance::SineTestConfig;
+use crate::experiments::ride::RideConfig;
+use crate::experiments::transmissibility::TransmissibilityConfig;
+use crate::fluid::BinghamFluid;
+use crate::road::RoadConfig;
+use crate::seat::SeatConfig;
+use crate::system::System;
+use crate::truck::TruckConfig;
+use serde::{Deserialize, Serialize};
+
+/// Integration settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimConfig {
+    /// Fixed RK4 step, s. Checked against the fastest mode of the model.
+    pub dt_s: f64,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self { dt_s: 1.0e-3 }
+    }
+}
+
+/// Every parameter of a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// The ER fluid (Eq. 1).
+    pub fluid: BinghamFluid,
+    /// The ER damper (Eqs. 2–8).
+    pub damper: DamperConfig,
+    /// The seat (Eqs. 9–13).
+    pub seat: SeatConfig,
+    /// The truck (Eqs. 21–22, Table 1).
+    pub truck: TruckConfig,
+    /// The controllers.
+    pub control: ControlConfig,
+    /// The damper test (Fig. 2b).
+    pub damper_test: DamperTestConfig,
+    /// The stepped-sine transmissibility (Fig. 6).
+    pub transmissibility: TransmissibilityConfig,
+    /// The resonance test (Fig. 7).
+    pub sine: SineTestConfig,
+    /// The durability test (Fig. 8).
+    pub durability: DurabilityConfig,
+    /// The roads (Section 5.2).
+    pub road: RoadConfig,
+    /// The ride (Fig. 11).
+    pub ride: RideConfig,
+    /// Time integration.
+    pub sim: SimConfig,
+}
+
+impl Scenario {
+    /// Parses and validates a scenario; `source` names the file in errors.
+    pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
+        let s: Scenario = toml::from_str(text).map_err(|e| Error::Parse(format!("{source}: {e}")))?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Checks every parameter and the step size against the model.
+    pub fn validate(&self) -> Result<()> {
+        self.system().map(|_| ())
+    }
+
+    /// The models of the scenario, every section checked (the models' sections by
+    /// [`System::new`], the experiments' here).
+    pub fn system(&self) -> Result<System> {
+        let system = System::new(
+            &self.fluid,
+            &self.damper,
+            self.seat,
+            self.truck,
+            self.road.clone(),
+            self.control.clone(),
+            self.sim.dt_s,
+        )?;
+        self.damper_test.validate("damper_test", self.damper.field_max_kv_mm)?;
+        self.transmissibility.validate("transmissibility")?;
+        self.sine.validate("sine")?;
+        self.durability.validate("durability")?;
+        self.ride.validate("ride", &self.road)?;
+        Ok(system)
+    }
+
+    /// The experiments' sections as `reproduce` takes them (shortened when `quick`), with the
+    /// keys whose values then differ from the paper's print.
+    pub fn reproduce_plan(&self, quick: bool) -> (ReproduceConfig, Vec<String>) {
+        let all = ReproduceConfig {
+            damper_test: self.damper_test.clone(),
+            transmissibility: self.transmissibility,
+            sine: self.sine,
+            durability: self.durability,
+            ride: self.ride.clone(),
+        };
+        let cfg = if quick { all.quick() } else { all };
+        let run = Scenario {
+            damper_test: cfg.damper_test.clone(),
+            transmissibility: cfg.transmissibility,
+            sine: cfg.sine,
+            durability: cfg.durability,
+            ride: cfg.ride.clone(),
+            ..self.clone()
+        };
+        (cfg, run.differs_from_print())
+    }
+}

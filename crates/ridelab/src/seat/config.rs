@@ -1,0 +1,47 @@
+//! The seat's scenario section (paper, Section 4.1).
+
+use crate::error::{require_non_negative, require_positive, Result};
+use serde::{Deserialize, Serialize};
+
+/// Scenario section of the seat (paper, Section 4.1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SeatConfig {
+    /// m1, mass of the seat frame, kg (paper: 20).
+    pub m1_kg: f64,
+    /// m2, the actual driver mass on the seat (the plant), kg (paper: 50; its test adds 15).
+    pub driver_mass_kg: f64,
+    /// m20, the nominal driver mass that the controller's model assumes, kg (paper: 50).
+    pub nominal_driver_mass_kg: f64,
+    /// k_s, suspension spring, N/m (paper: 6300). k1 = k_s + k_e.
+    pub ks_n_m: f64,
+    /// k2, cushion stiffness, N/m (paper: 8228.78).
+    pub k2_n_m: f64,
+    /// c2, cushion damping, N·s/m (paper: 152.8).
+    pub c2_ns_m: f64,
+}
+
+impl Default for SeatConfig {
+    fn default() -> Self {
+        Self {
+            m1_kg: 20.0,
+            driver_mass_kg: 50.0,
+            nominal_driver_mass_kg: 50.0,
+            ks_n_m: 6300.0,
+            k2_n_m: 8228.78,
+            c2_ns_m: 152.8,
+        }
+    }
+}
+
+impl SeatConfig {
+    /// Checks every parameter; `p` is the scenario section (`seat`).
+    pub fn validate(&self, p: &str) -> Result<()> {
+        require_positive(&format!("{p}.m1_kg"), self.m1_kg)?;
+        require_positive(&format!("{p}.driver_mass_kg"), self.driver_mass_kg)?;
+        require_positive(&format!("{p}.nominal_driver_mass_kg"), self.nominal_driver_mass_kg)?;
+        require_non_negative(&format!("{p}.ks_n_m"), self.ks_n_m)?;
+        require_positive(&format!("{p}.k2_n_m"), self.k2_n_m)?;
+        require_non_negative(&format!("{p}.c2_ns_m"), self.c2_ns_m)
+    }
+}

@@ -1,0 +1,199 @@
+//! The seat as simulated (Eq. 9 with the damper and the occupant as models of their own): the
+//! frame m1 on the suspension spring k_s and the damper, the cushion k2, c2, and the occupant.
+
+use super::config::SeatConfig;
+use super::linear::{LinearSeat, PaperState};
+use crate::damper::{Damper, LinearDamper, Stroke};
+use crate::occupant::{Cushion, Occupant};
+use crate::state::StateVector;
+
+/// The seat's states: the frame's q1 (m) and q̇1 (m/s), then the occupant's own.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeatState<S> {
+    /// q1, seat frame displacement, m.
+    pub q1_m: f64,
+    /// q̇1, seat frame velocity, m/s.
+    pub v1_m_s: f64,
+    /// The occupant's states.
+    pub occupant: S,
+}
+
+impl<S: StateVector> StateVector for SeatState<S> {
+    const LEN: usize = 2 + S::LEN;
+    #[inline(always)]
+    fn zero() -> Self {
+        Self { q1_m: 0.0, v1_m_s: 0.0, occupant: S::zero() }
+    }
+    #[inline(always)]
+    fn add_scaled(&self, k: &Self, h: f64) -> Self {
+        Self {
+            q1_m: self.q1_m + k.q1_m * h,
+            v1_m_s: self.v1_m_s + k.v1_m_s * h,
+            occupant: self.occupant.add_scaled(&k.occupant, h),
+        }
+    }
+    fn write_to(&self, out: &mut [f64]) {
+        out[0] = self.q1_m;
+        out[1] = self.v1_m_s;
+        self.occupant.write_to(&mut out[2..]);
+    }
+    fn read_from(src: &[f64]) -> Self {
+        Self { q1_m: src[0], v1_m_s: src[1], occupant: S::read_from(&src[2..]) }
+    }
+    fn all_finite(&self) -> bool {
+        self.q1_m.is_finite() && self.v1_m_s.is_finite() && self.occupant.all_finite()
+    }
+}
+
+/// A seat: frame, suspension spring, damper `D`, cushion and occupant `O`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Seat<D, O> {
+    /// m1, the seat frame's mass, kg.
+    pub frame_mass_kg: f64,
+    inverse_frame_mass: f64,
+    /// k_s, the suspension spring, N/m.
+    pub spring_n_m: f64,
+    /// The damper between the floor and the frame.
+    pub damper: D,
+    /// The cushion between the frame and the occupant.
+    pub cushion: Cushion,
+    /// The occupant.
+    pub occupant: O,
+}
+
+impl<D: Damper, O: Occupant> Seat<D, O> {
+    /// The seat of `cfg` (m1, k_s, k2, c2) with `damper` and `occupant`.
+    pub fn new(cfg: &SeatConfig, damper: D, occupant: O) -> Self {
+        Self {
+            frame_mass_kg: cfg.m1_kg,
+            inverse_frame_mass: 1.0 / cfg.m1_kg,
+            spring_n_m: cfg.ks_n_m,
+            damper,
+            cushion: Cushion { stiffness_n_m: cfg.k2_n_m, damping_ns_m: cfg.c2_ns_m },
+            occupant,
+        }
+    }
+
+    /// The same seat with another damper.
+    pub fn with_damper<D2: Damper>(self, damper: D2) -> Seat<D2, O> {
+        Seat {
+            frame_mass_kg: self.frame_mass_kg,
+            inverse_frame_mass: self.inverse_frame_mass,
+            spring_n_m: self.spring_n_m,
+            damper,
+            cushion: self.cushion,
+            occupant: self.occupant,
+        }
+    }
+
+    /// The same seat with another occupant.
+    pub fn with_occupant<O2: Occupant>(self, occupant: O2) -> Seat<D, O2> {
+        Seat {
+            frame_mass_kg: self.frame_mass_kg,
+            inverse_frame_mass: self.inverse_frame_mass,
+            spring_n_m: self.spring_n_m,
+            damper: self.damper,
+            cushion: self.cushion,
+            occupant,
+        }
+    }
+
+    /// The seat at rest.
+    pub fn rest(&self) -> SeatState<O::State> {
+        SeatState { q1_m: 0.0, v1_m_s: 0.0, occupant: self.occupant.rest() }
+    }
+
+    /// The damper's stroke on the floor at `q0` (m), `v0` (m/s).
+    #[inline(always)]
+    pub fn stroke(&self, s: &SeatState<O::State>, q0: f64, v0: f64) -> Stroke {
+        Stroke { x_m: s.q1_m - q0, v_m_s: s.v1_m_s - v0 }
+    }
+
+    /// The suspension's force on the floor at `q0` (m), `v0` (m/s), N: k_s·(q1 − q0) plus the
+    /// damper's force in state `d`.
+    #[inline(always)]
+    pub fn suspension_force_n(&self, s: &SeatState<O::State>, q0: f64, v0: f64, d: &D::State) -> f64 {
+        let stroke = self.stroke(s, q0, v0);
+        self.spring_n_m * stroke.x_m + self.damper.force_n(d, stroke)
+    }
+
+    /// The seat's state derivative on the floor at `q0` (m), `v0` (m/s) with the damper in state
+    /// `d` (Eq. 9): m1·q̈1 = F_cushion − k_s·(q1 − q0) − F_d. Returns it with the force of the
+    /// suspension on the floor, N (the reaction the two-way coupled cabin feels).
+    #[inline(always)]
+    pub fn derivative(
+        &self,
+        s: &SeatState<O::State>,
+        q0: f64,
+        v0: f64,
+        d: &D::State,
+    ) -> (SeatState<O::State>, f64) {
+        let suspension = self.suspension_force_n(s, q0, v0, d);
+        let (occupant, cushion) = self.occupant.derivative(&s.occupant, s.q1_m, s.v1_m_s, &self.cushion);
+        let ds =
+            SeatState { q1_m: s.v1_m_s, v1_m_s: (cushion - suspension) * self.inverse_frame_mass, occupant };
+        (ds, suspension)
+    }
+
+    /// The paper's X = [q1, q2, q̇1, q̇2], q2 the occupant's seat-contact point.
+    #[inline(always)]
+    pub fn paper_state(&self, s: &SeatState<O::State>) -> PaperState {
+        let (q2, v2) = self.occupant.contact(&s.occupant);
+        PaperState::new(s.q1_m, q2, s.v1_m_s, v2)
+    }
+
+    /// The paper's linear model of this seat (Eq. 10): the damper's passive linear part in k1
+    /// and c1, the occupant as a rigid mass of its total mass.
+    pub fn linear_model(&self) -> LinearSeat {
+        let lin = self.damper.linear();
+        LinearSeat {
+            m1: self.frame_mass_kg,
+            m2: self.occupant.mass_kg(),
+            k1: self.spring_n_m + lin.stiffness_n_m,
+            c1: lin.damping_ns_m,
+            k2: self.cushion.stiffness_n_m,
+            c2: self.cushion.damping_ns_m,
+        }
+    }
+
+    /// The same seat with the damper replaced by its passive linear part: the seat's
+    /// linearisation for modes, frequency responses and the step-size check.
+    pub fn linearised(&self) -> Seat<LinearDamper, O>
+    where
+        O: Clone,
+    {
+        Seat {
+            frame_mass_kg: self.frame_mass_kg,
+            inverse_frame_mass: self.inverse_frame_mass,
+            spring_n_m: self.spring_n_m,
+            damper: LinearDamper::of(&self.damper),
+            cushion: self.cushion,
+            occupant: self.occupant.clone(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::damper::{DamperConfig, ErDamper};
+    use crate::fluid::BinghamFluid;
+    use crate::occupant::RigidOccupant;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn the_seat_with_the_er_damper_at_zero_field_is_the_linear_seat_of_eq10() {
+        let d = ErDamper::new(&DamperConfig::default(), &BinghamFluid::default());
+        let seat = Seat::new(&SeatConfig::default(), d, RigidOccupant::new(50.0));
+        let lin = seat.linear_model();
+        let s = SeatState { q1_m: 0.01, v1_m_s: 0.3, occupant: nalgebra::Vector2::new(-0.02, -0.1) };
+        let (q0, v0) = (0.005, -0.2);
+        let (ds, _) = seat.derivative(&s, q0, v0, &d.initial_state());
+        let x = seat.paper_state(&s);
+        let dx = lin.derivative(&x, q0, v0, 0.0);
+        let dxs = seat.paper_state(&ds);
+        for i in 0..4 {
+            assert_relative_eq!(dxs[i], dx[i], max_relative = 1e-12);
+        }
+    }
+}

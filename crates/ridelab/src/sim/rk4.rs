@@ -1,0 +1,72 @@
+//! The classic fourth-order Runge–Kutta step over any [`StateVector`]. Inputs that a controller
+//! computes are held over the step by the caller (zero-order hold); the step never allocates.
+
+use crate::state::StateVector;
+
+/// One classic RK4 step of ẋ = f(t, x) from `x` at `t` over `dt`.
+#[inline(always)]
+pub fn rk4_step<S: StateVector, F>(x: &S, t: f64, dt: f64, f: F) -> S
+where
+    F: FnMut(f64, &S) -> S,
+{
+    rk4_step_with_slope(x, t, dt, f).0
+}
+
+/// One RK4 step that also returns the slope f(t, x) at its start (k1), for outputs that are
+/// derivatives of the state (accelerations) without another evaluation.
+#[inline(always)]
+pub fn rk4_step_with_slope<S: StateVector, F>(x: &S, t: f64, dt: f64, mut f: F) -> (S, S)
+where
+    F: FnMut(f64, &S) -> S,
+{
+    rk4_step_with_inputs(x, dt, [t, t + 0.5 * dt, t + dt], |&t, x| f(t, x))
+}
+
+/// One RK4 step of ẋ = f(u, x) where the time enters only through an input u known at the
+/// step's start, middle and end (`inputs`): the two middle stages share one evaluation of it.
+/// Returns the new state and the slope at the start (k1).
+#[inline(always)]
+pub fn rk4_step_with_inputs<S: StateVector, U, F>(x: &S, dt: f64, inputs: [U; 3], mut f: F) -> (S, S)
+where
+    F: FnMut(&U, &S) -> S,
+{
+    // The four stages in one loop: one call site of `f`, which the compiler then inlines.
+    const NODE: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
+    const INPUT: [usize; 4] = [0, 1, 1, 2];
+    const WEIGHT: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
+    let (mut sum, mut k, mut k1) = (*x, S::zero(), S::zero());
+    for stage in 0..4 {
+        k = f(&inputs[INPUT[stage]], &x.add_scaled(&k, NODE[stage] * dt));
+        sum = sum.add_scaled(&k, WEIGHT[stage] * dt);
+        if stage == 0 {
+            k1 = k;
+        }
+    }
+    (sum, k1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix2, Vector2};
+
+    #[test]
+    fn rk4_converges_at_fourth_order_against_the_matrix_exponential() {
+        // A damped oscillator ẋ = A·x; exact solution exp(A·t)·x0.
+        let a = Matrix2::new(0.0, 1.0, -(2.0 * std::f64::consts::PI * 1.5).powi(2), -2.0);
+        let x0 = Vector2::new(1.0, 0.0);
+        let t_end = 2.0;
+        let exact = (a * t_end).exp() * x0;
+        let err = |n: usize| {
+            let dt = t_end / n as f64;
+            let mut x = x0;
+            for i in 0..n {
+                x = rk4_step(&x, i as f64 * dt, dt, |_, x| a * x);
+            }
+            (x - exact).norm()
+        };
+        let (e1, e2, e3) = (err(100), err(200), err(400));
+        let (r1, r2) = ((e1 / e2).log2(), (e2 / e3).log2());
+        assert!((r1 - 4.0).abs() < 0.15 && (r2 - 4.0).abs() < 0.15, "orders {r1} {r2}");
+    }
+}

@@ -1,0 +1,50 @@
+//! The truck as simulated: Eqs. 21–22 with the inverse masses and inertias cached.
+
+use super::config::{TruckConfig, TruckState};
+
+/// The truck of a [`TruckConfig`], ready to integrate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Truck {
+    /// Its parameters (Table 1).
+    pub config: TruckConfig,
+    /// 1/m_p1, 1/m_p2, 1/m_b, 1/J_b, 1/m_c, 1/J_c: the hot loop multiplies.
+    inverse: [f64; 6],
+}
+
+impl Truck {
+    /// The truck of `config`.
+    pub fn new(config: TruckConfig) -> Self {
+        let c = &config;
+        let inverse = [c.mp1_kg, c.mp2_kg, c.mb_kg, c.jb_kg_m2, c.mc_kg, c.jc_kg_m2].map(|m| 1.0 / m);
+        Self { config, inverse }
+    }
+
+    /// ż of Eqs. 21–22 for road inputs `qr1`, `qr2` (m) under the front and rear tyres and the
+    /// seat's force on the cabin floor `seat_force_n` (N; felt only with two-way coupling).
+    #[inline(always)]
+    pub fn derivative(&self, z: &TruckState, qr1: f64, qr2: f64, seat_force_n: f64) -> TruckState {
+        let inv = &self.inverse;
+        let g = self.config.generalized_forces(z.as_slice(), qr1, qr2, seat_force_n);
+        TruckState::from([
+            z[1],
+            g[0] * inv[0],
+            z[3],
+            g[1] * inv[1],
+            z[5],
+            g[2] * inv[2],
+            z[7],
+            g[3] * inv[3],
+            z[9],
+            g[4] * inv[4],
+            z[11],
+            g[5] * inv[5],
+        ])
+    }
+
+    /// The cabin floor point under the seat, q0 = z9 − e·z11, and its rate q̇0 (m, m/s); given
+    /// ż, q̇0 and q̈0.
+    #[inline(always)]
+    pub fn floor_point(&self, z: &TruckState) -> (f64, f64) {
+        self.config.floor_point(z.as_slice())
+    }
+}
