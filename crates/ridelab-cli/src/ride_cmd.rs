@@ -131,19 +131,7 @@ pub fn write_outputs(
     fig.save(dir, "cushion_psd")?;
     for r in std::iter::once(main).chain(other) {
         if let Some(h) = &r.history {
-            write_columns(
-                &dir.join(format!("history_{}.csv", r.summary.controller)),
-                &[
-                    ("time_s", &h.time_s),
-                    ("road_front_m", &h.road_front_m),
-                    ("floor_m", &h.floor_m),
-                    ("q2_m", &h.q2_m),
-                    ("travel_m", &h.travel_m),
-                    ("cushion_accel_m_s2", &h.cushion_accel_m_s2),
-                    ("floor_accel_m_s2", &h.floor_accel_m_s2),
-                    ("field_kv_mm", &h.field_kv_mm),
-                ],
-            )?;
+            write_columns(&dir.join(format!("history_{}.csv", r.summary.controller)), &h.columns())?;
         }
     }
     Ok(())

@@ -172,6 +172,23 @@ pub struct RideHistory {
     pub field_kv_mm: Vec<f64>,
 }
 
+impl RideHistory {
+    /// The columns under their signal names ([`signals`](crate::signals)), in CSV order.
+    pub fn columns(&self) -> [(&'static str, &[f64]); 8] {
+        use crate::signals as sig;
+        [
+            (sig::TIME_S.name, &self.time_s),
+            (sig::ROAD_FRONT_M.name, &self.road_front_m),
+            (sig::FLOOR_M.name, &self.floor_m),
+            (sig::Q2_M.name, &self.q2_m),
+            (sig::TRAVEL_M.name, &self.travel_m),
+            (sig::CUSHION_ACCEL_M_S2.name, &self.cushion_accel_m_s2),
+            (sig::FLOOR_ACCEL_M_S2.name, &self.floor_accel_m_s2),
+            (sig::FIELD_KV_MM.name, &self.field_kv_mm),
+        ]
+    }
+}
+
 /// A ride: the summary, the cushion PSD and the histories.
 #[derive(Debug, Clone)]
 pub struct RideResult {
