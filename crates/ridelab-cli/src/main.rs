@@ -5,8 +5,10 @@ mod comfort_cmd;
 mod common;
 mod compare_cmd;
 mod config_cmd;
+mod cosim_cmd;
 mod damper_cmd;
 mod durability_cmd;
+mod fmu_cmd;
 mod hil_cmd;
 mod identify_cmd;
 mod modes_cmd;
@@ -60,6 +62,10 @@ enum Command {
     Identify(identify_cmd::Args),
     /// Hardware-in-the-loop: the truck in real time against a seat rig, simulated or over UDP.
     Hil(hil_cmd::HilArgs),
+    /// Drive the seat block with a floor motion from a CSV, held over each step (as an FMI importer).
+    Cosim(cosim_cmd::Args),
+    /// Write the seat as an FMI 2.0 Co-Simulation FMU for another simulator's vehicle model.
+    Fmu(fmu_cmd::Args),
     /// A rig emulator serving the rig protocol over UDP (docs/rig-protocol.md).
     Rig(hil_cmd::RigArgs),
     /// ISO 2631-1 evaluation of an acceleration CSV: a_w, MTVV, VDV, comfort, A(8), FDP boundary.
@@ -73,6 +79,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Hil(a) => return finish(hil_cmd::run_hil(a)),
         Command::Rig(a) => hil_cmd::run_rig(a),
+        Command::Fmu(a) => fmu_cmd::run(a),
+        Command::Cosim(a) => cosim_cmd::run(a),
         Command::Reproduce(a) => reproduce_cmd::run(a),
         Command::Compare(a) => compare_cmd::run(a),
         Command::Config(a) => config_cmd::run(a),

@@ -570,3 +570,37 @@ fn hil_rejects_a_bad_rig_and_two_way_coupling() {
         ridelab(&["hil", "--config", cfg.to_str().unwrap(), "--duration", "1", "--as-fast-as-possible"]);
     assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("two-way"));
 }
+
+#[test]
+fn fmu_is_a_zip_with_the_model_description_the_binary_and_the_scenario() {
+    let dir = temp_dir("fmu");
+    let path = dir.join("seat.fmu");
+    let v = json(&ridelab(&["fmu", path.to_str().unwrap(), "--controller", "skyhook", "--json"]));
+    assert_eq!(v["controller"], "skyhook");
+    assert_eq!(v["outputs"].as_array().unwrap().len(), 7);
+    let bytes = std::fs::read(&path).unwrap();
+    let text = String::from_utf8_lossy(&bytes);
+    for entry in ["modelDescription.xml", "binaries/linux64/ridelab_seat.so", "resources/scenario.toml"] {
+        assert!(text.contains(entry), "{entry} missing");
+    }
+    let out = ridelab(&["fmu", dir.join("seat.zip").to_str().unwrap()]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("must end in .fmu"));
+}
+
+#[test]
+fn cosim_replays_a_floor_file_and_names_a_bad_step() {
+    let dir = temp_dir("cosim");
+    let good = dir.join("floor.csv");
+    let rows: String = (0..=2000).map(|k| format!("{},{},0\n", k as f64 * 1e-3, 0.01)).collect();
+    std::fs::write(&good, format!("time_s,floor_m,floor_velocity_m_s\n{rows}")).unwrap();
+    let v = json(&ridelab(&["cosim", good.to_str().unwrap(), "--controller", "passive", "--json"]));
+    // A floor lifted by 10 mm and held: the seat settles 10 mm up.
+    assert!((v["q2_range_m"][1].as_f64().unwrap() - 0.01).abs() < 2e-3, "{v}");
+    let bad = dir.join("bad.csv");
+    std::fs::write(&bad, "time_s,floor_m,floor_velocity_m_s\n0,0,0\n0.0015,0,0\n").unwrap();
+    let out = ridelab(&["cosim", bad.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("bad.csv:3") && err.contains("whole multiple"), "{err}");
+}

@@ -113,8 +113,10 @@ impl<D: Damper, O: Occupant, C: Controller> Block for HeldSeatBlock<D, O, C> {
         match index {
             0 => floor.q0_m = value,
             1 => floor.v0_m_s = value,
-            _ => {}
+            _ => return,
         }
+        // The floor feeds the travel and the damper's force through at once.
+        self.now = self.current_outputs();
     }
 
     fn output(&self, index: usize) -> f64 {

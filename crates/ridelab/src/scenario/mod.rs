@@ -7,6 +7,7 @@
 
 mod diff;
 mod docs;
+mod keys;
 mod schema;
 
 pub use docs::key_doc;

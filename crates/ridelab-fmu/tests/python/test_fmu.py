@@ -1,0 +1,101 @@
+"""The seat FMU in a real importer (FMPy): it validates, it simulates, and it equals the Rust
+block driven with the same held inputs (`ridelab cosim`) and the stepped sine of `ridelab sine`."""
+
+import csv
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+
+ROOT = Path(__file__).resolve().parents[4]
+RIDELAB = os.environ.get("RIDELAB", str(ROOT / "target" / "release" / "ridelab"))
+AMP, FREQ, DT, T_END = 0.02, 1.6, 1e-3, 10.0
+OUTPUTS = ["q1_m", "q2_m", "travel_m", "cushion_accel_m_s2", "damper_force_n", "demand_n", "field_kv_mm"]
+
+
+def ridelab(*args):
+    out = subprocess.run([RIDELAB, *args], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    return out.stdout
+
+
+@pytest.fixture(scope="module", params=["passive", "smc"])
+def fmu(request, tmp_path_factory):
+    path = tmp_path_factory.mktemp("fmu") / f"seat_{request.param}.fmu"
+    summary = json.loads(ridelab("fmu", str(path), "--controller", request.param, "--json"))
+    assert summary["outputs"] == OUTPUTS and summary["inputs"] == ["floor_m", "floor_velocity_m_s"]
+    return request.param, path
+
+
+def floor_sine():
+    t = np.arange(0.0, T_END + DT / 2, DT)
+    w = 2 * np.pi * FREQ
+    signal = np.zeros(len(t), dtype=[("time", float), ("floor_m", float), ("floor_velocity_m_s", float)])
+    signal["time"], signal["floor_m"], signal["floor_velocity_m_s"] = t, AMP * np.sin(w * t), AMP * w * np.cos(w * t)
+    return signal
+
+
+def simulate(path, **kw):
+    return simulate_fmu(str(path), start_time=0.0, stop_time=T_END, output_interval=DT, input=floor_sine(),
+                        output=OUTPUTS, **kw)
+
+
+def test_the_fmu_validates(fmu):
+    _, path = fmu
+    assert validate_fmu(str(path)) == []
+
+
+def test_fmpy_equals_the_rust_block_with_the_same_held_inputs(fmu, tmp_path):
+    controller, path = fmu
+    result = simulate(path)
+    signal = floor_sine()
+    inp = tmp_path / "floor.csv"
+    with open(inp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time_s", "floor_m", "floor_velocity_m_s"])
+        for row in signal:
+            w.writerow([repr(float(x)) for x in row])
+    ridelab("cosim", str(inp), "--controller", controller, "--out", str(tmp_path / "ref"))
+    ref = np.genfromtxt(tmp_path / "ref" / "cosim.csv", delimiter=",", names=True)
+    # FMPy records the start as well; the block's rows begin after the first step.
+    got = result[1:]
+    assert len(got) == len(ref)
+    assert np.allclose(got["time"], ref["time_s"], rtol=0, atol=1e-9)
+    for name in OUTPUTS:
+        scale = max(np.abs(ref[name]).max(), 1e-300)
+        err = np.abs(got[name] - ref[name]).max() / scale
+        assert err <= 1e-12, f"{controller} {name}: {err:.2e}"
+
+
+def fitted_amplitude(t, y):
+    """The amplitude of the fundamental at FREQ by least squares."""
+    w = 2 * np.pi * FREQ
+    a = np.column_stack([np.sin(w * t), np.cos(w * t), np.ones_like(t)])
+    c = np.linalg.lstsq(a, y, rcond=None)[0]
+    return float(np.hypot(c[0], c[1]))
+
+
+def test_the_q2_amplitude_is_that_of_ridelab_sine(fmu):
+    controller, path = fmu
+    result = simulate(path)
+    late = result["time"] > T_END / 2
+    amp = fitted_amplitude(result["time"][late], result["q2_m"][late])
+    sine = json.loads(ridelab("sine", "--controller", controller, "--json"))
+    expected = sine["passive"]["q2_amplitude_m"] if controller == "passive" else sine["q2_amplitude_m"]
+    assert abs(amp / expected - 1) < 5e-3, f"{controller}: FMU {amp} vs ridelab sine {expected}"
+
+
+def test_parameters_arrive_and_bad_use_is_an_error(fmu):
+    controller, path = fmu
+    light = simulate(path)["q2_m"]
+    heavy = simulate(path, start_values={"seat.driver_mass_kg": 65.0})["q2_m"]
+    assert np.abs(heavy - light).max() > 1e-3, "the driver mass parameter changed nothing"
+    with pytest.raises(Exception):
+        simulate(path, start_values={"seat.driver_mass_kg": -5.0})
+    with pytest.raises(Exception):
+        simulate_fmu(str(path), stop_time=1.0, output_interval=1.5e-3, input=floor_sine(), output=OUTPUTS)
