@@ -60,8 +60,24 @@ impl OutputArgs {
     }
 }
 
+thread_local! {
+    /// When set, what the commands would print on stdout is kept here instead.
+    static CAPTURED: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Runs `f` with stdout captured: returns its result and what it printed.
+pub fn capture<R>(f: impl FnOnce() -> R) -> (R, Option<String>) {
+    CAPTURED.with(|c| *c.borrow_mut() = Some(String::new()));
+    let r = f();
+    let text = CAPTURED.with(|c| c.borrow_mut().take()).filter(|t| !t.is_empty());
+    (r, text)
+}
+
 /// Writes to stdout; a closed pipe (`ridelab … | head`) is not an error.
 pub fn print_stdout(text: &str) -> Result<()> {
+    if CAPTURED.with(|c| c.borrow_mut().as_mut().map(|buf| buf.push_str(text)).is_some()) {
+        return Ok(());
+    }
     use std::io::Write;
     let mut out = std::io::stdout().lock();
     match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
@@ -130,8 +146,34 @@ impl ControlArgs {
     }
 }
 
-/// A progress bar on stderr (hidden when stderr is not a terminal).
-pub fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
+/// A progress bar on stderr (hidden when stderr is not a terminal); each step of progress is
+/// also where a cancelled run stops ([`crate::cancel`]).
+pub struct Progress(indicatif::ProgressBar);
+
+impl Progress {
+    /// One more step done.
+    pub fn inc(&self, n: u64) {
+        crate::cancel::check();
+        self.0.inc(n);
+    }
+    /// `pos` steps done.
+    pub fn set_position(&self, pos: u64) {
+        crate::cancel::check();
+        self.0.set_position(pos);
+    }
+    /// The label.
+    pub fn set_message(&self, msg: String) {
+        crate::cancel::check();
+        self.0.set_message(msg);
+    }
+    /// Removes the bar.
+    pub fn finish_and_clear(&self) {
+        self.0.finish_and_clear();
+    }
+}
+
+/// A progress bar of `len` steps labelled `what`.
+pub fn progress_bar(len: u64, what: &str) -> Progress {
     let bar = indicatif::ProgressBar::new(len);
     if let Ok(style) = indicatif::ProgressStyle::with_template(
         "{msg:>16} [{bar:40}] {pos}/{len} {elapsed_precise} (eta {eta})",
@@ -139,7 +181,7 @@ pub fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
         bar.set_style(style.progress_chars("=> "));
     }
     bar.set_message(what.to_string());
-    bar
+    Progress(bar)
 }
 
 /// A row-wise CSV from named columns of equal length.

@@ -172,3 +172,108 @@ mod tests {
         assert!((p.freq_hz - 2.0).abs() < 0.02, "{p:?}");
     }
 }
+
+/// Responses X(s) = (s·I − A)⁻¹·b of one A at many s: A is reduced once to upper Hessenberg form
+/// A = Q·H·Qᵀ, after which each s costs one O(n²) elimination of (s·I − H) (with row pivoting
+/// between neighbours) instead of a dense O(n³) LU.
+#[derive(Debug, Clone)]
+pub struct HessenbergResponse {
+    q: DMatrix<f64>,
+    h: DMatrix<f64>,
+}
+
+impl HessenbergResponse {
+    /// The reduction of `a` (square).
+    pub fn new(a: &DMatrix<f64>) -> Self {
+        let (q, h) = a.clone().hessenberg().unpack();
+        Self { q, h }
+    }
+
+    /// Qᵀ·b: an input vector in the reduced coordinates.
+    pub fn reduce_input(&self, b: &[f64]) -> Vec<f64> {
+        (self.q.transpose() * DVector::from_column_slice(b)).iter().copied().collect()
+    }
+
+    /// c·Q: an output row in the reduced coordinates.
+    pub fn reduce_output(&self, c: &[f64]) -> Vec<f64> {
+        (nalgebra::RowDVector::from_row_slice(c) * &self.q).iter().copied().collect()
+    }
+
+    /// c·(s·I − A)⁻¹·b for `c_red` = c·Q and `b_red` = Qᵀ·b; `work` is scratch of n² + n.
+    pub fn transfer(
+        &self,
+        s: Complex<f64>,
+        c_red: &[f64],
+        b_red: &[f64],
+        work: &mut Vec<Complex<f64>>,
+    ) -> Result<Complex<f64>> {
+        let n = self.h.nrows();
+        work.clear();
+        work.resize(n * n + n, Complex::new(0.0, 0.0));
+        let (m, x) = work.split_at_mut(n * n);
+        for i in 0..n {
+            for j in 0..n {
+                let d = if i == j { s } else { Complex::new(0.0, 0.0) };
+                m[i * n + j] = d - Complex::new(self.h[(i, j)], 0.0);
+            }
+            x[i] = Complex::new(b_red[i], 0.0);
+        }
+        // Forward elimination: only the subdiagonal below each pivot is non-zero.
+        for k in 0..n.saturating_sub(1) {
+            if m[(k + 1) * n + k].norm() > m[k * n + k].norm() {
+                for j in k..n {
+                    m.swap(k * n + j, (k + 1) * n + j);
+                }
+                x.swap(k, k + 1);
+            }
+            let p = m[k * n + k];
+            if p.norm() == 0.0 {
+                return Err(Error::Numerical(format!("s·I − A is singular at s = {s}")));
+            }
+            let f = m[(k + 1) * n + k] / p;
+            for j in k..n {
+                let v = m[k * n + j];
+                m[(k + 1) * n + j] -= f * v;
+            }
+            let xk = x[k];
+            x[k + 1] -= f * xk;
+        }
+        for k in (0..n).rev() {
+            let mut acc = x[k];
+            for j in k + 1..n {
+                acc -= m[k * n + j] * x[j];
+            }
+            let p = m[k * n + k];
+            if p.norm() == 0.0 {
+                return Err(Error::Numerical(format!("s·I − A is singular at s = {s}")));
+            }
+            x[k] = acc / p;
+        }
+        Ok((0..n).map(|i| x[i] * c_red[i]).sum())
+    }
+}
+
+#[cfg(test)]
+mod hessenberg_tests {
+    use super::*;
+
+    #[test]
+    fn the_hessenberg_transfer_equals_the_dense_solve() {
+        let a = DMatrix::from_fn(7, 7, |i, j| {
+            ((i * 7 + j * 3) % 5) as f64 - 2.0 - if i == j { 3.0 } else { 0.0 }
+        });
+        let b: Vec<f64> = (0..7).map(|i| (i as f64 * 0.7).sin()).collect();
+        let c: Vec<f64> = (0..7).map(|i| (i as f64 * 0.3).cos()).collect();
+        let r = HessenbergResponse::new(&a);
+        let (br, cr) = (r.reduce_input(&b), r.reduce_output(&c));
+        let mut work = Vec::new();
+        for w in [0.0, 0.01, 1.0, 37.0] {
+            let s = Complex::new(0.0, w);
+            let bc = DVector::from_iterator(7, b.iter().map(|&x| Complex::new(x, 0.0)));
+            let x = response(&a, &bc, s).unwrap();
+            let dense: Complex<f64> = (0..7).map(|i| x[i] * c[i]).sum();
+            let fast = r.transfer(s, &cr, &br, &mut work).unwrap();
+            assert!((fast - dense).norm() <= 1e-12 * dense.norm().max(1.0), "{w}: {fast} vs {dense}");
+        }
+    }
+}

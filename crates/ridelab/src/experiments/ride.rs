@@ -22,7 +22,7 @@ use crate::seat::Seat;
 use crate::signal::Psd;
 use crate::sim::{MountedStateOf, StateVector, TruckOnRoad};
 use crate::system::System;
-use nalgebra::{Complex, DVector};
+use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 
 /// Scenario section `ride`.
@@ -367,22 +367,22 @@ pub fn passive_cushion_rms_prediction(system: &System, cfg: &RideConfig) -> Resu
     let n = a.nrows();
     let c_row: Vec<f64> = (0..n).map(|j| cushion(a.column(j).as_slice())).collect();
     let (df, dr) = (cushion(&bf), cushion(&br));
+    let reduced = linear::HessenbergResponse::new(&a);
+    let (c_red, bf_red, br_red) =
+        (reduced.reduce_output(&c_row), reduced.reduce_input(&bf), reduced.reduce_input(&br));
     let delay = (system.truck.config.a_m + system.truck.config.b_m) / v;
     let independent = system.roads.rear == RearInput::Independent;
     let fmax = 0.5 / system.dt_s;
     let points = 20_000;
     let mut ms = 0.0;
     let mut prev: Option<(f64, f64)> = None;
+    let mut work = Vec::new();
     for i in 0..=points {
         let f = 1e-3 * (fmax / 1e-3f64).powf(i as f64 / points as f64);
         let w = 2.0 * std::f64::consts::PI * f;
         let s = Complex::new(0.0, w);
-        let solve = |b: &[f64], d: f64| -> Result<Complex<f64>> {
-            let bc = DVector::from_iterator(n, b.iter().map(|&x| Complex::new(x, 0.0)));
-            let x = linear::response(&a, &bc, s)?;
-            Ok((0..n).map(|j| x[j] * c_row[j]).sum::<Complex<f64>>() + d)
-        };
-        let (hf, hr) = (solve(&bf, df)?, solve(&br, dr)?);
+        let hf = reduced.transfer(s, &c_red, &bf_red, &mut work)? + df;
+        let hr = reduced.transfer(s, &c_red, &br_red, &mut work)? + dr;
         let gr = gaussian::psd(g.roughness_1_m, g.variance_m2, v, f);
         let h2 = if independent {
             hf.norm_sqr() + hr.norm_sqr()

@@ -1,0 +1,129 @@
+//! The `ridelab` command-line tool over the ridelab library: arguments, files, plots and
+//! reports live here; the physics lives in the library. The binary is `src/main.rs`; the Python
+//! package runs the same commands through [`run_json`].
+
+pub mod cancel;
+mod comfort_cmd;
+mod common;
+mod compare_cmd;
+mod config_cmd;
+mod cosim_cmd;
+mod damper_cmd;
+mod durability_cmd;
+mod fmu_cmd;
+mod hil_cmd;
+mod identify_cmd;
+mod modes_cmd;
+mod plot;
+mod reproduce_cmd;
+mod ride_cmd;
+mod sine_cmd;
+mod surface_cmd;
+mod table_input;
+mod transmissibility_cmd;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Simulate, control and test semi-active ER seat suspensions (Choi & Han, ASME JDSMC 2003).
+///
+/// Every parameter has the paper's value as its default; print them with `ridelab config`,
+/// edit a copy and pass it with `--config FILE`. Units are SI (m, s, kg, N) except the
+/// electric field, in kV/mm.
+#[derive(Parser)]
+#[command(name = "ridelab", version, about, long_about)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Redo the whole paper from its models: every figure, an audit of its statements, report.html.
+    Reproduce(reproduce_cmd::Args),
+    /// Compare controllers over a grid of roads, speeds, driver masses and seeds, in parallel.
+    Compare(compare_cmd::Args),
+    /// Print the complete default scenario as commented TOML (units and sources on every key).
+    Config(config_cmd::Args),
+    /// Natural frequencies, damping ratios and the passive transmissibility peak of the seat and
+    /// the truck.
+    Modes(modes_cmd::Args),
+    /// Design the sliding surface from desired poles and analyse any C (Eqs. 14-17).
+    Surface(surface_cmd::Args),
+    /// Damper characterisation: force loops and peak force against velocity per field (Fig. 2b).
+    Damper(damper_cmd::Args),
+    /// Stepped-sine transmissibility of the seat, passive against a controller (Fig. 6).
+    Transmissibility(transmissibility_cmd::Args),
+    /// Response to a platform sine, e.g. at resonance, with time histories (Fig. 7).
+    Sine(sine_cmd::Args),
+    /// Long resonance excitation while the ER fluid heats (Fig. 8).
+    Durability(durability_cmd::Args),
+    /// Drive the truck with the seat over a road; cushion PSD against the ISO 2631 FDP limit (Fig. 11).
+    Ride(ride_cmd::Args),
+    /// Model parameters from measured data: fluid, spring, cushion or damper (Sections 2.1, 4.1).
+    Identify(identify_cmd::Args),
+    /// Hardware-in-the-loop: the truck in real time against a seat rig, simulated or over UDP.
+    Hil(hil_cmd::HilArgs),
+    /// Drive the seat block with a floor motion from a CSV, held over each step (as an FMI importer).
+    Cosim(cosim_cmd::Args),
+    /// Write the seat as an FMI 2.0 Co-Simulation FMU for another simulator's vehicle model.
+    Fmu(fmu_cmd::Args),
+    /// A rig emulator serving the rig protocol over UDP (docs/rig-protocol.md).
+    Rig(hil_cmd::RigArgs),
+    /// ISO 2631-1 evaluation of an acceleration CSV: a_w, MTVV, VDV, comfort, A(8), FDP boundary.
+    Comfort(comfort_cmd::ComfortArgs),
+    /// An ISO 2631-1 frequency weighting at the one-third-octave frequencies, with a plot.
+    Weighting(comfort_cmd::WeightingArgs),
+}
+
+/// Runs the command line `cli`; errors are printed on stderr.
+pub fn main_with(cli: Cli) -> ExitCode {
+    finish(execute(cli))
+}
+
+fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
+    let result = match cli.command {
+        Command::Hil(a) => return hil_cmd::run_hil(a),
+        Command::Rig(a) => hil_cmd::run_rig(a),
+        Command::Fmu(a) => fmu_cmd::run(a),
+        Command::Cosim(a) => cosim_cmd::run(a),
+        Command::Reproduce(a) => reproduce_cmd::run(a),
+        Command::Compare(a) => compare_cmd::run(a),
+        Command::Config(a) => config_cmd::run(a),
+        Command::Modes(a) => modes_cmd::run(a),
+        Command::Surface(a) => surface_cmd::run(a),
+        Command::Damper(a) => damper_cmd::run(a),
+        Command::Transmissibility(a) => transmissibility_cmd::run(a),
+        Command::Sine(a) => sine_cmd::run(a),
+        Command::Durability(a) => durability_cmd::run(a),
+        Command::Ride(a) => ride_cmd::run(a),
+        Command::Identify(a) => identify_cmd::run(a),
+        Command::Comfort(a) => comfort_cmd::run_comfort(a),
+        Command::Weighting(a) => comfort_cmd::run_weighting(a),
+    };
+    result.map(|()| ExitCode::SUCCESS)
+}
+
+/// Runs `ridelab ARGS… --json` in this process and returns the JSON text the command would have
+/// printed, byte for byte (what the Python package calls). Nothing goes to stdout.
+pub fn run_json(args: &[String]) -> anyhow::Result<String> {
+    let argv =
+        std::iter::once("ridelab".to_string()).chain(args.iter().cloned()).chain(["--json".to_string()]);
+    let cli = Cli::try_parse_from(argv).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let (result, printed) = common::capture(|| execute(cli));
+    let code = result?;
+    if code != ExitCode::SUCCESS {
+        anyhow::bail!("the command ended with a failure");
+    }
+    printed.ok_or_else(|| anyhow::anyhow!("the command printed no summary"))
+}
+
+fn finish(result: anyhow::Result<ExitCode>) -> ExitCode {
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

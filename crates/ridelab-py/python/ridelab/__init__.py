@@ -1,0 +1,304 @@
+"""ridelab: semi-active seat suspensions of commercial vehicles, from Python.
+
+The models, controllers and tests of Choi & Han, "Vibration Control of an ER Seat Suspension for
+a Commercial Vehicle" (ASME JDSMC 125, 2003) and beyond, at the speed of the Rust library. Every
+experiment is a function that returns what ``ridelab COMMAND --json`` prints, with arrays as
+numpy arrays; ``compare`` returns a pandas DataFrame; ``SeatBlock`` is the seat one step at a
+time for a vehicle model of your own.
+
+Units are SI (m, s, kg, N) except the electric field, in kV/mm as in the paper; every name
+carries its unit (``aw_m_s2``, ``field_kv_mm``). The GIL is released while Rust computes, so
+threads scale; Ctrl-C stops a long call at its next ride or frequency; an invalid input raises
+``ValueError`` naming the key and the value.
+
+>>> import ridelab
+>>> s = ridelab.Scenario()
+>>> s["seat.driver_mass_kg"] = 65
+>>> r = ridelab.ride(s, controller="smc", road="paved", duration_s=10)
+>>> round(r.summary["cushion"]["aw_m_s2"], 2) > 0
+True
+"""
+
+import json as _json
+from typing import Any, Dict, Iterable, Optional
+
+import numpy as _np
+
+from . import _core
+
+__all__ = [
+    "Scenario",
+    "RideResult",
+    "SeatBlock",
+    "ride",
+    "transmissibility",
+    "sine",
+    "damper_test",
+    "durability",
+    "modes",
+    "surface",
+    "identify",
+    "comfort",
+    "weighting",
+    "reproduce",
+    "compare",
+]
+
+
+def _arrays(v):
+    """Lists of numbers become numpy arrays, recursively."""
+    if isinstance(v, dict):
+        return {k: _arrays(x) for k, x in v.items()}
+    if isinstance(v, list):
+        if v and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v):
+            return _np.asarray(v, dtype=float)
+        return [_arrays(x) for x in v]
+    return v
+
+
+class Scenario:
+    """Every parameter of a run; ``Scenario()`` is the paper as printed.
+
+    Keys are the dotted names of ``ridelab config`` (``"seat.driver_mass_kg"``, kg). Setting a
+    key validates the whole scenario as a file would: a bad value raises ``ValueError`` naming
+    the key and the value, and the scenario is left unchanged.
+    """
+
+    def __init__(self, toml: Optional[str] = None):
+        self._s = _core.Scenario(toml)
+
+    @classmethod
+    def from_toml(cls, path) -> "Scenario":
+        """A scenario file (keys left out take the paper's values)."""
+        with open(path, encoding="utf-8") as f:
+            return cls(f.read())
+
+    @classmethod
+    def from_dict(cls, d: Dict[str, Any]) -> "Scenario":
+        """From nested sections (``{"seat": {"driver_mass_kg": 65}}``) or dotted keys."""
+        s = cls()
+        for key, value in _flatten(d):
+            s[key] = value
+        return s
+
+    def to_toml(self) -> str:
+        """The complete scenario as TOML, every key commented with its unit and source."""
+        return self._s.to_toml()
+
+    def copy(self) -> "Scenario":
+        """An independent copy."""
+        c = Scenario.__new__(Scenario)
+        c._s = self._s.copy()
+        return c
+
+    def __getitem__(self, key: str):
+        return _json.loads(self._s.get(key))
+
+    def __setitem__(self, key: str, value) -> None:
+        if isinstance(value, _np.generic):
+            value = value.item()
+        self._s.set(key, _json.dumps(value))
+
+    def __repr__(self) -> str:
+        return "Scenario(driver {} kg, controller {}, road {})".format(
+            self["seat.driver_mass_kg"], self["control.controller"], self["ride.road"]
+        )
+
+
+def _flatten(d, prefix=""):
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, dict):
+            yield from _flatten(v, key + ".")
+        else:
+            yield key, v
+
+
+def _scenario(scenario) -> Scenario:
+    if scenario is None:
+        return Scenario()
+    if isinstance(scenario, Scenario):
+        return scenario.copy()
+    if isinstance(scenario, dict):
+        return Scenario.from_dict(scenario)
+    raise TypeError(f"scenario must be a ridelab.Scenario, a dict or None, got {type(scenario).__name__}")
+
+
+def _run(scenario: Scenario, args):
+    return _arrays(_json.loads(_core.run_command(scenario._s, [str(a) for a in args])))
+
+
+def _opt(args, flag, value):
+    if value is not None:
+        args += [flag, value]
+    return args
+
+
+class RideResult:
+    """One ride: ``summary`` (the dict ``ridelab ride --json`` prints), ``history`` (every step's
+    time histories as numpy arrays: ``time_s``, ``road_front_m``, ``floor_m``, ``q2_m``,
+    ``travel_m``, ``cushion_accel_m_s2``, ``floor_accel_m_s2``, ``field_kv_mm``) and ``psd``
+    (the cushion acceleration's Welch PSD: ``freq_hz``, ``density_m2_s4_hz``)."""
+
+    def __init__(self, summary, history, psd):
+        self.summary = summary
+        self.history = history
+        self.psd = psd
+
+    def __repr__(self) -> str:
+        s = self.summary
+        return f"RideResult({s['controller']}, {s['road']['spec']}, a_w {s['cushion']['aw_m_s2']:.4f} m/s²)"
+
+
+def ride(scenario=None, controller=None, road=None, speed=None, duration_s=None, seed=None,
+         driver_mass=None, history=True, prediction=True) -> RideResult:
+    """The truck with the seat over a road, judged by ISO 2631 (the paper's Fig. 11).
+
+    ``None`` keeps the scenario's value. ``road`` as ``ridelab ride --road`` (``"asphalt"``,
+    ``"paved"``, ``"iso8608:C"``, ``"bump:0.05:0.5"``, …; a new road takes its preset's speed
+    unless ``speed`` in m/s is given), ``duration_s`` the evaluated time (s), ``driver_mass`` in kg.
+    ``prediction=False`` leaves out the summary's ``passive_prediction_rms_m_s2`` (the passive
+    seat's r.m.s. from its frequency response, about 40 ms of work whatever the ride's length).
+    """
+    s = _scenario(scenario)
+    if road is not None:
+        s["ride.road"] = road
+        s["ride.speed_m_s"] = 0.0
+    for key, value in [("ride.speed_m_s", speed), ("ride.duration_s", duration_s), ("ride.seed", seed),
+                       ("seat.driver_mass_kg", driver_mass)]:
+        if value is not None:
+            s[key] = value
+    name = controller if controller is not None else s["control.controller"]
+    summary, hist, psd = _core.ride_run(s._s, name, bool(history), bool(prediction))
+    return RideResult(_json.loads(summary), dict(hist) if history else {}, dict(psd))
+
+
+def transmissibility(scenario=None, controller=None, driver_mass=None, amplitude=None):
+    """Stepped-sine transmissibility, passive and ``controller`` (Fig. 6); ``amplitude`` in m."""
+    s = _scenario(scenario)
+    args = ["transmissibility"]
+    _opt(args, "--controller", controller)
+    _opt(args, "--driver-mass", driver_mass)
+    _opt(args, "--amplitude", amplitude)
+    return _run(s, args)
+
+
+def sine(scenario=None, controller=None, driver_mass=None, freq=None, amplitude=None, duration=None):
+    """The response to a platform sine (Fig. 7): ``freq`` Hz, ``amplitude`` m, ``duration`` s."""
+    s = _scenario(scenario)
+    args = ["sine"]
+    for flag, v in [("--controller", controller), ("--driver-mass", driver_mass), ("--freq", freq),
+                    ("--amplitude", amplitude), ("--duration", duration)]:
+        _opt(args, flag, v)
+    return _run(s, args)
+
+
+def damper_test(scenario=None):
+    """The damper's characterisation: force against displacement and velocity (Fig. 2b)."""
+    return _run(_scenario(scenario), ["damper"])
+
+
+def durability(scenario=None, controller=None, driver_mass=None, duration=None):
+    """The long resonance excitation while the fluid heats (Fig. 8); ``duration`` in s."""
+    s = _scenario(scenario)
+    args = ["durability"]
+    for flag, v in [("--controller", controller), ("--driver-mass", driver_mass), ("--duration", duration)]:
+        _opt(args, flag, v)
+    return _run(s, args)
+
+
+def modes(scenario=None, driver_mass=None):
+    """Natural frequencies, damping ratios and the passive transmissibility peak."""
+    return _run(_scenario(scenario), _opt(["modes"], "--driver-mass", driver_mass))
+
+
+def surface(scenario=None, poles=None, c=None, design_surface=False, driver_mass=None):
+    """The sliding surface: designed C against the printed one and their poles (Eqs. 14-17).
+
+    ``poles`` like ``"-10+10i,-10-10i,-60"``; ``c`` four numbers."""
+    args = ["surface"]
+    _opt(args, "--poles", poles)
+    if c is not None:
+        args += ["--c", ",".join(str(float(x)) for x in c)]
+    if design_surface:
+        args.append("--design-surface")
+    _opt(args, "--driver-mass", driver_mass)
+    return _run(_scenario(scenario), args)
+
+
+def identify(kind: str, data, scenario=None, freq_hz=None):
+    """Model parameters from measurements (Sections 2.1, 4.1): ``kind`` is ``fluid``, ``spring``,
+    ``cushion`` or ``damper``; ``data`` a dict of arrays or a DataFrame with the columns of
+    ``ridelab identify`` (``time_s``, ``displacement_m``, ``force_n``, …)."""
+    columns = {str(k): _np.asarray(data[k], dtype=float).tolist() for k in data}
+    return _arrays(_json.loads(_core.identify_run(_scenario(scenario)._s, kind, columns, freq_hz)))
+
+
+def comfort(accel, fs, weighting: str = "Wk"):
+    """ISO 2631-1 of one acceleration (m/s²) sampled at ``fs`` Hz: a_w, MTVV, VDV, crest factor."""
+    a = _np.require(_np.asarray(accel, dtype=_np.float64), _np.float64, ["C", "A"])
+    return _json.loads(_core.comfort_eval(a, float(fs), weighting))
+
+
+def weighting(name: str, freqs):
+    """|W(f)| of the ISO 2631 weighting ``name`` (Wk, Wd, Wf, Wc, We, Wj, Wb) at ``freqs`` Hz."""
+    f = _np.require(_np.asarray(freqs, dtype=_np.float64), _np.float64, ["C", "A"])
+    return _core.weighting_factors(name, f)
+
+
+def reproduce(out_dir, quick: bool = True, scenario=None):
+    """The whole paper into ``out_dir`` (every figure, the audit, report.html); returns the summary."""
+    args = ["reproduce", "--out", str(out_dir)]
+    if quick:
+        args.append("--quick")
+    return _run(_scenario(scenario), args)
+
+
+def compare(scenario=None, controllers: Optional[Iterable[str]] = None, roads: Optional[Iterable[str]] = None,
+            speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0, threads: Optional[int] = None):
+    """Controllers over a grid of roads, speeds (m/s; 0 = the preset's), driver masses (kg) and
+    seeds, in parallel: a pandas DataFrame with a row per ride, named as ``ridelab compare``'s rows
+    (``aw_m_s2``, ``aw_rel_passive``, …). ``threads`` None or 0 = all cores."""
+    import pandas as pd
+
+    args = ["compare", "--seeds", int(seeds), "--duration", float(duration_s), "--threads", int(threads or 0)]
+    for flag, v in [("--controllers", controllers), ("--roads", roads), ("--speeds", speeds),
+                    ("--driver-masses", driver_masses)]:
+        if v is not None:
+            args += [flag, ",".join(str(x) for x in v)]
+    rows = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
+    return pd.DataFrame(rows)
+
+
+class SeatBlock:
+    """The seat (ER damper, driver, controller, semi-active stage) as a co-simulation block, for a
+    vehicle model of your own one step at a time. Inputs (``floor_m``, ``floor_velocity_m_s``) are
+    held over each step; ``step(dt, floor_m=…, floor_velocity_m_s=…)`` returns the outputs
+    (``q1_m``, ``q2_m``, ``travel_m``, ``cushion_accel_m_s2``, ``damper_force_n``, ``demand_n``,
+    ``field_kv_mm``) at the step's end; ``dt`` must be a whole multiple of ``sim.dt_s``."""
+
+    def __init__(self, scenario=None, controller: str = "smc"):
+        self._block = _core.SeatBlock(_scenario(scenario)._s, controller)
+
+    @property
+    def inputs(self):
+        """The input names."""
+        return self._block.inputs
+
+    @property
+    def outputs(self):
+        """The output names."""
+        return self._block.outputs
+
+    @property
+    def time_s(self) -> float:
+        """The block's time, s."""
+        return self._block.time_s
+
+    def step(self, dt: float, **inputs) -> Dict[str, float]:
+        """Sets ``inputs`` (held from now), advances ``dt`` s, returns the outputs."""
+        return self._block.step(float(dt), **{k: float(v) for k, v in inputs.items()})
+
+    def reset(self) -> None:
+        """Back to rest at t = 0 with the inputs at zero."""
+        self._block.reset()

@@ -1,0 +1,176 @@
+"""The Python package against the command line (the same numbers for the same inputs), against
+closed forms, and as a user would call it: errors name the key, threads scale, Ctrl-C stops."""
+
+import json
+import os
+import signal
+import subprocess
+import threading
+import time
+import _thread
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import ridelab
+
+ROOT = Path(__file__).resolve().parents[3]
+RIDELAB = os.environ.get("RIDELAB", str(ROOT / "target" / "release" / "ridelab"))
+
+
+def cli(*args):
+    out = subprocess.run([RIDELAB, *map(str, args), "--json"], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout)
+
+
+def plain(v):
+    """numpy arrays back to lists, to compare with the CLI's JSON."""
+    if isinstance(v, dict):
+        return {k: plain(x) for k, x in v.items()}
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, list):
+        return [plain(x) for x in v]
+    return v
+
+
+def test_scenario_keys_validate_like_a_file(tmp_path):
+    s = ridelab.Scenario()
+    assert s["seat.driver_mass_kg"] == 50.0 and s["control.controller"] == "smc"
+    s["seat.driver_mass_kg"] = 65
+    assert s["seat.driver_mass_kg"] == 65.0
+    with pytest.raises(ValueError, match=r"seat\.driver_mass_kg must be > 0, got -5"):
+        s["seat.driver_mass_kg"] = -5
+    assert s["seat.driver_mass_kg"] == 65.0
+    with pytest.raises(ValueError, match="seat.nope"):
+        s["seat.nope"] = 1
+    p = tmp_path / "s.toml"
+    p.write_text(s.to_toml())
+    assert ridelab.Scenario.from_toml(p)["seat.driver_mass_kg"] == 65.0
+    d = ridelab.Scenario.from_dict({"seat": {"driver_mass_kg": 70}, "ride.road": "paved"})
+    assert d["seat.driver_mass_kg"] == 70.0 and d["ride.road"] == "paved"
+
+
+def test_ride_summary_is_the_command_lines_and_history_adds_up():
+    r = ridelab.ride(controller="smc", road="paved", duration_s=10, driver_mass=65, seed=3)
+    assert r.summary == cli("ride", "--road", "paved", "--controller", "smc", "--duration", 10,
+                            "--driver-mass", 65, "--seed", 3)
+    h = r.history
+    assert len(h["time_s"]) == 10_000 and h["time_s"][1] == pytest.approx(1e-3)
+    rms = float(np.sqrt(np.mean(h["cushion_accel_m_s2"] ** 2)))
+    assert rms == pytest.approx(r.summary["cushion"]["rms_m_s2"], rel=1e-12)
+    assert set(h) >= {"time_s", "cushion_accel_m_s2", "floor_accel_m_s2", "travel_m", "field_kv_mm", "q2_m"}
+    assert len(r.psd["freq_hz"]) == len(r.psd["density_m2_s4_hz"]) > 100
+
+
+@pytest.mark.parametrize("name,args,kwargs", [
+    ("transmissibility", ["--controller", "skyhook"], {"controller": "skyhook"}),
+    ("sine", ["--controller", "smc", "--freq", 2.0], {"controller": "smc", "freq": 2.0}),
+    ("damper", [], {}),
+    ("durability", ["--duration", 60], {"duration": 60}),
+    ("modes", ["--driver-mass", 65], {"driver_mass": 65}),
+    ("surface", ["--design-surface"], {"design_surface": True}),
+])
+def test_each_experiment_returns_the_command_lines_json(name, args, kwargs):
+    f = {"damper": ridelab.damper_test}.get(name, getattr(ridelab, name, None))
+    assert plain(f(**kwargs)) == cli(name, *args)
+
+
+def test_identify_gives_back_the_examples_parameters():
+    data = pd.read_csv(ROOT / "examples" / "data" / "cushion.csv", comment="#")
+    r = ridelab.identify("cushion", data)
+    k2 = next(p for p in r["params"] if p["key"] == "seat.k2_n_m")
+    assert abs(k2["value"] - 8228.78) < 4 * k2["stderr"]
+    assert r["params"] == cli("identify", "cushion", ROOT / "examples" / "data" / "cushion.csv")["params"]
+    with pytest.raises(ValueError, match="column displacement_m"):
+        ridelab.identify("cushion", {"time_s": [0, 1]})
+
+
+def test_comfort_and_weighting_have_their_closed_forms():
+    fs, f0, a = 1000.0, 4.0, 1.5
+    t = np.arange(0, 60, 1 / fs)
+    w4 = float(ridelab.weighting("Wk", [f0])[0])
+    assert w4 == pytest.approx(0.967, rel=5e-3)  # ISO 2631-1 Table 3
+    r = ridelab.comfort(a * np.sin(2 * np.pi * f0 * t), fs)
+    assert r["aw_m_s2"] == pytest.approx(a * w4 / np.sqrt(2), rel=1e-2)
+    with pytest.raises(ValueError, match="weighting"):
+        ridelab.comfort(t, fs, weighting="Wq")
+
+
+def test_compare_is_a_dataframe_of_the_command_lines_rows():
+    df = ridelab.compare(controllers=["passive", "skyhook", "smc"], roads=["paved"], driver_masses=[50],
+                         seeds=1, duration_s=5)
+    rows = cli("compare", "--controllers", "passive,skyhook,smc", "--roads", "paved", "--driver-masses", 50,
+               "--seeds", 1, "--duration", 5)
+    assert list(df["controller"]) == ["passive", "skyhook", "smc"]
+    assert df.to_dict("records") == rows
+    assert df.loc[0, "aw_rel_passive"] == 1.0
+
+
+def test_the_seat_block_gives_the_steady_sine_response():
+    b = ridelab.SeatBlock(controller="passive")
+    assert b.inputs == ["floor_m", "floor_velocity_m_s"] and "field_kv_mm" in b.outputs
+    amp, w, q2 = 0.02, 2 * np.pi * 1.6, []
+    for k in range(10_000):
+        t = k * 1e-3
+        out = b.step(1e-3, floor_m=amp * np.sin(w * t), floor_velocity_m_s=amp * w * np.cos(w * t))
+        if t > 5:
+            q2.append(out["q2_m"])
+    expected = cli("sine")["passive"]["q2_amplitude_m"]
+    assert 0.5 * (max(q2) - min(q2)) == pytest.approx(expected, rel=5e-3)
+    with pytest.raises(ValueError, match="whole multiple"):
+        b.step(1.5e-3)
+    b.reset()
+    assert b.time_s == 0.0
+
+
+def test_reproduce_writes_the_report(tmp_path):
+    r = ridelab.reproduce(tmp_path, quick=True)
+    assert (tmp_path / "report.html").exists() and len(r["audit"]) > 10
+
+
+def test_bad_input_raises_value_error_naming_the_key():
+    with pytest.raises(ValueError, match="controller"):
+        ridelab.ride(controller="nope", duration_s=2)
+    with pytest.raises(ValueError, match=r"ride\.duration_s"):
+        ridelab.ride(duration_s=-1)
+    with pytest.raises(ValueError, match="road"):
+        ridelab.ride(road="gravel")
+
+
+def test_two_threads_are_not_slower_than_one():
+    def work():
+        ridelab.ride(road="paved", duration_s=200, history=False)
+
+    def timed(threads):
+        t0 = time.perf_counter()
+        ts = [threading.Thread(target=work) for _ in range(threads)]
+        for t in ts:
+            t.start()
+        for t in ts:
+            t.join()
+        return (time.perf_counter() - t0) / threads
+
+    per_ride_1 = min(timed(1) for _ in range(3))
+    per_ride_2 = min(timed(2) for _ in range(3))
+    print(f"per ride: 1 thread {per_ride_1 * 1e3:.1f} ms, 2 threads {per_ride_2 * 1e3:.1f} ms")
+    # A held GIL would make two threads take as long per ride as one; released, they overlap.
+    assert per_ride_2 < 0.9 * per_ride_1
+
+
+def test_ctrl_c_stops_a_long_call():
+    # Python's own SIGINT handler, whatever this process inherited (a background job ignores SIGINT).
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        timer = threading.Timer(0.5, _thread.interrupt_main)
+        timer.start()
+        t0 = time.perf_counter()
+        with pytest.raises(KeyboardInterrupt):
+            # Several seconds of work: 7 controllers × 2 roads × 2 masses × 10 seeds × 120 s.
+            ridelab.compare(seeds=10, duration_s=120, threads=1)
+        assert time.perf_counter() - t0 < 5
+    finally:
+        signal.signal(signal.SIGINT, previous)
