@@ -4,7 +4,7 @@ use crate::common::{progress_bar, OutputArgs, ScenarioArgs};
 use crate::plot::BarChart;
 use anyhow::{anyhow, Result};
 use ridelab::control::ControllerKind;
-use ridelab::experiments::compare::{self, CompareGrid, CompareRow};
+use ridelab::experiments::compare::{self, CompareGrid, CompareRow, CompareSummary};
 use std::fmt::Write;
 
 fn list<T>(s: &str, what: &str, parse: impl Fn(&str) -> Result<T>) -> Result<Vec<T>> {
@@ -75,7 +75,9 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(dir) = args.output.dir()? {
         write(dir, &rows)?;
     }
-    args.output.finish(&rows, || table(&rows))
+    let summary = compare::summarize(&rows);
+    let out = serde_json::json!({ "rows": rows, "summary": summary });
+    args.output.finish(&out, || table(&rows) + &summary_table(&summary))
 }
 
 /// Writes `compare.csv` and the grouped bar plot of mean a_w per road and controller.
@@ -158,6 +160,29 @@ fn unique(it: impl Iterator<Item = String>) -> Vec<String> {
         }
     }
     out
+}
+
+fn summary_table(summary: &[CompareSummary]) -> String {
+    let mut o = String::from("\nover seeds and driver masses (mean ± sd, min–max):\n");
+    for s in summary {
+        let _ = writeln!(
+            o,
+            "{:>14} {:>12} {:>6.1} m/s  a_w {:.4} ± {:.4} ({:.4}–{:.4}) m/s²  a_w/passive {:.3} ± {:.3} ({:.3}–{:.3})  {} rides",
+            s.controller.to_string(),
+            s.road,
+            s.speed_m_s,
+            s.aw_m_s2.mean,
+            s.aw_m_s2.sd,
+            s.aw_m_s2.min,
+            s.aw_m_s2.max,
+            s.aw_rel_passive.mean,
+            s.aw_rel_passive.sd,
+            s.aw_rel_passive.min,
+            s.aw_rel_passive.max,
+            s.rides
+        );
+    }
+    o
 }
 
 fn table(rows: &[CompareRow]) -> String {

@@ -12,6 +12,5 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    print!("{}", args.scenario.load()?.to_commented_toml());
-    Ok(())
+    crate::common::print_stdout(&args.scenario.load()?.to_commented_toml())
 }

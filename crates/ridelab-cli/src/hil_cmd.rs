@@ -215,12 +215,15 @@ fn table(r: &HilReport) -> String {
     let t = &r.timing;
     let _ = writeln!(
         o,
-        "HIL: {} ticks at {} Hz ({}), controller {}, state {:?}",
+        "HIL: {} ticks at {} Hz ({}), controller {}, state from the {}",
         r.ticks,
         t.rate_hz,
         if t.real_time { "real time" } else { "as fast as possible" },
         r.controller,
-        r.state_source
+        match r.state_source {
+            StateSource::Estimate => "Kalman estimate",
+            StateSource::Truth => "simulated rig's true state",
+        }
     );
     let pinned = t.pinned_cpu.map_or("not pinned".to_string(), |c| format!("pinned to CPU {c}"));
     let policy = t.rt_priority.map_or("normal priority".to_string(), |p| format!("SCHED_FIFO priority {p}"));

@@ -45,6 +45,9 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let scenario = args.scenario.load()?;
+    if args.example.is_some() && args.output.json {
+        bail!("--example writes a measurement as CSV (on stdout, or KIND.csv with --out DIR); --json is for an identification's summary");
+    }
     if let Some(kind) = &args.example {
         let d = examples::make(kind, &scenario.system()?, args.seed)?;
         let mut text = format!(
@@ -58,11 +61,10 @@ pub fn run(args: Args) -> Result<()> {
             text.push_str(&cells.join(","));
             text.push('\n');
         }
-        match args.output.dir()? {
-            Some(dir) => crate::common::write_file(&dir.join(format!("{kind}.csv")), text.as_bytes())?,
-            None => print!("{text}"),
-        }
-        return Ok(());
+        return match args.output.dir()? {
+            Some(dir) => crate::common::write_file(&dir.join(format!("{kind}.csv")), text.as_bytes()),
+            None => crate::common::print_stdout(&text),
+        };
     }
     let (Some(kind), Some(file)) = (&args.kind, &args.file) else {
         bail!("give KIND and FILE, or --example KIND")
@@ -99,8 +101,7 @@ pub fn run(args: Args) -> Result<()> {
         write(dir, &id, &t.path)?;
     }
     if args.emit_toml && !args.output.json {
-        print!("{}", id.to_toml());
-        return Ok(());
+        return crate::common::print_stdout(&id.to_toml());
     }
     let mut summary = serde_json::to_value(&id)?;
     for p in &id.params {
@@ -142,7 +143,11 @@ fn text(id: &Identification) -> String {
         let _ = writeln!(o, "  note: {n}");
     }
     for row in &id.table {
-        let _ = writeln!(o, "  {row}");
+        let cells: Vec<String> = match row.as_object() {
+            Some(m) => m.iter().map(|(k, v)| format!("{k} {v}")).collect(),
+            None => vec![row.to_string()],
+        };
+        let _ = writeln!(o, "  {}", cells.join(", "));
     }
     o
 }

@@ -31,7 +31,20 @@ use std::process::ExitCode;
 /// edit a copy and pass it with `--config FILE`. Units are SI (m, s, kg, N) except the
 /// electric field, in kV/mm.
 #[derive(Parser)]
-#[command(name = "ridelab", version, about, long_about)]
+#[command(
+    name = "ridelab",
+    version,
+    about,
+    long_about,
+    after_help = "Examples:\n  ridelab reproduce                                   # the whole paper into results/, report.html\n  \
+ridelab config > results/my.toml                    # every parameter with its unit and source\n  \
+ridelab ride --road paved --controller smc --compare passive --out results/fig11\n  \
+ridelab compare --controllers passive,skyhook,smc --roads paved --seeds 4 --json\n  \
+ridelab transmissibility --controller smc --driver-mass 65 --out results/fig6\n  \
+ridelab fmu results/seat.fmu --controller smc        # the seat for your own vehicle model\n\n\
+Every command that computes takes --out DIR (CSV with units in the column names, SVG/PNG plots) and --json (one \
+JSON object on stdout); progress goes to stderr. `ridelab COMMAND --help` explains each."
+)]
 pub struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -43,8 +43,11 @@ pub fn run(args: Args) -> Result<()> {
 
 fn mode_lines(out: &mut String, modes: &[Mode]) {
     for m in modes {
-        let kind = if m.oscillatory { "" } else { "  (real pole)" };
-        let _ = writeln!(out, "    {:9.3} Hz   ζ = {:6.3}{kind}", m.freq_hz, m.damping_ratio);
+        if m.oscillatory {
+            let _ = writeln!(out, "    {:9.3} Hz   ζ = {:6.3}", m.freq_hz, m.damping_ratio);
+        } else {
+            let _ = writeln!(out, "    real pole at {:.3} 1/s (corner {:.3} Hz)", m.re, m.freq_hz);
+        }
     }
 }
 

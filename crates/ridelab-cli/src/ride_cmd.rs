@@ -33,7 +33,9 @@ pub struct Args {
     /// A second controller on the same road, for the comparison plot and block.
     #[arg(long, value_name = "NAME", value_parser = |s: &str| s.parse::<ControllerKind>().map_err(|e| e.to_string()))]
     compare: Option<ControllerKind>,
-    /// Keep every N-th step of the time histories in history.csv (with --out; default 10, 0 = none).
+    /// Keep every N-th step in history_CONTROLLER.csv (with --out). Default 1: every step, the full
+    /// rate ISO 2631 analysis needs (Wk reaches 80 Hz); N > 1 keeps 1/(N·dt) samples a second and
+    /// loses everything above half of that; 0 writes no history.
     #[arg(long, value_name = "N")]
     history: Option<usize>,
     #[command(flatten)]
@@ -60,7 +62,7 @@ pub fn run(args: Args) -> Result<()> {
     let mut scenario = args.scenario.load()?;
     args.ride.apply(&mut scenario);
     if args.output.out.is_some() {
-        scenario.ride.history_decimation = args.history.unwrap_or(10);
+        scenario.ride.history_decimation = args.history.unwrap_or(1);
     }
     let kind = args.control.apply(&mut scenario)?;
     let system = scenario.system()?;
@@ -165,10 +167,10 @@ fn table(s: &RideSummary, other: Option<&RideSummary>) -> String {
         );
     }
     let _ = writeln!(o, "units: m/s² (VDV m/s^1.75), travel r.m.s. m, field kV/mm; FDP ratio = max PSD/limit over 1-80 Hz at {} h", s.fdp_1h.exposure_h);
-    let _ = writeln!(
-        o,
-        "road sample variance {:.3e} m² (σ² {:?})",
-        s.road.sample_variance_m2, s.road.expected_variance_m2
-    );
+    let expected = match s.road.expected_variance_m2 {
+        Some(v) => format!("the road's σ² {v:.3e} m²"),
+        None => "not one of the paper's Gaussian roads".to_string(),
+    };
+    let _ = writeln!(o, "road sample variance {:.3e} m² ({expected})", s.road.sample_variance_m2);
     o
 }

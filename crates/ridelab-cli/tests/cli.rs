@@ -437,8 +437,18 @@ fn compare_is_deterministic_and_thread_count_independent() {
     assert!(one.status.success());
     assert_eq!(one.stdout, all.stdout);
     let v: serde_json::Value = serde_json::from_slice(&one.stdout).unwrap();
-    let rows = v.as_array().unwrap();
+    let rows = v["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 2 * 2 * 3);
+    let summary = v["summary"].as_array().unwrap();
+    assert_eq!(summary.len(), 2 * 3, "one per controller and road");
+    let smc_paved: Vec<f64> = rows
+        .iter()
+        .filter(|r| r["controller"] == "smc" && r["road"] == "paved")
+        .map(|r| r["aw_m_s2"].as_f64().unwrap())
+        .collect();
+    let s = summary.iter().find(|s| s["controller"] == "smc" && s["road"] == "paved").unwrap();
+    assert_eq!(s["aw_m_s2"]["mean"].as_f64().unwrap(), (smc_paved[0] + smc_paved[1]) / 2.0);
+    assert_eq!(s["aw_m_s2"]["max"].as_f64().unwrap(), smc_paved[0].max(smc_paved[1]));
     for r in rows {
         for k in ["aw_m_s2", "vdv_m_s175", "rms_m_s2", "travel_rms_m", "field_mean_kv_mm", "aw_rel_passive"] {
             assert!(r[k].is_f64(), "{k}");

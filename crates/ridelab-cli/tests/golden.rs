@@ -212,7 +212,8 @@ fn rides_are_unchanged() {
         "10",
         "--json",
     ]);
-    d.extend(check_json("compare_small.json", &cmp, SWITCHING, &[]));
+    // `compare --json` became {rows, summary}: the rows are the fixture's (the summary is new).
+    d.extend(check_json("compare_small.json", &cmp["rows"], SWITCHING, &[]));
     assert_none(d);
 }
 

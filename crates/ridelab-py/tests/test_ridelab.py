@@ -106,8 +106,10 @@ def test_compare_is_a_dataframe_of_the_command_lines_rows():
     rows = cli("compare", "--controllers", "passive,skyhook,smc", "--roads", "paved", "--driver-masses", 50,
                "--seeds", 1, "--duration", 5)
     assert list(df["controller"]) == ["passive", "skyhook", "smc"]
-    assert df.to_dict("records") == rows
+    assert df.to_dict("records") == rows["rows"]
     assert df.loc[0, "aw_rel_passive"] == 1.0
+    smc = next(s for s in rows["summary"] if s["controller"] == "smc")
+    assert smc["aw_m_s2"]["mean"] == df.loc[df.controller == "smc", "aw_m_s2"].mean()
 
 
 def test_the_seat_block_gives_the_steady_sine_response():

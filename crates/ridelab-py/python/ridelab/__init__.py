@@ -266,8 +266,8 @@ def compare(scenario=None, controllers: Optional[Iterable[str]] = None, roads: O
                     ("--driver-masses", driver_masses)]:
         if v is not None:
             args += [flag, ",".join(str(x) for x in v)]
-    rows = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
-    return pd.DataFrame(rows)
+    out = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
+    return pd.DataFrame(out["rows"])
 
 
 class SeatBlock:

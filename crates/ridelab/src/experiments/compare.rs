@@ -61,6 +61,76 @@ pub struct CompareRow {
     pub travel_rel_passive: f64,
 }
 
+/// Mean, standard deviation, least and largest of a quantity over a group of rides.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Spread {
+    /// Mean.
+    pub mean: f64,
+    /// Sample standard deviation (0 for one ride).
+    pub sd: f64,
+    /// Least.
+    pub min: f64,
+    /// Largest.
+    pub max: f64,
+}
+
+impl Spread {
+    fn of(v: &[f64]) -> Self {
+        let n = v.len().max(1) as f64;
+        let mean = v.iter().sum::<f64>() / n;
+        let var =
+            if v.len() > 1 { v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0) } else { 0.0 };
+        let (min, max) = v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+        Self { mean, sd: var.sqrt(), min, max }
+    }
+}
+
+/// One controller on one road at one speed, over the grid's seeds and driver masses.
+#[derive(Debug, Clone, Serialize)]
+pub struct CompareSummary {
+    /// The controller.
+    pub controller: ControllerKind,
+    /// The road.
+    pub road: String,
+    /// Speed, m/s.
+    pub speed_m_s: f64,
+    /// Rides in the group.
+    pub rides: usize,
+    /// Cushion a_w (Wk), m/s².
+    pub aw_m_s2: Spread,
+    /// a_w over passive's on the same road, speed, mass and seed.
+    pub aw_rel_passive: Spread,
+}
+
+/// The rows grouped by controller, road and speed, in the rows' order of first appearance.
+pub fn summarize(rows: &[CompareRow]) -> Vec<CompareSummary> {
+    let mut keys: Vec<(ControllerKind, String, f64)> = Vec::new();
+    for r in rows {
+        let k = (r.controller, r.road.clone(), r.speed_m_s);
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    keys.into_iter()
+        .map(|(controller, road, speed)| {
+            let group: Vec<&CompareRow> = rows
+                .iter()
+                .filter(|r| r.controller == controller && r.road == road && r.speed_m_s == speed)
+                .collect();
+            let aw: Vec<f64> = group.iter().map(|r| r.aw_m_s2).collect();
+            let rel: Vec<f64> = group.iter().map(|r| r.aw_rel_passive).collect();
+            CompareSummary {
+                controller,
+                road,
+                speed_m_s: speed,
+                rides: group.len(),
+                aw_m_s2: Spread::of(&aw),
+                aw_rel_passive: Spread::of(&rel),
+            }
+        })
+        .collect()
+}
+
 /// A cell's inputs.
 #[derive(Debug, Clone)]
 struct Cell {
