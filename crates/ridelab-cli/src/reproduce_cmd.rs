@@ -125,7 +125,9 @@ fn report_html(
          body{{font-family:sans-serif;max-width:1100px;margin:2em auto;line-height:1.4}}\
          table{{border-collapse:collapse;width:100%}}td,th{{border:1px solid #ccc;padding:4px 6px;vertical-align:top;font-size:14px}}\
          .agrees{{background:#e8f5e9}}.differs{{background:#fff3e0}}.info{{background:#f5f5f5}}\
-         figure{{margin:1em 0}}svg{{max-width:100%;height:auto}}pre{{background:#f7f7f7;padding:1em;overflow:auto;font-size:12px}}</style></head><body>\
+         figure{{margin:1em 0}}svg{{max-width:100%;height:auto}}.caption{{font-style:italic}}\
+         pre{{background:#f7f7f7;padding:1em;white-space:pre-wrap;overflow-wrap:anywhere;font-size:12px}}\
+         nav li{{margin:2px 0}}</style></head><body>\
          <h1>Choi &amp; Han (2003), redone by ridelab {}</h1>\
          <p>Command: <code>{}</code>{}. All values come from the models with the parameters below; \
          where the paper and the models differ, the table says so.</p>",
@@ -133,7 +135,15 @@ fn report_html(
         escape(&cmd.join(" ")),
         if rep.quick { " (quick: shortened runs)" } else { "" }
     );
-    h.push_str("<h2>The paper's statements against the models</h2><table><tr><th>section</th><th>statement</th><th>paper</th><th>model</th><th>verdict</th></tr>");
+    h.push_str(
+        "<nav><h2>Contents</h2><ul><li><a href=\"#audit\">The paper's statements against the models</a></li>\
+                <li><a href=\"#options\">Options that differ from the print</a></li>",
+    );
+    for (id, title, _, _) in sections(figures) {
+        let _ = write!(h, "<li><a href=\"#{id}\">{}</a></li>", escape(&title));
+    }
+    h.push_str("<li><a href=\"#parameters\">Parameters used</a></li></ul></nav>");
+    h.push_str("<h2 id=\"audit\">The paper's statements against the models</h2><table><tr><th>section</th><th>statement</th><th>paper</th><th>model</th><th>verdict</th></tr>");
     for r in &rep.audit {
         let _ = write!(
             h,
@@ -147,7 +157,7 @@ fn report_html(
         );
     }
     h.push_str("</table>");
-    h.push_str("<h2>Options that differ from the print</h2>");
+    h.push_str("<h2 id=\"options\">Options that differ from the print</h2>");
     if rep.differs_from_print.is_empty() {
         h.push_str("<p>None: every parameter is the paper's (or ridelab's documented default where the paper is silent).</p>");
     } else {
@@ -157,19 +167,94 @@ fn report_html(
         }
         h.push_str("</ul>");
     }
-    h.push_str("<h2>Figures</h2>");
-    for (caption, path) in figures {
-        let svg = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-        let body = svg.find("<svg").map(|i| &svg[i..]).unwrap_or(&svg);
-        let _ = write!(h, "<figure>{body}<figcaption>{}</figcaption></figure>", escape(caption));
+    for (id, title, caption, figs) in sections(figures) {
+        let _ =
+            write!(h, "<h2 id=\"{id}\">{}</h2><p class=\"caption\">{}</p>", escape(&title), escape(&caption));
+        let csvs = csv_links(dir, &figs);
+        if !csvs.is_empty() {
+            let _ = write!(h, "<p class=\"data\">Data: {}</p>", csvs.join(", "));
+        }
+        for (rel, path) in figs {
+            let svg =
+                std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+            let body = svg.find("<svg").map(|i| &svg[i..]).unwrap_or(&svg);
+            let _ = write!(h, "<figure>{body}<figcaption>{}</figcaption></figure>", escape(rel));
+        }
     }
     let _ = write!(
         h,
-        "<h2>Parameters used</h2><pre>{}</pre><p>Data: CSV files with units in the column names under <code>{}</code>.</p></body></html>",
+        "<h2 id=\"parameters\">Parameters used</h2><pre>{}</pre><p>Data: CSV files with units in the column names under <code>{}</code>.</p></body></html>",
         escape(&scenario.to_commented_toml()),
         escape(&dir.display().to_string())
     );
     Ok(h)
+}
+
+/// The figures of the paper in its order, then anything beyond it: (anchor, heading, caption, figures).
+type Section<'a> = (String, String, String, Vec<&'a (String, PathBuf)>);
+
+/// What each folder of `reproduce` shows, in the paper's order.
+const FIGURES: &[(&str, &str, &str)] = &[
+    ("fig2b", "Fig. 2b: the ER damper", "Force against piston displacement and velocity at 0–5 kV/mm (20 mm, 0.5–3.5 Hz), and the peak force against the peak velocity: Eqs. 7–8 with the identified k_e, c_e and the printed geometry."),
+    ("fig4", "Fig. 4: identification", "Each model identified from a synthetic measurement made from the paper's parameters with noise (seed 1): the fluid, the spring, the cushion (Eq. 20, X the amplitude) and the damper."),
+    ("fig6", "Fig. 6: transmissibility", "Stepped-sine |q2/q0| and |q̈2/q̈0| of the seat, passive and with the sliding-mode controller, for the nominal driver and the nominal + 15 kg, with the passive seat's analytic curve."),
+    ("fig7", "Fig. 7: response at resonance", "The driver's displacement and acceleration and the field, uncontrolled against the sliding-mode controller, on a 1.6 Hz ±20 mm platform sine; q0 is the platform."),
+    ("fig8", "Fig. 8: durability", "30 min at 1.6 Hz ±20 mm while the fluid warms (lumped thermal model, documented estimates): the q2 amplitude per cycle and the fluid's temperature."),
+    ("fig11", "Fig. 11: the truck ride", "Cushion acceleration PSD on the paper's asphalt and paved roads, passive and with the sliding-mode controller, against the withdrawn ISO 2631 FDP 1 h boundary (commonly quoted values)."),
+];
+
+fn sections(figures: &[(String, PathBuf)]) -> Vec<Section<'_>> {
+    let folder = |rel: &str| rel.split('/').next().unwrap_or("").to_string();
+    let mut out: Vec<Section<'_>> = Vec::new();
+    for (prefix, title, caption) in FIGURES {
+        let mut groups: Vec<String> = figures
+            .iter()
+            .map(|(r, _)| folder(r))
+            .filter(|f| f == prefix || f.starts_with(&format!("{prefix}_")))
+            .collect();
+        groups.dedup();
+        for g in groups {
+            let figs: Vec<&(String, PathBuf)> = figures.iter().filter(|(r, _)| folder(r) == g).collect();
+            let detail = g
+                .strip_prefix(prefix)
+                .unwrap_or("")
+                .trim_start_matches('_')
+                .replace('_', ", ")
+                .replace("kg", " kg");
+            let heading = if detail.is_empty() { title.to_string() } else { format!("{title} ({detail})") };
+            out.push((g.clone(), heading, caption.to_string(), figs));
+        }
+    }
+    let known: Vec<String> = out.iter().map(|s| s.0.clone()).collect();
+    let rest: Vec<&(String, PathBuf)> = figures.iter().filter(|(r, _)| !known.contains(&folder(r))).collect();
+    if !rest.is_empty() {
+        out.push(("beyond".into(), "Beyond the paper".into(), "What the paper does not show.".into(), rest));
+    }
+    out
+}
+
+/// Links to the CSV files beside a section's figures, relative to the report.
+fn csv_links(dir: &Path, figs: &[&(String, PathBuf)]) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut seen = Vec::new();
+    for (_, path) in figs {
+        let Some(folder) = path.parent() else { continue };
+        if seen.contains(&folder.to_path_buf()) {
+            continue;
+        }
+        seen.push(folder.to_path_buf());
+        let Ok(entries) = std::fs::read_dir(folder) else { continue };
+        let mut files: Vec<PathBuf> = entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "csv"))
+            .collect();
+        files.sort();
+        for f in files {
+            let rel = f.strip_prefix(dir).unwrap_or(&f).display().to_string();
+            out.push(format!("<a href=\"{0}\">{0}</a>", escape(&rel)));
+        }
+    }
+    out
 }
 
 fn table(rep: &Reproduction, dir: &Path) -> String {
