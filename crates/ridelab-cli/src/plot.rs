@@ -1,7 +1,6 @@
 //! Figures: line plots written as SVG and PNG, with title, axis labels with units and a legend.
 
 use anyhow::{anyhow, Context, Result};
-use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -31,6 +30,8 @@ pub struct Figure {
     pub y_label: String,
     pub x_log: bool,
     pub y_log: bool,
+    /// The y-range in the data's units (None: all the data).
+    pub y_range: Option<(f64, f64)>,
     pub series: Vec<Series>,
 }
 
@@ -66,33 +67,18 @@ fn save_both(
     let svg = dir.join(format!("{name}.svg"));
     let png = dir.join(format!("{name}.png"));
     {
-        let root = SVGBackend::new(&svg, (900, 560)).into_drawing_area();
+        let root = SVGBackend::new(&svg, (1100, 560)).into_drawing_area();
         svg_draw(&root).with_context(|| format!("cannot draw {}", svg.display()))?;
         root.present().map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
     }
-    let root = BitMapBackend::new(&png, (900, 560)).into_drawing_area();
+    let root = BitMapBackend::new(&png, (1100, 560)).into_drawing_area();
     png_draw(&root).with_context(|| format!("cannot draw {}", png.display()))?;
     root.present().map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
     Ok(())
 }
 
-type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
-
-/// The legend box of every figure.
-fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>) -> Result<()>
-where
-    DB::ErrorType: 'static,
-{
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .draw()
-        .map_err(|e| anyhow!("{e:?}"))
-}
-
-const COLORS: [RGBColor; 7] = [
+/// Twelve colours told apart at a glance (the "Paired"-free part of Tableau 10 and four more).
+const COLORS: [RGBColor; 12] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -100,7 +86,55 @@ const COLORS: [RGBColor; 7] = [
     RGBColor(148, 103, 189),
     RGBColor(140, 86, 75),
     RGBColor(0, 0, 0),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+    RGBColor(0, 0, 128),
 ];
+
+/// Width of the legend panel beside the axes, px.
+const LEGEND_W: i32 = 230;
+
+/// How a legend entry is drawn.
+#[derive(Clone, Copy)]
+enum Swatch {
+    Line,
+    Marker,
+    Bar,
+}
+
+/// The legend in its own panel right of the axes: it never covers data.
+fn side_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(String, RGBColor, Swatch)],
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
+    let style = ("sans-serif", 13).into_font().color(&BLACK);
+    for (i, (label, color, swatch)) in entries.iter().enumerate() {
+        let y = 70 + 22 * i as i32;
+        match swatch {
+            Swatch::Line => {
+                area.draw(&PathElement::new(vec![(8, y), (30, y)], color.stroke_width(2))).map_err(err)?
+            }
+            Swatch::Marker => area.draw(&Circle::new((19, y), 3, color.filled())).map_err(err)?,
+            Swatch::Bar => {
+                area.draw(&Rectangle::new([(12, y - 5), (26, y + 5)], color.filled())).map_err(err)?
+            }
+        }
+        // Long labels are cut to the panel (the CSV keeps the full names).
+        let text: String = if label.chars().count() > 30 {
+            label.chars().take(29).collect::<String>() + "…"
+        } else {
+            label.clone()
+        };
+        area.draw(&Text::new(text, (36, y - 7), style.clone())).map_err(err)?;
+    }
+    Ok(())
+}
 
 fn register_font() {
     static ONCE: Once = Once::new();
@@ -119,8 +153,14 @@ impl Figure {
             y_label: y_label.into(),
             x_log: false,
             y_log: false,
+            y_range: None,
             series: Vec::new(),
         }
+    }
+    /// Shows y only within [lo, hi] (data units).
+    pub fn y_within(mut self, lo: f64, hi: f64) -> Self {
+        self.y_range = Some((lo, hi));
+        self
     }
     pub fn log_x(mut self) -> Self {
         self.x_log = true;
@@ -159,6 +199,11 @@ impl Figure {
         if !x0.is_finite() {
             return (0.0..1.0, 0.0..1.0);
         }
+        if let Some((lo, hi)) = self.y_range {
+            let t = |v: f64| if self.y_log { v.max(f64::MIN_POSITIVE).log10() } else { v };
+            y0 = t(lo);
+            y1 = t(hi);
+        }
         let pad = |a: f64, b: f64| {
             let d = if b > a { (b - a) * 0.05 } else { a.abs().max(1.0) * 0.05 };
             (a - d)..(b + d)
@@ -173,7 +218,9 @@ impl Figure {
         let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
         root.fill(&WHITE).map_err(err)?;
         let (xr, yr) = self.ranges();
-        let mut chart = ChartBuilder::on(root)
+        let (w, _) = root.dim_in_pixel();
+        let (plot, side) = root.split_horizontally(w as i32 - LEGEND_W);
+        let mut chart = ChartBuilder::on(&plot)
             .caption(&self.title, ("sans-serif", 22))
             .margin(12)
             .x_label_area_size(48)
@@ -192,24 +239,23 @@ impl Figure {
             .axis_desc_style(("sans-serif", 16))
             .draw()
             .map_err(err)?;
+        let (ylo, yhi) = (chart.y_range().start, chart.y_range().end);
+        let mut entries = Vec::new();
         for (i, s) in self.series.iter().enumerate() {
             let color = COLORS[i % COLORS.len()];
             let pts: Vec<(f64, f64)> = s.points.iter().filter_map(|&p| self.transform(p)).collect();
             if s.markers {
-                chart
-                    .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                    .map_err(err)?
-                    .label(&s.label)
-                    .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
+                let inside = pts.into_iter().filter(|p| p.1 >= ylo && p.1 <= yhi);
+                chart.draw_series(inside.map(|p| Circle::new(p, 3, color.filled()))).map_err(err)?;
+                entries.push((s.label.clone(), color, Swatch::Marker));
             } else {
-                chart
-                    .draw_series(LineSeries::new(pts, color.stroke_width(2)))
-                    .map_err(err)?
-                    .label(&s.label)
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+                // Clipped to the y-range: a line leaves the axes at their edge.
+                let clipped: Vec<(f64, f64)> = pts.into_iter().map(|(x, y)| (x, y.clamp(ylo, yhi))).collect();
+                chart.draw_series(LineSeries::new(clipped, color.stroke_width(2))).map_err(err)?;
+                entries.push((s.label.clone(), color, Swatch::Line));
             }
         }
-        legend(&mut chart)
+        side_legend(&side, &entries)
     }
 }
 
@@ -244,7 +290,9 @@ impl BarChart {
             .fold(0.0, f64::max)
             * 1.15;
         let cats = self.categories.clone();
-        let mut chart = ChartBuilder::on(root)
+        let (w, _) = root.dim_in_pixel();
+        let (plot, side) = root.split_horizontally(w as i32 - LEGEND_W);
+        let mut chart = ChartBuilder::on(&plot)
             .caption(&self.title, ("sans-serif", 22))
             .margin(12)
             .x_label_area_size(48)
@@ -273,6 +321,7 @@ impl BarChart {
             .map_err(err)?;
         let k = self.series.len().max(1) as f64;
         let width = 0.8 / k;
+        let mut entries = Vec::new();
         for (j, (label, values)) in self.series.iter().enumerate() {
             let color = COLORS[j % COLORS.len()];
             let bars: Vec<Rectangle<(f64, f64)>> = values
@@ -284,12 +333,9 @@ impl BarChart {
                     Rectangle::new([(x0, 0.0), (x0 + width * 0.95, v)], color.filled())
                 })
                 .collect();
-            chart
-                .draw_series(bars)
-                .map_err(err)?
-                .label(label)
-                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], color.filled()));
+            chart.draw_series(bars).map_err(err)?;
+            entries.push((label.clone(), color, Swatch::Bar));
         }
-        legend(&mut chart)
+        side_legend(&side, &entries)
     }
 }

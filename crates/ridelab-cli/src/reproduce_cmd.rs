@@ -81,7 +81,7 @@ fn write_all(
     crate::durability_cmd::write(&sub("fig8")?, &rep.durability)?;
     for f in &rep.rides {
         let d = sub(&format!("fig11_{}_{}kg", f.road, f.driver_mass_kg))?;
-        crate::ride_cmd::write_outputs(&d, &scenario.ride, &f.smc, Some(&f.passive))?;
+        crate::ride_cmd::write_outputs(&d, &scenario.ride, &f.smc, Some(&f.passive), None)?;
     }
     let mut figs = Vec::new();
     for entry in walk(dir)? {

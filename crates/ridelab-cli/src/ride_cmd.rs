@@ -33,6 +33,9 @@ pub struct Args {
     /// A second controller on the same road, for the comparison plot and block.
     #[arg(long, value_name = "NAME", value_parser = |s: &str| s.parse::<ControllerKind>().map_err(|e| e.to_string()))]
     compare: Option<ControllerKind>,
+    /// The y-range of the PSD plot, (m/s²)²/Hz, as LO:HI (default: five decades below the largest value).
+    #[arg(long, value_name = "LO:HI", value_parser = parse_range)]
+    psd_range: Option<(f64, f64)>,
     /// Keep every N-th step in history_CONTROLLER.csv (with --out). Default 1: every step, the full
     /// rate ISO 2631 analysis needs (Wk reaches 80 Hz); N > 1 keeps 1/(N·dt) samples a second and
     /// loses everything above half of that; 0 writes no history.
@@ -40,6 +43,17 @@ pub struct Args {
     history: Option<usize>,
     #[command(flatten)]
     output: OutputArgs,
+}
+
+fn parse_range(s: &str) -> std::result::Result<(f64, f64), String> {
+    let bad = || format!("--psd-range must be LO:HI with 0 < LO < HI, got \"{s}\"");
+    let (a, b) = s.split_once(':').ok_or_else(bad)?;
+    let (lo, hi): (f64, f64) = (a.trim().parse().map_err(|_| bad())?, b.trim().parse().map_err(|_| bad())?);
+    if lo > 0.0 && hi > lo && hi.is_finite() {
+        Ok((lo, hi))
+    } else {
+        Err(bad())
+    }
 }
 
 /// Loads `file:PATH` roads.
@@ -73,7 +87,7 @@ pub fn run(args: Args) -> Result<()> {
     let main = ride::run_on(&system, cfg, kind, &spec, &road)?;
     let other = args.compare.map(|k| ride::run_on(&system, cfg, k, &spec, &road)).transpose()?;
     if let Some(dir) = args.output.dir()? {
-        write_outputs(dir, cfg, &main, other.as_ref())?;
+        write_outputs(dir, cfg, &main, other.as_ref(), args.psd_range)?;
     }
     let mut summary = serde_json::to_value(&main.summary)?;
     if let Some(o) = &other {
@@ -88,6 +102,7 @@ pub fn write_outputs(
     cfg: &RideConfig,
     main: &RideResult,
     other: Option<&RideResult>,
+    psd_range: Option<(f64, f64)>,
 ) -> Result<()> {
     let limit = FdpLimit::new(cfg.fdp_exposure_h, Boundary::Fdp)?;
     let conv = cfg.fdp_psd_conversion;
@@ -111,6 +126,9 @@ pub fn write_outputs(
             .collect()
     };
     let s = &main.summary;
+    // The band that matters: five decades below the largest PSD value unless given.
+    let top = std::iter::once(main).chain(other).flat_map(pts).map(|p| p.1).fold(0.0, f64::max);
+    let (lo, hi) = psd_range.unwrap_or((top * 1e-5, top * 2.0));
     let mut fig = Figure::new(
         format!(
             "Cushion acceleration PSD, {} at {} m/s, driver {} kg (Fig. 11)",
@@ -120,7 +138,8 @@ pub fn write_outputs(
         "acceleration PSD ((m/s²)²/Hz)",
     )
     .log_x()
-    .log_y();
+    .log_y()
+    .y_within(lo, hi);
     if let Some(o) = other {
         fig = fig.with(Series::line(o.summary.controller.to_string(), pts(o)));
     }

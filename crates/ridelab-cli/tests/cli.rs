@@ -294,6 +294,17 @@ fn ride_writes_psd_plot_and_history_and_rejects_bad_roads() {
     for f in ["cushion_psd.csv", "cushion_psd.svg", "cushion_psd.png", "history_smc.csv"] {
         assert!(dir.join(f).exists(), "{f}");
     }
+    for bad in ["1e-6", "0:1", "1:0.5", "a:b"] {
+        let out = ridelab(&["ride", "--duration", "1", "--psd-range", bad]);
+        assert!(!out.status.success(), "{bad}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("--psd-range") && err.contains(bad), "{bad}: {err}");
+    }
+    let ranged = temp_dir("ride_range");
+    let args = ["ride", "--duration", "5", "--psd-range", "1e-6:1e-1", "--out", ranged.to_str().unwrap()];
+    assert!(ridelab(&args).status.success());
+    let svg = std::fs::read_to_string(ranged.join("cushion_psd.svg")).unwrap();
+    assert!(svg.contains("<svg"), "an SVG figure with the y-range the user set");
     let profile = dir.join("profile.csv");
     std::fs::write(&profile, "distance_m,elevation_m\n0,0\n50,0.01\n100,0\n200,0.02\n").unwrap();
     let road = format!("file:{}", profile.display());
