@@ -3,6 +3,7 @@
 use anyhow::{anyhow, Context, Result};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
 use std::sync::Once;
 
@@ -53,6 +54,26 @@ fn tick(v: f64) -> String {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     } else {
         s
+    }
+}
+
+/// Ticks of a log axis spanning log10 values `lo..hi`: 1, 2, 5 × 10^k, only the decades when that gives
+/// more than 15, and 1…9 × 10^k when the span is too short for three.
+fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let within = |mantissas: &[f64]| -> Vec<f64> {
+        let (k0, k1) = (lo.floor() as i32, hi.ceil() as i32);
+        (k0..=k1)
+            .flat_map(|k| mantissas.iter().map(move |m| m * 10f64.powi(k)))
+            .filter(|v| (lo..=hi).contains(&v.log10()))
+            .collect()
+    };
+    let ticks = within(&[1.0, 2.0, 5.0]);
+    if ticks.len() > 15 {
+        within(&[1.0])
+    } else if ticks.len() < 3 {
+        within(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0])
+    } else {
+        ticks
     }
 }
 
@@ -227,19 +248,46 @@ impl Figure {
             .y_label_area_size(72)
             .build_cartesian_2d(xr, yr)
             .map_err(err)?;
-        let fmt = |log: bool| move |v: &f64| tick(if log { 10f64.powf(*v) } else { *v });
-        let (fx, fy) = (fmt(self.x_log), fmt(self.y_log));
-        chart
-            .configure_mesh()
-            .x_desc(&self.x_label)
+        let fx = |v: &f64| tick(*v);
+        let mut mesh = chart.configure_mesh();
+        mesh.x_desc(&self.x_label)
             .y_desc(&self.y_label)
             .x_label_formatter(&fx)
-            .y_label_formatter(&fy)
+            .y_label_formatter(&fx)
             .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
-            .draw()
-            .map_err(err)?;
+            .axis_desc_style(("sans-serif", 16));
+        // Log axes get 1-2-5 ticks drawn below, not plotters' ticks at fractions of a decade.
+        if self.x_log {
+            mesh.disable_x_mesh().x_labels(0);
+        }
+        if self.y_log {
+            mesh.disable_y_mesh().y_labels(0);
+        }
+        mesh.draw().map_err(err)?;
+        let (xlo, xhi) = (chart.x_range().start, chart.x_range().end);
         let (ylo, yhi) = (chart.y_range().start, chart.y_range().end);
+        let grid = RGBColor(225, 225, 225);
+        let label = ("sans-serif", 14).into_font().color(&BLACK);
+        if self.x_log {
+            for v in log_ticks(xlo, xhi) {
+                let x = v.log10();
+                chart.draw_series(LineSeries::new([(x, ylo), (x, yhi)], grid)).map_err(err)?;
+                let (px, py) = chart.backend_coord(&(x, ylo));
+                plot.draw(&PathElement::new(vec![(px, py), (px, py + 5)], BLACK)).map_err(err)?;
+                let style = label.clone().pos(Pos::new(HPos::Center, VPos::Top));
+                plot.draw(&Text::new(tick(v), (px, py + 8), style)).map_err(err)?;
+            }
+        }
+        if self.y_log {
+            for v in log_ticks(ylo, yhi) {
+                let y = v.log10();
+                chart.draw_series(LineSeries::new([(xlo, y), (xhi, y)], grid)).map_err(err)?;
+                let (px, py) = chart.backend_coord(&(xlo, y));
+                plot.draw(&PathElement::new(vec![(px - 5, py), (px, py)], BLACK)).map_err(err)?;
+                let style = label.clone().pos(Pos::new(HPos::Right, VPos::Center));
+                plot.draw(&Text::new(tick(v), (px - 8, py), style)).map_err(err)?;
+            }
+        }
         let mut entries = Vec::new();
         for (i, s) in self.series.iter().enumerate() {
             let color = COLORS[i % COLORS.len()];
@@ -249,9 +297,11 @@ impl Figure {
                 chart.draw_series(inside.map(|p| Circle::new(p, 3, color.filled()))).map_err(err)?;
                 entries.push((s.label.clone(), color, Swatch::Marker));
             } else {
-                // Clipped to the y-range: a line leaves the axes at their edge.
-                let clipped: Vec<(f64, f64)> = pts.into_iter().map(|(x, y)| (x, y.clamp(ylo, yhi))).collect();
-                chart.draw_series(LineSeries::new(clipped, color.stroke_width(2))).map_err(err)?;
+                // A line breaks where it leaves the y-range (clamped to the edge it would read as data).
+                let inside = |p: &(f64, f64)| p.1 >= ylo && p.1 <= yhi;
+                for run in pts.split(|p| !inside(p)).filter(|run| run.len() > 1) {
+                    chart.draw_series(LineSeries::new(run.to_vec(), color.stroke_width(2))).map_err(err)?;
+                }
                 entries.push((s.label.clone(), color, Swatch::Line));
             }
         }
@@ -337,5 +387,28 @@ impl BarChart {
             entries.push((label.clone(), color, Swatch::Bar));
         }
         side_legend(&side, &entries)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::log_ticks;
+
+    #[test]
+    fn log_ticks_are_one_two_five_per_decade() {
+        let t = log_ticks(-0.31, 2.0); // 0.49 .. 100
+        let want = [0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0];
+        assert_eq!(t.len(), want.len(), "{t:?}");
+        for (a, b) in t.iter().zip(want) {
+            assert!((a - b).abs() < 1e-12 * b, "{t:?}");
+        }
+    }
+
+    #[test]
+    fn many_decades_keep_only_powers_of_ten_and_short_spans_get_more() {
+        let t = log_ticks(-10.0, 0.0);
+        assert_eq!(t.len(), 11, "{t:?}");
+        let t = log_ticks(0.1, 0.5); // 1.26 .. 3.16
+        assert_eq!(t, vec![2.0, 3.0], "{t:?}");
     }
 }

@@ -126,9 +126,13 @@ pub fn write_outputs(
             .collect()
     };
     let s = &main.summary;
-    // The band that matters: five decades below the largest PSD value unless given.
+    // The band that matters unless given: from five decades below the largest PSD value to twice the
+    // larger of that value and the limit's lowest point in the plotted band (where the limit bites).
     let top = std::iter::once(main).chain(other).flat_map(pts).map(|p| p.1).fold(0.0, f64::max);
-    let (lo, hi) = psd_range.unwrap_or((top * 1e-5, top * 2.0));
+    let in_band = f.iter().zip(&lim).filter(|(f, l)| (0.5..=80.0).contains(*f) && l.is_finite());
+    let lim_low = in_band.map(|(_, l)| *l).fold(f64::INFINITY, f64::min);
+    let hi = 2.0 * if lim_low.is_finite() { top.max(lim_low) } else { top };
+    let (lo, hi) = psd_range.unwrap_or((top * 1e-5, hi));
     let mut fig = Figure::new(
         format!(
             "Cushion acceleration PSD, {} at {} m/s, driver {} kg (Fig. 11)",
