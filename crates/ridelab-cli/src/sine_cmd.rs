@@ -77,9 +77,10 @@ pub fn write(dir: &std::path::Path, r: &SineResult) -> Result<()> {
         ],
     )?;
     let title = |what: &str| format!("{what} at {} Hz, ±{} mm (Fig. 7)", r.freq_hz, r.amplitude_m * 1e3);
-    Figure::new(title("Driver displacement"), "time (s)", "driver displacement q2 (m)")
-        .with(Series::line("passive (field off)", points(&p.time_s, &p.q2_m)))
-        .with(Series::line(&name, points(&c.time_s, &c.q2_m)))
+    Figure::new(title("Driver displacement"), "time (s)", "displacement (m)")
+        .with(Series::line("passive q2 (field off)", points(&p.time_s, &p.q2_m)))
+        .with(Series::line(format!("{name} q2"), points(&c.time_s, &c.q2_m)))
+        .with(Series::line("platform q0", points(&p.time_s, &p.q0_m)))
         .save(dir, "sine_displacement")?;
     Figure::new(title("Driver acceleration"), "time (s)", "driver acceleration (m/s²)")
         .with(Series::line("passive (field off)", points(&p.time_s, &p.accel_m_s2)))

@@ -157,6 +157,10 @@ fn rig_tests_write_data_plots_and_json() {
     assert!(csv.starts_with(
         "time_s,q0_m,passive_q2_m,passive_accel_m_s2,smc_q2_m,smc_accel_m_s2,smc_field_kv_mm\n"
     ));
+    let svg = std::fs::read_to_string(dir.join("sine/sine_displacement.svg")).unwrap();
+    for label in ["platform q0", "passive q2 (field off)", "smc q2"] {
+        assert!(svg.contains(label), "Fig. 7's displacement shows {label}");
+    }
 
     let cfg = dir.join("short.toml");
     std::fs::write(&cfg, "[transmissibility]\npoints = 6\n[durability]\nduration_s = 30\n").unwrap();
