@@ -85,6 +85,28 @@ pub fn write(dir: &std::path::Path, r: &DamperTestResult) -> Result<()> {
             fp = fp.with(Series::line(format!("E = {} kV/mm", c.field_kv_mm), pts));
         }
         fp.save(dir, "damper_peak_force")?;
+        // The field's share, which the total hides (F_ER is small beside the viscous force): the peak
+        // force at E less the peak force with the field off at the same frequency.
+        let off = |freq: f64| r.peaks.iter().find(|p| p.field_kv_mm == 0.0 && p.freq_hz == freq);
+        if r.peaks.iter().any(|p| p.field_kv_mm == 0.0) {
+            let mut fd = Figure::new(
+                "Peak force the field adds, F − F(0 kV/mm) (Fig. 2b)",
+                "peak piston velocity (m/s)",
+                "peak force − peak force at 0 kV/mm (N)",
+            );
+            for c in r.controllable_force_n.iter().filter(|c| c.field_kv_mm != 0.0) {
+                let pts = r
+                    .peaks
+                    .iter()
+                    .filter(|p| p.field_kv_mm == c.field_kv_mm)
+                    .filter_map(|p| {
+                        off(p.freq_hz).map(|o| (p.peak_velocity_m_s, p.peak_force_n - o.peak_force_n))
+                    })
+                    .collect();
+                fd = fd.with(Series::line(format!("E = {} kV/mm", c.field_kv_mm), pts));
+            }
+            fd.save(dir, "damper_field_force")?;
+        }
     }
     Ok(())
 }

@@ -6,6 +6,9 @@ use anyhow::Result;
 use ridelab::experiments::durability::{self, DurabilityResult, DurabilityRun};
 use std::fmt::Write;
 
+/// The start-up transient left out of the amplitude figure, s (16 cycles at 1.6 Hz).
+const SETTLE_S: f64 = 10.0;
+
 /// Resonance excitation for a long time while the ER fluid warms (Fig. 8).
 #[derive(clap::Args, Debug)]
 #[command(after_help = "The damper warms by the power it dissipates (a lumped thermal model, \
@@ -58,19 +61,27 @@ pub fn write(dir: &std::path::Path, r: &DurabilityResult) -> Result<()> {
             ],
         )?;
     }
-    let series = |run: &DurabilityRun, f: fn(&durability::CycleRecord) -> f64| {
-        let t: Vec<f64> = run.cycles.iter().map(|c| c.time_s / 60.0).collect();
-        let y: Vec<f64> = run.cycles.iter().map(f).collect();
+    let series = |run: &DurabilityRun, from_s: f64, f: fn(&durability::CycleRecord) -> f64| {
+        let kept = run.cycles.iter().filter(|c| c.time_s >= from_s);
+        let (t, y): (Vec<f64>, Vec<f64>) = kept.map(|c| (c.time_s / 60.0, f(c))).unzip();
         Series::line(run.controller.to_string(), points(&t, &y))
     };
+    // The amplitude figure starts after the start-up transient (the CSV keeps every cycle), unless the
+    // run is too short to have a settled part.
+    let end_s = r.passive.cycles.last().map_or(0.0, |c| c.time_s);
+    let settle_s = if end_s > 2.0 * SETTLE_S { SETTLE_S } else { 0.0 };
     let title = |what: &str| format!("{what}, {} Hz ±{} mm (Fig. 8)", r.freq_hz, r.amplitude_m * 1e3);
-    Figure::new(title("Driver displacement amplitude per cycle"), "time (min)", "q2 amplitude (m)")
-        .with(series(&r.passive, |c| c.q2_amplitude_m))
-        .with(series(&r.controlled, |c| c.q2_amplitude_m))
-        .save(dir, "durability_amplitude")?;
+    Figure::new(
+        title(&format!("Driver displacement amplitude per cycle after {settle_s} s")),
+        "time (min)",
+        "q2 amplitude (m), axis not from 0",
+    )
+    .with(series(&r.passive, settle_s, |c| c.q2_amplitude_m))
+    .with(series(&r.controlled, settle_s, |c| c.q2_amplitude_m))
+    .save(dir, "durability_amplitude")?;
     Figure::new(title("Fluid temperature"), "time (min)", "fluid temperature (°C)")
-        .with(series(&r.passive, |c| c.temp_c))
-        .with(series(&r.controlled, |c| c.temp_c))
+        .with(series(&r.passive, 0.0, |c| c.temp_c))
+        .with(series(&r.controlled, 0.0, |c| c.temp_c))
         .save(dir, "durability_temperature")?;
     Ok(())
 }

@@ -195,7 +195,7 @@ type Section<'a> = (String, String, String, Vec<&'a (String, PathBuf)>);
 
 /// What each folder of `reproduce` shows, in the paper's order.
 const FIGURES: &[(&str, &str, &str)] = &[
-    ("fig2b", "Fig. 2b: the ER damper", "Force against piston displacement and velocity at 0–5 kV/mm (20 mm, 0.5–3.5 Hz), and the peak force against the peak velocity: Eqs. 7–8 with the identified k_e, c_e and the printed geometry."),
+    ("fig2b", "Fig. 2b: the ER damper", "Force against piston displacement and velocity at 0–5 kV/mm (20 mm, 0.5–3.5 Hz), the peak force against the peak velocity, and the part the field adds, F − F(0 kV/mm), which the totals hide: Eqs. 7–8 with the identified k_e, c_e and the printed geometry."),
     ("fig4", "Fig. 4: identification", "Each model identified from a synthetic measurement made from the paper's parameters with noise (seed 1): the fluid, the spring, the cushion (Eq. 20, X the amplitude) and the damper."),
     ("fig6", "Fig. 6: transmissibility", "Stepped-sine |q2/q0| and |q̈2/q̈0| of the seat, passive and with the sliding-mode controller, for the nominal driver and the nominal + 15 kg, with the passive seat's analytic curve."),
     ("fig7", "Fig. 7: response at resonance", "The driver's displacement and acceleration and the field, uncontrolled against the sliding-mode controller, on a 1.6 Hz ±20 mm platform sine; q0 is the platform."),

@@ -133,7 +133,7 @@ fn rig_tests_write_data_plots_and_json() {
     let f = v["controllable_force_n"].as_array().unwrap();
     assert!(f.iter().all(|x| x["field_kv_mm"].is_f64() && x["force_n"].is_f64()));
     assert!(v["peaks"].as_array().unwrap().len() >= 6);
-    for name in ["damper_loops.csv", "damper_peaks.csv", "damper_peak_force.svg", "damper_peak_force.png"] {
+    for name in ["damper_loops.csv", "damper_peaks.csv", "damper_peak_force.svg", "damper_field_force.svg"] {
         assert!(dir.join("damper").join(name).exists(), "{name}");
     }
 
@@ -184,6 +184,8 @@ fn rig_tests_write_data_plots_and_json() {
     let v = json(&ridelab(&["durability", "--config", c, "--json", "--out", &format!("{d}/dur")]));
     assert!(v["passive"]["temp_end_c"].as_f64().unwrap() > 25.0);
     assert!(dir.join("dur/durability_smc.csv").exists() && dir.join("dur/durability_amplitude.png").exists());
+    let svg = std::fs::read_to_string(dir.join("dur/durability_amplitude.svg")).unwrap();
+    assert!(svg.contains("after 10 s") && svg.contains("axis not from 0"), "Fig. 8 says what it leaves out");
 }
 
 #[test]
