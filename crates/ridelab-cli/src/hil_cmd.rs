@@ -1,6 +1,7 @@
 //! `ridelab hil` and `ridelab rig`: the hardware-in-the-loop run and the rig emulator.
 
 use crate::common::{ControlArgs, OutputArgs, RoadArgs, ScenarioArgs};
+use crate::hil_plots::HilTrace;
 use anyhow::{anyhow, bail, Context, Result};
 use ridelab_hil::hil::{self, HilOptions, HilReport, StateSource, TickLog};
 use ridelab_hil::rig::{Rig, SimRig, SimRigConfig};
@@ -102,6 +103,11 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         Some(d) => Some(LogFile::create(&d.join("hil_log.csv"))?),
         None => None,
     };
+    // The figures' values, reserved for the run-in, the run and the fail-safe ramp so the loop does not
+    // allocate (up to 2^24 ticks, 4.7 h at 1 kHz; longer runs grow the buffers as they go).
+    let ride = &scenario.ride;
+    let ticks = ((ride.warmup_s + ride.duration_s + opts.ramp_s) * args.rate).ceil() as usize + 1;
+    let mut trace = dir.map(|_| HilTrace::with_capacity(ticks.min(1 << 24)));
     let interrupt = interrupt_flag();
     let controller = system.controller(kind)?;
     let (report, failure) =
@@ -109,10 +115,16 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
             if let Some(l) = log.as_mut() {
                 l.row(t);
             }
+            if let Some(tr) = trace.as_mut() {
+                tr.push(t);
+            }
         })
         .map_err(flags)?;
     if let Some(l) = log {
         l.finish()?;
+    }
+    if let (Some(d), Some(tr)) = (dir, &trace) {
+        tr.save(d)?;
     }
     let mut summary = serde_json::to_value(&report)?;
     if let Some(r) = &report.ride {

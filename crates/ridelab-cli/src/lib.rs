@@ -12,6 +12,7 @@ mod damper_cmd;
 mod durability_cmd;
 mod fmu_cmd;
 mod hil_cmd;
+mod hil_plots;
 mod identify_cmd;
 mod modes_cmd;
 mod plot;

@@ -57,6 +57,9 @@ fn tick(v: f64) -> String {
     }
 }
 
+/// Above this many points a line is drawn 1 px wide (more points than the plot has pixels across).
+const DENSE_POINTS: usize = 1500;
+
 /// Ticks of a log axis spanning log10 values `lo..hi`: 1, 2, 5 × 10^k, only the decades when that gives
 /// more than 15, and 1…9 × 10^k when the span is too short for three.
 fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
@@ -300,7 +303,12 @@ impl Figure {
                 // A line breaks where it leaves the y-range (clamped to the edge it would read as data).
                 let inside = |p: &(f64, f64)| p.1 >= ylo && p.1 <= yhi;
                 for run in pts.split(|p| !inside(p)).filter(|run| run.len() > 1) {
-                    chart.draw_series(LineSeries::new(run.to_vec(), color.stroke_width(2))).map_err(err)?;
+                    // Dense series are drawn 1 px wide: plotters' 2 px polyline joins a reversal (a
+                    // bang-bang field at the loop rate) with a miter spike across the whole image.
+                    let width = if run.len() > DENSE_POINTS { 1 } else { 2 };
+                    chart
+                        .draw_series(LineSeries::new(run.to_vec(), color.stroke_width(width)))
+                        .map_err(err)?;
                 }
                 entries.push((s.label.clone(), color, Swatch::Line));
             }
