@@ -108,6 +108,14 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
     let ride = &scenario.ride;
     let ticks = ((ride.warmup_s + ride.duration_s + opts.ramp_s) * args.rate).ceil() as usize + 1;
     let mut trace = dir.map(|_| HilTrace::with_capacity(ticks.min(1 << 24)));
+    eprintln!(
+        "hil: {} s run-in + {} s evaluated at {} Hz = {} ticks{}",
+        ride.warmup_s,
+        ride.duration_s,
+        args.rate,
+        ((ride.warmup_s + ride.duration_s) * args.rate).round(),
+        if args.as_fast_as_possible { ", as fast as possible" } else { ", in real time" }
+    );
     let interrupt = interrupt_flag();
     let controller = system.controller(kind)?;
     let (report, failure) =

@@ -531,6 +531,11 @@ fn hil_loopback_against_the_emulator_process() {
     let log = std::fs::read_to_string(dir.join("hil_log.csv")).unwrap();
     assert!(log.starts_with("tick,time_s,jitter_us,"));
     assert_eq!(log.lines().count(), 7001);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("5 s run-in + 2 s evaluated at 1000 Hz = 7000 ticks"),
+        "the run length is said: {err}"
+    );
     for fig in ["hil_cushion_accel", "hil_field", "hil_travel", "hil_jitter"] {
         for ext in ["svg", "png"] {
             assert!(dir.join(format!("{fig}.{ext}")).exists(), "{fig}.{ext}");
