@@ -306,11 +306,15 @@ fn ride_writes_psd_plot_and_history_and_rejects_bad_roads() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains("--psd-range") && err.contains(bad), "{bad}: {err}");
     }
+    // A range whose end ticks neither the default y-axis (decades up to ≈ 1.5) nor the frequency axis
+    // (0.5–100 Hz) has: 0.02 and 200 appear only when the range is applied.
     let ranged = temp_dir("ride_range");
-    let args = ["ride", "--duration", "5", "--psd-range", "1e-6:1e-1", "--out", ranged.to_str().unwrap()];
+    let args = ["ride", "--duration", "5", "--psd-range", "2e-2:3e2", "--out", ranged.to_str().unwrap()];
     assert!(ridelab(&args).status.success());
     let svg = std::fs::read_to_string(ranged.join("cushion_psd.svg")).unwrap();
-    assert!(svg.contains("<svg"), "an SVG figure with the y-range the user set");
+    for label in ["\n0.02\n", "\n200\n"] {
+        assert!(svg.contains(label), "the y-axis is ticked at {label:?}, the ends the user set");
+    }
     let profile = dir.join("profile.csv");
     std::fs::write(&profile, "distance_m,elevation_m\n0,0\n50,0.01\n100,0\n200,0.02\n").unwrap();
     let road = format!("file:{}", profile.display());

@@ -4,7 +4,7 @@
 //! `cargo run --release --example custom_damper` prints one JSON object.
 
 use ridelab::control::classic::Passive;
-use ridelab::damper::{Damper, LinearCoefficients, Stroke};
+use ridelab::damper::{LinearCoefficients, PassiveDamper, Stroke};
 use ridelab::experiments::rig::RigTiming;
 use ridelab::experiments::transmissibility::{curve_with, TransmissibilityConfig};
 use ridelab::signals::{self, Signal};
@@ -19,29 +19,14 @@ struct Viscous {
     c_ns_m: f64,
 }
 
-impl Damper for Viscous {
-    type State = ();
-    fn command_signal(&self) -> &'static Signal {
+impl PassiveDamper for Viscous {
+    fn nominal_command_signal(&self) -> &'static Signal {
         &signals::FIELD_KV_MM
     }
-    fn command_range(&self) -> (f64, f64) {
-        (0.0, 0.0)
-    }
-    fn initial_state(&self) {}
-    fn force_n(&self, _: &(), s: Stroke) -> f64 {
+    fn passive_force_n(&self, s: Stroke) -> f64 {
         self.k_n_m * s.x_m + self.c_ns_m * s.v_m_s
     }
-    fn controllable_force_n(&self, _: &(), _: Stroke, _: f64) -> f64 {
-        0.0
-    }
-    fn command_for(&self, _: &(), _: Stroke, _: f64) -> f64 {
-        0.0
-    }
-    fn hold(&self, _: &mut (), _: f64) {}
-    fn applied_command(&self, _: &()) -> f64 {
-        0.0
-    }
-    fn linear(&self) -> LinearCoefficients {
+    fn passive_coefficients(&self) -> LinearCoefficients {
         LinearCoefficients { stiffness_n_m: self.k_n_m, damping_ns_m: self.c_ns_m }
     }
 }

@@ -49,24 +49,18 @@ pub fn opposing(force_n: f64, v_m_s: f64) -> f64 {
 /// [`end_step`](Damper::end_step) around it.
 ///
 /// # Example: a passive linear damper written by a user
+/// A damper with nothing to command implements [`PassiveDamper`] and is a `Damper` by that.
 /// ```
-/// use ridelab::damper::{Damper, LinearCoefficients, Stroke};
+/// use ridelab::damper::{Damper, LinearCoefficients, PassiveDamper, Stroke};
 /// use ridelab::signals::{self, Signal};
 ///
 /// /// F = k·x + c·v: no command, nothing to control.
 /// struct Viscous { k_n_m: f64, c_ns_m: f64 }
 ///
-/// impl Damper for Viscous {
-///     type State = ();
-///     fn command_signal(&self) -> &'static Signal { &signals::FIELD_KV_MM }
-///     fn command_range(&self) -> (f64, f64) { (0.0, 0.0) }
-///     fn initial_state(&self) {}
-///     fn force_n(&self, _: &(), s: Stroke) -> f64 { self.k_n_m * s.x_m + self.c_ns_m * s.v_m_s }
-///     fn controllable_force_n(&self, _: &(), _: Stroke, _: f64) -> f64 { 0.0 }
-///     fn command_for(&self, _: &(), _: Stroke, _: f64) -> f64 { 0.0 }
-///     fn hold(&self, _: &mut (), _: f64) {}
-///     fn applied_command(&self, _: &()) -> f64 { 0.0 }
-///     fn linear(&self) -> LinearCoefficients {
+/// impl PassiveDamper for Viscous {
+///     fn nominal_command_signal(&self) -> &'static Signal { &signals::FIELD_KV_MM }
+///     fn passive_force_n(&self, s: Stroke) -> f64 { self.k_n_m * s.x_m + self.c_ns_m * s.v_m_s }
+///     fn passive_coefficients(&self) -> LinearCoefficients {
 ///         LinearCoefficients { stiffness_n_m: self.k_n_m, damping_ns_m: self.c_ns_m }
 ///     }
 /// }
@@ -136,10 +130,36 @@ impl LinearDamper {
     }
 }
 
-impl Damper for LinearDamper {
+impl PassiveDamper for LinearDamper {
+    fn nominal_command_signal(&self) -> &'static Signal {
+        self.command
+    }
+    #[inline(always)]
+    fn passive_force_n(&self, s: Stroke) -> f64 {
+        self.coefficients.stiffness_n_m * s.x_m + self.coefficients.damping_ns_m * s.v_m_s
+    }
+    fn passive_coefficients(&self) -> LinearCoefficients {
+        self.coefficients
+    }
+}
+
+/// A damper with nothing to command (a passive one, or a user's own): its force for a stroke and
+/// its linear part are all it needs; it is a [`Damper`] whose command range is [0, 0] and whose
+/// controllable force is zero, so every controller leaves it as it is.
+pub trait PassiveDamper {
+    /// The command signal of the damper it stands in for (the seat block names its command input
+    /// by it; `field_kv_mm` in the paper's seat).
+    fn nominal_command_signal(&self) -> &'static Signal;
+    /// The force for the stroke `stroke`, N (positive opposing a positive stroke velocity).
+    fn passive_force_n(&self, stroke: Stroke) -> f64;
+    /// The passive linear part.
+    fn passive_coefficients(&self) -> LinearCoefficients;
+}
+
+impl<P: PassiveDamper> Damper for P {
     type State = ();
     fn command_signal(&self) -> &'static Signal {
-        self.command
+        self.nominal_command_signal()
     }
     fn command_range(&self) -> (f64, f64) {
         (0.0, 0.0)
@@ -147,7 +167,7 @@ impl Damper for LinearDamper {
     fn initial_state(&self) {}
     #[inline(always)]
     fn force_n(&self, _: &(), s: Stroke) -> f64 {
-        self.coefficients.stiffness_n_m * s.x_m + self.coefficients.damping_ns_m * s.v_m_s
+        self.passive_force_n(s)
     }
     fn controllable_force_n(&self, _: &(), _: Stroke, _: f64) -> f64 {
         0.0
@@ -160,6 +180,6 @@ impl Damper for LinearDamper {
         0.0
     }
     fn linear(&self) -> LinearCoefficients {
-        self.coefficients
+        self.passive_coefficients()
     }
 }

@@ -8,4 +8,4 @@ pub mod thermal;
 
 pub use config::{DamperConfig, DamperGeometry, GasState, ParameterMode};
 pub use er::{ErDamper, ErState, FieldCommand};
-pub use interface::{opposing, Damper, LinearCoefficients, LinearDamper, Stroke};
+pub use interface::{opposing, Damper, LinearCoefficients, LinearDamper, PassiveDamper, Stroke};
