@@ -1,22 +1,9 @@
 //! The `ridelab` binary as a user runs it: exit codes, JSON keys, errors that name the key.
 
-use std::process::{Command, Output};
+use std::process::Command;
 
-fn ridelab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_ridelab")).args(args).output().expect("run ridelab")
-}
-
-fn json(out: &Output) -> serde_json::Value {
-    assert!(out.status.success(), "stderr: {}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).expect("one JSON object on stdout")
-}
-
-fn temp_dir(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("ridelab-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+mod common;
+use common::{free_port, json, ridelab, spawn_rig, temp_dir};
 
 #[test]
 fn printed_config_is_accepted_back() {
@@ -479,28 +466,6 @@ fn compare_is_deterministic_and_thread_count_independent() {
     assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("\"pid\""));
 }
 
-/// A free UDP port on loopback.
-fn free_port() -> u16 {
-    std::net::UdpSocket::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
-}
-
-/// Starts `ridelab rig` and returns once it says it is listening.
-fn spawn_rig(port: u16) -> std::process::Child {
-    use std::io::BufRead;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_ridelab"))
-        .args(["rig", "--listen", &format!("127.0.0.1:{port}"), "--ideal"])
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut reader = std::io::BufReader::new(child.stderr.take().unwrap());
-    let mut line = String::new();
-    reader.read_line(&mut line).unwrap();
-    assert!(line.contains("listening"), "{line}");
-    // Keep draining the rig's stderr so that its last words do not meet a closed pipe.
-    std::thread::spawn(move || std::io::copy(&mut reader, &mut std::io::sink()));
-    child
-}
-
 #[test]
 fn hil_loopback_against_the_emulator_process() {
     let port = free_port();
@@ -586,7 +551,12 @@ fn hil_watchdog_fires_when_the_emulator_is_killed() {
 #[test]
 fn hil_rejects_a_zero_watchdog_a_missing_cpu_and_a_bad_priority() {
     for (args, says) in [
-        (&["--watchdog", "0"][..], "--watchdog must be at least 1 period, got 0"),
+        (&["--watchdog", "0"][..], "--watchdog must be 1 to 1000 periods (1 s at 1000 Hz), got 0"),
+        (
+            &["--watchdog", "4294967295"][..],
+            "--watchdog must be 1 to 1000 periods (1 s at 1000 Hz), got 4294967295",
+        ),
+        (&["--rate", "1e9"][..], "--rate must be > 0 and at most 20000 Hz, got 1000000000.0"),
         (&["--pin-cpu", "100000"][..], "--pin-cpu 100000: no CPU 100000 (this machine has 0"),
         (&["--rt-priority", "0"][..], "--rt-priority 0: priority must be 1–99, got 0"),
         (&["--rt-priority", "100"][..], "--rt-priority 100: priority must be 1–99, got 100"),

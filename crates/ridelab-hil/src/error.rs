@@ -65,7 +65,15 @@ pub enum HilError {
         /// The tick it fired at.
         tick: u64,
     },
-    /// Stopped by the user.
+    /// A command the host was about to send is outside the rig's limits.
+    #[error("at tick {tick}: {why}; went fail-safe")]
+    Limit {
+        /// The tick.
+        tick: u64,
+        /// Which limit.
+        why: String,
+    },
+    /// Stopped by the user (or by SIGTERM, SIGHUP).
     #[error("interrupted; went fail-safe")]
     Interrupted,
 }

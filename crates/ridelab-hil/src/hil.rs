@@ -4,12 +4,13 @@
 use crate::error::{HilError, HilOption};
 use crate::estimator::SeatEstimator;
 use crate::executive::{pin_to_core, set_realtime_priority, Executive, Percentiles};
-use crate::protocol::{status, Command, Sample};
+use crate::protocol::{status, Command, Quantity, RigLimits, Sample};
 use crate::rig::{FaultCounters, Rig};
 use ridelab::comfort::{RideMetrics, RideSample};
 use ridelab::control::{actuate, Controller, Observation};
 use ridelab::damper::Damper;
 use ridelab::experiments::ride::{self, RideConfig, RideSummary};
+use ridelab::road::MeasuredProfile;
 use ridelab::seat::PaperState;
 use ridelab::sim::{rk4_step_with_inputs, Base, TruckOnRoad};
 use ridelab::truck::{self, Coupling, TruckState};
@@ -73,15 +74,32 @@ impl Default for HilOptions {
     }
 }
 
+/// The fastest loop accepted, Hz (a 50 µs period: a UDP round trip on loopback takes ≈ 13 µs).
+pub const MAX_RATE_HZ: f64 = 20_000.0;
+/// The longest watchdog accepted, s: a fail-safe that waits longer than this is none.
+pub const MAX_WATCHDOG_S: f64 = 1.0;
+/// The most ticks of a run (its timing statistics keep two numbers per tick): 2^26, 18.6 h at 1 kHz.
+pub const MAX_TICKS: u64 = 1 << 26;
+
 impl HilOptions {
     /// Checks the options before anything runs or is written: rate, watchdog, priority range
     /// and that the CPU to pin to exists.
     pub fn validate(&self) -> Result<(), HilError> {
-        if !(self.rate_hz.is_finite() && self.rate_hz > 0.0) {
-            return Err(HilError::option(HilOption::RateHz, format!("must be > 0, got {}", self.rate_hz)));
+        if !(self.rate_hz.is_finite() && self.rate_hz > 0.0 && self.rate_hz <= MAX_RATE_HZ) {
+            return Err(HilError::option(
+                HilOption::RateHz,
+                format!("must be > 0 and at most {MAX_RATE_HZ} Hz, got {:?}", self.rate_hz),
+            ));
         }
-        if self.watchdog_periods == 0 {
-            return Err(HilError::option(HilOption::WatchdogPeriods, "must be at least 1 period, got 0"));
+        let most = (MAX_WATCHDOG_S * self.rate_hz).floor().max(1.0) as u32;
+        if self.watchdog_periods == 0 || self.watchdog_periods > most {
+            return Err(HilError::option(
+                HilOption::WatchdogPeriods,
+                format!(
+                    "must be 1 to {most} periods ({MAX_WATCHDOG_S} s at {} Hz), got {}",
+                    self.rate_hz, self.watchdog_periods
+                ),
+            ));
         }
         if let Some(p) = self.rt_priority {
             crate::executive::check_priority(p)
@@ -166,6 +184,21 @@ pub struct HilReport {
     pub estimation_error_rms: Option<[f64; 4]>,
 }
 
+/// The ride the loop runs: its configuration and, for `file:` roads, the measured profile.
+#[derive(Debug, Clone, Copy)]
+pub struct RideInput<'a> {
+    /// Road, speed, durations, seed.
+    pub cfg: &'a RideConfig,
+    /// The measured profile of a `file:` road.
+    pub profile: Option<&'a MeasuredProfile>,
+}
+
+impl<'a> From<&'a RideConfig> for RideInput<'a> {
+    fn from(cfg: &'a RideConfig) -> Self {
+        Self { cfg, profile: None }
+    }
+}
+
 /// The rig at rest, before the first answer.
 const REST: Sample = Sample { lvdt_m: 0.0, accel_m_s2: 0.0, platform_m: 0.0, status: status::OK };
 /// What the log shows for a tick without a sample.
@@ -176,9 +209,9 @@ const NO_SAMPLE: Sample = Sample { lvdt_m: f64::NAN, accel_m_s2: f64::NAN, platf
 /// controller on the state estimate through the semi-active stage for the system's damper.
 /// `log` receives every tick. On a fault the report comes back with `failsafe` set together with
 /// the error.
-pub fn run<C: Controller, R: Rig + ?Sized>(
+pub fn run<'r, C: Controller, R: Rig + ?Sized>(
     system: &System,
-    ride_cfg: &RideConfig,
+    ride: impl Into<RideInput<'r>>,
     mut controller: C,
     rig: &mut R,
     opts: &HilOptions,
@@ -191,7 +224,29 @@ pub fn run<C: Controller, R: Rig + ?Sized>(
         ));
     }
     opts.validate()?;
+    let RideInput { cfg: ride_cfg, profile } = ride.into();
     let dt = 1.0 / opts.rate_hz;
+    let ticks = ((ride_cfg.warmup_s + ride_cfg.duration_s) * opts.rate_hz).round();
+    if ticks.is_nan() || ticks > MAX_TICKS as f64 {
+        return Err(HilError::Config(format!(
+            "ride.warmup_s + ride.duration_s = {} s at {} Hz needs {ticks} ticks; the most accepted is {MAX_TICKS} ({} s)",
+            ride_cfg.warmup_s + ride_cfg.duration_s,
+            opts.rate_hz,
+            MAX_TICKS as f64 / opts.rate_hz
+        )));
+    }
+    let limits = rig.limits();
+    let signal = system.damper.command_signal();
+    let quantity = Quantity::of_unit(signal.unit);
+    if quantity != Some(limits.quantity) {
+        return Err(HilError::Config(format!(
+            "the damper's command {} ({}) is not what the rig's damper takes ({})",
+            signal.name,
+            signal.unit,
+            limits.quantity.unit()
+        )));
+    }
+    let quantity = limits.quantity;
     let eigs = ridelab::linear::eigenvalues(&truck::state_matrix(&system.truck));
     ridelab::sim::check_step("truck (loop period)", dt, &eigs)?;
     if let Some(c) = opts.pin_cpu {
@@ -200,7 +255,7 @@ pub fn run<C: Controller, R: Rig + ?Sized>(
     if let Some(p) = opts.rt_priority {
         set_realtime_priority(p).map_err(|e| HilError::option(HilOption::RtPriority, format!("{p}: {e}")))?;
     }
-    let (spec, road) = ride::road_signal(system, ride_cfg, None)?;
+    let (spec, road) = ride::road_signal(system, ride_cfg, profile)?;
     let (_, speed) = ride_cfg.road_and_speed(&system.roads)?;
     // The host's model of the damper: the semi-active stage inverts it and the estimator
     // predicts with it; the damper itself is on the rig.
@@ -225,6 +280,8 @@ pub fn run<C: Controller, R: Rig + ?Sized>(
     let mut last_cmd = 0.0;
     let mut failure: Option<HilError> = None;
     let mut held = REST;
+    let mut last_valid: Option<(u64, Sample)> = None;
+    let (mut status_faults, mut implausible) = (0u64, 0u64);
     let mut tick = 0u64;
     while tick < warm + n {
         let timing = exec.wait();
@@ -238,12 +295,18 @@ pub fn run<C: Controller, R: Rig + ?Sized>(
             Some(REST)
         } else {
             let wait = if opts.as_fast_as_possible { opts.reply_timeout } else { Duration::ZERO };
-            rig.receive((tick - 1) as u32, wait)?.filter(|s| s.status == status::OK)
+            let got = rig.receive((tick - 1) as u32, wait)?;
+            status_faults += u64::from(got.is_some_and(|s| s.status != status::OK));
+            let ok = got.filter(|s| s.status == status::OK);
+            let fine = ok.filter(|s| plausible(s, last_valid.as_ref(), tick, dt, &limits));
+            implausible += u64::from(ok.is_some() && fine.is_none());
+            fine
         };
         let truth = rig.truth();
         match sample {
             Some(s) => {
                 silent = 0;
+                last_valid = Some((tick, s));
                 estimator.correct(s.lvdt_m, s.accel_m_s2, s.platform_m);
             }
             None => {
@@ -272,7 +335,11 @@ pub fn run<C: Controller, R: Rig + ?Sized>(
         let act = actuate(&damper, &mut damper_state, obs.stroke(), demand);
         damper.begin_step(&mut damper_state, dt);
         let applied = damper.applied_command(&damper_state);
-        let cmd = Command { platform_m: q0, platform_velocity_m_s: v0, field_kv_mm: act.command };
+        let cmd = Command { platform_m: q0, platform_velocity_m_s: v0, command: act.command, quantity };
+        if let Some(why) = limits.refuse(&cmd) {
+            failure = Some(HilError::Limit { tick, why });
+            break;
+        }
         rig.send(tick as u32, timing.elapsed_us, &cmd)?;
         last_cmd = q0;
         estimator.predict(q0, v0, damper.controllable_force_n(&damper_state, obs.stroke(), applied));
@@ -316,20 +383,20 @@ pub fn run<C: Controller, R: Rig + ?Sized>(
         tick += 1;
     }
     if failure.is_some() {
-        // Fail-safe: field off (the passive seat), the platform command held, then ramped to rest.
+        // Fail-safe: the damper at its passive command (field off), the platform command held,
+        // then ramped to rest.
+        let passive =
+            Command { platform_m: 0.0, platform_velocity_m_s: 0.0, command: limits.command_min, quantity };
         let ramp = (opts.ramp_s * opts.rate_hz).round().max(1.0) as u64;
         for i in 0..=ramp {
             let timing = exec.wait();
             let p = last_cmd * (1.0 - i as f64 / ramp as f64);
-            let _ = rig.send(
-                (tick + i) as u32,
-                timing.elapsed_us,
-                &Command { platform_m: p, platform_velocity_m_s: 0.0, field_kv_mm: 0.0 },
-            );
+            let _ = rig.send((tick + i) as u32, timing.elapsed_us, &Command { platform_m: p, ..passive });
             log(&TickLog {
                 tick: tick + i,
                 time_s: (tick + i) as f64 * dt,
                 platform_cmd_m: p,
+                field_kv_mm: passive.command,
                 failsafe: true,
                 lvdt_m: f64::NAN,
                 accel_m_s2: f64::NAN,
@@ -362,13 +429,24 @@ pub fn run<C: Controller, R: Rig + ?Sized>(
             compute_us: Percentiles::of(&mut compute),
             deadline_misses: misses,
         },
-        faults: rig.faults(),
+        faults: FaultCounters { status_faults, implausible, ..rig.faults() },
         failsafe: failure.is_some(),
         failsafe_reason: failure.as_ref().map(|e| e.to_string()),
         ride: ride_summary,
         estimation_error_rms: (err_n > 0).then(|| err_sq.map(|s| (s / err_n as f64).sqrt())),
     };
     Ok((report, failure))
+}
+
+/// Whether a sample is within what the rig's sensors can show: each reading within its range
+/// (the measured platform within 1.2 × the stroke, for the servo's overshoot), and the LVDT no
+/// faster than its plausible rate since the last valid sample.
+fn plausible(s: &Sample, last: Option<&(u64, Sample)>, tick: u64, dt: f64, l: &RigLimits) -> bool {
+    let in_range = s.lvdt_m.abs() <= l.lvdt_range_m
+        && s.accel_m_s2.abs() <= l.accel_range_m_s2
+        && s.platform_m.abs() <= 1.2 * l.platform_travel_m;
+    in_range
+        && last.is_none_or(|(k, p)| (s.lvdt_m - p.lvdt_m).abs() <= l.lvdt_rate_m_s * dt * (tick - k) as f64)
 }
 
 #[cfg(test)]
@@ -378,10 +456,14 @@ mod tests {
     #[test]
     fn bad_options_are_named_as_the_library_names_them() {
         let e = HilOptions { rate_hz: 0.0, ..Default::default() }.validate().unwrap_err();
-        assert_eq!(e.to_string(), "rate_hz must be > 0, got 0");
+        assert_eq!(e.to_string(), "rate_hz must be > 0 and at most 20000 Hz, got 0.0");
         assert!(matches!(e, HilError::InvalidOption { option: HilOption::RateHz, .. }));
         let e = HilOptions { watchdog_periods: 0, ..Default::default() }.validate().unwrap_err();
-        assert_eq!(e.to_string(), "watchdog_periods must be at least 1 period, got 0");
+        assert_eq!(e.to_string(), "watchdog_periods must be 1 to 1000 periods (1 s at 1000 Hz), got 0");
+        let e = HilOptions { watchdog_periods: u32::MAX, ..Default::default() }.validate().unwrap_err();
+        assert!(e.to_string().ends_with("got 4294967295"), "{e}");
+        let e = HilOptions { rate_hz: 1e9, ..Default::default() }.validate().unwrap_err();
+        assert_eq!(e.to_string(), "rate_hz must be > 0 and at most 20000 Hz, got 1000000000.0");
         let e = HilOptions { rt_priority: Some(0), ..Default::default() }.validate().unwrap_err();
         assert!(e.to_string().starts_with("rt_priority 0: "), "{e}");
     }

@@ -3,7 +3,7 @@
 //! suspension and an accelerometer on the cushion), their noise and quantisation.
 
 use crate::error::HilError;
-use crate::protocol::{status, Command, Sample};
+use crate::protocol::{status, Command, Quantity, RigLimits, Sample};
 use nalgebra::Vector2;
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal};
@@ -28,6 +28,14 @@ pub struct FaultCounters {
     pub out_of_order: u64,
     /// Packets that failed to decode.
     pub malformed: u64,
+    /// Datagrams that failed the shared key (or were sealed without one where one is configured).
+    pub unauthenticated: u64,
+    /// Valid datagrams of another session, from another address, or of a type not expected here.
+    pub foreign: u64,
+    /// Samples whose status reported a fault (the command refused, the servo or amplifier).
+    pub status_faults: u64,
+    /// Samples outside the plausible range or rate of the rig's sensors.
+    pub implausible: u64,
 }
 
 /// A seat rig: takes a command per tick and answers with a sample.
@@ -38,6 +46,8 @@ pub trait Rig {
     fn receive(&mut self, seq: u32, timeout: Duration) -> Result<Option<Sample>, HilError>;
     /// The link's fault counters.
     fn faults(&self) -> FaultCounters;
+    /// What the rig takes and what its sensors can show.
+    fn limits(&self) -> RigLimits;
     /// The true seat state, for a simulated rig (to report the estimation error).
     fn truth(&self) -> Option<PaperState> {
         None
@@ -64,6 +74,16 @@ pub struct SimRigConfig {
     pub accel_quantum_m_s2: f64,
     /// Integration sub-steps per period.
     pub substeps: usize,
+    /// The platform's stroke: commands beyond ± this are refused, m.
+    pub platform_travel_m: f64,
+    /// The platform's velocity limit: commands beyond ± this are refused, m/s.
+    pub platform_velocity_m_s: f64,
+    /// The LVDT's range, ± m.
+    pub lvdt_range_m: f64,
+    /// The fastest plausible change of the LVDT reading, m/s.
+    pub lvdt_rate_m_s: f64,
+    /// The cushion accelerometer's range, ± m/s².
+    pub accel_range_m_s2: f64,
     /// Seed of the sensor noise.
     pub seed: u64,
 }
@@ -78,6 +98,11 @@ impl Default for SimRigConfig {
             accel_noise_m_s2: 0.01,
             accel_quantum_m_s2: 0.005,
             substeps: 1,
+            platform_travel_m: 0.15,
+            platform_velocity_m_s: 1.5,
+            lvdt_range_m: 0.15,
+            lvdt_rate_m_s: 5.0,
+            accel_range_m_s2: 200.0,
             seed: 1,
         }
     }
@@ -111,8 +136,17 @@ impl SimRigConfig {
                 return Err(bad(k, ">= 0", v));
             }
         }
-        if !(self.servo_damping_ratio.is_finite() && self.servo_damping_ratio > 0.0) {
-            return Err(bad("servo_damping_ratio", "> 0", self.servo_damping_ratio));
+        for (k, v) in [
+            ("servo_damping_ratio", self.servo_damping_ratio),
+            ("platform_travel_m", self.platform_travel_m),
+            ("platform_velocity_m_s", self.platform_velocity_m_s),
+            ("lvdt_range_m", self.lvdt_range_m),
+            ("lvdt_rate_m_s", self.lvdt_rate_m_s),
+            ("accel_range_m_s2", self.accel_range_m_s2),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(bad(k, "> 0", v));
+            }
         }
         if self.substeps == 0 {
             return Err(bad("substeps", ">= 1", 0.0));
@@ -178,6 +212,9 @@ pub struct SimRig<D: Damper = ErDamper, O: Occupant = RigidOccupant> {
     period_s: f64,
     rng: rand::rngs::ChaCha8Rng,
     pending: Option<(u32, Command)>,
+    limits: RigLimits,
+    /// The last command within the limits: held when one outside them is refused.
+    applied: Command,
     truth_at_sample: PaperState,
     /// The previous command's platform velocity, for the ideal platform's acceleration.
     last_velocity: Option<f64>,
@@ -195,6 +232,24 @@ impl<D: Damper, O: Occupant> SimRig<D, O> {
     /// A rig with `seat` (the actual occupant and damper), stepped `period_s` per command.
     pub fn new(cfg: SimRigConfig, seat: Seat<D, O>, period_s: f64) -> Result<Self, HilError> {
         cfg.validate()?;
+        let signal = seat.damper.command_signal();
+        let quantity = Quantity::of_unit(signal.unit).ok_or_else(|| {
+            HilError::Config(format!(
+                "the damper's command {} ({}) has no code in the rig protocol (kV/mm, V or A)",
+                signal.name, signal.unit
+            ))
+        })?;
+        let (command_min, command_max) = seat.damper.command_range();
+        let limits = RigLimits {
+            quantity,
+            command_min,
+            command_max,
+            platform_travel_m: cfg.platform_travel_m,
+            platform_velocity_m_s: cfg.platform_velocity_m_s,
+            lvdt_range_m: cfg.lvdt_range_m,
+            lvdt_rate_m_s: cfg.lvdt_rate_m_s,
+            accel_range_m_s2: cfg.accel_range_m_s2,
+        };
         let servo = (cfg.servo_bandwidth_hz > 0.0)
             .then_some((2.0 * std::f64::consts::PI * cfg.servo_bandwidth_hz, cfg.servo_damping_ratio));
         let platform = RigPlatform { servo, command: Trajectory::default() };
@@ -207,17 +262,27 @@ impl<D: Damper, O: Occupant> SimRig<D, O> {
             period_s,
             rng: rand::rngs::ChaCha8Rng::seed_from_u64(cfg.seed),
             pending: None,
+            limits,
+            applied: Command { platform_m: 0.0, platform_velocity_m_s: 0.0, command: command_min, quantity },
             truth_at_sample: PaperState::zeros(),
             last_velocity: None,
         })
     }
 
-    /// Advances one period under `cmd` and returns the sample at its end.
+    /// The period of physics per command, s.
+    pub fn period_s(&self) -> f64 {
+        self.period_s
+    }
+
+    /// Advances one period under `cmd` and returns the sample at its end. A command outside the
+    /// rig's limits is refused: the period runs on the last command within them and the sample
+    /// says so ([`status::COMMAND_REFUSED`]); the rig's state never leaves its limits.
     pub fn advance(&mut self, cmd: &Command) -> Sample {
-        // An amplifier saturates at its range (the stage holds the command within it); a command
-        // outside it is reported, not hidden.
-        let (lo, hi) = self.lp.plant.seat.damper.command_range();
-        let in_range = (lo..=hi).contains(&cmd.field_kv_mm);
+        let refused = self.limits.refuse(cmd).is_some();
+        if !refused {
+            self.applied = *cmd;
+        }
+        let cmd = &self.applied;
         // The ideal platform follows the commanded trajectory, extrapolated over the period with
         // the acceleration of the last two commands (a velocity held over the period would bias
         // the viscous force c1·(q̇1 − q̇0) by O(period)).
@@ -227,7 +292,7 @@ impl<D: Damper, O: Occupant> SimRig<D, O> {
             t0_s: self.lp.time_s(),
             start: PlatformMotion { q0_m: cmd.platform_m, v0_m_s: cmd.platform_velocity_m_s, a0_m_s2: accel },
         };
-        self.lp.controller.command = cmd.field_kv_mm;
+        self.lp.controller.command = cmd.command;
         for _ in 0..self.cfg.substeps {
             self.lp.step();
         }
@@ -253,8 +318,8 @@ impl<D: Damper, O: Occupant> SimRig<D, O> {
             platform_m: p,
             status: if !self.lp.is_finite() {
                 status::SERVO_FAULT
-            } else if !in_range {
-                status::AMPLIFIER_FAULT
+            } else if refused {
+                status::COMMAND_REFUSED
             } else {
                 status::OK
             },
@@ -279,6 +344,10 @@ impl<D: Damper, O: Occupant> Rig for SimRig<D, O> {
         FaultCounters::default()
     }
 
+    fn limits(&self) -> RigLimits {
+        self.limits
+    }
+
     fn truth(&self) -> Option<PaperState> {
         Some(self.truth_at_sample)
     }
@@ -289,21 +358,41 @@ mod tests {
     use super::*;
     use ridelab::System;
 
+    fn cmd(platform_m: f64, v: f64, e: f64) -> Command {
+        Command { platform_m, platform_velocity_m_s: v, command: e, quantity: Quantity::FieldKvMm }
+    }
+
     #[test]
-    fn an_out_of_range_field_is_flagged_not_hidden() {
+    fn commands_outside_the_limits_are_refused_and_the_state_stays_within_them() {
         let s = System::default();
-        let mut rig = SimRig::new(SimRigConfig::ideal(), s.seat(), 1e-3).unwrap();
-        let cmd = |e: f64| Command { platform_m: 0.0, platform_velocity_m_s: 0.1, field_kv_mm: e };
-        assert_eq!(rig.advance(&cmd(2.0)).status, status::OK);
-        assert_eq!(rig.advance(&cmd(7.0)).status, status::AMPLIFIER_FAULT);
-        assert_eq!(rig.advance(&cmd(-1.0)).status, status::AMPLIFIER_FAULT);
+        let mut rig = SimRig::new(SimRigConfig::default(), s.seat(), 1e-3).unwrap();
+        assert_eq!(rig.advance(&cmd(0.0, 0.1, 2.0)).status, status::OK);
+        for bad in [
+            cmd(0.0, 0.1, 7.0),
+            cmd(0.0, 0.1, -1.0),
+            cmd(1e300, 0.0, 0.0),
+            cmd(0.0, -1e300, 0.0),
+            cmd(0.2, 0.0, 0.0),
+        ] {
+            let a = rig.advance(&bad);
+            assert_eq!(a.status, status::COMMAND_REFUSED, "{bad:?}");
+            assert!(a.platform_m.abs() < 0.01 && a.lvdt_m.abs() < 0.01, "the state was not poisoned: {a:?}");
+        }
+        let mr = Command { quantity: Quantity::CoilVoltageV, ..cmd(0.0, 0.0, 1.0) };
+        assert_eq!(rig.advance(&mr).status, status::COMMAND_REFUSED, "a coil voltage is not a field");
+        for _ in 0..200 {
+            let a = rig.advance(&cmd(0.01, 0.0, 1.0));
+            assert_eq!(a.status, status::OK);
+            assert!(a.platform_m.is_finite() && a.platform_m.abs() <= 0.15);
+        }
+        assert!((rig.advance(&cmd(0.01, 0.0, 1.0)).platform_m - 0.01).abs() < 1e-3, "it recovered");
     }
 
     #[test]
     fn the_ideal_platform_follows_the_command() {
         let s = System::default();
         let mut rig = SimRig::new(SimRigConfig::ideal(), s.seat(), 1e-3).unwrap();
-        let a = rig.advance(&Command { platform_m: 0.01, platform_velocity_m_s: 0.0, field_kv_mm: 0.0 });
+        let a = rig.advance(&cmd(0.01, 0.0, 0.0));
         assert!((a.platform_m - 0.01).abs() < 1e-15);
     }
 }

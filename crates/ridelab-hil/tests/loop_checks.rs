@@ -5,8 +5,10 @@ use ridelab::control::ControllerKind;
 use ridelab::experiments::ride::{self, RideConfig};
 use ridelab::System;
 use ridelab_hil::hil::{self, HilOptions, HilReport, StateSource};
+use ridelab_hil::protocol::{status, Command, Key, Message, Payload, Quantity, Sample, MAX_LEN};
+use ridelab_hil::rig::FaultCounters;
 use ridelab_hil::rig::{Rig, SimRig, SimRigConfig};
-use ridelab_hil::udp::{serve, Injection, UdpRig};
+use ridelab_hil::udp::{serve, Injection, LinkOptions, ServeOptions, ServeStats, UdpRig};
 use ridelab_hil::HilError;
 use std::net::UdpSocket;
 use std::sync::atomic::AtomicBool;
@@ -81,26 +83,41 @@ fn the_estimator_tracks_the_seat_from_lvdt_and_accelerometer() {
     assert!((with_est / truth - 1.0).abs() < 0.1, "{with_est} vs {truth}");
 }
 
-fn emulator(s: &Scenario, inject: Injection) -> (String, Arc<AtomicBool>, std::thread::JoinHandle<()>) {
+type Emulator = (String, Arc<AtomicBool>, std::thread::JoinHandle<ServeStats>);
+
+fn emulator_with(s: &Scenario, opts: ServeOptions) -> Emulator {
     let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
     let addr = socket.local_addr().unwrap().to_string();
     let stop = Arc::new(AtomicBool::new(false));
-    let rig = sim_rig(s, SimRigConfig::ideal());
+    let system = s.system.clone();
     let flag = stop.clone();
     let h = std::thread::spawn(move || {
-        serve(&socket, rig, inject, &flag).unwrap();
+        let mut new_rig = || SimRig::new(SimRigConfig::ideal(), system.seat(), 1e-3);
+        serve(&socket, &mut new_rig, &opts, &flag, &mut |_| {}).unwrap()
     });
     (addr, stop, h)
+}
+
+fn emulator(s: &Scenario, inject: Injection) -> Emulator {
+    emulator_with(s, ServeOptions { inject, ..Default::default() })
+}
+
+fn connect(addr: &str) -> UdpRig {
+    UdpRig::connect(addr, &LinkOptions::default()).unwrap()
+}
+
+fn finish(stop: &AtomicBool, h: std::thread::JoinHandle<ServeStats>) -> ServeStats {
+    stop.store(true, std::sync::atomic::Ordering::Relaxed);
+    h.join().unwrap()
 }
 
 #[test]
 fn loopback_udp_run_equals_the_in_process_rig() {
     let s = scenario(5.0);
     let (addr, stop, h) = emulator(&s, Injection::default());
-    let mut udp = UdpRig::connect(&addr).unwrap();
+    let mut udp = connect(&addr);
     let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut udp, &afap());
-    stop.store(true, std::sync::atomic::Ordering::Relaxed);
-    h.join().unwrap();
+    finish(&stop, h);
     assert!(err.is_none(), "{err:?}");
     assert_eq!(rep.faults.lost + rep.faults.malformed + rep.faults.late, 0);
     let mut local = sim_rig(&s, SimRigConfig::ideal());
@@ -114,11 +131,10 @@ fn injected_loss_delay_duplicates_and_corruption_are_counted() {
     s.ride.warmup_s = 0.0;
     let inject = Injection { drop: 0.05, duplicate: 0.05, corrupt: 0.05, delay: Duration::ZERO, seed: 3 };
     let (addr, stop, h) = emulator(&s, inject);
-    let mut udp = UdpRig::connect(&addr).unwrap();
+    let mut udp = connect(&addr);
     let opts = HilOptions { reply_timeout: Duration::from_millis(5), ..afap() };
     let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut udp, &opts);
-    stop.store(true, std::sync::atomic::Ordering::Relaxed);
-    h.join().unwrap();
+    finish(&stop, h);
     assert!(err.is_none(), "{err:?}");
     let f = rep.faults;
     let ticks = rep.ticks as f64;
@@ -130,13 +146,12 @@ fn injected_loss_delay_duplicates_and_corruption_are_counted() {
     // A delay longer than the reply timeout: every sample is late, the watchdog fires.
     let inject = Injection { delay: Duration::from_millis(30), ..Default::default() };
     let (addr, stop, h) = emulator(&s, inject);
-    let mut udp = UdpRig::connect(&addr).unwrap();
+    let mut udp = connect(&addr);
     let opts =
         HilOptions { reply_timeout: Duration::from_millis(10), watchdog_periods: 5, ramp_s: 0.01, ..afap() };
     // (30 ms delay against a 10 ms wait: the samples of earlier ticks arrive while later ones wait.)
     let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut udp, &opts);
-    stop.store(true, std::sync::atomic::Ordering::Relaxed);
-    h.join().unwrap();
+    finish(&stop, h);
     assert!(rep.failsafe && matches!(err, Some(HilError::Watchdog { .. })), "{err:?}");
     assert!(rep.faults.lost >= 5);
     assert!(rep.faults.late >= 1, "{:?}", rep.faults);
@@ -156,4 +171,246 @@ fn real_time_loop_runs_at_its_rate_and_reports_timing() {
     assert!(started.elapsed() >= std::time::Duration::from_millis(999), "{:?}", started.elapsed());
     assert!(rep.timing.real_time && rep.timing.period_jitter_us.max >= 0.0);
     assert!(rep.timing.compute_us.p50 < 1000.0, "a tick's work fits its period: {:?}", rep.timing.compute_us);
+}
+
+/// A raw socket speaking the protocol by hand: a stranger on the host, or a test's own client.
+struct Raw {
+    socket: UdpSocket,
+    key: Option<Key>,
+}
+
+impl Raw {
+    fn to(addr: &str, key: Option<Key>) -> Self {
+        let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
+        socket.connect(addr).unwrap();
+        socket.set_read_timeout(Some(Duration::from_millis(200))).unwrap();
+        Self { socket, key }
+    }
+
+    fn send(&self, session: u64, seq: u32, payload: Payload) {
+        let mut buf = [0u8; MAX_LEN];
+        let n = Message { session, seq, timestamp_us: 0, payload }.encode(self.key.as_ref(), &mut buf);
+        self.socket.send(&buf[..n]).unwrap();
+    }
+
+    fn recv(&self) -> Option<Message> {
+        let mut buf = [0u8; 256];
+        let n = self.socket.recv(&mut buf).ok()?;
+        Message::decode(&buf[..n], self.key.as_ref()).ok()
+    }
+
+    /// Opens a session whose first command is `first_seq`; returns its id.
+    fn hello(&self, first_seq: u32) -> Option<u64> {
+        let h = ridelab_hil::protocol::Hello { nonce: 42, rate_hz: 1000.0, quantity: Quantity::FieldKvMm };
+        self.send(0, first_seq, Payload::Hello(h));
+        match self.recv()? {
+            Message { session, payload: Payload::Accept(_), .. } => Some(session),
+            _ => None,
+        }
+    }
+}
+
+fn field(platform_m: f64, e: f64) -> Payload {
+    Payload::Command(Command {
+        platform_m,
+        platform_velocity_m_s: 0.0,
+        command: e,
+        quantity: Quantity::FieldKvMm,
+    })
+}
+
+fn sample(m: Option<Message>) -> Option<Sample> {
+    match m?.payload {
+        Payload::Sample(s) => Some(s),
+        _ => None,
+    }
+}
+
+#[test]
+fn strangers_cannot_stop_or_steer_a_session() {
+    let s = scenario(5.0);
+    let (addr, stop, h) = emulator(&s, Injection::default());
+    let mut udp = connect(&addr);
+    let stranger = Raw::to(&addr, None);
+    // Before the run: a Stop and a flood of commands with a guessed session id, and with none.
+    for guess in [0u64, 1, udp.session() ^ 1] {
+        stranger.send(guess, 0, Payload::Stop);
+        for k in 0..200 {
+            stranger.send(guess, k, field(0.01, 5.0));
+        }
+    }
+    let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut udp, &afap());
+    let stats = finish(&stop, h);
+    assert!(err.is_none(), "{err:?}");
+    // (The kernel may drop part of a 603-datagram burst before the emulator reads it.)
+    assert!(stats.foreign > 0 && stats.foreign <= 603, "strangers' datagrams counted and dropped: {stats:?}");
+    assert_eq!(stats.sessions, 1);
+    let mut local = sim_rig(&s, SimRigConfig::ideal());
+    let (lrep, _) = run_loop(&s, ControllerKind::Smc, &mut local, &afap());
+    assert_eq!(
+        rep.ride.unwrap().cushion.aw_m_s2,
+        lrep.ride.unwrap().cushion.aw_m_s2,
+        "the run was not steered"
+    );
+}
+
+#[test]
+fn with_a_key_spoofed_datagrams_from_anywhere_are_rejected() {
+    let s = scenario(2.0);
+    let key = Key::new(b"lab rig key, 16+ bytes long".to_vec()).unwrap();
+    let opts = ServeOptions { key: Some(key.clone()), sessions: Some(1), ..Default::default() };
+    let (addr, _stop, h) = emulator_with(&s, opts);
+    // No key, or another key: no session.
+    let e = UdpRig::connect(
+        &addr,
+        &LinkOptions { handshake_timeout: Duration::from_millis(300), ..Default::default() },
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("no rig accepted a session"), "{e}");
+    let other = Key::new(vec![1; 32]).unwrap();
+    let opts = |k: &Key| LinkOptions {
+        key: Some(k.clone()),
+        handshake_timeout: Duration::from_millis(300),
+        ..Default::default()
+    };
+    assert!(UdpRig::connect(&addr, &opts(&other)).is_err());
+    let mut udp = UdpRig::connect(&addr, &opts(&key)).unwrap();
+    // Someone who knows the session id (sniffed it) but not the key: CRC-sealed and wrongly keyed.
+    let spoof = Raw::to(&addr, None);
+    let forger = Raw::to(&addr, Some(other));
+    for k in 0..100 {
+        spoof.send(udp.session(), k, Payload::Stop);
+        forger.send(udp.session(), k, field(0.01, 5.0));
+    }
+    let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut udp, &afap());
+    // The session's Stop ends the emulator: every command before it was served.
+    let stats = h.join().unwrap();
+    assert!(err.is_none() && rep.ride.is_some(), "{err:?}");
+    assert!(stats.unauthenticated >= 200, "{stats:?}");
+    assert_eq!(stats.commands, rep.ticks, "{stats:?}");
+}
+
+#[test]
+fn one_session_at_a_time_then_the_next() {
+    let mut s = scenario(1.0);
+    s.ride.warmup_s = 0.0;
+    let (addr, stop, h) = emulator_with(&s, ServeOptions { sessions: Some(2), ..Default::default() });
+    let mut first = connect(&addr);
+    let e = UdpRig::connect(&addr, &LinkOptions::default()).unwrap_err();
+    assert!(e.to_string().contains("serves another session"), "{e}");
+    let (r1, _) = run_loop(&s, ControllerKind::Passive, &mut first, &afap());
+    // The loop sent Stop: the rig takes the next host, a fresh rig at rest.
+    let mut second = connect(&addr);
+    let (r2, _) = run_loop(&s, ControllerKind::Passive, &mut second, &afap());
+    let stats = h.join().unwrap();
+    stop.store(true, std::sync::atomic::Ordering::Relaxed);
+    assert_eq!((stats.sessions, stats.busy, stats.timed_out), (2, 1, 0), "{stats:?}");
+    assert_eq!(r1.ride.unwrap().cushion.aw_m_s2, r2.ride.unwrap().cushion.aw_m_s2);
+}
+
+#[test]
+fn a_silent_session_times_out_and_frees_the_rig() {
+    let s = scenario(1.0);
+    let opts = ServeOptions { session_timeout: Duration::from_millis(100), ..Default::default() };
+    let (addr, stop, h) = emulator_with(&s, opts);
+    let _silent = connect(&addr);
+    assert!(UdpRig::connect(
+        &addr,
+        &LinkOptions { handshake_timeout: Duration::from_millis(50), ..Default::default() }
+    )
+    .is_err());
+    std::thread::sleep(Duration::from_millis(150));
+    let _next = connect(&addr);
+    let stats = finish(&stop, h);
+    assert_eq!((stats.sessions, stats.timed_out), (2, 1), "{stats:?}");
+}
+
+#[test]
+fn sequence_numbers_wrap_and_replays_are_dropped() {
+    let s = scenario(1.0);
+    let (addr, stop, h) = emulator(&s, Injection::default());
+    let host = Raw::to(&addr, None);
+    let start = u32::MAX - 3;
+    let id = host.hello(start).unwrap();
+    for i in 0..8u32 {
+        host.send(id, start.wrapping_add(i), field(0.001, 1.0));
+        let m = host.recv().unwrap();
+        assert_eq!(m.seq, start.wrapping_add(i), "answered in order across 0xFFFFFFFF");
+        assert_eq!(sample(Some(m)).unwrap().status, status::OK);
+    }
+    host.send(id, u32::MAX, field(0.001, 1.0)); // a replay of a command before the wrap
+    host.send(id, 4 + 1000, field(0.001, 1.0)); // far ahead of the window
+    assert!(host.recv().is_none());
+    host.send(id, 4, field(0.001, 1.0));
+    assert_eq!(host.recv().unwrap().seq, 4);
+    host.send(id, 5, Payload::Stop);
+    let stats = finish(&stop, h);
+    assert_eq!((stats.commands, stats.replayed, stats.out_of_window), (9, 1, 1), "{stats:?}");
+}
+
+#[test]
+fn the_emulator_refuses_commands_outside_its_limits() {
+    let s = scenario(1.0);
+    let (addr, stop, h) = emulator(&s, Injection::default());
+    let host = Raw::to(&addr, None);
+    let id = host.hello(0).unwrap();
+    host.send(id, 0, field(1e300, 0.0));
+    assert_eq!(sample(host.recv()).unwrap().status, status::COMMAND_REFUSED);
+    host.send(id, 1, field(0.0, 50.0));
+    assert_eq!(sample(host.recv()).unwrap().status, status::COMMAND_REFUSED);
+    host.send(id, 2, field(0.001, 1.0));
+    let ok = sample(host.recv()).unwrap();
+    assert!(ok.status == status::OK && ok.platform_m.abs() < 0.01, "the state was not poisoned: {ok:?}");
+    let stats = finish(&stop, h);
+    assert_eq!(stats.refused, 2);
+}
+
+/// A rig whose LVDT reads `bad` from tick `from` on.
+struct BrokenLvdt {
+    inner: SimRig,
+    from: u32,
+    bad: f64,
+}
+
+impl Rig for BrokenLvdt {
+    fn send(&mut self, seq: u32, t: u64, cmd: &Command) -> Result<(), HilError> {
+        self.inner.send(seq, t, cmd)
+    }
+    fn receive(&mut self, seq: u32, timeout: Duration) -> Result<Option<Sample>, HilError> {
+        let s = self.inner.receive(seq, timeout)?;
+        Ok(s.map(|s| if seq >= self.from { Sample { lvdt_m: self.bad, ..s } } else { s }))
+    }
+    fn faults(&self) -> FaultCounters {
+        self.inner.faults()
+    }
+    fn limits(&self) -> ridelab_hil::protocol::RigLimits {
+        self.inner.limits()
+    }
+}
+
+#[test]
+fn implausible_sensor_values_feed_the_watchdog() {
+    let mut s = scenario(2.0);
+    s.ride.warmup_s = 0.0;
+    for bad in [5.0, 1e300, 0.1] {
+        // 5 m and 1e300 are out of the LVDT's range; 0.1 m is in range but a jump no seat makes in 1 ms.
+        let mut rig = BrokenLvdt { inner: sim_rig(&s, SimRigConfig::ideal()), from: 500, bad };
+        let opts = HilOptions { watchdog_periods: 20, ramp_s: 0.01, ..afap() };
+        let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut rig, &opts);
+        assert!(matches!(err, Some(HilError::Watchdog { tick: 520, .. })), "{bad}: {err:?}");
+        assert_eq!(rep.faults.implausible, 20, "{bad}: {:?}", rep.faults);
+    }
+}
+
+#[test]
+fn a_command_beyond_the_rigs_stroke_goes_fail_safe_instead_of_being_sent() {
+    let mut s = scenario(3.0);
+    s.ride.road = "bump:0.3:1".into();
+    s.ride.speed_m_s = 10.0;
+    s.ride.warmup_s = 0.0;
+    let cfg = SimRigConfig { platform_travel_m: 0.02, ..SimRigConfig::ideal() };
+    let mut rig = SimRig::new(cfg, s.system.seat(), 1e-3).unwrap();
+    let (rep, err) = run_loop(&s, ControllerKind::Passive, &mut rig, &HilOptions { ramp_s: 0.01, ..afap() });
+    let e = err.unwrap();
+    assert!(rep.failsafe && e.to_string().contains("outside the rig's travel ±0.02 m"), "{e}");
 }

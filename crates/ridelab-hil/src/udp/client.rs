@@ -1,0 +1,241 @@
+//! The host's end of the link: opens a session with a hello, then sends a command and reads a
+//! sample per tick, counting everything it drops by cause.
+
+use super::nothing_to_read;
+use crate::error::{HilError, HilOption};
+use crate::protocol::{
+    distance, Command, Hello, Key, Mark, Message, Payload, ProtocolError, Quantity, RejectReason, RigLimits,
+    Sample, SeenWindow, MAX_LEN,
+};
+use crate::rig::{FaultCounters, Rig};
+use rand::RngExt;
+use std::net::{SocketAddr, UdpSocket};
+use std::time::{Duration, Instant};
+
+/// How the host opens the link.
+#[derive(Debug, Clone)]
+pub struct LinkOptions {
+    /// The shared key (HMAC-SHA256 on every datagram); `None`: CRC-32 only.
+    pub key: Option<Key>,
+    /// The loop rate the rig must run at, Hz.
+    pub rate_hz: f64,
+    /// The damper command quantity the host sends.
+    pub quantity: Quantity,
+    /// How long to wait for the rig's Accept, over all hellos.
+    pub handshake_timeout: Duration,
+    /// Hellos sent within it (a lost one is resent).
+    pub hellos: u32,
+}
+
+impl Default for LinkOptions {
+    fn default() -> Self {
+        Self {
+            key: None,
+            rate_hz: 1000.0,
+            quantity: Quantity::FieldKvMm,
+            handshake_timeout: Duration::from_secs(2),
+            hellos: 10,
+        }
+    }
+}
+
+/// A rig reached over UDP, in an open session.
+pub struct UdpRig {
+    socket: UdpSocket,
+    key: Option<Key>,
+    session: u64,
+    limits: RigLimits,
+    faults: FaultCounters,
+    seen: SeenWindow,
+    next_seq: u32,
+    buf: [u8; 256],
+}
+
+impl std::fmt::Debug for UdpRig {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("UdpRig").field("session", &format_args!("{:016x}", self.session)).finish()
+    }
+}
+
+impl UdpRig {
+    /// Opens a session with the rig at `addr` (`HOST:PORT`): a hello, resent until the rig's
+    /// Accept arrives or the handshake times out. The first command's sequence number is 0.
+    pub fn connect(addr: &str, opts: &LinkOptions) -> Result<Self, HilError> {
+        let target: SocketAddr = addr.parse().map_err(|_| {
+            HilError::option(HilOption::RigAddress, format!("\"{addr}\" is not a HOST:PORT socket address"))
+        })?;
+        let bind = if target.is_ipv4() { "0.0.0.0:0" } else { "[::]:0" };
+        let socket = UdpSocket::bind(bind)?;
+        socket.connect(target)?;
+        let key = opts.key.clone();
+        let nonce: u64 = rand::rng().random();
+        let hello = Message {
+            session: 0,
+            seq: 0,
+            timestamp_us: 0,
+            payload: Payload::Hello(Hello { nonce, rate_hz: opts.rate_hz, quantity: opts.quantity }),
+        };
+        let mut out = [0u8; MAX_LEN];
+        let n = hello.encode(key.as_ref(), &mut out);
+        let mut buf = [0u8; 256];
+        let every = opts.handshake_timeout / opts.hellos.max(1);
+        let deadline = Instant::now() + opts.handshake_timeout;
+        let mut faults = FaultCounters::default();
+        while Instant::now() < deadline {
+            if let Err(e) = socket.send(&out[..n]) {
+                if !nothing_to_read(&e) {
+                    return Err(e.into());
+                }
+            }
+            let resend = (Instant::now() + every).min(deadline);
+            while let Some(left) = resend.checked_duration_since(Instant::now()).filter(|d| !d.is_zero()) {
+                socket.set_read_timeout(Some(left))?;
+                let len = match socket.recv(&mut buf) {
+                    Ok(len) => len,
+                    Err(e) if nothing_to_read(&e) => break,
+                    Err(e) => return Err(e.into()),
+                };
+                match Message::decode(&buf[..len], key.as_ref()) {
+                    Ok(Message { session, payload: Payload::Accept(a), .. })
+                        if a.nonce == nonce && session != 0 =>
+                    {
+                        return Ok(Self {
+                            socket,
+                            key,
+                            session,
+                            limits: a.limits,
+                            faults,
+                            seen: SeenWindow::default(),
+                            next_seq: 0,
+                            buf,
+                        });
+                    }
+                    Ok(Message { payload: Payload::Reject(r), .. }) if r.nonce == nonce => {
+                        let why = match r.reason {
+                            RejectReason::Busy => "serves another session (until it sends Stop or times out)",
+                            RejectReason::Quantity => "has a damper taking another command quantity",
+                            RejectReason::Rate => "runs at another rate",
+                        };
+                        return Err(HilError::option(
+                            HilOption::RigAddress,
+                            format!("{addr}: the rig {why}"),
+                        ));
+                    }
+                    Ok(_) => faults.foreign += 1,
+                    Err(e) => count(&mut faults, &e, key.is_some()),
+                }
+            }
+        }
+        Err(HilError::option(
+            HilOption::RigAddress,
+            format!(
+                "{addr}: no rig accepted a session ({} hellos over {:.1} s; is `ridelab rig --listen {addr}` running, with the same key?)",
+                opts.hellos,
+                opts.handshake_timeout.as_secs_f64()
+            ),
+        ))
+    }
+
+    /// The session id the rig gave.
+    pub fn session(&self) -> u64 {
+        self.session
+    }
+}
+
+/// Counts a datagram that failed to decode: as unauthenticated when it failed the key.
+pub(crate) fn count(f: &mut FaultCounters, e: &ProtocolError, keyed: bool) {
+    if e.is_unauthenticated(keyed) {
+        f.unauthenticated += 1;
+    } else {
+        f.malformed += 1;
+    }
+}
+
+impl Rig for UdpRig {
+    fn send(&mut self, seq: u32, timestamp_us: u64, cmd: &Command) -> Result<(), HilError> {
+        let mut buf = [0u8; MAX_LEN];
+        let m = Message { session: self.session, seq, timestamp_us, payload: Payload::Command(*cmd) };
+        let n = m.encode(self.key.as_ref(), &mut buf);
+        self.next_seq = seq.wrapping_add(1);
+        match self.socket.send(&buf[..n]) {
+            Ok(_) => Ok(()),
+            // A rig that went away shows as lost samples and the watchdog, not as an abort.
+            Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => Ok(()),
+            Err(e) => Err(e.into()),
+        }
+    }
+
+    fn receive(&mut self, seq: u32, timeout: Duration) -> Result<Option<Sample>, HilError> {
+        let deadline = Instant::now() + timeout;
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                self.socket.set_nonblocking(true)?;
+            } else {
+                self.socket.set_nonblocking(false)?;
+                self.socket.set_read_timeout(Some(left))?;
+            }
+            let n = match self.socket.recv(&mut self.buf) {
+                Ok(n) => n,
+                Err(e) if nothing_to_read(&e) => {
+                    if left.is_zero() || Instant::now() >= deadline {
+                        self.faults.lost += 1;
+                        return Ok(None);
+                    }
+                    continue;
+                }
+                Err(e) => return Err(e.into()),
+            };
+            let msg = match Message::decode(&self.buf[..n], self.key.as_ref()) {
+                Ok(m) => m,
+                Err(e) => {
+                    count(&mut self.faults, &e, self.key.is_some());
+                    continue;
+                }
+            };
+            let (Payload::Sample(sample), true) = (msg.payload, msg.session == self.session) else {
+                self.faults.foreign += 1;
+                continue;
+            };
+            let ahead = distance(msg.seq, seq);
+            if ahead > 0 {
+                // A sample for a command not sent yet: not this session's rig.
+                self.faults.foreign += 1;
+                continue;
+            }
+            match self.seen.mark(msg.seq) {
+                Mark::Duplicate => {
+                    self.faults.duplicated += 1;
+                    continue;
+                }
+                Mark::Stale => {
+                    self.faults.out_of_order += 1;
+                    self.faults.late += 1;
+                    continue;
+                }
+                Mark::Fresh { out_of_order } => self.faults.out_of_order += u64::from(out_of_order),
+            }
+            if ahead < 0 {
+                self.faults.late += 1;
+                continue;
+            }
+            return Ok(Some(sample));
+        }
+    }
+
+    fn faults(&self) -> FaultCounters {
+        self.faults
+    }
+
+    fn limits(&self) -> RigLimits {
+        self.limits
+    }
+
+    fn stop(&mut self) {
+        let mut buf = [0u8; MAX_LEN];
+        let m =
+            Message { session: self.session, seq: self.next_seq, timestamp_us: 0, payload: Payload::Stop };
+        let n = m.encode(self.key.as_ref(), &mut buf);
+        let _ = self.socket.send(&buf[..n]);
+    }
+}

@@ -1,0 +1,15 @@
+//! The rig over UDP: the client the loop uses ([`UdpRig`]) and the emulator server ([`serve`],
+//! `ridelab rig`), both speaking `docs/rig-protocol.md`.
+
+pub mod client;
+pub mod server;
+
+pub use client::{LinkOptions, UdpRig};
+pub use server::{serve, Injection, ServeEvent, ServeOptions, ServeStats};
+
+/// A receive that found nothing to read: a timeout, or a peer that went away (ICMP port
+/// unreachable shows as a refused or reset connection on the next receive).
+pub(crate) fn nothing_to_read(e: &std::io::Error) -> bool {
+    use std::io::ErrorKind::*;
+    matches!(e.kind(), WouldBlock | TimedOut | ConnectionReset | ConnectionRefused)
+}
