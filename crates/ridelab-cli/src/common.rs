@@ -4,6 +4,7 @@ use anyhow::{Context, Result};
 use ridelab::control::ControllerKind;
 use ridelab::scenario::Scenario;
 use serde::Serialize;
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 /// `--config FILE`.
@@ -14,13 +15,18 @@ pub struct ScenarioArgs {
     pub config: Option<PathBuf>,
 }
 
+/// The largest scenario file read, bytes (the full default scenario with its comments is ≈ 20 kB).
+pub const MAX_SCENARIO_BYTES: u64 = 1 << 20;
+
 impl ScenarioArgs {
     /// The scenario from `--config`, or the embedded defaults.
     pub fn load(&self) -> Result<Scenario> {
         match &self.config {
             None => Ok(Scenario::default()),
             Some(path) => {
-                let text = std::fs::read_to_string(path)
+                let mut text = String::new();
+                open_capped(path, MAX_SCENARIO_BYTES, "scenario file")?
+                    .read_to_string(&mut text)
                     .with_context(|| format!("cannot read scenario file {}", path.display()))?;
                 Ok(Scenario::from_toml_str(&text, &path.display().to_string())?)
             }
@@ -28,11 +34,61 @@ impl ScenarioArgs {
     }
 }
 
+/// An input file that reads at most `cap` bytes: reading past it is an error naming the file and
+/// the cap (a runaway input such as /dev/zero, or a file far beyond any scenario or measurement,
+/// stops there instead of filling memory).
+pub fn open_capped(path: &Path, cap: u64, what: &str) -> Result<impl Read> {
+    let f = std::fs::File::open(path).with_context(|| format!("cannot read {what} {}", path.display()))?;
+    Ok(Capped { inner: f.take(cap + 1), read: 0, cap, name: format!("{what} {}", path.display()) })
+}
+
+struct Capped<R> {
+    inner: std::io::Take<R>,
+    read: u64,
+    cap: u64,
+    name: String,
+}
+
+impl<R: Read> Read for Capped<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.read += n as u64;
+        if self.read > self.cap {
+            return Err(std::io::Error::other(format!(
+                "{} is larger than the {} bytes accepted",
+                self.name, self.cap
+            )));
+        }
+        Ok(n)
+    }
+}
+
+/// At most 40 characters of a value found in a user's file, escaped and quoted: enough to find
+/// it, never whole lines of a file that was not meant to be read.
+pub fn excerpt(s: &str) -> String {
+    const MAX: usize = 40;
+    let cut: String = s.chars().take(MAX).collect::<String>().escape_debug().collect();
+    if s.chars().count() > MAX {
+        format!("\"{cut}…\" ({} characters)", s.chars().count())
+    } else {
+        format!("\"{cut}\"")
+    }
+}
+
+/// The scenario's models, after saying on stderr what in it is valid but implausible.
+pub fn built(scenario: &Scenario) -> Result<ridelab::System> {
+    let system = scenario.system()?;
+    for w in scenario.warnings() {
+        eprintln!("warning: {w}");
+    }
+    Ok(system)
+}
+
 /// `--out DIR` and `--json`.
 #[derive(clap::Args, Debug, Clone)]
 pub struct OutputArgs {
     /// Directory for the command's files (CSV data, SVG/PNG plots, summary JSON); created if absent.
-    #[arg(long, value_name = "DIR")]
+    #[arg(long, value_name = "DIR", value_parser = writable_dir)]
     pub out: Option<PathBuf>,
     /// Print the summary as one JSON object on stdout instead of a table.
     #[arg(long)]
@@ -86,12 +142,84 @@ pub fn print_stdout(text: &str) -> Result<()> {
     }
 }
 
-/// Writes a file through a temporary name, so no half-written file is left that looks complete.
-pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, bytes).with_context(|| format!("cannot write {}", tmp.display()))?;
-    std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))?;
+/// `--out DIR` checked before anything is computed: the directory, or the nearest part of its
+/// path that exists (the rest is created later), must be a directory this process can write in.
+/// Probed with an unnamed temporary file, so nothing is left behind.
+fn writable_dir(s: &str) -> std::result::Result<PathBuf, String> {
+    let dir = PathBuf::from(s);
+    let mut probe = dir.as_path();
+    while !probe.exists() {
+        probe = match probe.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+    }
+    if !probe.is_dir() {
+        return Err(format!("{} is not a directory", probe.display()));
+    }
+    tempfile::tempfile_in(probe).map_err(|e| format!("cannot write in {}: {e}", probe.display()))?;
+    Ok(dir)
+}
+
+/// A file being written: a new temporary file beside `path` (created exclusively under a random
+/// name, so a link planted in the directory is never followed), renamed over `path` by [`commit`]
+/// (a rename replaces a link there, it does not write through it). Dropped uncommitted, it is
+/// deleted: no half-written file is left that looks complete.
+pub fn pending_file(path: &Path) -> Result<tempfile::NamedTempFile> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let prefix = format!(".{name}.");
+    let mut b = tempfile::Builder::new();
+    b.prefix(&prefix).suffix(".partial");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        // As a plain create would (less the umask), not tempfile's private 0600.
+        b.permissions(std::fs::Permissions::from_mode(0o666 & !umask()));
+    }
+    b.tempfile_in(dir).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// The process's umask, read without changing it (umask(2) can only set it, process-wide, which
+/// would race with other threads creating files); 022 where the kernel does not report it.
+#[cfg(unix)]
+fn umask() -> u32 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| s.lines().find_map(|l| l.strip_prefix("Umask:").map(|v| v.trim().to_string())))
+        .and_then(|v| u32::from_str_radix(&v, 8).ok())
+        .unwrap_or(0o022)
+}
+
+/// Renames a [`pending_file`] into place.
+pub fn commit(tmp: tempfile::NamedTempFile, path: &Path) -> Result<()> {
+    tmp.persist(path).map_err(|e| anyhow::anyhow!("cannot write {}: {}", path.display(), e.error))?;
     Ok(())
+}
+
+/// Reads back a file this run wrote into its output directory, refusing a link put there since
+/// (it would pull another file into the report).
+pub fn read_own_output(path: &Path) -> Result<String> {
+    let mut o = std::fs::OpenOptions::new();
+    o.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        o.custom_flags(libc::O_NOFOLLOW);
+    }
+    let mut text = String::new();
+    o.open(path)
+        .and_then(|mut f| f.read_to_string(&mut text))
+        .with_context(|| format!("cannot read {} (written by this run)", path.display()))?;
+    Ok(text)
+}
+
+/// Writes a file through a [`pending_file`].
+pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
+    use std::io::Write;
+    let mut tmp = pending_file(path)?;
+    tmp.write_all(bytes).with_context(|| format!("cannot write {}", path.display()))?;
+    commit(tmp, path)
 }
 
 /// A CSV file from a header and rows of numbers.

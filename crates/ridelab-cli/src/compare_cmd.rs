@@ -67,7 +67,7 @@ pub fn run(args: Args) -> Result<()> {
         seeds: args.seeds,
         duration_s: args.duration,
     };
-    let system = scenario.system()?;
+    let system = crate::common::built(&scenario)?;
     grid.validate(&system, &scenario.ride)?;
     let bar = progress_bar(grid.rides() as u64, "rides");
     let rows = compare::run(&system, &scenario.ride, &grid, args.threads, &|| bar.inc(1))?;

@@ -31,7 +31,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let mut scenario = args.scenario.load()?;
     let kind = args.control.apply(&mut scenario)?;
-    let system = scenario.system()?;
+    let system = crate::common::built(&scenario)?;
     let t = Table::read(&args.input)?;
     let (time, q0, v0) = (t.column("time_s")?, t.column("floor_m")?, t.column("floor_velocity_m_s")?);
     if time.len() < 2 {

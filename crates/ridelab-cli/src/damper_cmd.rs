@@ -19,7 +19,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let scenario = args.scenario.load()?;
-    let r = damper_test::run(&scenario.system()?.damper, &scenario.damper_test)?;
+    let r = damper_test::run(&crate::common::built(&scenario)?.damper, &scenario.damper_test)?;
     if let Some(dir) = args.output.dir()? {
         write(dir, &r)?;
     }

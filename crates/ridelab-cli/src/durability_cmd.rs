@@ -33,7 +33,7 @@ pub fn run(args: Args) -> Result<()> {
         scenario.durability.duration_s = d;
     }
     let kind = args.control.apply(&mut scenario)?;
-    let system = scenario.system()?;
+    let system = crate::common::built(&scenario)?;
     let bar = progress_bar(1000, "durability");
     let r = durability::run(&system, &scenario.durability, kind, &|f| bar.set_position((f * 1000.0) as u64))?;
     bar.finish_and_clear();

@@ -102,7 +102,7 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
     let mut scenario = args.scenario.load()?;
     args.ride.apply(&mut scenario);
     let kind = args.control.apply(&mut scenario)?;
-    let system = scenario.system()?;
+    let system = crate::common::built(&scenario)?;
     let opts = HilOptions {
         rate_hz: args.rate,
         as_fast_as_possible: args.as_fast_as_possible,
@@ -201,26 +201,23 @@ fn flags(e: HilError) -> anyhow::Error {
     }
 }
 
-/// The per-tick CSV, streamed to `NAME.partial` and renamed when the run ends (also after a fault:
-/// the log up to it is complete).
+/// The per-tick CSV, streamed to a pending file and renamed when the run ends (also after a fault
+/// or a signal: the log up to it is complete).
 struct LogFile {
     path: std::path::PathBuf,
-    tmp: std::path::PathBuf,
-    w: std::io::BufWriter<std::fs::File>,
+    w: std::io::BufWriter<tempfile::NamedTempFile>,
     error: Option<std::io::Error>,
 }
 
 impl LogFile {
     fn create(path: &std::path::Path) -> Result<Self> {
-        let tmp = path.with_extension("csv.partial");
-        let f = std::fs::File::create(&tmp).with_context(|| format!("cannot write {}", tmp.display()))?;
-        let mut w = std::io::BufWriter::new(f);
+        let mut w = std::io::BufWriter::new(crate::common::pending_file(path)?);
         writeln!(
             w,
             "tick,time_s,jitter_us,compute_us,platform_cmd_m,field_kv_mm,lvdt_m,accel_m_s2,platform_m,\
              est_q1_m,est_q2_m,est_q1dot_m_s,est_q2dot_m_s,true_q1_m,true_q2_m,true_q1dot_m_s,true_q2dot_m_s,failsafe"
         )?;
-        Ok(Self { path: path.to_path_buf(), tmp, w, error: None })
+        Ok(Self { path: path.to_path_buf(), w, error: None })
     }
 
     fn row(&mut self, t: &TickLog) {
@@ -256,12 +253,13 @@ impl LogFile {
 
     fn finish(mut self) -> Result<()> {
         if let Some(e) = self.error.take() {
-            return Err(anyhow!("cannot write {}: {e}", self.tmp.display()));
+            return Err(anyhow!("cannot write {}: {e}", self.path.display()));
         }
-        self.w.flush()?;
-        std::fs::rename(&self.tmp, &self.path)
-            .with_context(|| format!("cannot write {}", self.path.display()))?;
-        Ok(())
+        let tmp = self
+            .w
+            .into_inner()
+            .map_err(|e| anyhow!("cannot write {}: {}", self.path.display(), e.error()))?;
+        crate::common::commit(tmp, &self.path)
     }
 }
 
@@ -396,7 +394,7 @@ pub fn run_rig(args: RigArgs) -> Result<()> {
     }
     let key = args.key.load()?;
     let cfg = if args.ideal { SimRigConfig::ideal() } else { SimRigConfig::default() };
-    let system = scenario.system()?;
+    let system = crate::common::built(&scenario)?;
     let period = 1.0 / args.rate;
     // Checked before listening: a rig that cannot be built is an error now, not at the first hello.
     SimRig::new(cfg, system.seat(), period)?;

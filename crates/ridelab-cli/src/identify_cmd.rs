@@ -49,7 +49,7 @@ pub fn run(args: Args) -> Result<()> {
         bail!("--example writes a measurement as CSV (on stdout, or KIND.csv with --out DIR); --json is for an identification's summary");
     }
     if let Some(kind) = &args.example {
-        let d = examples::make(kind, &scenario.system()?, args.seed)?;
+        let d = examples::make(kind, &crate::common::built(&scenario)?, args.seed)?;
         let mut text = format!(
             "# synthetic {kind} measurement made by ridelab: {}; seed {}\n",
             d.description, args.seed
@@ -92,7 +92,7 @@ pub fn run(args: Args) -> Result<()> {
             t.column("field_kv_mm")?,
             t.column("displacement_m")?,
             t.column("force_n")?,
-            &scenario.system()?.damper,
+            &crate::common::built(&scenario)?.damper,
         ),
         other => bail!("unknown kind \"{other}\": one of {}", examples::KINDS.join(", ")),
     }

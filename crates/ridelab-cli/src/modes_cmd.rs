@@ -23,7 +23,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let mut scenario = args.scenario.load()?;
     apply_driver_mass(&mut scenario, args.driver_mass)?;
-    let system = scenario.system()?;
+    let system = crate::common::built(&scenario)?;
     let report = modes::run(&system)?;
     if let Some(dir) = args.output.dir()? {
         let seat = system.linear_seat();

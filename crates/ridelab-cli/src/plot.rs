@@ -1,6 +1,8 @@
 //! Figures: line plots written as SVG and PNG, with title, axis labels with units and a legend.
 
+use crate::common::write_file;
 use anyhow::{anyhow, Context, Result};
+use image::ImageEncoder;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -81,6 +83,9 @@ fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
 }
 
 /// Draws a figure twice, as `DIR/NAME.svg` and `DIR/NAME.png`.
+/// Every figure's size, pixels.
+const SIZE: (u32, u32) = (1100, 560);
+
 fn save_both(
     dir: &Path,
     name: &str,
@@ -90,15 +95,26 @@ fn save_both(
     register_font();
     let svg = dir.join(format!("{name}.svg"));
     let png = dir.join(format!("{name}.png"));
+    // Drawn in memory and written through `write_file`: a backend opening the path itself would
+    // follow a link planted there.
+    let mut text = String::new();
     {
-        let root = SVGBackend::new(&svg, (1100, 560)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut text, SIZE).into_drawing_area();
         svg_draw(&root).with_context(|| format!("cannot draw {}", svg.display()))?;
-        root.present().map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
+        root.present().map_err(|e| anyhow!("cannot draw {}: {e}", svg.display()))?;
     }
-    let root = BitMapBackend::new(&png, (1100, 560)).into_drawing_area();
-    png_draw(&root).with_context(|| format!("cannot draw {}", png.display()))?;
-    root.present().map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
-    Ok(())
+    let mut pixels = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut pixels, SIZE).into_drawing_area();
+        png_draw(&root).with_context(|| format!("cannot draw {}", png.display()))?;
+        root.present().map_err(|e| anyhow!("cannot draw {}: {e}", png.display()))?;
+    }
+    let mut encoded = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut encoded)
+        .write_image(&pixels, SIZE.0, SIZE.1, image::ColorType::Rgb8)
+        .with_context(|| format!("cannot encode {}", png.display()))?;
+    write_file(&svg, text.as_bytes())?;
+    write_file(&png, &encoded)
 }
 
 /// Twelve colours told apart at a glance (the "Paired"-free part of Tableau 10 and four more).

@@ -32,7 +32,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let scenario = args.scenario.load()?;
     let bar = progress_bar(reproduce::STEPS, "reproduce");
-    let system = scenario.system()?;
+    let system = crate::common::built(&scenario)?;
     let (cfg, differs) = scenario.reproduce_plan(args.quick);
     let rep = reproduce::run(&system, &cfg, differs, args.quick, &|label| {
         bar.set_message(label.to_string());
@@ -175,8 +175,7 @@ fn report_html(
             let _ = write!(h, "<p class=\"data\">Data: {}</p>", csvs.join(", "));
         }
         for (rel, path) in figs {
-            let svg =
-                std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+            let svg = crate::common::read_own_output(path)?;
             let body = svg.find("<svg").map(|i| &svg[i..]).unwrap_or(&svg);
             let _ = write!(h, "<figure>{body}<figcaption>{}</figcaption></figure>", escape(rel));
         }

@@ -79,7 +79,7 @@ pub fn run(args: Args) -> Result<()> {
         scenario.ride.history_decimation = args.history.unwrap_or(1);
     }
     let kind = args.control.apply(&mut scenario)?;
-    let system = scenario.system()?;
+    let system = crate::common::built(&scenario)?;
     let cfg = &scenario.ride;
     let (spec, _) = cfg.road_and_speed(&system.roads)?;
     let profile = load_profile(&spec)?;

@@ -41,7 +41,7 @@ pub fn run(args: Args) -> Result<()> {
         scenario.sine.duration_s = d;
     }
     let kind = args.control.apply(&mut scenario)?;
-    let r = resonance::run(&scenario.system()?, &scenario.sine, kind)?;
+    let r = resonance::run(&crate::common::built(&scenario)?, &scenario.sine, kind)?;
     if let Some(dir) = args.output.dir()? {
         write(dir, &r)?;
     }

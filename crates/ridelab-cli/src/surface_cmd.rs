@@ -57,7 +57,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     apply_driver_mass(&mut scenario, args.driver_mass)?;
     let c = args.c.as_deref().map(parse_c).transpose()?;
-    let report = surface::run(&scenario.system()?, c)?;
+    let report = surface::run(&crate::common::built(&scenario)?, c)?;
     args.output.finish(&report, || table(&report))
 }
 

@@ -1,52 +1,72 @@
 //! Reading measured data: CSV files of numbers with a header row, with errors that name the
-//! file, the line and the problem.
+//! file, the line (counting comment lines, as an editor does) and the problem, quoting at most a
+//! short excerpt of what was found.
 
+use crate::common::{excerpt, open_capped};
 use anyhow::{anyhow, bail, Result};
 use std::path::Path;
+
+/// The largest CSV read, bytes (1 GiB: 8 h at 1 kHz in a few columns).
+pub const MAX_TABLE_BYTES: u64 = 1 << 30;
 
 /// A CSV file read into columns.
 pub struct Table {
     pub path: String,
     pub headers: Vec<String>,
     pub columns: Vec<Vec<f64>>,
+    /// The file's line number of each data row.
+    lines: Vec<u64>,
 }
 
 impl Table {
     /// Reads `path`: a header row, then rows of finite numbers.
     pub fn read(path: &Path) -> Result<Self> {
         let name = path.display().to_string();
+        let input = open_capped(path, MAX_TABLE_BYTES, "data file")?;
+        // Comments are skipped here rather than by the reader, so that every line counts in the
+        // line numbers of errors, as an editor shows them.
         let mut rdr = csv::ReaderBuilder::new()
             .trim(csv::Trim::All)
-            .comment(Some(b'#'))
-            .from_path(path)
-            .map_err(|e| anyhow!("cannot read {name}: {e}"))?;
-        let headers: Vec<String> = rdr
-            .headers()
-            .map_err(|e| anyhow!("{name}: cannot read the header row: {e}"))?
-            .iter()
-            .map(String::from)
-            .collect();
-        if headers.iter().all(|h| h.is_empty()) {
-            bail!("{name}: the file is empty (a header row is needed)");
-        }
-        let mut columns = vec![Vec::new(); headers.len()];
+            .has_headers(false)
+            .flexible(true)
+            .from_reader(input);
+        let mut headers: Option<Vec<String>> = None;
+        let mut columns: Vec<Vec<f64>> = Vec::new();
+        let mut lines = Vec::new();
         for rec in rdr.records() {
             let rec = rec.map_err(|e| match e.position() {
                 Some(p) => anyhow!("{name}:{}: {e}", p.line()),
                 None => anyhow!("{name}: {e}"),
             })?;
             let line = rec.position().map(|p| p.line()).unwrap_or(0);
+            if rec.get(0).is_some_and(|c| c.starts_with('#')) || rec.iter().all(str::is_empty) {
+                continue;
+            }
+            let Some(hdr) = &headers else {
+                columns = vec![Vec::new(); rec.len()];
+                headers = Some(rec.iter().map(String::from).collect());
+                continue;
+            };
+            if rec.len() != hdr.len() {
+                bail!("{name}:{line}: {} fields where the header has {}", rec.len(), hdr.len());
+            }
             for (i, cell) in rec.iter().enumerate() {
-                let v: f64 = cell.parse().map_err(|_| {
-                    anyhow!("{name}:{line}: column '{}': \"{cell}\" is not a number", headers[i])
-                })?;
+                let col = excerpt(&hdr[i]);
+                let v: f64 = cell
+                    .parse()
+                    .map_err(|_| anyhow!("{name}:{line}: column {col}: {} is not a number", excerpt(cell)))?;
                 if !v.is_finite() {
-                    bail!("{name}:{line}: column '{}': {cell} is not a finite number", headers[i]);
+                    bail!("{name}:{line}: column {col}: {} is not a finite number", excerpt(cell));
                 }
                 columns[i].push(v);
             }
+            lines.push(line);
         }
-        Ok(Self { path: name, headers, columns })
+        let headers = headers.unwrap_or_default();
+        if headers.iter().all(|h| h.is_empty()) {
+            bail!("{name}: the file is empty (a header row is needed)");
+        }
+        Ok(Self { path: name, headers, columns, lines })
     }
 
     /// Whether a column exists.
@@ -57,13 +77,15 @@ impl Table {
     /// A column by name, or an error listing the columns there are.
     pub fn column(&self, name: &str) -> Result<&[f64]> {
         self.headers.iter().position(|h| h == name).map(|i| self.columns[i].as_slice()).ok_or_else(|| {
-            anyhow!("{}: no column '{name}' (columns: {})", self.path, self.headers.join(", "))
+            let there: Vec<String> = self.headers.iter().take(12).map(|h| excerpt(h)).collect();
+            let more = if self.headers.len() > 12 { ", …" } else { "" };
+            anyhow!("{}: no column '{name}' (columns: {}{more})", self.path, there.join(", "))
         })
     }
 
-    /// The data line of row `i` (line 1 is the header).
-    pub fn line_of(&self, row: usize) -> usize {
-        row + 2
+    /// The file's line number of data row `row`.
+    pub fn line_of(&self, row: usize) -> u64 {
+        self.lines.get(row).copied().unwrap_or(0)
     }
 
     /// The sample rate of a `time_s` column that increases uniformly (every step within 1 % of the first).

@@ -33,7 +33,7 @@ pub fn run(args: Args) -> Result<()> {
         scenario.transmissibility.amplitude_m = a;
     }
     let kind = args.control.apply(&mut scenario)?;
-    let system = scenario.system()?;
+    let system = crate::common::built(&scenario)?;
     let runs = if kind == ridelab::control::ControllerKind::Passive { 1 } else { 2 };
     let bar = progress_bar((runs * scenario.transmissibility.points) as u64, "stepped sine");
     let r = transmissibility::run(&system, &scenario.transmissibility, kind, &|| bar.inc(1))?;

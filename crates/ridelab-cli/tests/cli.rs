@@ -204,7 +204,7 @@ fn comfort_of_a_csv_and_its_errors() {
     // 4 Hz sine of amplitude 1: a_w = |Wk(4)|/√2 = 0.967/√2 (Table 3).
     assert!((v["aw_m_s2"].as_f64().unwrap() - 0.967 / 2f64.sqrt()).abs() < 0.01);
     for (content, needle) in [
-        ("time_s,accel_z_m_s2\n0,1\n0.002,x\n", ":3: column 'accel_z_m_s2': \"x\" is not a number"),
+        ("time_s,accel_z_m_s2\n0,1\n0.002,x\n", ":3: column \"accel_z_m_s2\": \"x\" is not a number"),
         ("time_s,accel_z_m_s2\n0,1\n0.002,1\n0.001,1\n", ":4: time_s does not increase"),
         ("time_s,accel_z_m_s2\n0,1\n0.002,1\n0.005,1\n", ":4: time_s is not uniformly sampled"),
         ("time_s,speed\n0,1\n0.002,1\n", "no acceleration column"),
@@ -366,11 +366,11 @@ fn identify_errors_name_file_line_and_problem() {
     let dir = temp_dir("idbad");
     for (kind, content, needle) in [
         ("spring", "deflection_m,force\n0,0\n0.01,63\n0.02,126\n", "no column 'force_n'"),
-        ("spring", "deflection_m,force_n\n0,0\n0.01,x\n", ":3: column 'force_n': \"x\" is not a number"),
+        ("spring", "deflection_m,force_n\n0,0\n0.01,x\n", ":3: column \"force_n\": \"x\" is not a number"),
         (
             "spring",
             "deflection_m,force_n\n0,0\n0.01,NaN\n",
-            ":3: column 'force_n': NaN is not a finite number",
+            ":3: column \"force_n\": \"NaN\" is not a finite number",
         ),
         ("spring", "deflection_m,force_n\n0,0\n0.01,63\n", "number of points"),
         (

@@ -142,27 +142,25 @@ impl PyScenario {
 /// `ridelab ARGS… --json` with the scenario `toml` as `--config`, as JSON text.
 #[pyfunction]
 fn run_command(py: Python<'_>, scenario: &PyScenario, args: Vec<String>) -> PyResult<String> {
-    let file = tempfile_path("scenario", "toml");
-    std::fs::write(&file, scenario.inner.to_commented_toml()).map_err(value_error)?;
+    use std::io::Write;
+    // Created exclusively under a random name (a predictable name in a shared /tmp could be a
+    // planted link); deleted when `file` drops.
+    let mut file = tempfile::Builder::new()
+        .prefix("ridelab-py-scenario-")
+        .suffix(".toml")
+        .tempfile()
+        .map_err(value_error)?;
+    file.write_all(scenario.inner.to_commented_toml().as_bytes()).map_err(value_error)?;
     let mut argv = args;
     argv.push("--config".into());
-    argv.push(file.display().to_string());
-    let r = interruptible(py, move || ridelab_cli::run_json(&argv));
-    let _ = std::fs::remove_file(&file);
-    r
+    argv.push(file.path().display().to_string());
+    interruptible(py, move || ridelab_cli::run_json(&argv))
 }
 
 /// `ridelab ARGS… --json` for commands that take no scenario.
 #[pyfunction]
 fn run_plain(py: Python<'_>, args: Vec<String>) -> PyResult<String> {
     interruptible(py, move || ridelab_cli::run_json(&args))
-}
-
-fn tempfile_path(stem: &str, ext: &str) -> std::path::PathBuf {
-    use std::sync::atomic::{AtomicU64, Ordering};
-    static N: AtomicU64 = AtomicU64::new(0);
-    let n = N.fetch_add(1, Ordering::Relaxed);
-    std::env::temp_dir().join(format!("ridelab-py-{}-{n}-{stem}.{ext}", std::process::id()))
 }
 
 /// One ride: the summary as JSON text (what `ridelab ride --json` prints; without `prediction`

@@ -17,6 +17,7 @@
 
 #![warn(missing_docs)]
 
+pub mod budget;
 pub mod comfort;
 pub mod control;
 pub mod cosim;

@@ -46,9 +46,23 @@ pub struct ComfortReport {
     pub duration_s: f64,
 }
 
+/// The largest acceleration evaluated, m/s² (10⁵ g).
+pub const MAX_ACCEL_M_S2: f64 = 1e6;
+
 /// Evaluates a weighted acceleration `accel_m_s2` sampled at `fs_hz` with `weighting`.
 /// The signal must be at least τ = 1 s long.
 pub fn evaluate(accel_m_s2: &[f64], fs_hz: f64, weighting: Weighting) -> Result<ComfortReport> {
+    let peak =
+        accel_m_s2.iter().fold(0.0f64, |m, a| if a.is_finite() { m.max(a.abs()) } else { f64::INFINITY });
+    if peak > MAX_ACCEL_M_S2 {
+        // Beyond any accelerometer (and the fourth powers of the VDV would overflow): a unit or
+        // scaling error in the data, not a ride to rate.
+        return Err(Error::invalid(
+            "acceleration samples",
+            format!("finite and at most {MAX_ACCEL_M_S2:e} m/s² in magnitude (check the unit)"),
+            format!("a peak of {peak:e} m/s²"),
+        ));
+    }
     let duration = accel_m_s2.len() as f64 / fs_hz;
     if duration < 1.0 {
         return Err(Error::invalid(

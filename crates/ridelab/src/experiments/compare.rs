@@ -157,6 +157,23 @@ impl CompareGrid {
         if self.seeds == 0 {
             return Err(Error::invalid("--seeds", ">= 1", 0));
         }
+        let cells = [self.roads.len(), self.speeds_m_s.len(), self.driver_masses_kg.len()]
+            .iter()
+            .fold(u128::from(self.seeds), |n, &k| n.saturating_mul(k as u128));
+        let rides = cells.saturating_mul((self.controllers.len() + 1) as u128);
+        if rides > crate::budget::MAX_RIDES as u128 {
+            return Err(Error::invalid(
+                "compare grid (controllers × roads × speeds × driver masses × seeds)",
+                format!("at most {} rides", crate::budget::MAX_RIDES),
+                format!("{rides} rides"),
+            ));
+        }
+        crate::budget::steps(
+            "ride.warmup_s + --duration",
+            base.warmup_s + self.duration_s,
+            "sim.dt_s",
+            system.dt_s,
+        )?;
         for c in self.cells() {
             self.ride_for(base, &c).validate("ride", &system.roads)?;
         }

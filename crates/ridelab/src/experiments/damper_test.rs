@@ -54,6 +54,12 @@ impl DamperTestConfig {
         if self.samples_per_cycle < 16 {
             return Err(Error::invalid(format!("{p}.samples_per_cycle"), ">= 16", self.samples_per_cycle));
         }
+        let loops = (self.fields_kv_mm.len() * self.freqs_hz.len()) as u64;
+        crate::budget::count(
+            &format!("{p}.samples_per_cycle"),
+            self.samples_per_cycle as u64,
+            crate::budget::MAX_SAMPLES / loops.max(1),
+        )?;
         Ok(())
     }
 }
@@ -122,6 +128,7 @@ const SETTLE_S: f64 = 1.0e3;
 
 /// Runs the characterisation of `damper`: each command held, the piston driven by a sine.
 pub fn run<D: Damper>(damper: &D, cfg: &DamperTestConfig) -> Result<DamperTestResult> {
+    cfg.validate("damper_test", f64::INFINITY)?;
     let x0 = cfg.amplitude_m;
     let mut loops = Vec::new();
     let mut peaks = Vec::new();

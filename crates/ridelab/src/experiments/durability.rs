@@ -113,6 +113,7 @@ pub fn run_one<C: Controller>(
     let seat = system.seat().with_damper(system.damper.with_thermal(cfg.thermal));
     let mut rig = sine_rig(seat, controller, platform, RigTiming::of(system))?;
     let dt = system.dt_s;
+    crate::budget::steps("durability.duration_s", cfg.duration_s, "sim.dt_s", dt)?;
     let n = (cfg.duration_s / dt).round() as usize;
     let period = 1.0 / cfg.freq_hz;
     let mut cycles = Vec::with_capacity((cfg.duration_s / period) as usize + 1);

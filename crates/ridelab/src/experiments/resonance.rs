@@ -103,7 +103,7 @@ pub fn one<D: Damper, O: Occupant, C: Controller>(
     cfg: &SineTestConfig,
 ) -> Result<SineSummary> {
     let platform = SinePlatform { amplitude_m: cfg.amplitude_m, freq_hz: cfg.freq_hz };
-    let steps = (cfg.duration_s / timing.dt_s) as usize;
+    let steps = crate::budget::steps("sine.duration_s", cfg.duration_s, "sim.dt_s", timing.dt_s)?;
     let every = (steps / 5000).max(1);
     let mut h = History::default();
     let mut i = 0usize;

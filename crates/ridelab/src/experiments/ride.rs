@@ -254,6 +254,7 @@ pub fn road_signal(
     let (spec, v) = cfg.road_and_speed(&system.roads)?;
     let wheelbase = system.truck.config.a_m + system.truck.config.b_m;
     let total = cfg.warmup_s + cfg.duration_s;
+    crate::budget::steps("ride.warmup_s + ride.duration_s", total, "sim.dt_s", system.dt_s)?;
     let sig = spec.sample(&system.roads, v, wheelbase, total, system.dt_s, cfg.seed, profile)?;
     Ok((spec, sig))
 }

@@ -118,6 +118,14 @@ pub fn curve_with<D: Damper + Clone, O: Occupant + Clone, C: Controller>(
     progress: &(dyn Fn() + Sync),
 ) -> Result<Curve> {
     let freqs = cfg.grid();
+    // The longest run is at the lowest frequency: every point within it bounds the whole sweep.
+    let per_point = cfg.settle_s + cfg.measure_periods as f64 / cfg.f_min_hz;
+    crate::budget::steps(
+        "transmissibility.points × (settle_s + measure_periods / f_min_hz)",
+        per_point * cfg.points as f64,
+        "sim.dt_s",
+        timing.dt_s,
+    )?;
     let (mut d, mut a, mut e) = (Vec::new(), Vec::new(), Vec::new());
     let mut name = String::new();
     for &f in &freqs {

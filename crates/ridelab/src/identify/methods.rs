@@ -18,6 +18,26 @@ pub struct Param {
     pub stderr: f64,
 }
 
+/// An identification whose every estimate, standard error and R² is finite: otherwise the data
+/// could not determine it, and an error says which (never a NaN in a result or an --emit-toml).
+fn checked(id: Identification) -> Result<Identification> {
+    if !id.r2.is_finite() {
+        return Err(Error::Numerical(format!(
+            "the {} fit's R² is not finite: the data do not determine it",
+            id.kind
+        )));
+    }
+    for p in &id.params {
+        if !(p.value.is_finite() && p.stderr.is_finite()) {
+            return Err(Error::Numerical(format!(
+                "the data do not determine {} (estimate {}, standard error {})",
+                p.key, p.value, p.stderr
+            )));
+        }
+    }
+    Ok(id)
+}
+
 fn param(key: &str, value: f64, stderr: f64) -> Param {
     Param { key: key.into(), value, stderr }
 }
@@ -141,7 +161,7 @@ fn power_law(fields: &[f64], values: &[f64], stderrs: &[f64]) -> Result<PowerLaw
     need(pts.len(), 3, "fields with E > 0 and a positive yield stress/force")?;
     let lx: Vec<f64> = pts.iter().map(|p| p.0.ln()).collect();
     let ly: Vec<f64> = pts.iter().map(|p| p.1.ln()).collect();
-    let start = fit(&[vec![1.0; lx.len()], lx], &ly)?;
+    let start = fit(&[vec![1.0; lx.len()], lx], &["ln α", "χ"], "ln of the yield stress or force", &ly)?;
     let (mut a, mut c) = (start.coef[0].exp(), start.coef[1]);
     let mut cov = nalgebra::Matrix2::zeros();
     for _ in 0..100 {
@@ -188,7 +208,12 @@ pub fn fluid(field_kv_mm: &[f64], shear_rate_1_s: &[f64], stress_pa: &[f64]) -> 
         need(rows.len(), 3, &format!("points at {e} kV/mm"))?;
         let x: Vec<f64> = rows.iter().map(|&i| shear_rate_1_s[i]).collect();
         let y: Vec<f64> = rows.iter().map(|&i| stress_pa[i]).collect();
-        let f = fit(&[x.clone(), vec![1.0; x.len()]], &y)?;
+        let f = fit(
+            &[x.clone(), vec![1.0; x.len()]],
+            &["the viscosity (slope in shear_rate_1_s)", "the yield stress (intercept)"],
+            &format!("shear_stress_pa at {e} kV/mm"),
+            &y,
+        )?;
         table.push(serde_json::json!({
             "field_kv_mm": e, "viscosity_pa_s": f.coef[0], "viscosity_stderr": f.stderr[0],
             "yield_stress_pa": f.coef[1], "yield_stress_stderr": f.stderr[1], "r2": f.r2,
@@ -203,7 +228,7 @@ pub fn fluid(field_kv_mm: &[f64], shear_rate_1_s: &[f64], stress_pa: &[f64]) -> 
     let pl = power_law(&fields, &tau, &tau_se)?;
     let w: f64 = etas.iter().map(|(_, s)| 1.0 / (s * s).max(1e-300)).sum();
     let eta = etas.iter().map(|(v, s)| v / (s * s).max(1e-300)).sum::<f64>() / w;
-    Ok(Identification {
+    checked(Identification {
         kind: "fluid",
         params: vec![
             param("fluid.alpha_pa", pl.alpha, pl.se_alpha),
@@ -226,8 +251,13 @@ pub fn fluid(field_kv_mm: &[f64], shear_rate_1_s: &[f64], stress_pa: &[f64]) -> 
 /// Spring: force = k_s·deflection + F0 by least squares (Section 4.1, Fig. 4a).
 pub fn spring(deflection_m: &[f64], force_n: &[f64]) -> Result<Identification> {
     need(deflection_m.len(), 3, "points")?;
-    let f = fit(&[deflection_m.to_vec(), vec![1.0; deflection_m.len()]], force_n)?;
-    Ok(Identification {
+    let f = fit(
+        &[deflection_m.to_vec(), vec![1.0; deflection_m.len()]],
+        &["k_s (slope in deflection_m)", "the preload (intercept)"],
+        "force_n",
+        force_n,
+    )?;
+    checked(Identification {
         kind: "spring",
         params: vec![param("seat.ks_n_m", f.coef[0], f.stderr[0])],
         r2: f.r2,
@@ -303,11 +333,21 @@ pub fn cushion(
     let (t, x, f) = (&t[a..b], &displacement_m[a..b], &force_n[a..b]);
     let sx =
         fit_sine(t, x, freq).ok_or_else(|| Error::Numerical("sine fit of the displacement failed".into()))?;
+    if !(sx.amplitude > 0.0 && sx.amplitude.is_finite()) {
+        return Err(Error::Numerical(
+            "displacement_m does not vary over the record: no sine to identify k2 and c2 from".into(),
+        ));
+    }
     let w = 2.0 * PI * freq;
     let unit_in: Vec<f64> = t.iter().map(|&ti| (w * ti + sx.phase_rad).sin()).collect();
     let unit_q: Vec<f64> = t.iter().map(|&ti| (w * ti + sx.phase_rad).cos()).collect();
     // F ≈ F0 + A_in·sin(ωt + φ) + A_q·cos(ωt + φ): k2 = A_in/X, and A_q/(ωX) is c2 from the fit.
-    let lf = fit(&[unit_in, unit_q, vec![1.0; t.len()]], f)?;
+    let lf = fit(
+        &[unit_in, unit_q, vec![1.0; t.len()]],
+        &["the in-phase force (k2)", "the quadrature force (c2)", "the offset"],
+        "force_n",
+        f,
+    )?;
     let k2 = lf.coef[0] / sx.amplitude;
     // ∮k2·x dx vanishes on a closed loop; subtracting it keeps a record that does not close
     // exactly (a frequency found to finite precision) from biasing the area.
@@ -318,7 +358,7 @@ pub fn cushion(
         (areas.iter().map(|a| (a - mean_area).powi(2)).sum::<f64>() / (periods.max(2) - 1) as f64).sqrt();
     let c2 = mean_area / (PI * w * sx.amplitude * sx.amplitude);
     let se_c2 = sd / (periods as f64).sqrt() / (PI * w * sx.amplitude * sx.amplitude);
-    Ok(Identification {
+    checked(Identification {
         kind: "cushion",
         params: vec![param("seat.k2_n_m", k2, lf.stderr[0] / sx.amplitude), param("seat.c2_ns_m", c2, se_c2)],
         r2: lf.r2,
@@ -377,7 +417,11 @@ pub fn damper(
         cols.push(c);
     }
     cols.push(vec![1.0; n]);
-    let lf = fit(&cols, force_n)?;
+    let mut names = vec!["k_e (displacement_m)".to_string(), "c_e (velocity)".to_string()];
+    names.extend(g.iter().map(|(e, _)| format!("F_ER at {e} kV/mm")));
+    names.push("the offset".into());
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let lf = fit(&cols, &names, "force_n", force_n)?;
     let fields: Vec<f64> = g.iter().map(|(e, _)| *e).collect();
     let fer: Vec<f64> = (0..g.len()).map(|j| lf.coef[2 + j]).collect();
     let geom =
@@ -395,7 +439,7 @@ pub fn damper(
             })
         })
         .collect();
-    Ok(Identification {
+    checked(Identification {
         kind: "damper",
         params: vec![
             param("damper.ke_n_m", lf.coef[0], lf.stderr[0]),

@@ -34,9 +34,12 @@ pub enum RearInput {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RoadConfig {
-    /// The paper's asphalt road (α = 0.15 1/m, σ² = 9 mm², V = 20 m/s).
+    /// The paper's asphalt road (α = 0.15 1/m, σ² = 9 mm², V = 20 m/s); keys left out of the
+    /// section keep these values.
+    #[serde(deserialize_with = "asphalt_keys")]
     pub asphalt: GaussianRoad,
-    /// The paper's paved road (α = 0.45 1/m, σ² = 300 mm², V = 7 m/s).
+    /// The paper's paved road (α = 0.45 1/m, σ² = 300 mm², V = 7 m/s); keys left out keep these.
+    #[serde(deserialize_with = "paved_keys")]
     pub paved: GaussianRoad,
     /// Lowest spatial frequency of ISO 8608 synthesis, cycles/m.
     pub iso8608_n_min_cycles_m: f64,
@@ -48,11 +51,45 @@ pub struct RoadConfig {
     pub rear: RearInput,
 }
 
+/// The paper's asphalt road (Section 5.2).
+pub const ASPHALT: GaussianRoad = GaussianRoad { roughness_1_m: 0.15, variance_m2: 9e-6, speed_m_s: 20.0 };
+/// The paper's paved road (Section 5.2).
+pub const PAVED: GaussianRoad = GaussianRoad { roughness_1_m: 0.45, variance_m2: 300e-6, speed_m_s: 7.0 };
+
+/// A road section of which any key may be left out.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GaussianKeys {
+    roughness_1_m: Option<f64>,
+    variance_m2: Option<f64>,
+    speed_m_s: Option<f64>,
+}
+
+fn keys_over<'de, D: serde::Deserializer<'de>>(
+    d: D,
+    preset: GaussianRoad,
+) -> std::result::Result<GaussianRoad, D::Error> {
+    let k = GaussianKeys::deserialize(d)?;
+    Ok(GaussianRoad {
+        roughness_1_m: k.roughness_1_m.unwrap_or(preset.roughness_1_m),
+        variance_m2: k.variance_m2.unwrap_or(preset.variance_m2),
+        speed_m_s: k.speed_m_s.unwrap_or(preset.speed_m_s),
+    })
+}
+
+fn asphalt_keys<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<GaussianRoad, D::Error> {
+    keys_over(d, ASPHALT)
+}
+
+fn paved_keys<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<GaussianRoad, D::Error> {
+    keys_over(d, PAVED)
+}
+
 impl Default for RoadConfig {
     fn default() -> Self {
         Self {
-            asphalt: GaussianRoad { roughness_1_m: 0.15, variance_m2: 9e-6, speed_m_s: 20.0 },
-            paved: GaussianRoad { roughness_1_m: 0.45, variance_m2: 300e-6, speed_m_s: 7.0 },
+            asphalt: ASPHALT,
+            paved: PAVED,
             iso8608_n_min_cycles_m: 0.011,
             iso8608_n_max_cycles_m: 2.83,
             event_start_m: 5.0,
@@ -213,6 +250,24 @@ pub struct MeasuredProfile {
 }
 
 impl MeasuredProfile {
+    /// That the profile covers the front tyre's path from 0 m to `speed_m_s` · `duration_s` (the
+    /// rear tyre, a wheelbase behind, sees the first elevation before the start): a profile that
+    /// ends early is an error, not a road silently extended flat.
+    pub fn check_covers(&self, path: &str, speed_m_s: f64, duration_s: f64) -> Result<()> {
+        let (first, last) = match (self.distance_m.first(), self.distance_m.last()) {
+            (Some(&f), Some(&l)) => (f, l),
+            _ => return Err(Error::Parse(format!("road file {path} has no rows"))),
+        };
+        let needed = speed_m_s * duration_s;
+        if first > 0.0 || last < needed {
+            return Err(Error::Parse(format!(
+                "road file {path} covers {first} m to {last} m, but the ride needs 0 m to {needed} m \
+                 ({speed_m_s} m/s for {duration_s} s, run-in included): give a longer profile, a lower speed or a shorter ride"
+            )));
+        }
+        Ok(())
+    }
+
     /// Linear interpolation, held constant beyond the ends.
     pub fn at(&self, x: f64) -> f64 {
         let d = &self.distance_m;
@@ -311,6 +366,7 @@ impl RoadSpec {
                 RoadSpec::File(path) => {
                     let p =
                         profile.ok_or_else(|| Error::Parse(format!("road file {path} was not loaded")))?;
+                    p.check_covers(path, speed_m_s, duration_s)?;
                     (0..n).map(|k| p.at(speed_m_s * times(k))).collect()
                 }
                 _ => (0..n).map(|k| self.elevation(speed_m_s * times(k), cfg.event_start_m)).collect(),

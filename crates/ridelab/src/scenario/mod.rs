@@ -9,6 +9,7 @@ mod diff;
 mod docs;
 mod keys;
 mod schema;
+mod warnings;
 
 pub use docs::key_doc;
 pub use schema::{Scenario, SimConfig};

@@ -63,7 +63,7 @@ pub struct Scenario {
 impl Scenario {
     /// Parses and validates a scenario; `source` names the file in errors.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
-        let s: Scenario = toml::from_str(text).map_err(|e| Error::Parse(format!("{source}: {e}")))?;
+        let s: Scenario = toml::from_str(text).map_err(|e| parse_error(text, source, &e))?;
         s.validate()?;
         Ok(s)
     }
@@ -114,4 +114,23 @@ impl Scenario {
         };
         (cfg, run.differs_from_print())
     }
+}
+
+/// A TOML error as `FILE:LINE:COLUMN: message`, quoting at most 40 characters around the place:
+/// enough to find it, never whole lines of a file that was not meant to be read (`--config
+/// /etc/shadow` must not print a password hash).
+fn parse_error(text: &str, source: &str, e: &toml::de::Error) -> Error {
+    let msg = e.message().trim_end();
+    let Some(span) = e.span() else { return Error::Parse(format!("{source}: {msg}")) };
+    let at = span.start.min(text.len());
+    let before = &text[..at];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let col = text[line_start..at].chars().count() + 1;
+    let line_text = text[line_start..].lines().next().unwrap_or("");
+    let from = col.saturating_sub(21);
+    let near: String = line_text.chars().skip(from).take(40).collect::<String>().escape_debug().collect();
+    let (open, close) =
+        (if from > 0 { "…" } else { "" }, if line_text.chars().count() > from + 40 { "…" } else { "" });
+    Error::Parse(format!("{source}:{line}:{col}: {msg} (near \"{open}{near}{close}\")"))
 }
