@@ -289,6 +289,10 @@ impl Progress {
         crate::cancel::check();
         self.0.set_position(pos);
     }
+    /// `pos` steps done, from a thread that watches another's work (no cancellation check).
+    pub fn observe(&self, pos: u64) {
+        self.0.set_position(pos);
+    }
     /// The label.
     pub fn set_message(&self, msg: String) {
         crate::cancel::check();

@@ -12,7 +12,7 @@ use ridelab_hil::{error::HilOption, HilError};
 use std::fmt::Write as _;
 use std::io::Write;
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
@@ -154,15 +154,23 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
     let interrupt = interrupt_flag();
     let controller = system.controller(kind)?;
     let ride = RideInput { cfg: &scenario.ride, profile: profile.as_ref() };
-    let (report, failure) = hil::run(&system, ride, controller, rig.as_mut(), &opts, &interrupt, &mut |t| {
+    // The loop only counts its ticks; a thread of its own draws the bar, so no terminal output
+    // happens inside the real-time loop.
+    let done = Arc::new(AtomicU64::new(0));
+    let total = ((ride.cfg.warmup_s + ride.cfg.duration_s) * args.rate).round() as u64;
+    let watcher = watch_progress(done.clone(), total);
+    let result = hil::run(&system, ride, controller, rig.as_mut(), &opts, &interrupt, &mut |t| {
+        done.store(t.tick + 1, Ordering::Relaxed);
         if let Some(l) = log.as_mut() {
             l.row(t);
         }
         if let Some(tr) = trace.as_mut() {
             tr.push(t);
         }
-    })
-    .map_err(flags)?;
+    });
+    done.store(u64::MAX, Ordering::Relaxed);
+    let _ = watcher.join();
+    let (report, failure) = result.map_err(flags)?;
     if let Some(l) = log {
         l.finish()?;
     }
@@ -182,6 +190,23 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         }
         Some(e) => Err(anyhow!("{e}; the log up to the fault is kept")),
     }
+}
+
+/// A thread showing the loop's progress (`done` ticks of `total`) every 100 ms until `done` is
+/// set to u64::MAX.
+fn watch_progress(done: Arc<AtomicU64>, total: u64) -> std::thread::JoinHandle<()> {
+    std::thread::spawn(move || {
+        let bar = crate::common::progress_bar(total, "hil ticks");
+        loop {
+            let n = done.load(Ordering::Relaxed);
+            if n == u64::MAX {
+                break;
+            }
+            bar.observe(n.min(total));
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        bar.finish_and_clear();
+    })
 }
 
 /// The loop's errors with its options named as this command's flags.

@@ -11,6 +11,8 @@ mod cosim_cmd;
 mod damper_cmd;
 mod durability_cmd;
 mod fmu_cmd;
+#[doc(hidden)]
+pub mod fuzz_checks;
 mod hil_cmd;
 mod hil_plots;
 mod identify_cmd;
@@ -20,7 +22,7 @@ mod reproduce_cmd;
 mod ride_cmd;
 mod sine_cmd;
 mod surface_cmd;
-mod table_input;
+pub mod table_input;
 mod transmissibility_cmd;
 
 use clap::{Parser, Subcommand};

@@ -21,8 +21,12 @@ pub struct Table {
 impl Table {
     /// Reads `path`: a header row, then rows of finite numbers.
     pub fn read(path: &Path) -> Result<Self> {
-        let name = path.display().to_string();
-        let input = open_capped(path, MAX_TABLE_BYTES, "data file")?;
+        Self::from_reader(&path.display().to_string(), open_capped(path, MAX_TABLE_BYTES, "data file")?)
+    }
+
+    /// Reads a table from `input`, named `name` in errors.
+    pub fn from_reader(name: &str, input: impl std::io::Read) -> Result<Self> {
+        let name = name.to_string();
         // Comments are skipped here rather than by the reader, so that every line counts in the
         // line numbers of errors, as an editor shows them.
         let mut rdr = csv::ReaderBuilder::new()

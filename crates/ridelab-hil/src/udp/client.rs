@@ -39,21 +39,75 @@ impl Default for LinkOptions {
     }
 }
 
+/// The host's judgement of one datagram from the rig: the sample of the tick it waits for, or
+/// a count of why not. Separate from the socket so that it can be tested and fuzzed alone.
+#[derive(Debug, Clone)]
+pub struct ReplyFilter {
+    key: Option<Key>,
+    session: u64,
+    seen: SeenWindow,
+    /// What was dropped, by cause.
+    pub faults: FaultCounters,
+}
+
+impl ReplyFilter {
+    /// A filter for the session `session`, sealed with `key`.
+    pub fn new(session: u64, key: Option<Key>) -> Self {
+        Self { key, session, seen: SeenWindow::default(), faults: FaultCounters::default() }
+    }
+
+    /// The sample in `bytes` if it answers command `seq` of this session; otherwise `None`,
+    /// counted (malformed, unauthenticated, foreign, duplicated, out of order, late).
+    pub fn take(&mut self, bytes: &[u8], seq: u32) -> Option<Sample> {
+        let msg = match Message::decode(bytes, self.key.as_ref()) {
+            Ok(m) => m,
+            Err(e) => {
+                count(&mut self.faults, &e, self.key.is_some());
+                return None;
+            }
+        };
+        let (Payload::Sample(sample), true) = (msg.payload, msg.session == self.session) else {
+            self.faults.foreign += 1;
+            return None;
+        };
+        let ahead = distance(msg.seq, seq);
+        if ahead > 0 {
+            // A sample for a command not sent yet: not this session's rig.
+            self.faults.foreign += 1;
+            return None;
+        }
+        match self.seen.mark(msg.seq) {
+            Mark::Duplicate => {
+                self.faults.duplicated += 1;
+                return None;
+            }
+            Mark::Stale => {
+                self.faults.out_of_order += 1;
+                self.faults.late += 1;
+                return None;
+            }
+            Mark::Fresh { out_of_order } => self.faults.out_of_order += u64::from(out_of_order),
+        }
+        if ahead < 0 {
+            self.faults.late += 1;
+            return None;
+        }
+        Some(sample)
+    }
+}
+
 /// A rig reached over UDP, in an open session.
 pub struct UdpRig {
     socket: UdpSocket,
-    key: Option<Key>,
-    session: u64,
+    filter: ReplyFilter,
     limits: RigLimits,
-    faults: FaultCounters,
-    seen: SeenWindow,
     next_seq: u32,
     buf: [u8; 256],
 }
 
 impl std::fmt::Debug for UdpRig {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("UdpRig").field("session", &format_args!("{:016x}", self.session)).finish()
+        f.debug_struct("UdpRig").field("session", &format_args!("{:016x}", self.filter.session)).finish()
     }
 }
 
@@ -99,16 +153,9 @@ impl UdpRig {
                     Ok(Message { session, payload: Payload::Accept(a), .. })
                         if a.nonce == nonce && session != 0 =>
                     {
-                        return Ok(Self {
-                            socket,
-                            key,
-                            session,
-                            limits: a.limits,
-                            faults,
-                            seen: SeenWindow::default(),
-                            next_seq: 0,
-                            buf,
-                        });
+                        let mut filter = ReplyFilter::new(session, key);
+                        filter.faults = faults;
+                        return Ok(Self { socket, filter, limits: a.limits, next_seq: 0, buf });
                     }
                     Ok(Message { payload: Payload::Reject(r), .. }) if r.nonce == nonce => {
                         let why = match r.reason {
@@ -138,7 +185,7 @@ impl UdpRig {
 
     /// The session id the rig gave.
     pub fn session(&self) -> u64 {
-        self.session
+        self.filter.session
     }
 }
 
@@ -154,8 +201,8 @@ pub(crate) fn count(f: &mut FaultCounters, e: &ProtocolError, keyed: bool) {
 impl Rig for UdpRig {
     fn send(&mut self, seq: u32, timestamp_us: u64, cmd: &Command) -> Result<(), HilError> {
         let mut buf = [0u8; MAX_LEN];
-        let m = Message { session: self.session, seq, timestamp_us, payload: Payload::Command(*cmd) };
-        let n = m.encode(self.key.as_ref(), &mut buf);
+        let m = Message { session: self.filter.session, seq, timestamp_us, payload: Payload::Command(*cmd) };
+        let n = m.encode(self.filter.key.as_ref(), &mut buf);
         self.next_seq = seq.wrapping_add(1);
         match self.socket.send(&buf[..n]) {
             Ok(_) => Ok(()),
@@ -179,52 +226,21 @@ impl Rig for UdpRig {
                 Ok(n) => n,
                 Err(e) if nothing_to_read(&e) => {
                     if left.is_zero() || Instant::now() >= deadline {
-                        self.faults.lost += 1;
+                        self.filter.faults.lost += 1;
                         return Ok(None);
                     }
                     continue;
                 }
                 Err(e) => return Err(e.into()),
             };
-            let msg = match Message::decode(&self.buf[..n], self.key.as_ref()) {
-                Ok(m) => m,
-                Err(e) => {
-                    count(&mut self.faults, &e, self.key.is_some());
-                    continue;
-                }
-            };
-            let (Payload::Sample(sample), true) = (msg.payload, msg.session == self.session) else {
-                self.faults.foreign += 1;
-                continue;
-            };
-            let ahead = distance(msg.seq, seq);
-            if ahead > 0 {
-                // A sample for a command not sent yet: not this session's rig.
-                self.faults.foreign += 1;
-                continue;
+            if let Some(sample) = self.filter.take(&self.buf[..n], seq) {
+                return Ok(Some(sample));
             }
-            match self.seen.mark(msg.seq) {
-                Mark::Duplicate => {
-                    self.faults.duplicated += 1;
-                    continue;
-                }
-                Mark::Stale => {
-                    self.faults.out_of_order += 1;
-                    self.faults.late += 1;
-                    continue;
-                }
-                Mark::Fresh { out_of_order } => self.faults.out_of_order += u64::from(out_of_order),
-            }
-            if ahead < 0 {
-                self.faults.late += 1;
-                continue;
-            }
-            return Ok(Some(sample));
         }
     }
 
     fn faults(&self) -> FaultCounters {
-        self.faults
+        self.filter.faults
     }
 
     fn limits(&self) -> RigLimits {
@@ -233,9 +249,13 @@ impl Rig for UdpRig {
 
     fn stop(&mut self) {
         let mut buf = [0u8; MAX_LEN];
-        let m =
-            Message { session: self.session, seq: self.next_seq, timestamp_us: 0, payload: Payload::Stop };
-        let n = m.encode(self.key.as_ref(), &mut buf);
+        let m = Message {
+            session: self.filter.session,
+            seq: self.next_seq,
+            timestamp_us: 0,
+            payload: Payload::Stop,
+        };
+        let n = m.encode(self.filter.key.as_ref(), &mut buf);
         let _ = self.socket.send(&buf[..n]);
     }
 }

@@ -4,8 +4,8 @@
 pub mod client;
 pub mod server;
 
-pub use client::{LinkOptions, UdpRig};
-pub use server::{serve, Injection, ServeEvent, ServeOptions, ServeStats};
+pub use client::{LinkOptions, ReplyFilter, UdpRig};
+pub use server::{serve, Emulator, Injection, Outbox, ServeEvent, ServeOptions, ServeStats};
 
 /// A receive that found nothing to read: a timeout, or a peer that went away (ICMP port
 /// unreachable shows as a refused or reset connection on the next receive).

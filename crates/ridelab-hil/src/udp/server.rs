@@ -116,6 +116,204 @@ struct Session<D: Damper, O: Occupant> {
     rig: SimRig<D, O>,
 }
 
+/// Where the emulator's answers go: `(bytes, to, after)`, sent after the delay `after`.
+pub type Outbox<'a> = dyn FnMut(&[u8], SocketAddr, Duration) + 'a;
+
+/// The emulator without its socket: one datagram in, its answers out. [`serve`] drives it from a
+/// socket; a test or a fuzzer drives it directly.
+pub struct Emulator<'a, D: Damper, O: Occupant> {
+    new_rig: &'a mut dyn FnMut() -> Result<SimRig<D, O>, HilError>,
+    opts: ServeOptions,
+    rng: rand::rngs::ChaCha8Rng,
+    stats: ServeStats,
+    session: Option<Session<D, O>>,
+    ended: u64,
+    out: [u8; MAX_LEN],
+    session_id: fn() -> u64,
+}
+
+/// A random non-zero session id from the operating system's generator.
+fn random_session_id() -> u64 {
+    loop {
+        let id: u64 = rand::rng().random();
+        if id != 0 {
+            return id;
+        }
+    }
+}
+
+impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
+    /// An emulator building a fresh rig per session with `new_rig`.
+    pub fn new(new_rig: &'a mut dyn FnMut() -> Result<SimRig<D, O>, HilError>, opts: &ServeOptions) -> Self {
+        Self {
+            new_rig,
+            rng: rand::rngs::ChaCha8Rng::seed_from_u64(opts.inject.seed),
+            opts: opts.clone(),
+            stats: ServeStats::default(),
+            session: None,
+            ended: 0,
+            out: [0; MAX_LEN],
+            session_id: random_session_id,
+        }
+    }
+
+    /// Session ids from `f` instead of the operating system's generator: for tests and fuzzing,
+    /// which must be able to address a session (never for a rig on a network).
+    pub fn with_session_ids(mut self, f: fn() -> u64) -> Self {
+        self.session_id = f;
+        self
+    }
+
+    /// What it saw so far.
+    pub fn stats(&self) -> ServeStats {
+        self.stats
+    }
+
+    /// Sessions that ended (by Stop or timeout).
+    pub fn sessions_ended(&self) -> u64 {
+        self.ended
+    }
+
+    /// Ends a session silent for longer than the session timeout at `now`.
+    pub fn expire(&mut self, now: Instant, on_event: &mut dyn FnMut(ServeEvent)) {
+        let timeout = self.opts.session_timeout;
+        if self.session.as_ref().is_some_and(|s| now.saturating_duration_since(s.heard) > timeout) {
+            if let Some(s) = self.session.take() {
+                self.stats.timed_out += 1;
+                self.ended += 1;
+                on_event(ServeEvent::Closed { peer: s.peer, commands: s.commands, timed_out: true });
+            }
+        }
+    }
+
+    fn reply(&mut self, m: &Message, to: SocketAddr, send: &mut Outbox) {
+        let len = m.encode(self.opts.key.as_ref(), &mut self.out);
+        send(&self.out[..len], to, Duration::ZERO);
+    }
+
+    /// Handles one datagram `bytes` from `from` received at `now`.
+    pub fn handle(
+        &mut self,
+        bytes: &[u8],
+        from: SocketAddr,
+        now: Instant,
+        send: &mut Outbox,
+        on_event: &mut dyn FnMut(ServeEvent),
+    ) -> Result<(), HilError> {
+        let key = self.opts.key.as_ref();
+        let msg = match Message::decode(bytes, key) {
+            Ok(m) => m,
+            Err(e) => {
+                let mut f = FaultCounters::default();
+                count(&mut f, &e, key.is_some());
+                self.stats.malformed += f.malformed;
+                self.stats.unauthenticated += f.unauthenticated;
+                return Ok(());
+            }
+        };
+        if let Payload::Hello(h) = msg.payload {
+            let reject = |reason| Message {
+                session: 0,
+                seq: msg.seq,
+                timestamp_us: 0,
+                payload: Payload::Reject(Reject { nonce: h.nonce, reason }),
+            };
+            match &self.session {
+                // A resent hello (its Accept was lost): the same answer again.
+                Some(s) if s.peer == from && s.nonce == h.nonce => {
+                    let a = accept(s.id, h.nonce, self.opts.window, s.rig.limits());
+                    self.reply(&a, from, send);
+                }
+                Some(_) => {
+                    self.stats.busy += 1;
+                    self.reply(&reject(RejectReason::Busy), from, send);
+                }
+                None => {
+                    let rig = (self.new_rig)()?;
+                    let limits = rig.limits();
+                    if h.quantity != limits.quantity {
+                        self.reply(&reject(RejectReason::Quantity), from, send);
+                    } else if (h.rate_hz * rig.period_s() - 1.0).abs() > 1e-9 {
+                        self.reply(&reject(RejectReason::Rate), from, send);
+                    } else {
+                        let id = (self.session_id)();
+                        self.reply(&accept(id, h.nonce, self.opts.window, limits), from, send);
+                        self.stats.sessions += 1;
+                        on_event(ServeEvent::Opened { peer: from, session: id });
+                        self.session = Some(Session {
+                            id,
+                            peer: from,
+                            nonce: h.nonce,
+                            next: msg.seq,
+                            commands: 0,
+                            heard: now,
+                            rig,
+                        });
+                    }
+                }
+            }
+            return Ok(());
+        }
+        let Some(s) = self.session.as_mut().filter(|s| s.peer == from && s.id == msg.session) else {
+            self.stats.foreign += 1;
+            return Ok(());
+        };
+        let cmd = match msg.payload {
+            Payload::Command(c) => c,
+            Payload::Stop => {
+                if let Some(s) = self.session.take() {
+                    self.ended += 1;
+                    on_event(ServeEvent::Closed { peer: s.peer, commands: s.commands, timed_out: false });
+                }
+                return Ok(());
+            }
+            _ => {
+                self.stats.foreign += 1;
+                return Ok(());
+            }
+        };
+        let ahead = distance(msg.seq, s.next);
+        if ahead < 0 {
+            self.stats.replayed += 1;
+            return Ok(());
+        }
+        if ahead as u32 >= self.opts.window {
+            self.stats.out_of_window += 1;
+            return Ok(());
+        }
+        s.next = msg.seq.wrapping_add(1);
+        s.heard = now;
+        s.commands += 1;
+        self.stats.commands += 1;
+        let sample = s.rig.advance(&cmd);
+        let id = s.id;
+        if sample.status & crate::protocol::status::COMMAND_REFUSED != 0 {
+            self.stats.refused += 1;
+        }
+        let inject = self.opts.inject;
+        if self.rng.random_range(0.0..1.0) < inject.drop {
+            self.stats.dropped += 1;
+            return Ok(());
+        }
+        let answer = Message {
+            session: id,
+            seq: msg.seq,
+            timestamp_us: msg.timestamp_us,
+            payload: Payload::Sample(sample),
+        };
+        let len = answer.encode(key, &mut self.out);
+        if self.rng.random_range(0.0..1.0) < inject.corrupt {
+            let k = self.rng.random_range(0..len);
+            self.out[k] ^= 0x5a;
+        }
+        let copies = if self.rng.random_range(0.0..1.0) < inject.duplicate { 2 } else { 1 };
+        for _ in 0..copies {
+            send(&self.out[..len], from, inject.delay);
+        }
+        Ok(())
+    }
+}
+
 /// Serves the protocol on `socket` with simulated rigs (a fresh one from `new_rig` per session)
 /// until `stop` is set or `opts.sessions` sessions are over.
 pub fn serve<D: Damper, O: Occupant>(
@@ -125,17 +323,11 @@ pub fn serve<D: Damper, O: Occupant>(
     stop: &AtomicBool,
     on_event: &mut dyn FnMut(ServeEvent),
 ) -> Result<ServeStats, HilError> {
-    let inject = opts.inject;
-    let key = opts.key.as_ref();
-    let mut rng = rand::rngs::ChaCha8Rng::seed_from_u64(inject.seed);
-    let mut stats = ServeStats::default();
+    let mut emulator = Emulator::new(new_rig, opts);
     let mut queue: Vec<(Instant, Vec<u8>, SocketAddr)> = Vec::new();
     let mut buf = [0u8; 256];
-    let mut out = [0u8; MAX_LEN];
-    let mut session: Option<Session<D, O>> = None;
-    let mut ended = 0u64;
     socket.set_read_timeout(Some(Duration::from_millis(1)))?;
-    while !stop.load(Ordering::Relaxed) && opts.sessions.is_none_or(|n| ended < n) {
+    while !stop.load(Ordering::Relaxed) && opts.sessions.is_none_or(|n| emulator.sessions_ended() < n) {
         let now = Instant::now();
         let mut i = 0;
         while i < queue.len() {
@@ -146,141 +338,22 @@ pub fn serve<D: Damper, O: Occupant>(
                 i += 1;
             }
         }
-        if session.as_ref().is_some_and(|s| s.heard.elapsed() > opts.session_timeout) {
-            if let Some(s) = session.take() {
-                stats.timed_out += 1;
-                ended += 1;
-                on_event(ServeEvent::Closed { peer: s.peer, commands: s.commands, timed_out: true });
-            }
-            continue;
-        }
+        emulator.expire(now, on_event);
         let (n, from) = match socket.recv_from(&mut buf) {
             Ok(x) => x,
             Err(e) if nothing_to_read(&e) => continue,
             Err(e) => return Err(e.into()),
         };
-        let msg = match Message::decode(&buf[..n], key) {
-            Ok(m) => m,
-            Err(e) => {
-                let mut f = FaultCounters::default();
-                count(&mut f, &e, key.is_some());
-                stats.malformed += f.malformed;
-                stats.unauthenticated += f.unauthenticated;
-                continue;
-            }
-        };
-        if let Payload::Hello(h) = msg.payload {
-            let reply = |payload| Message { session: 0, seq: msg.seq, timestamp_us: 0, payload };
-            match &session {
-                // A resent hello (its Accept was lost): the same answer again.
-                Some(s) if s.peer == from && s.nonce == h.nonce => {
-                    let a = accept(s.id, h.nonce, opts.window, s.rig.limits());
-                    let len = Message { session: s.id, ..a }.encode(key, &mut out);
-                    let _ = socket.send_to(&out[..len], from);
-                }
-                Some(_) => {
-                    stats.busy += 1;
-                    let r = reply(Payload::Reject(Reject { nonce: h.nonce, reason: RejectReason::Busy }));
-                    let len = r.encode(key, &mut out);
-                    let _ = socket.send_to(&out[..len], from);
-                }
-                None => {
-                    let rig = new_rig()?;
-                    let limits = rig.limits();
-                    let reason = if h.quantity != limits.quantity {
-                        Some(RejectReason::Quantity)
-                    } else if (h.rate_hz * rig.period_s() - 1.0).abs() > 1e-9 {
-                        Some(RejectReason::Rate)
-                    } else {
-                        None
-                    };
-                    if let Some(reason) = reason {
-                        let len =
-                            reply(Payload::Reject(Reject { nonce: h.nonce, reason })).encode(key, &mut out);
-                        let _ = socket.send_to(&out[..len], from);
-                        continue;
-                    }
-                    let mut id = 0u64;
-                    while id == 0 {
-                        id = rand::rng().random();
-                    }
-                    let len = accept(id, h.nonce, opts.window, limits).encode(key, &mut out);
-                    let _ = socket.send_to(&out[..len], from);
-                    stats.sessions += 1;
-                    on_event(ServeEvent::Opened { peer: from, session: id });
-                    session = Some(Session {
-                        id,
-                        peer: from,
-                        nonce: h.nonce,
-                        next: msg.seq,
-                        commands: 0,
-                        heard: Instant::now(),
-                        rig,
-                    });
-                }
-            }
-            continue;
-        }
-        let Some(s) = session.as_mut().filter(|s| s.peer == from && s.id == msg.session) else {
-            stats.foreign += 1;
-            continue;
-        };
-        let cmd = match msg.payload {
-            Payload::Command(c) => c,
-            Payload::Stop => {
-                if let Some(s) = session.take() {
-                    ended += 1;
-                    on_event(ServeEvent::Closed { peer: s.peer, commands: s.commands, timed_out: false });
-                }
-                continue;
-            }
-            _ => {
-                stats.foreign += 1;
-                continue;
-            }
-        };
-        let ahead = distance(msg.seq, s.next);
-        if ahead < 0 {
-            stats.replayed += 1;
-            continue;
-        }
-        if ahead as u32 >= opts.window {
-            stats.out_of_window += 1;
-            continue;
-        }
-        s.next = msg.seq.wrapping_add(1);
-        s.heard = Instant::now();
-        s.commands += 1;
-        stats.commands += 1;
-        let sample = s.rig.advance(&cmd);
-        if sample.status & crate::protocol::status::COMMAND_REFUSED != 0 {
-            stats.refused += 1;
-        }
-        if rng.random_range(0.0..1.0) < inject.drop {
-            stats.dropped += 1;
-            continue;
-        }
-        let answer = Message {
-            session: s.id,
-            seq: msg.seq,
-            timestamp_us: msg.timestamp_us,
-            payload: Payload::Sample(sample),
-        };
-        let len = answer.encode(key, &mut out);
-        if rng.random_range(0.0..1.0) < inject.corrupt {
-            let k = rng.random_range(0..len);
-            out[k] ^= 0x5a;
-        }
-        let copies = if rng.random_range(0.0..1.0) < inject.duplicate { 2 } else { 1 };
-        for _ in 0..copies {
-            if inject.delay.is_zero() {
-                let _ = socket.send_to(&out[..len], from);
+        let mut send = |bytes: &[u8], to: SocketAddr, after: Duration| {
+            if after.is_zero() {
+                let _ = socket.send_to(bytes, to);
             } else {
-                queue.push((Instant::now() + inject.delay, out[..len].to_vec(), from));
+                queue.push((Instant::now() + after, bytes.to_vec(), to));
             }
-        }
+        };
+        emulator.handle(&buf[..n], from, Instant::now(), &mut send, on_event)?;
     }
-    Ok(stats)
+    Ok(emulator.stats())
 }
 
 fn accept(session: u64, nonce: u64, window: u32, limits: RigLimits) -> Message {
