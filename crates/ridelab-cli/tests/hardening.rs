@@ -257,6 +257,18 @@ fn every_size_is_checked_against_the_budget_before_allocating() {
     refused(&["sine", "--duration", "1e300"], "sine.duration_s must be at most");
     refused(&["durability", "--duration", "1e12"], "durability.duration_s must be at most");
     refused(&["compare", "--seeds", "100000000000"], "at most 1000000 rides");
+    refused(
+        &["compare", "--threads", "100000", "--duration", "1"],
+        "threads must be at most 1024, got 100000",
+    );
+    refused(
+        &["ride", "--config", &write("psd.toml", "[ride]\npsd_segment = 1099511627776\n")],
+        "ride.psd_segment must be at most 16777216",
+    );
+    refused(
+        &["transmissibility", "--config", &write("tp.toml", "[transmissibility]\npoints = 1000000000000\n")],
+        "transmissibility.points must be at most 100000",
+    );
     refused(&["ride", "--config", "/dev/zero"], "larger than the 1048576 bytes accepted");
     let big = "# padding\n".repeat(5_000_000);
     refused(&["ride", "--config", &write("big.toml", &big)], "larger than the 1048576 bytes accepted");

@@ -14,6 +14,12 @@ pub const MAX_SAMPLES: u64 = 1 << 24;
 /// The most rides of one sweep: 10^6 (10^11 ride-steps of 100 s rides, hours on a workstation).
 pub const MAX_RIDES: u64 = 1_000_000;
 
+/// The most frequencies of a frequency sweep.
+pub const MAX_POINTS: u64 = 100_000;
+
+/// The most worker threads of a sweep.
+pub const MAX_THREADS: u64 = 1024;
+
 /// The steps of `duration_s` (named `key`) at `dt_s` (named `dt_key`), within [`MAX_STEPS`].
 pub fn steps(key: &str, duration_s: f64, dt_key: &str, dt_s: f64) -> Result<usize> {
     let n = (duration_s / dt_s).ceil();

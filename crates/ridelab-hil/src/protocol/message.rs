@@ -693,19 +693,15 @@ mod tests {
         }
     }
 
+    fn field_command(session: u64, seq: u32, timestamp_us: u64, p: f64, v: f64, e: f64) -> Message {
+        let c =
+            Command { platform_m: p, platform_velocity_m_s: v, command: e, quantity: Quantity::FieldKvMm };
+        Message { session, seq, timestamp_us, payload: Payload::Command(c) }
+    }
+
     #[test]
     fn non_finite_values_are_rejected_even_with_a_valid_checksum() {
-        let m = Message {
-            session: 5,
-            seq: 1,
-            timestamp_us: 2,
-            payload: Payload::Command(Command {
-                platform_m: 0.0,
-                platform_velocity_m_s: 0.0,
-                command: 1.0,
-                quantity: Quantity::FieldKvMm,
-            }),
-        };
+        let m = field_command(5, 1, 2, 0.0, 0.0, 1.0);
         let mut buf = [0u8; MAX_LEN];
         let n = m.encode(None, &mut buf);
         buf[HEADER_LEN + 16..HEADER_LEN + 24].copy_from_slice(&f64::NAN.to_le_bytes());
@@ -717,17 +713,7 @@ mod tests {
     /// The example of docs/rig-protocol.md.
     #[test]
     fn the_documented_command_bytes() {
-        let m = Message {
-            session: 0x0123_4567_89ab_cdef,
-            seq: 7,
-            timestamp_us: 7000,
-            payload: Payload::Command(Command {
-                platform_m: 0.01,
-                platform_velocity_m_s: 0.1,
-                command: 2.5,
-                quantity: Quantity::FieldKvMm,
-            }),
-        };
+        let m = field_command(0x0123_4567_89ab_cdef, 7, 7000, 0.01, 0.1, 2.5);
         let mut buf = [0u8; MAX_LEN];
         let n = m.encode(None, &mut buf);
         let expect: [u8; 60] = [

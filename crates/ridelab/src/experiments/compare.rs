@@ -225,6 +225,7 @@ pub fn run(
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<CompareRow>> {
     grid.validate(system, base)?;
+    crate::budget::count("threads", threads as u64, crate::budget::MAX_THREADS)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

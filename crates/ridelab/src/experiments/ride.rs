@@ -87,6 +87,11 @@ impl RideConfig {
         if !self.psd_segment.is_power_of_two() || self.psd_segment < 64 {
             return Err(Error::invalid(format!("{p}.psd_segment"), "a power of two >= 64", self.psd_segment));
         }
+        crate::budget::count(
+            &format!("{p}.psd_segment"),
+            self.psd_segment as u64,
+            crate::budget::MAX_SAMPLES,
+        )?;
         FdpLimit::new(self.fdp_exposure_h, Boundary::Fdp)
             .map(|_| ())
             .map_err(|e| Error::Parse(format!("{p}.fdp_exposure_h: {e}")))

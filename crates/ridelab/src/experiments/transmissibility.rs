@@ -59,6 +59,7 @@ impl TransmissibilityConfig {
         if self.points < 2 {
             return Err(Error::invalid(format!("{p}.points"), ">= 2", self.points));
         }
+        crate::budget::count(&format!("{p}.points"), self.points as u64, crate::budget::MAX_POINTS)?;
         require_positive(&format!("{p}.amplitude_m"), self.amplitude_m)?;
         crate::error::require_non_negative(&format!("{p}.settle_s"), self.settle_s)?;
         if self.measure_periods < 2 {
@@ -117,7 +118,6 @@ pub fn curve_with<D: Damper + Clone, O: Occupant + Clone, C: Controller>(
     cfg: &TransmissibilityConfig,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Curve> {
-    let freqs = cfg.grid();
     // The longest run is at the lowest frequency: every point within it bounds the whole sweep.
     let per_point = cfg.settle_s + cfg.measure_periods as f64 / cfg.f_min_hz;
     crate::budget::steps(
@@ -126,6 +126,7 @@ pub fn curve_with<D: Damper + Clone, O: Occupant + Clone, C: Controller>(
         "sim.dt_s",
         timing.dt_s,
     )?;
+    let freqs = cfg.grid();
     let (mut d, mut a, mut e) = (Vec::new(), Vec::new(), Vec::new());
     let mut name = String::new();
     for &f in &freqs {
