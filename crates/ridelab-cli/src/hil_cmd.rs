@@ -169,6 +169,7 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         }
     });
     done.store(u64::MAX, Ordering::Relaxed);
+    watcher.thread().unpark();
     let _ = watcher.join();
     let (report, failure) = result.map_err(flags)?;
     if let Some(l) = log {
@@ -193,7 +194,7 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
 }
 
 /// A thread showing the loop's progress (`done` ticks of `total`) every 100 ms until `done` is
-/// set to u64::MAX.
+/// set to u64::MAX and the thread unparked.
 fn watch_progress(done: Arc<AtomicU64>, total: u64) -> std::thread::JoinHandle<()> {
     std::thread::spawn(move || {
         let bar = crate::common::progress_bar(total, "hil ticks");
@@ -203,7 +204,8 @@ fn watch_progress(done: Arc<AtomicU64>, total: u64) -> std::thread::JoinHandle<(
                 break;
             }
             bar.observe(n.min(total));
-            std::thread::sleep(Duration::from_millis(100));
+            // Woken at once when the loop ends (a plain sleep would hold the exit up to 100 ms).
+            std::thread::park_timeout(Duration::from_millis(100));
         }
         bar.finish_and_clear();
     })
