@@ -20,6 +20,8 @@ mod modes_cmd;
 mod plot;
 mod reproduce_cmd;
 mod ride_cmd;
+mod rig_cmd;
+mod rig_link;
 mod sine_cmd;
 mod surface_cmd;
 pub mod table_input;
@@ -85,7 +87,7 @@ enum Command {
     /// Write the seat as an FMI 2.0 Co-Simulation FMU for another simulator's vehicle model.
     Fmu(fmu_cmd::Args),
     /// A rig emulator serving the rig protocol over UDP (docs/rig-protocol.md).
-    Rig(hil_cmd::RigArgs),
+    Rig(rig_cmd::RigArgs),
     /// ISO 2631-1 evaluation of an acceleration CSV: a_w, MTVV, VDV, comfort, A(8), FDP boundary.
     Comfort(comfort_cmd::ComfortArgs),
     /// An ISO 2631-1 frequency weighting at the one-third-octave frequencies, with a plot.
@@ -100,7 +102,7 @@ pub fn main_with(cli: Cli) -> ExitCode {
 fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
     let result = match cli.command {
         Command::Hil(a) => return hil_cmd::run_hil(a),
-        Command::Rig(a) => hil_cmd::run_rig(a),
+        Command::Rig(a) => rig_cmd::run_rig(a),
         Command::Fmu(a) => fmu_cmd::run(a),
         Command::Cosim(a) => cosim_cmd::run(a),
         Command::Reproduce(a) => reproduce_cmd::run(a),
