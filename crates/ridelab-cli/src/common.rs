@@ -15,63 +15,17 @@ pub struct ScenarioArgs {
     pub config: Option<PathBuf>,
 }
 
-/// The largest scenario file read, bytes (the full default scenario with its comments is ≈ 20 kB).
-pub const MAX_SCENARIO_BYTES: u64 = 1 << 20;
-
 impl ScenarioArgs {
     /// The scenario from `--config`, or the embedded defaults.
     pub fn load(&self) -> Result<Scenario> {
         match &self.config {
             None => Ok(Scenario::default()),
             Some(path) => {
-                let mut text = String::new();
-                open_capped(path, MAX_SCENARIO_BYTES, "scenario file")?
-                    .read_to_string(&mut text)
+                let text = Scenario::read_file(path)
                     .with_context(|| format!("cannot read scenario file {}", path.display()))?;
                 Ok(Scenario::from_toml_str(&text, &path.display().to_string())?)
             }
         }
-    }
-}
-
-/// An input file that reads at most `cap` bytes: reading past it is an error naming the file and
-/// the cap (a runaway input such as /dev/zero, or a file far beyond any scenario or measurement,
-/// stops there instead of filling memory).
-pub fn open_capped(path: &Path, cap: u64, what: &str) -> Result<impl Read> {
-    let f = std::fs::File::open(path).with_context(|| format!("cannot read {what} {}", path.display()))?;
-    Ok(Capped { inner: f.take(cap + 1), read: 0, cap, name: format!("{what} {}", path.display()) })
-}
-
-struct Capped<R> {
-    inner: std::io::Take<R>,
-    read: u64,
-    cap: u64,
-    name: String,
-}
-
-impl<R: Read> Read for Capped<R> {
-    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
-        let n = self.inner.read(buf)?;
-        self.read += n as u64;
-        if self.read > self.cap {
-            return Err(std::io::Error::other(format!(
-                "{} is larger than the {} bytes accepted",
-                self.name, self.cap
-            )));
-        }
-        Ok(n)
-    }
-}
-
-/// At most 40 characters of a value found in a user's file, escaped and quoted: enough to find
-/// it, never whole lines of a file that was not meant to be read.
-pub fn excerpt(s: &str) -> String {
-    const MAX: usize = 40;
-    let cut: String = s.chars().take(MAX).collect::<String>().escape_debug().collect();
-    if s.chars().count() > MAX {
-        format!("\"{cut}…\" ({} characters)", s.chars().count())
-    } else {
-        format!("\"{cut}\"")
     }
 }
 

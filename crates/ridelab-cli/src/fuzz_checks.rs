@@ -4,7 +4,7 @@
 
 use crate::table_input::Table;
 use ridelab::scenario::Scenario;
-use ridelab_hil::protocol::{Key, Message, Payload, MAX_LEN};
+use ridelab_hil::protocol::{auth, Key, Message, Payload, MAX_LEN};
 use ridelab_hil::rig::{SimRig, SimRigConfig};
 use ridelab_hil::udp::{Emulator, ReplyFilter, ServeOptions};
 use std::net::SocketAddr;
@@ -50,10 +50,9 @@ pub fn csv_table(data: &[u8]) {
 /// what lies behind the check).
 fn with_crc(data: &[u8]) -> Vec<u8> {
     let mut d = data.to_vec();
-    if d.len() >= 4 {
-        let n = d.len() - 4;
-        let crc = crc32fast::hash(&d[..n]);
-        d[n..].copy_from_slice(&crc.to_le_bytes());
+    if let Some(n) = d.len().checked_sub(auth::CRC_LEN) {
+        let (body, trailer) = d.split_at_mut(n);
+        auth::seal(None, body, trailer);
     }
     d
 }

@@ -4,10 +4,8 @@ use crate::common::{ControlArgs, OutputArgs, RoadArgs, ScenarioArgs};
 use crate::hil_plots::HilTrace;
 use crate::rig_link::{interrupt_flag, KeyArgs};
 use anyhow::{anyhow, bail, Result};
-use ridelab::damper::Damper;
 use ridelab_hil::hil::{self, HilOptions, HilReport, RideInput, StateSource, TickLog};
-use ridelab_hil::protocol::Quantity;
-use ridelab_hil::rig::{Rig, SimRig, SimRigConfig};
+use ridelab_hil::rig::{damper_quantity, Rig, SimRig, SimRigConfig};
 use ridelab_hil::udp::{LinkOptions, UdpRig};
 use ridelab_hil::{error::HilOption, HilError};
 use std::fmt::Write as _;
@@ -95,10 +93,7 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         "sim-ideal" => Box::new(SimRig::new(SimRigConfig::ideal(), system.seat(), period)?),
         s => match s.strip_prefix("udp://") {
             Some(addr) => {
-                let signal = system.damper.command_signal();
-                let quantity = Quantity::of_unit(signal.unit).ok_or_else(|| {
-                    anyhow!("the damper's command {signal} has no code in the rig protocol")
-                })?;
+                let quantity = damper_quantity(&system.damper)?;
                 let link = LinkOptions { key, rate_hz: args.rate, quantity, ..Default::default() };
                 let udp = UdpRig::connect(addr, &link).map_err(flags)?;
                 eprintln!("hil: session {:016x} with the rig at {addr}", udp.session());

@@ -2,8 +2,9 @@
 //! file, the line (counting comment lines, as an editor does) and the problem, quoting at most a
 //! short excerpt of what was found.
 
-use crate::common::{excerpt, open_capped};
-use anyhow::{anyhow, bail, Result};
+use anyhow::{anyhow, bail, Context, Result};
+use ridelab::error::excerpt;
+use std::io::Read;
 use std::path::Path;
 
 /// The largest CSV read, bytes (1 GiB: 8 h at 1 kHz in a few columns).
@@ -121,5 +122,34 @@ impl Table {
             }
         }
         Ok((t.len() - 1) as f64 / (t[t.len() - 1] - t[0]))
+    }
+}
+
+/// An input file that reads at most `cap` bytes: reading past it is an error naming the file and
+/// the cap (a runaway input such as /dev/zero, or a file far beyond any scenario or measurement,
+/// stops there instead of filling memory).
+fn open_capped(path: &Path, cap: u64, what: &str) -> Result<impl Read> {
+    let f = std::fs::File::open(path).with_context(|| format!("cannot read {what} {}", path.display()))?;
+    Ok(Capped { inner: f.take(cap + 1), read: 0, cap, name: format!("{what} {}", path.display()) })
+}
+
+struct Capped<R> {
+    inner: std::io::Take<R>,
+    read: u64,
+    cap: u64,
+    name: String,
+}
+
+impl<R: Read> Read for Capped<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.read += n as u64;
+        if self.read > self.cap {
+            return Err(std::io::Error::other(format!(
+                "{} is larger than the {} bytes accepted",
+                self.name, self.cap
+            )));
+        }
+        Ok(n)
     }
 }

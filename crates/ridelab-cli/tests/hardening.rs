@@ -2,7 +2,7 @@
 //! could be redirected, sizes beyond any budget, closed pipes, degenerate data.
 
 mod common;
-use common::{free_port, json, ridelab, spawn_rig_with, temp_dir};
+use common::{free_port, json, ridelab, spawn_rig_with, temp_dir, write_in};
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
@@ -172,9 +172,9 @@ fn an_unwritable_out_is_refused_before_anything_is_computed() {
     let file = dir.join("a-file");
     std::fs::write(&file, "").unwrap();
     let under = file.join("results");
-    let started = std::time::Instant::now();
+    // Refused by the argument parser (clap names the flag), so before any ride of the 400 ran.
+    refused(&["compare", "--seeds", "50", "--out", under.to_str().unwrap(), "--json"], "for '--out <DIR>': ");
     refused(&["compare", "--seeds", "50", "--out", under.to_str().unwrap(), "--json"], "is not a directory");
-    assert!(started.elapsed() < Duration::from_secs(5), "refused at once, not after 400 rides");
 }
 
 #[test]
@@ -242,11 +242,7 @@ fn a_road_section_takes_the_other_keys_defaults_and_a_short_profile_is_refused()
 #[test]
 fn every_size_is_checked_against_the_budget_before_allocating() {
     let dir = temp_dir("budget");
-    let write = |name: &str, text: &str| {
-        let p = dir.join(name);
-        std::fs::write(&p, text).unwrap();
-        p.to_str().unwrap().to_string()
-    };
+    let write = |name: &str, text: &str| write_in(&dir, name, text);
     refused(&["ride", "--duration", "1e7"], "ride.warmup_s + ride.duration_s must be at most 33554.432 s");
     refused(&["ride", "--duration", "1e300"], "got 1e300 s");
     refused(&["ride", "--config", &write("dt.toml", "[sim]\ndt_s = 1e-12\n")], "at sim.dt_s = 1e-12 s");
@@ -281,11 +277,7 @@ fn every_size_is_checked_against_the_budget_before_allocating() {
 #[test]
 fn data_that_cannot_determine_a_result_is_an_error_not_a_result() {
     let dir = temp_dir("degenerate");
-    let write = |name: &str, text: String| {
-        let p = dir.join(name);
-        std::fs::write(&p, text).unwrap();
-        p.to_str().unwrap().to_string()
-    };
+    let write = |name: &str, text: String| write_in(&dir, name, &text);
     let spring = write(
         "spring.csv",
         (0..10).fold("deflection_m,force_n\n".into(), |s, i| {

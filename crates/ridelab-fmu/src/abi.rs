@@ -130,10 +130,11 @@ fn load_scenario(resources: Option<String>) -> Result<(Scenario, Option<String>)
         return Ok((Scenario::default(), Some("no resource location: the paper's defaults are used".into())));
     };
     let path = dir.join("scenario.toml");
-    match std::fs::read_to_string(&path) {
+    match Scenario::read_file(&path) {
         Ok(t) => Scenario::from_toml_str(&t, &path.display().to_string())
             .map(|s| (s, None))
             .map_err(|e| e.to_string()),
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(format!("{}: {e}", path.display())),
         Err(_) => Ok((
             Scenario::default(),
             Some(format!("{} not found: the paper's defaults are used", path.display())),

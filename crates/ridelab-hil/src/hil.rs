@@ -4,8 +4,8 @@
 use crate::error::{HilError, HilOption};
 use crate::estimator::SeatEstimator;
 use crate::executive::{pin_to_core, set_realtime_priority, Executive, Percentiles};
-use crate::protocol::{status, Command, Quantity, RigLimits, Sample};
-use crate::rig::{FaultCounters, Rig};
+use crate::protocol::{status, Command, RigLimits, Sample};
+use crate::rig::{damper_quantity, FaultCounters, Rig};
 use ridelab::comfort::{RideMetrics, RideSample};
 use ridelab::control::{actuate, Controller, Observation};
 use ridelab::damper::Damper;
@@ -236,17 +236,14 @@ pub fn run<'r, C: Controller, R: Rig + ?Sized>(
         )));
     }
     let limits = rig.limits();
-    let signal = system.damper.command_signal();
-    let quantity = Quantity::of_unit(signal.unit);
-    if quantity != Some(limits.quantity) {
+    let quantity = damper_quantity(&system.damper)?;
+    if quantity != limits.quantity {
         return Err(HilError::Config(format!(
-            "the damper's command {} ({}) is not what the rig's damper takes ({})",
-            signal.name,
-            signal.unit,
+            "the damper's command is in {} but the rig's damper takes {}",
+            quantity.unit(),
             limits.quantity.unit()
         )));
     }
-    let quantity = limits.quantity;
     let eigs = ridelab::linear::eigenvalues(&truck::state_matrix(&system.truck));
     ridelab::sim::check_step("truck (loop period)", dt, &eigs)?;
     if let Some(c) = opts.pin_cpu {

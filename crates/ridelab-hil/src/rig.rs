@@ -38,6 +38,17 @@ pub struct FaultCounters {
     pub implausible: u64,
 }
 
+/// The rig protocol's quantity of a damper's command, from its signal's unit.
+pub fn damper_quantity<D: Damper>(damper: &D) -> Result<Quantity, HilError> {
+    let signal = damper.command_signal();
+    Quantity::of_unit(signal.unit).ok_or_else(|| {
+        HilError::Config(format!(
+            "the damper's command {} ({}) has no code in the rig protocol (kV/mm, V or A)",
+            signal.name, signal.unit
+        ))
+    })
+}
+
 /// A seat rig: takes a command per tick and answers with a sample.
 pub trait Rig {
     /// Sends the command of tick `seq` (the rig then advances one period).
@@ -232,13 +243,7 @@ impl<D: Damper, O: Occupant> SimRig<D, O> {
     /// A rig with `seat` (the actual occupant and damper), stepped `period_s` per command.
     pub fn new(cfg: SimRigConfig, seat: Seat<D, O>, period_s: f64) -> Result<Self, HilError> {
         cfg.validate()?;
-        let signal = seat.damper.command_signal();
-        let quantity = Quantity::of_unit(signal.unit).ok_or_else(|| {
-            HilError::Config(format!(
-                "the damper's command {} ({}) has no code in the rig protocol (kV/mm, V or A)",
-                signal.name, signal.unit
-            ))
-        })?;
+        let quantity = damper_quantity(&seat.damper)?;
         let (command_min, command_max) = seat.damper.command_range();
         let limits = RigLimits {
             quantity,

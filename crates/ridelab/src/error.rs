@@ -72,3 +72,15 @@ pub fn require_finite(key: &str, value: f64) -> Result<()> {
         Err(Error::invalid(key, "finite", value))
     }
 }
+
+/// At most 40 characters of a value found in a user's file, escaped and quoted: enough to find
+/// it, never whole lines of a file that was not meant to be read.
+pub fn excerpt(s: &str) -> String {
+    const MAX: usize = 40;
+    let cut: String = s.chars().take(MAX).collect::<String>().escape_debug().collect();
+    if s.chars().count() > MAX {
+        format!("\"{cut}…\" ({} characters)", s.chars().count())
+    } else {
+        format!("\"{cut}\"")
+    }
+}

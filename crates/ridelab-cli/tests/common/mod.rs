@@ -20,6 +20,13 @@ pub fn temp_dir(name: &str) -> std::path::PathBuf {
     d
 }
 
+/// Writes `text` to `dir/name`; returns the path as a string for an argument.
+pub fn write_in(dir: &std::path::Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
 /// A free UDP port on loopback.
 pub fn free_port() -> u16 {
     std::net::UdpSocket::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()

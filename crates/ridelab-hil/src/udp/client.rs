@@ -190,7 +190,7 @@ impl UdpRig {
 }
 
 /// Counts a datagram that failed to decode: as unauthenticated when it failed the key.
-pub(crate) fn count(f: &mut FaultCounters, e: &ProtocolError, keyed: bool) {
+fn count(f: &mut FaultCounters, e: &ProtocolError, keyed: bool) {
     if e.is_unauthenticated(keyed) {
         f.unauthenticated += 1;
     } else {

@@ -3,11 +3,12 @@
 //! every other datagram is counted by cause and dropped. A new session is accepted only after
 //! the current one sent Stop or fell silent for the session timeout.
 
-use super::client::count;
 use super::nothing_to_read;
 use crate::error::HilError;
-use crate::protocol::{distance, Accept, Key, Message, Payload, Reject, RejectReason, RigLimits, MAX_LEN};
-use crate::rig::{FaultCounters, Rig, SimRig};
+use crate::protocol::{
+    distance, status, Accept, Command, Hello, Key, Message, Payload, Reject, RejectReason, RigLimits, MAX_LEN,
+};
+use crate::rig::{Rig, SimRig};
 use rand::{RngExt, SeedableRng};
 use ridelab::damper::Damper;
 use ridelab::occupant::Occupant;
@@ -203,97 +204,113 @@ impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
         let key = self.opts.key.as_ref();
         let msg = match Message::decode(bytes, key) {
             Ok(m) => m,
-            Err(e) => {
-                let mut f = FaultCounters::default();
-                count(&mut f, &e, key.is_some());
-                self.stats.malformed += f.malformed;
-                self.stats.unauthenticated += f.unauthenticated;
+            Err(e) if e.is_unauthenticated(key.is_some()) => {
+                self.stats.unauthenticated += 1;
+                return Ok(());
+            }
+            Err(_) => {
+                self.stats.malformed += 1;
                 return Ok(());
             }
         };
         if let Payload::Hello(h) = msg.payload {
-            let reject = |reason| Message {
-                session: 0,
-                seq: msg.seq,
-                timestamp_us: 0,
-                payload: Payload::Reject(Reject { nonce: h.nonce, reason }),
-            };
-            match &self.session {
-                // A resent hello (its Accept was lost): the same answer again.
-                Some(s) if s.peer == from && s.nonce == h.nonce => {
-                    let a = accept(s.id, h.nonce, self.opts.window, s.rig.limits());
-                    self.reply(&a, from, send);
-                }
-                Some(_) => {
-                    self.stats.busy += 1;
-                    self.reply(&reject(RejectReason::Busy), from, send);
-                }
-                None => {
-                    let rig = (self.new_rig)()?;
-                    let limits = rig.limits();
-                    if h.quantity != limits.quantity {
-                        self.reply(&reject(RejectReason::Quantity), from, send);
-                    } else if (h.rate_hz * rig.period_s() - 1.0).abs() > 1e-9 {
-                        self.reply(&reject(RejectReason::Rate), from, send);
-                    } else {
-                        let id = (self.session_id)();
-                        self.reply(&accept(id, h.nonce, self.opts.window, limits), from, send);
-                        self.stats.sessions += 1;
-                        on_event(ServeEvent::Opened { peer: from, session: id });
-                        self.session = Some(Session {
-                            id,
-                            peer: from,
-                            nonce: h.nonce,
-                            next: msg.seq,
-                            commands: 0,
-                            heard: now,
-                            rig,
-                        });
-                    }
-                }
-            }
-            return Ok(());
+            return self.on_hello(&h, msg.seq, from, now, send, on_event);
         }
-        let Some(s) = self.session.as_mut().filter(|s| s.peer == from && s.id == msg.session) else {
+        let Some(s) = self.session.as_ref().filter(|s| s.peer == from && s.id == msg.session) else {
             self.stats.foreign += 1;
             return Ok(());
         };
-        let cmd = match msg.payload {
-            Payload::Command(c) => c,
+        match msg.payload {
+            Payload::Command(c) => self.on_command(&c, &msg, from, now, send),
             Payload::Stop => {
-                if let Some(s) = self.session.take() {
-                    self.ended += 1;
-                    on_event(ServeEvent::Closed { peer: s.peer, commands: s.commands, timed_out: false });
-                }
-                return Ok(());
+                let (peer, commands) = (s.peer, s.commands);
+                self.session = None;
+                self.ended += 1;
+                on_event(ServeEvent::Closed { peer, commands, timed_out: false });
             }
-            _ => {
-                self.stats.foreign += 1;
-                return Ok(());
-            }
+            _ => self.stats.foreign += 1,
+        }
+        Ok(())
+    }
+
+    /// A hello: the same Accept again to its own host, Busy to another while a session is open,
+    /// else a new session (or a Reject for another quantity or rate).
+    fn on_hello(
+        &mut self,
+        h: &Hello,
+        seq: u32,
+        from: SocketAddr,
+        now: Instant,
+        send: &mut Outbox,
+        on_event: &mut dyn FnMut(ServeEvent),
+    ) -> Result<(), HilError> {
+        let reject = |reason| Message {
+            session: 0,
+            seq,
+            timestamp_us: 0,
+            payload: Payload::Reject(Reject { nonce: h.nonce, reason }),
         };
+        if let Some(s) = &self.session {
+            // A resent hello of the session's own host (its Accept was lost): the same answer.
+            let answer = if s.peer == from && s.nonce == h.nonce {
+                accept(s.id, h.nonce, self.opts.window, s.rig.limits())
+            } else {
+                self.stats.busy += 1;
+                reject(RejectReason::Busy)
+            };
+            self.reply(&answer, from, send);
+            return Ok(());
+        }
+        let rig = (self.new_rig)()?;
+        let limits = rig.limits();
+        if h.quantity != limits.quantity {
+            self.reply(&reject(RejectReason::Quantity), from, send);
+        } else if (h.rate_hz * rig.period_s() - 1.0).abs() > 1e-9 {
+            self.reply(&reject(RejectReason::Rate), from, send);
+        } else {
+            let id = (self.session_id)();
+            self.reply(&accept(id, h.nonce, self.opts.window, limits), from, send);
+            self.stats.sessions += 1;
+            on_event(ServeEvent::Opened { peer: from, session: id });
+            self.session =
+                Some(Session { id, peer: from, nonce: h.nonce, next: seq, commands: 0, heard: now, rig });
+        }
+        Ok(())
+    }
+
+    /// A command of the open session: applied if within the window, answered with the sample
+    /// (through the fault injection).
+    fn on_command(
+        &mut self,
+        cmd: &Command,
+        msg: &Message,
+        from: SocketAddr,
+        now: Instant,
+        send: &mut Outbox,
+    ) {
+        let Some(s) = self.session.as_mut() else { return };
         let ahead = distance(msg.seq, s.next);
         if ahead < 0 {
             self.stats.replayed += 1;
-            return Ok(());
+            return;
         }
         if ahead as u32 >= self.opts.window {
             self.stats.out_of_window += 1;
-            return Ok(());
+            return;
         }
         s.next = msg.seq.wrapping_add(1);
         s.heard = now;
         s.commands += 1;
         self.stats.commands += 1;
-        let sample = s.rig.advance(&cmd);
+        let sample = s.rig.advance(cmd);
         let id = s.id;
-        if sample.status & crate::protocol::status::COMMAND_REFUSED != 0 {
+        if sample.status & status::COMMAND_REFUSED != 0 {
             self.stats.refused += 1;
         }
         let inject = self.opts.inject;
         if self.rng.random_range(0.0..1.0) < inject.drop {
             self.stats.dropped += 1;
-            return Ok(());
+            return;
         }
         let answer = Message {
             session: id,
@@ -301,7 +318,7 @@ impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
             timestamp_us: msg.timestamp_us,
             payload: Payload::Sample(sample),
         };
-        let len = answer.encode(key, &mut self.out);
+        let len = answer.encode(self.opts.key.as_ref(), &mut self.out);
         if self.rng.random_range(0.0..1.0) < inject.corrupt {
             let k = self.rng.random_range(0..len);
             self.out[k] ^= 0x5a;
@@ -310,7 +327,6 @@ impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
         for _ in 0..copies {
             send(&self.out[..len], from, inject.delay);
         }
-        Ok(())
     }
 }
 

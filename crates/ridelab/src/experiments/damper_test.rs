@@ -128,7 +128,9 @@ const SETTLE_S: f64 = 1.0e3;
 
 /// Runs the characterisation of `damper`: each command held, the piston driven by a sine.
 pub fn run<D: Damper>(damper: &D, cfg: &DamperTestConfig) -> Result<DamperTestResult> {
-    cfg.validate("damper_test", f64::INFINITY)?;
+    // The command line may have set the fields after the scenario was checked: check them
+    // against this damper, and every size against the budget, before anything is allocated.
+    cfg.validate("damper_test", damper.command_range().1)?;
     let x0 = cfg.amplitude_m;
     let mut loops = Vec::new();
     let mut peaks = Vec::new();

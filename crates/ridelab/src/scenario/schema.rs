@@ -2,7 +2,7 @@
 
 use crate::control::ControlConfig;
 use crate::damper::DamperConfig;
-use crate::error::{Error, Result};
+use crate::error::{excerpt, Error, Result};
 use crate::experiments::damper_test::DamperTestConfig;
 use crate::experiments::durability::DurabilityConfig;
 use crate::experiments::reproduce::ReproduceConfig;
@@ -60,7 +60,22 @@ pub struct Scenario {
     pub sim: SimConfig,
 }
 
+/// The largest scenario file read, bytes (the full default scenario with its comments is ≈ 20 kB).
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
 impl Scenario {
+    /// The text of the scenario file `path`, read up to [`MAX_FILE_BYTES`]: a larger file, or a
+    /// runaway input such as /dev/zero, is an error there instead of filling memory.
+    pub fn read_file(path: &std::path::Path) -> std::io::Result<String> {
+        use std::io::Read;
+        let mut text = String::new();
+        std::fs::File::open(path)?.take(MAX_FILE_BYTES + 1).read_to_string(&mut text)?;
+        if text.len() as u64 > MAX_FILE_BYTES {
+            return Err(std::io::Error::other(format!("larger than the {MAX_FILE_BYTES} bytes accepted")));
+        }
+        Ok(text)
+    }
+
     /// Parses and validates a scenario; `source` names the file in errors.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
         let s: Scenario = toml::from_str(text).map_err(|e| parse_error(text, source, &e))?;
@@ -116,9 +131,9 @@ impl Scenario {
     }
 }
 
-/// A TOML error as `FILE:LINE:COLUMN: message`, quoting at most 40 characters around the place:
-/// enough to find it, never whole lines of a file that was not meant to be read (`--config
-/// /etc/shadow` must not print a password hash).
+/// A TOML error as `FILE:LINE:COLUMN: message (near "…")`, quoting an [`excerpt`] of the line
+/// from 20 characters before the place: enough to find it, never whole lines of a file that was
+/// not meant to be read (`--config /etc/shadow` must not print a password hash).
 fn parse_error(text: &str, source: &str, e: &toml::de::Error) -> Error {
     let msg = e.message().trim_end();
     let Some(span) = e.span() else { return Error::Parse(format!("{source}: {msg}")) };
@@ -129,8 +144,7 @@ fn parse_error(text: &str, source: &str, e: &toml::de::Error) -> Error {
     let col = text[line_start..at].chars().count() + 1;
     let line_text = text[line_start..].lines().next().unwrap_or("");
     let from = col.saturating_sub(21);
-    let near: String = line_text.chars().skip(from).take(40).collect::<String>().escape_debug().collect();
-    let (open, close) =
-        (if from > 0 { "…" } else { "" }, if line_text.chars().count() > from + 40 { "…" } else { "" });
-    Error::Parse(format!("{source}:{line}:{col}: {msg} (near \"{open}{near}{close}\")"))
+    let window: String = line_text.chars().skip(from).collect();
+    let cut = if from > 0 { "…" } else { "" };
+    Error::Parse(format!("{source}:{line}:{col}: {msg} (near {cut}{})", excerpt(&window)))
 }
