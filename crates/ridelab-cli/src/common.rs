@@ -1,32 +1,59 @@
 //! Arguments and file handling shared by every command.
 
-use anyhow::{Context, Result};
+use anyhow::{anyhow, Context, Result};
 use ridelab::control::ControllerKind;
+use ridelab::damper::DamperModel;
 use ridelab::scenario::Scenario;
 use serde::Serialize;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-/// `--config FILE`.
+/// `--config FILE`, `--damper NAME`.
 #[derive(clap::Args, Debug, Clone)]
 pub struct ScenarioArgs {
     /// Scenario file (TOML). Keys left out take the paper's defaults; see `ridelab config`.
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
+    /// The seat's damper, overriding damper.model: er (the paper's), mr-spencer (Spencer's
+    /// Bouc-Wen MR damper), mr-tanh (needs [damper.mr_tanh]) or linear (the ER damper, field off).
+    #[arg(long, value_name = "NAME", value_parser = damper_model)]
+    pub damper: Option<DamperModel>,
+}
+
+fn damper_model(s: &str) -> Result<DamperModel, String> {
+    s.parse().map_err(|e: ridelab::Error| e.to_string())
 }
 
 impl ScenarioArgs {
     /// The scenario from `--config`, or the embedded defaults.
     pub fn load(&self) -> Result<Scenario> {
-        match &self.config {
-            None => Ok(Scenario::default()),
+        let mut scenario = match &self.config {
+            None => Scenario::default(),
             Some(path) => {
                 let text = Scenario::read_file(path)
                     .with_context(|| format!("cannot read scenario file {}", path.display()))?;
-                Ok(Scenario::from_toml_str(&text, &path.display().to_string())?)
+                Scenario::from_toml_str(&text, &path.display().to_string())?
             }
+        };
+        if let Some(model) = self.damper {
+            scenario.damper.model = model;
         }
+        Ok(scenario)
     }
+}
+
+/// The comma-separated values of `--what`, each parsed by `parse`.
+pub fn list<T>(s: &str, what: &str, parse: impl Fn(&str) -> Result<T>) -> Result<Vec<T>> {
+    s.split(',')
+        .map(|x| x.trim())
+        .filter(|x| !x.is_empty())
+        .map(|x| parse(x).map_err(|e| anyhow!("--{what}: {e}")))
+        .collect()
+}
+
+/// A number of a list.
+pub fn number(x: &str) -> Result<f64> {
+    x.parse::<f64>().map_err(|_| anyhow!("\"{x}\" is not a number"))
 }
 
 /// The scenario's models, after saying on stderr what in it is valid but implausible.

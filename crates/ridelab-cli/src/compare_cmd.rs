@@ -1,23 +1,11 @@
 //! `ridelab compare`: a grid of rides over controllers, roads, speeds, masses and seeds.
 
-use crate::common::{progress_bar, OutputArgs, ScenarioArgs};
+use crate::common::{list, number, progress_bar, OutputArgs, ScenarioArgs};
 use crate::plot::BarChart;
-use anyhow::{anyhow, Result};
+use anyhow::Result;
 use ridelab::control::ControllerKind;
 use ridelab::experiments::compare::{self, CompareGrid, CompareRow, CompareSummary};
 use std::fmt::Write;
-
-fn list<T>(s: &str, what: &str, parse: impl Fn(&str) -> Result<T>) -> Result<Vec<T>> {
-    s.split(',')
-        .map(|x| x.trim())
-        .filter(|x| !x.is_empty())
-        .map(|x| parse(x).map_err(|e| anyhow!("--{what}: {e}")))
-        .collect()
-}
-
-fn number(x: &str) -> Result<f64> {
-    x.parse::<f64>().map_err(|_| anyhow!("\"{x}\" is not a number"))
-}
 
 /// Compare controllers over a grid of roads, speeds, driver masses and seeds, in parallel.
 #[derive(clap::Args, Debug)]
@@ -93,7 +81,7 @@ pub fn write(dir: &std::path::Path, rows: &[CompareRow]) -> Result<()> {
         "rms_m_s2",
         "travel_rms_m",
         "end_stop_hits",
-        "field_mean_kv_mm",
+        "command_mean",
         "aw_rel_passive",
         "vdv_rel_passive",
         "rms_rel_passive",
@@ -102,7 +90,8 @@ pub fn write(dir: &std::path::Path, rows: &[CompareRow]) -> Result<()> {
     let roads = unique(rows.iter().map(|r| r.road.clone()));
     let ctls = unique(rows.iter().map(|r| r.controller.to_string()));
     let mut text = String::from("controller,road,");
-    text.push_str(&header[2..].join(","));
+    let command = rows.first().map_or("field_mean_kv_mm".to_string(), |r| r.command_mean.key());
+    text.push_str(&header[2..].join(",").replace("command_mean", &command));
     text.push('\n');
     for r in rows {
         let _ = writeln!(
@@ -118,7 +107,7 @@ pub fn write(dir: &std::path::Path, rows: &[CompareRow]) -> Result<()> {
             r.rms_m_s2,
             r.travel_rms_m,
             r.end_stop_hits,
-            r.field_mean_kv_mm,
+            r.command_mean.value,
             r.aw_rel_passive,
             r.vdv_rel_passive,
             r.rms_rel_passive,
@@ -203,7 +192,7 @@ fn table(rows: &[CompareRow]) -> String {
         "VDV/pas",
         "travel m",
         "hits",
-        "E kV/mm"
+        "command"
     );
     for r in sorted {
         let _ = writeln!(
@@ -220,9 +209,11 @@ fn table(rows: &[CompareRow]) -> String {
             r.vdv_rel_passive,
             r.travel_rms_m,
             r.end_stop_hits,
-            r.field_mean_kv_mm
+            r.command_mean.value
         );
     }
-    let _ = writeln!(o, "units: a_w and r.m.s. m/s², VDV m/s^1.75; sorted by road, then a_w");
+    let command = rows.first().map_or("field_mean_kv_mm".to_string(), |r| r.command_mean.key());
+    let _ =
+        writeln!(o, "units: a_w and r.m.s. m/s², VDV m/s^1.75; command: {command}; sorted by road, then a_w");
     o
 }

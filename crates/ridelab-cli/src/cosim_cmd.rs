@@ -4,7 +4,6 @@
 use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs};
 use crate::table_input::Table;
 use anyhow::{bail, Result};
-use ridelab::cosim::Block;
 use std::path::PathBuf;
 
 /// Drive the seat block with a floor motion held over each step, as an external simulator would.

@@ -100,7 +100,7 @@ pub fn emulator_datagram(data: &[u8]) {
     }
     ID.with(|c| c.set(0));
     let system = SYSTEM.get_or_init(ridelab::System::default);
-    let mut new_rig = || SimRig::new(SimRigConfig::ideal(), system.seat(), 1e-3);
+    let mut new_rig = || SimRig::new(SimRigConfig::ideal(), system.er_seat(), 1e-3);
     let mut emu = Emulator::new(&mut new_rig, &ServeOptions::default()).with_session_ids(next_id);
     let peers: [SocketAddr; 2] =
         [SocketAddr::from(([127, 0, 0, 1], 4000)), SocketAddr::from(([127, 0, 0, 1], 4001))];

@@ -89,11 +89,15 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
     let period = 1.0 / args.rate;
     let dir = args.output.dir()?;
     let mut rig: Box<dyn Rig> = match args.rig.as_str() {
-        "sim" => Box::new(SimRig::new(SimRigConfig::default(), system.seat(), period)?),
-        "sim-ideal" => Box::new(SimRig::new(SimRigConfig::ideal(), system.seat(), period)?),
+        "sim" => {
+            ridelab::with_seat!(system, |seat| Box::new(SimRig::new(SimRigConfig::default(), seat, period)?))
+        }
+        "sim-ideal" => {
+            ridelab::with_seat!(system, |seat| Box::new(SimRig::new(SimRigConfig::ideal(), seat, period)?))
+        }
         s => match s.strip_prefix("udp://") {
             Some(addr) => {
-                let quantity = damper_quantity(&system.damper)?;
+                let quantity = ridelab::with_damper!(system.seat_damper(), |d| damper_quantity(&d))?;
                 let link = LinkOptions { key, rate_hz: args.rate, quantity, ..Default::default() };
                 let udp = UdpRig::connect(addr, &link).map_err(flags)?;
                 eprintln!("hil: session {:016x} with the rig at {addr}", udp.session());
@@ -103,14 +107,15 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         },
     };
     let mut log = match dir {
-        Some(d) => Some(LogFile::create(&d.join("hil_log.csv"))?),
+        Some(d) => Some(LogFile::create(&d.join("hil_log.csv"), system.seat_damper().command_signal().name)?),
         None => None,
     };
     // The figures' values, reserved for the run-in, the run and the fail-safe ramp so the loop does not
     // allocate (up to 2^24 ticks, 4.7 h at 1 kHz; longer runs grow the buffers as they go).
     let ride = &scenario.ride;
     let ticks = ((ride.warmup_s + ride.duration_s + opts.ramp_s) * args.rate).ceil() as usize + 1;
-    let mut trace = dir.map(|_| HilTrace::with_capacity(ticks.min(1 << 24)));
+    let mut trace =
+        dir.map(|_| HilTrace::with_capacity(ticks.min(1 << 24), system.seat_damper().command_signal()));
     eprintln!(
         "hil: {} s run-in + {} s evaluated at {} Hz = {} ticks{}",
         ride.warmup_s,
@@ -205,11 +210,12 @@ struct LogFile {
 }
 
 impl LogFile {
-    fn create(path: &std::path::Path) -> Result<Self> {
+    /// A log at `path` whose command column is named `command` (the damper's signal).
+    fn create(path: &std::path::Path, command: &str) -> Result<Self> {
         let mut w = std::io::BufWriter::new(crate::common::pending_file(path)?);
         writeln!(
             w,
-            "tick,time_s,jitter_us,compute_us,platform_cmd_m,field_kv_mm,lvdt_m,accel_m_s2,platform_m,\
+            "tick,time_s,jitter_us,compute_us,platform_cmd_m,{command},lvdt_m,accel_m_s2,platform_m,\
              est_q1_m,est_q2_m,est_q1dot_m_s,est_q2dot_m_s,true_q1_m,true_q2_m,true_q1dot_m_s,true_q2dot_m_s,failsafe"
         )?;
         Ok(Self { path: path.to_path_buf(), w, error: None })
@@ -228,7 +234,7 @@ impl LogFile {
             t.jitter_us,
             t.compute_us,
             t.platform_cmd_m,
-            t.field_kv_mm,
+            t.command,
             t.lvdt_m,
             t.accel_m_s2,
             t.platform_m,

@@ -12,21 +12,23 @@ const JITTER_BINS: usize = 40;
 pub struct HilTrace {
     time_s: Vec<f64>,
     accel_m_s2: Vec<f64>,
-    field_kv_mm: Vec<f64>,
+    command: Vec<f64>,
+    command_signal: &'static ridelab::signals::Signal,
     lvdt_m: Vec<f64>,
     jitter_us: Vec<f64>,
 }
 
 impl HilTrace {
-    pub fn with_capacity(ticks: usize) -> Self {
+    /// A trace of `ticks` ticks; the damper is commanded in `command_signal`.
+    pub fn with_capacity(ticks: usize, command_signal: &'static ridelab::signals::Signal) -> Self {
         let v = || Vec::with_capacity(ticks);
-        Self { time_s: v(), accel_m_s2: v(), field_kv_mm: v(), lvdt_m: v(), jitter_us: v() }
+        Self { time_s: v(), accel_m_s2: v(), command: v(), command_signal, lvdt_m: v(), jitter_us: v() }
     }
 
     pub fn push(&mut self, t: &TickLog) {
         self.time_s.push(t.time_s);
         self.accel_m_s2.push(t.accel_m_s2);
-        self.field_kv_mm.push(t.field_kv_mm);
+        self.command.push(t.command);
         self.lvdt_m.push(t.lvdt_m);
         self.jitter_us.push(t.jitter_us);
     }
@@ -40,8 +42,9 @@ impl HilTrace {
         Figure::new("HIL: measured acceleration", "time (s)", "accelerometer (m/s²)")
             .with(Series::line("rig sample", pts(&self.accel_m_s2)))
             .save(dir, "hil_cushion_accel")?;
-        Figure::new("HIL: damper command", "time (s)", "field (kV/mm)")
-            .with(Series::line("command sent", pts(&self.field_kv_mm)))
+        let c = self.command_signal;
+        Figure::new("HIL: damper command", "time (s)", format!("{} ({})", c.name, c.unit))
+            .with(Series::line("command sent", pts(&self.command)))
             .save(dir, "hil_field")?;
         Figure::new("HIL: suspension travel (LVDT)", "time (s)", "LVDT travel (m)")
             .with(Series::line("rig sample", pts(&self.lvdt_m)))

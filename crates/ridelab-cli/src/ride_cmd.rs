@@ -172,7 +172,7 @@ fn table(s: &RideSummary, other: Option<&RideSummary>) -> String {
     let _ = writeln!(
         o,
         "{:>14} {:>9} {:>9} {:>10} {:>9} {:>9} {:>6} {:>9} {:>9}",
-        "controller", "a_w", "r.m.s.", "VDV", "floor a_w", "travel", "hits", "E rms", "FDP ratio"
+        "controller", "a_w", "r.m.s.", "VDV", "floor a_w", "travel", "hits", "cmd rms", "FDP ratio"
     );
     for r in std::iter::once(s).chain(other) {
         let _ = writeln!(
@@ -185,11 +185,11 @@ fn table(s: &RideSummary, other: Option<&RideSummary>) -> String {
             r.floor.aw_m_s2,
             r.travel.rms_m,
             r.travel.end_stop_hits,
-            r.field.rms_kv_mm,
+            r.command.rms,
             r.fdp_1h.max_ratio
         );
     }
-    let _ = writeln!(o, "units: m/s² (VDV m/s^1.75), travel r.m.s. m, field kV/mm; FDP ratio = max PSD/limit over 1-80 Hz at {} h", s.fdp_1h.exposure_h);
+    let _ = writeln!(o, "units: m/s² (VDV m/s^1.75), travel r.m.s. m, command {} ({}); FDP ratio = max PSD/limit over 1-80 Hz at {} h", s.command.signal.name, s.command.signal.unit, s.fdp_1h.exposure_h);
     let expected = match s.road.expected_variance_m2 {
         Some(v) => format!("the road's σ² {v:.3e} m²"),
         None => "not one of the paper's Gaussian roads".to_string(),

@@ -92,7 +92,7 @@ pub fn run_rig(args: RigArgs) -> Result<()> {
     let system = crate::common::built(&scenario)?;
     let period = 1.0 / args.rate;
     // Checked before listening: a rig that cannot be built is an error now, not at the first hello.
-    SimRig::new(cfg, system.seat(), period)?;
+    ridelab::with_seat!(system, |seat| SimRig::new(cfg, seat, period).map(|_| ()))?;
     let socket = std::net::UdpSocket::bind(&args.listen)
         .with_context(|| format!("cannot listen on {}", args.listen))?;
     eprintln!(
@@ -114,8 +114,7 @@ pub fn run_rig(args: RigArgs) -> Result<()> {
         sessions: args.sessions,
         ..Default::default()
     };
-    let mut new_rig = || SimRig::new(cfg, system.seat(), period);
-    let stats = serve(&socket, &mut new_rig, &opts, &stop, &mut |e| match e {
+    let mut on_event = |e| match e {
         ServeEvent::Opened { peer, session } => {
             eprintln!("ridelab rig: session {session:016x} opened by {peer}")
         }
@@ -123,6 +122,10 @@ pub fn run_rig(args: RigArgs) -> Result<()> {
             "ridelab rig: session of {peer} {} after {commands} commands",
             if timed_out { "timed out" } else { "stopped" }
         ),
+    };
+    let stats = ridelab::with_seat!(system, |seat| {
+        let mut new_rig = || SimRig::new(cfg, seat, period);
+        serve(&socket, &mut new_rig, &opts, &stop, &mut on_event)
     })?;
     eprintln!(
         "ridelab rig: {} sessions ({} timed out), {} commands ({} refused), {} answers dropped; rejected: \

@@ -113,12 +113,43 @@ fn surface_rejects_bad_poles_and_c() {
 }
 
 #[test]
+fn the_mr_damper_levels_rise_with_the_voltage_and_the_wrong_unit_is_refused() {
+    let dir = temp_dir("mr-damper");
+    let d = dir.to_str().unwrap();
+    let args =
+        ["damper", "--damper", "mr-spencer", "--voltages", "0,1,2", "--freq", "2.5", "--amplitude", "0.015"];
+    let v = json(&ridelab(&[&args[..], &["--json", "--out", d]].concat()));
+    assert_eq!(
+        (v["command_signal"].as_str(), v["command_unit"].as_str()),
+        (Some("coil_voltage_v"), Some("V"))
+    );
+    let levels = v["levels"].as_array().unwrap();
+    assert_eq!(levels.len(), 3);
+    let max: Vec<f64> = levels.iter().map(|l| l["force_max_n"].as_f64().unwrap()).collect();
+    let min: Vec<f64> = levels.iter().map(|l| l["force_min_n"].as_f64().unwrap()).collect();
+    assert!(max.windows(2).all(|w| w[1] > w[0]) && min.windows(2).all(|w| w[1] < w[0]), "{max:?} {min:?}");
+    assert!(min.iter().zip(&max).all(|(lo, hi)| *lo < 0.0 && *hi > 0.0));
+    let csv = std::fs::read_to_string(dir.join("damper_levels.csv")).unwrap();
+    assert!(csv.starts_with("coil_voltage_v,freq_hz,force_min_n,force_max_n"), "{csv}");
+    let out = ridelab(&["damper", "--damper", "mr-spencer", "--fields", "1"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("use --voltages"));
+    let out = ridelab(&["damper", "--damper", "mr-spencer", "--voltages", "3"]);
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("damper_test.voltages_v[0] must be in [0, 2], got 3")
+    );
+    let out = ridelab(&["ride", "--damper", "mr-magic"]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("one of er, mr-spencer, mr-tanh, linear"));
+}
+
+#[test]
 fn rig_tests_write_data_plots_and_json() {
     let dir = temp_dir("rig");
     let d = dir.to_str().unwrap();
     let v = json(&ridelab(&["damper", "--json", "--out", &format!("{d}/damper")]));
     let f = v["controllable_force_n"].as_array().unwrap();
-    assert!(f.iter().all(|x| x["field_kv_mm"].is_f64() && x["force_n"].is_f64()));
+    assert!(f.iter().all(|x| x["command"].is_f64() && x["force_n"].is_f64()));
+    assert_eq!(v["command_signal"], "field_kv_mm");
     assert!(v["peaks"].as_array().unwrap().len() >= 6);
     for name in ["damper_loops.csv", "damper_peaks.csv", "damper_peak_force.svg", "damper_field_force.svg"] {
         assert!(dir.join("damper").join(name).exists(), "{name}");

@@ -8,7 +8,7 @@ use ridelab::damper::ErDamper;
 use ridelab::occupant::RigidOccupant;
 use ridelab::scenario::Scenario;
 
-/// The seat block of the FMU.
+/// The seat block of the FMU: the ER seat (the FMU's variables are its signals).
 pub type SeatFmuBlock = HeldSeatBlock<ErDamper, RigidOccupant, AnyController>;
 
 /// Where an instance is in its life (FMI 2.0, section 4.2.4).
@@ -66,7 +66,16 @@ impl Instance {
     fn build(&self) -> Result<SeatFmuBlock, String> {
         let s = self.scenario()?;
         let system = s.system().map_err(|e| e.to_string())?;
-        let mut b = system.seat_block(s.control.controller).map_err(|e| e.to_string())?;
+        if let Some(other) = system.other_damper {
+            return Err(format!(
+                "damper.model = \"{}\": the FMU's variables are the ER seat's (its command output is field_kv_mm); use damper.model = \"er\"",
+                other.model()
+            ));
+        }
+        let controller = system.controller(s.control.controller).map_err(|e| e.to_string())?;
+        let mut b =
+            HeldSeatBlock::held(system.er_seat(), controller, system.dt_s, system.control.sample_rate_hz)
+                .map_err(|e| e.to_string())?;
         for (i, v) in self.inputs.iter().enumerate() {
             b.set_input(i, *v);
         }

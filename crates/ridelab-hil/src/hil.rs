@@ -8,7 +8,7 @@ use crate::protocol::{status, Command, RigLimits, Sample};
 use crate::rig::{damper_quantity, FaultCounters, Rig};
 use ridelab::comfort::{RideMetrics, RideSample};
 use ridelab::control::{actuate, Controller, Observation};
-use ridelab::damper::Damper;
+use ridelab::damper::{Damper, Stroke};
 use ridelab::experiments::ride::{self, RideConfig, RideSummary};
 use ridelab::road::MeasuredProfile;
 use ridelab::seat::PaperState;
@@ -126,8 +126,8 @@ pub struct TickLog {
     pub compute_us: f64,
     /// Platform command (the cabin floor), m.
     pub platform_cmd_m: f64,
-    /// The damper command sent (field, kV/mm, for ER).
-    pub field_kv_mm: f64,
+    /// The damper command sent, in the damper's unit (field kV/mm for ER, coil voltage V for MR).
+    pub command: f64,
     /// The LVDT of the sample used this tick (NaN when none arrived), m.
     pub lvdt_m: f64,
     /// The accelerometer of that sample, m/s².
@@ -212,6 +212,24 @@ const NO_SAMPLE: Sample = Sample { lvdt_m: f64::NAN, accel_m_s2: f64::NAN, platf
 pub fn run<'r, C: Controller, R: Rig + ?Sized>(
     system: &System,
     ride: impl Into<RideInput<'r>>,
+    controller: C,
+    rig: &mut R,
+    opts: &HilOptions,
+    interrupt: &AtomicBool,
+    log: &mut dyn FnMut(&TickLog),
+) -> Result<(HilReport, Option<HilError>), HilError> {
+    let ride = ride.into();
+    ridelab::with_damper!(system.seat_damper(), |damper| {
+        run_with(damper, system, ride, controller, rig, opts, interrupt, log)
+    })
+}
+
+/// [`run`] with the host's model of the seat's damper, `damper`.
+#[allow(clippy::too_many_arguments)]
+fn run_with<C: Controller, R: Rig + ?Sized, D: Damper>(
+    damper: D,
+    system: &System,
+    ride: RideInput<'_>,
     mut controller: C,
     rig: &mut R,
     opts: &HilOptions,
@@ -224,7 +242,7 @@ pub fn run<'r, C: Controller, R: Rig + ?Sized>(
         ));
     }
     opts.validate()?;
-    let RideInput { cfg: ride_cfg, profile } = ride.into();
+    let RideInput { cfg: ride_cfg, profile } = ride;
     let dt = 1.0 / opts.rate_hz;
     let ticks = ((ride_cfg.warmup_s + ride_cfg.duration_s) * opts.rate_hz).round();
     if ticks.is_nan() || ticks > MAX_TICKS as f64 {
@@ -236,7 +254,7 @@ pub fn run<'r, C: Controller, R: Rig + ?Sized>(
         )));
     }
     let limits = rig.limits();
-    let quantity = damper_quantity(&system.damper)?;
+    let quantity = damper_quantity(&damper)?;
     if quantity != limits.quantity {
         return Err(HilError::Config(format!(
             "the damper's command is in {} but the rig's damper takes {}",
@@ -256,7 +274,6 @@ pub fn run<'r, C: Controller, R: Rig + ?Sized>(
     let (_, speed) = ride_cfg.road_and_speed(&system.roads)?;
     // The host's model of the damper: the semi-active stage inverts it and the estimator
     // predicts with it; the damper itself is on the rig.
-    let damper = system.damper;
     let mut damper_state = damper.initial_state();
     let mut estimator = SeatEstimator::new(
         &system.nominal_seat(),
@@ -275,6 +292,7 @@ pub fn run<'r, C: Controller, R: Rig + ?Sized>(
     let (mut misses, mut silent, mut err_sq, mut err_n) = (0u64, 0u32, [0.0f64; 4], 0u64);
     let mut z = TruckState::zeros();
     let mut last_cmd = 0.0;
+    let mut last_stroke: Option<Stroke> = None;
     let mut failure: Option<HilError> = None;
     let mut held = REST;
     let mut last_valid: Option<(u64, Sample)> = None;
@@ -328,6 +346,11 @@ pub fn run<'r, C: Controller, R: Rig + ?Sized>(
             err_n += 1;
         }
         let obs = Observation { t_s: t, x, q0, v0 };
+        // The host's model of the damper follows the stroke it observes (the internal variables
+        // of an MR damper, the temperature of a heated ER damper) over the last period.
+        let stroke = obs.stroke();
+        damper.end_step(&mut damper_state, last_stroke.unwrap_or(stroke), stroke, dt);
+        last_stroke = Some(stroke);
         let demand = controller.demand(&obs);
         let act = actuate(&damper, &mut damper_state, obs.stroke(), demand);
         damper.begin_step(&mut damper_state, dt);
@@ -369,7 +392,7 @@ pub fn run<'r, C: Controller, R: Rig + ?Sized>(
             jitter_us: timing.jitter_us,
             compute_us: spent,
             platform_cmd_m: q0,
-            field_kv_mm: act.command,
+            command: act.command,
             lvdt_m: s.lvdt_m,
             accel_m_s2: s.accel_m_s2,
             platform_m: s.platform_m,
@@ -393,7 +416,7 @@ pub fn run<'r, C: Controller, R: Rig + ?Sized>(
                 tick: tick + i,
                 time_s: (tick + i) as f64 * dt,
                 platform_cmd_m: p,
-                field_kv_mm: passive.command,
+                command: passive.command,
                 failsafe: true,
                 lvdt_m: f64::NAN,
                 accel_m_s2: f64::NAN,
@@ -409,7 +432,16 @@ pub fn run<'r, C: Controller, R: Rig + ?Sized>(
     let ride_summary = if tick >= warm + n {
         let report = metrics.finish()?;
         let mass = system.seat.driver_mass_kg;
-        Some(ride::summarize(&name, mass, ride_cfg, &system.roads, &spec, speed, &report))
+        Some(ride::summarize(
+            &name,
+            mass,
+            ride_cfg,
+            &system.roads,
+            &spec,
+            speed,
+            damper.command_signal(),
+            &report,
+        ))
     } else {
         None
     };

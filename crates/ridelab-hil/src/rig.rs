@@ -370,7 +370,7 @@ mod tests {
     #[test]
     fn commands_outside_the_limits_are_refused_and_the_state_stays_within_them() {
         let s = System::default();
-        let mut rig = SimRig::new(SimRigConfig::default(), s.seat(), 1e-3).unwrap();
+        let mut rig = SimRig::new(SimRigConfig::default(), s.er_seat(), 1e-3).unwrap();
         assert_eq!(rig.advance(&cmd(0.0, 0.1, 2.0)).status, status::OK);
         for bad in [
             cmd(0.0, 0.1, 7.0),
@@ -396,7 +396,7 @@ mod tests {
     #[test]
     fn the_ideal_platform_follows_the_command() {
         let s = System::default();
-        let mut rig = SimRig::new(SimRigConfig::ideal(), s.seat(), 1e-3).unwrap();
+        let mut rig = SimRig::new(SimRigConfig::ideal(), s.er_seat(), 1e-3).unwrap();
         let a = rig.advance(&cmd(0.01, 0.0, 0.0));
         assert!((a.platform_m - 0.01).abs() < 1e-15);
     }

@@ -29,7 +29,7 @@ fn scenario(duration: f64) -> Scenario {
 }
 
 fn sim_rig(s: &Scenario, cfg: SimRigConfig) -> SimRig {
-    SimRig::new(cfg, s.system.seat(), 1e-3).unwrap()
+    SimRig::new(cfg, s.system.er_seat(), 1e-3).unwrap()
 }
 
 fn run_loop<R: Rig>(
@@ -70,6 +70,33 @@ fn ideal_rig_with_the_true_state_gives_the_ride_results() {
 }
 
 #[test]
+fn the_mr_seat_in_the_loop_gives_its_ride_and_a_rig_of_another_quantity_is_refused() {
+    let mut mr = ridelab::scenario::Scenario::default();
+    mr.damper.model = ridelab::damper::DamperModel::MrSpencer;
+    let s = Scenario { system: mr.system().unwrap(), ..scenario(10.0) };
+    let spencer = ridelab::damper::SpencerDamper::new(&mr.damper.mr_spencer);
+    let mut rig = SimRig::new(SimRigConfig::ideal(), s.system.seat_with(spencer), 1e-3).unwrap();
+    let opts = HilOptions { state: StateSource::Truth, ..afap() };
+    let (rep, err) = run_loop(&s, ControllerKind::Skyhook, &mut rig, &opts);
+    assert!(err.is_none() && !rep.failsafe);
+    let (h, r) =
+        (rep.ride.unwrap(), ride::run(&s.system, &s.ride, ControllerKind::Skyhook, None).unwrap().summary);
+    assert!(
+        (h.cushion.aw_m_s2 / r.cushion.aw_m_s2 - 1.0).abs() < 5e-4,
+        "{} vs {}",
+        h.cushion.aw_m_s2,
+        r.cushion.aw_m_s2
+    );
+    assert_eq!(r.command.signal.unit, "V");
+    // The paper's host against the MR rig: the quantities differ.
+    let er = scenario(1.0);
+    let c = er.system.controller(ControllerKind::Smc).unwrap();
+    let e = hil::run(&er.system, &er.ride, c, &mut rig, &afap(), &AtomicBool::new(false), &mut |_| {})
+        .unwrap_err();
+    assert!(e.to_string().contains("the damper's command is in kV/mm but the rig's damper takes V"), "{e}");
+}
+
+#[test]
 fn the_estimator_tracks_the_seat_from_lvdt_and_accelerometer() {
     let s = scenario(20.0);
     let mut rig = sim_rig(&s, SimRigConfig::default());
@@ -92,7 +119,7 @@ fn emulator_with(s: &Scenario, opts: ServeOptions) -> Emulator {
     let system = s.system.clone();
     let flag = stop.clone();
     let h = std::thread::spawn(move || {
-        let mut new_rig = || SimRig::new(SimRigConfig::ideal(), system.seat(), 1e-3);
+        let mut new_rig = || SimRig::new(SimRigConfig::ideal(), system.er_seat(), 1e-3);
         serve(&socket, &mut new_rig, &opts, &flag, &mut |_| {}).unwrap()
     });
     (addr, stop, h)
@@ -409,7 +436,7 @@ fn a_command_beyond_the_rigs_stroke_goes_fail_safe_instead_of_being_sent() {
     s.ride.speed_m_s = 10.0;
     s.ride.warmup_s = 0.0;
     let cfg = SimRigConfig { platform_travel_m: 0.02, ..SimRigConfig::ideal() };
-    let mut rig = SimRig::new(cfg, s.system.seat(), 1e-3).unwrap();
+    let mut rig = SimRig::new(cfg, s.system.er_seat(), 1e-3).unwrap();
     let (rep, err) = run_loop(&s, ControllerKind::Passive, &mut rig, &HilOptions { ramp_s: 0.01, ..afap() });
     let e = err.unwrap();
     assert!(rep.failsafe && e.to_string().contains("outside the rig's travel ±0.02 m"), "{e}");

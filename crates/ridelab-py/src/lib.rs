@@ -8,10 +8,8 @@ use pyo3::exceptions::{PyKeyboardInterrupt, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ridelab::control::ControllerKind;
-use ridelab::cosim::{Block, HeldSeatBlock};
-use ridelab::damper::ErDamper;
+use ridelab::cosim::Block;
 use ridelab::experiments::ride;
-use ridelab::occupant::RigidOccupant;
 use ridelab::scenario::Scenario;
 use std::sync::mpsc;
 use std::time::Duration;
@@ -281,7 +279,7 @@ fn identify_run(
 /// The seat as a co-simulation block for a Python driver: inputs held over each step.
 #[pyclass(unsendable)]
 struct SeatBlock {
-    block: HeldSeatBlock<ErDamper, RigidOccupant, ridelab::control::AnyController>,
+    block: Box<dyn Block + Send>,
 }
 
 #[pymethods]

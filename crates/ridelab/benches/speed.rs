@@ -1,5 +1,6 @@
 //! Speed of the hot paths: `cargo bench -p ridelab`.
-//! - one RK4 step of the coupled truck + seat + SMC (with the semi-active stage);
+//! - one RK4 step of the coupled truck + seat + SMC (with the semi-active stage), with the ER
+//!   damper and with the Spencer MR damper;
 //! - a 100 s asphalt ride at a 1 ms step with its comfort metrics;
 //! - a Welch PSD of 2^20 samples;
 //! - `compare` throughput on one core and on all cores, and the scaling between them.
@@ -13,26 +14,41 @@ use ridelab::sim::ClosedLoop;
 use ridelab::System;
 use std::hint::black_box;
 
-fn coupled_step(c: &mut Criterion) {
-    let s = System::default();
-    let (_, road) = ride::road_signal(&s, &RideConfig::default(), None).unwrap();
-    let lp = ClosedLoop::new(s.ride_plant(&road), s.controller(ControllerKind::Smc).unwrap(), 1e-3, 1000.0)
-        .unwrap();
-    let mut g = c.benchmark_group("coupled_rk4_step");
+/// The coupled step of `system`'s seat (its damper of `damper.model`) under SMC, 10k steps.
+fn bench_seat_step(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    name: &str,
+    s: &System,
+) {
     const STEPS: u64 = 10_000;
-    g.throughput(Throughput::Elements(STEPS));
-    g.bench_function("truck+seat+smc, 10k steps", |b| {
-        b.iter_batched(
-            || lp.clone(),
-            |mut lp| {
-                for _ in 0..STEPS {
-                    lp.step();
-                }
-                black_box(*lp.state())
-            },
-            BatchSize::SmallInput,
-        )
+    let (_, road) = ride::road_signal(s, &RideConfig::default(), None).unwrap();
+    let controller = s.controller(ControllerKind::Smc).unwrap();
+    ridelab::with_seat!(s, |seat| {
+        let plant =
+            ridelab::sim::SeatOn { base: ridelab::sim::TruckOnRoad { truck: s.truck, road: &road }, seat };
+        let lp = ClosedLoop::new(plant, controller, 1e-3, 1000.0).unwrap();
+        g.throughput(Throughput::Elements(STEPS));
+        g.bench_function(name, |b| {
+            b.iter_batched(
+                || lp.clone(),
+                |mut lp| {
+                    for _ in 0..STEPS {
+                        lp.step();
+                    }
+                    black_box(*lp.state())
+                },
+                BatchSize::SmallInput,
+            )
+        });
     });
+}
+
+fn coupled_step(c: &mut Criterion) {
+    let mut g = c.benchmark_group("coupled_rk4_step");
+    bench_seat_step(&mut g, "truck+seat+smc, 10k steps", &System::default());
+    let mut mr = ridelab::scenario::Scenario::default();
+    mr.damper.model = ridelab::damper::DamperModel::MrSpencer;
+    bench_seat_step(&mut g, "truck+seat(mr-spencer)+smc, 10k steps", &mr.system().unwrap());
     g.finish();
 }
 

@@ -5,7 +5,6 @@
 //! `cargo run --release --example cosim` prints one JSON object.
 
 use ridelab::control::ControllerKind;
-use ridelab::cosim::Block;
 use ridelab::System;
 
 fn main() -> ridelab::Result<()> {

@@ -35,7 +35,7 @@ fn main() -> ridelab::Result<()> {
         "aw_m_s2": mine.cushion.aw_m_s2,
         "aw_rel_passive": mine.cushion.aw_m_s2 / passive.cushion.aw_m_s2,
         "passive_aw_m_s2": passive.cushion.aw_m_s2,
-        "field_rms_kv_mm": mine.field.rms_kv_mm,
+        "field_rms_kv_mm": mine.command.rms,
     });
     println!("{out}");
     Ok(())

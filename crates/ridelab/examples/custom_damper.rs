@@ -34,7 +34,7 @@ impl PassiveDamper for Viscous {
 fn main() -> ridelab::Result<()> {
     let system = System::default();
     // The identified k_e and c_e of the paper's ER damper, as a plain viscous damper.
-    let seat = system.seat().with_damper(Viscous { k_n_m: 1114.86, c_ns_m: 1429.84 });
+    let seat = system.er_seat().with_damper(Viscous { k_n_m: 1114.86, c_ns_m: 1429.84 });
     let cfg = TransmissibilityConfig { points: 48, f_min_hz: 0.8, f_max_hz: 4.0, ..Default::default() };
     let curve = curve_with(&seat, || Ok(Passive), RigTiming::of(&system), &cfg, &|| {})?;
     let exact = ridelab::linear::peak(0.5, 10.0, |f| {

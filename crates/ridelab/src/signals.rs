@@ -17,6 +17,19 @@ pub struct Signal {
     pub description: &'static str,
 }
 
+impl Signal {
+    /// The name split into the quantity and the unit's suffix (`field_kv_mm` → `field`,
+    /// `kv_mm`), for keys that put a statistic between them (`field_mean_kv_mm`).
+    pub fn quantity_and_unit(&self) -> (&'static str, &'static str) {
+        for suffix in ["_kv_mm", "_m_s2", "_m_s", "_m", "_n", "_v", "_a", "_s"] {
+            if let Some(q) = self.name.strip_suffix(suffix) {
+                return (q, &suffix[1..]);
+            }
+        }
+        (self.name, "")
+    }
+}
+
 impl std::fmt::Display for Signal {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name)

@@ -3,8 +3,10 @@
 //! (or the models in it) and their own configuration; the scenario file builds it.
 
 use crate::control::{AnyController, ControlConfig, ControllerKind};
-use crate::cosim::HeldSeatBlock;
-use crate::damper::{Damper, DamperConfig, ErDamper};
+use crate::cosim::{Block, HeldSeatBlock};
+use crate::damper::{
+    AnyDamper, Damper, DamperConfig, DamperModel, ErDamper, LinearDamper, SpencerDamper, TanhDamper,
+};
 use crate::error::{require_positive, Result};
 use crate::fluid::BinghamFluid;
 use crate::linear;
@@ -18,8 +20,11 @@ use nalgebra::DMatrix;
 /// The models of one run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct System {
-    /// The ER damper (with the field lag of the controllers' section).
+    /// The ER damper of the damper section (with the field lag of the controllers' section):
+    /// the paper's, and the seat's unless `other_damper` says otherwise.
     pub damper: ErDamper,
+    /// The seat's damper when `damper.model` is not `er` (`None`: the ER damper above).
+    pub other_damper: Option<AnyDamper>,
     /// The seat's masses, springs and cushion; `driver_mass_kg` is the occupant's mass and
     /// `nominal_driver_mass_kg` the controller's model's.
     pub seat: SeatConfig,
@@ -65,9 +70,21 @@ impl System {
         seat.validate("seat")?;
         truck.validate("truck")?;
         roads.validate("road")?;
-        control.validate(damper.field_max_kv_mm)?;
-        let damper = ErDamper::new(damper, fluid).with_field_lag(control.field_lag_s);
-        let s = Self { damper, seat, truck: Truck::new(truck), roads, control, dt_s };
+        let er = ErDamper::new(damper, fluid).with_field_lag(control.field_lag_s);
+        let other_damper = match (damper.model, damper.mr_tanh) {
+            (DamperModel::Er, _) => None,
+            (DamperModel::MrSpencer, _) => Some(AnyDamper::MrSpencer(SpencerDamper::new(&damper.mr_spencer))),
+            (DamperModel::MrTanh, Some(t)) => Some(AnyDamper::MrTanh(TanhDamper::new(&t))),
+            (DamperModel::MrTanh, None) => unreachable!("DamperConfig::validate requires damper.mr_tanh"),
+            (DamperModel::Linear, _) => Some(AnyDamper::Linear(LinearDamper::of(&er))),
+        };
+        let seat_damper = other_damper.unwrap_or(AnyDamper::Er(er));
+        control.validate(
+            damper.field_max_kv_mm,
+            seat_damper.command_signal(),
+            seat_damper.command_range(),
+        )?;
+        let s = Self { damper: er, other_damper, seat, truck: Truck::new(truck), roads, control, dt_s };
         s.check_step()?;
         Ok(s)
     }
@@ -91,45 +108,95 @@ impl System {
         RigidOccupant::new(self.seat.driver_mass_kg)
     }
 
-    /// The seat with its damper and occupant.
-    pub fn seat(&self) -> PaperSeat {
-        Seat::new(&self.seat, self.damper, self.occupant())
+    /// The seat's damper, of the model `damper.model` names; generic code takes the concrete
+    /// one through [`with_seat!`](crate::with_seat) or [`with_damper!`](crate::with_damper).
+    pub fn seat_damper(&self) -> AnyDamper {
+        self.other_damper.unwrap_or(AnyDamper::Er(self.damper))
     }
 
-    /// The paper's linear seat (Eq. 10) with the actual driver mass.
+    /// The seat with `damper` and the occupant.
+    pub fn seat_with<D: Damper>(&self, damper: D) -> Seat<D, RigidOccupant> {
+        Seat::new(&self.seat, damper, self.occupant())
+    }
+
+    /// The paper's seat: the ER damper of the damper section, whatever `damper.model` says
+    /// (`reproduce`, the durability test and the ER identification use it). Everything that
+    /// simulates the seat of the scenario takes it through [`with_seat!`](crate::with_seat).
+    pub fn er_seat(&self) -> PaperSeat {
+        self.seat_with(self.damper)
+    }
+
+    /// The paper's linear seat (Eq. 10) with the actual driver mass and the seat's damper's
+    /// passive linear part.
     pub fn linear_seat(&self) -> LinearSeat {
-        LinearSeat::new(&self.seat, &self.damper.linear(), self.seat.driver_mass_kg)
+        LinearSeat::new(&self.seat, &self.seat_damper().linear(), self.seat.driver_mass_kg)
     }
 
     /// The controller's model: the linear seat with the nominal driver mass m20.
     pub fn nominal_seat(&self) -> LinearSeat {
-        LinearSeat::new(&self.seat, &self.damper.linear(), self.seat.nominal_driver_mass_kg)
+        LinearSeat::new(&self.seat, &self.seat_damper().linear(), self.seat.nominal_driver_mass_kg)
     }
 
-    /// The built-in controller `kind` with the scenario's parameters.
+    /// The built-in controller `kind` with the scenario's parameters, commanding the seat's
+    /// damper in its own unit.
     pub fn controller(&self, kind: ControllerKind) -> Result<AnyController> {
-        AnyController::build(kind, &self.control, &self.nominal_seat(), &self.linear_seat())
+        let command = self.seat_damper().command_signal();
+        AnyController::build(kind, &self.control, command, &self.nominal_seat(), &self.linear_seat())
     }
 
-    /// The seat on the truck driven by `road`.
+    /// The paper's seat on the truck driven by `road`.
     pub fn ride_plant<'a>(&self, road: &'a RoadSignal) -> SeatOn<TruckOnRoad<'a>, ErDamper, RigidOccupant> {
-        SeatOn { base: TruckOnRoad { truck: self.truck, road }, seat: self.seat() }
+        SeatOn { base: TruckOnRoad { truck: self.truck, road }, seat: self.er_seat() }
     }
 
-    /// The state matrix of the truck carrying the seat, field off (16 × 16).
+    /// The seat linearised (its damper's passive linear part) on the truck driven by `road`.
+    pub fn linear_ride_plant<'a>(
+        &self,
+        road: &'a RoadSignal,
+    ) -> SeatOn<TruckOnRoad<'a>, LinearDamper, RigidOccupant> {
+        let seat = crate::with_seat!(self, |seat| seat.linearised());
+        SeatOn { base: TruckOnRoad { truck: self.truck, road }, seat }
+    }
+
+    /// The state matrix of the truck carrying the linearised seat (16 × 16 with the paper's
+    /// driver).
     pub fn ride_state_matrix(&self) -> DMatrix<f64> {
         let still = RoadSignal::new(0.0, 1.0, Vec::new(), None, 0.0);
-        self.ride_plant(&still).state_matrix(&Default::default())
+        self.linear_ride_plant(&still).state_matrix(&Default::default())
     }
 
     /// The seat under the built-in controller `kind` as a co-simulation block driven by a floor
     /// motion held over each step.
-    pub fn seat_block(
-        &self,
-        kind: ControllerKind,
-    ) -> Result<HeldSeatBlock<ErDamper, RigidOccupant, AnyController>> {
-        HeldSeatBlock::held(self.seat(), self.controller(kind)?, self.dt_s, self.control.sample_rate_hz)
+    pub fn seat_block(&self, kind: ControllerKind) -> Result<Box<dyn Block + Send>> {
+        let controller = self.controller(kind)?;
+        crate::with_seat!(self, |seat| {
+            let b = HeldSeatBlock::held(seat, controller, self.dt_s, self.control.sample_rate_hz)?;
+            Ok(Box::new(b) as Box<dyn Block + Send>)
+        })
     }
+}
+
+/// Evaluates `$body` with `$seat` bound to the seat of the system `$system` (its damper of
+/// `damper.model` and its occupant) as a concrete [`Seat`]: one match per run, the body
+/// monomorphised for each model.
+///
+/// ```
+/// use ridelab::damper::Damper;
+/// let mut s = ridelab::scenario::Scenario::default();
+/// s.damper.model = ridelab::damper::DamperModel::MrSpencer;
+/// let system = s.system().unwrap();
+/// let unit = ridelab::with_seat!(system, |seat| seat.damper.command_signal().unit);
+/// assert_eq!(unit, "V");
+/// ```
+#[macro_export]
+macro_rules! with_seat {
+    ($system:expr, |$seat:ident| $body:expr) => {{
+        let system: &$crate::System = &$system;
+        $crate::with_damper!(system.seat_damper(), |damper| {
+            let $seat = system.seat_with(damper);
+            $body
+        })
+    }};
 }
 
 #[cfg(test)]

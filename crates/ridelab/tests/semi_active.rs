@@ -38,7 +38,7 @@ fn no_controller_puts_energy_in_and_fields_stay_in_range() {
     for kind in ControllerKind::ALL {
         for seed in [1, 2] {
             let floor = random_floor(seed);
-            let plant = SeatOn { base: Prescribed { motion: floor }, seat: system.seat() };
+            let plant = SeatOn { base: Prescribed { motion: floor }, seat: system.er_seat() };
             let ctl = system.controller(kind).unwrap();
             let mut lp = ClosedLoop::new(plant, ctl, 1e-3, 1000.0).unwrap();
             let (mut dissipated, mut active_steps) = (0.0, 0usize);

@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 #[test]
 fn simulated_sine_response_equals_the_frequency_response() {
     let system = System::default();
-    let seat = system.seat();
+    let seat = system.er_seat();
     let rest = system.damper.initial_state();
     let lin = system.linear_seat();
     let (amp, dt) = (0.005, 1e-3);
@@ -48,7 +48,7 @@ fn simulated_sine_response_equals_the_frequency_response() {
 #[test]
 fn a_constant_floor_offset_is_a_static_equilibrium() {
     let system = System::default();
-    let (seat, rest) = (system.seat(), system.damper.initial_state());
+    let (seat, rest) = (system.er_seat(), system.damper.initial_state());
     let q0 = 0.03;
     let eq = SeatState { q1_m: q0, v1_m_s: 0.0, occupant: Vector2::new(q0, 0.0) };
     let (d, _) = seat.derivative(&eq, q0, 0.0, &rest);
@@ -75,7 +75,7 @@ fn the_coupled_ride_settles_on_a_constant_road_lift() {
         for i in 0..30_000 {
             s = rk4_step(&s, i as f64 * 1e-3, 1e-3, |_, s| plant.derivative(&road, s, &rest));
         }
-        let (z, x) = (s.base, system.seat().paper_state(&s.seat));
+        let (z, x) = (s.base, system.er_seat().paper_state(&s.seat));
         for (i, v) in [(0, z[0]), (2, z[2]), (4, z[4]), (8, z[8]), (12, x[0]), (13, x[1])] {
             assert!((v - lift).abs() < 1e-7, "{coupling}: state {i} = {v}");
         }

@@ -6,6 +6,7 @@ use super::controller::{Controller, Demand, Observation};
 use super::smc::{SlidingModeController, SmcConfig};
 use crate::error::{require_non_negative, Error, Result};
 use crate::seat::LinearSeat;
+use crate::signals::{self, Signal};
 use serde::{Deserialize, Serialize};
 
 /// The controllers by name.
@@ -75,13 +76,15 @@ impl std::str::FromStr for ControllerKind {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ConstantConfig {
-    /// E0, kV/mm.
+    /// E0, kV/mm (an ER damper).
     pub field_kv_mm: f64,
+    /// The constant coil voltage, V (an MR damper).
+    pub voltage_v: f64,
 }
 
 impl Default for ConstantConfig {
     fn default() -> Self {
-        Self { field_kv_mm: 2.5 }
+        Self { field_kv_mm: 2.5, voltage_v: 1.0 }
     }
 }
 
@@ -92,15 +95,18 @@ pub struct SkyhookConfig {
     /// c_sky of the continuous law, N·s/m. Default 1000: about 0.7 of the critical damping
     /// 2·√(k1·(m1 + m2)) of the seat as one mass.
     pub c_sky_ns_m: f64,
-    /// Field of the on–off law when on, kV/mm (default: the amplifier's maximum).
+    /// Field of the on–off law when on, kV/mm (an ER damper; default: the amplifier's maximum).
     pub field_on_kv_mm: f64,
+    /// Coil voltage of the on–off law when on, V (an MR damper; default 2: the default Spencer
+    /// set's maximum).
+    pub voltage_on_v: f64,
     /// `frame` (q̇1, default) or `driver` (q̇2).
     pub reference: SkyReference,
 }
 
 impl Default for SkyhookConfig {
     fn default() -> Self {
-        Self { c_sky_ns_m: 1000.0, field_on_kv_mm: 5.0, reference: SkyReference::Frame }
+        Self { c_sky_ns_m: 1000.0, field_on_kv_mm: 5.0, voltage_on_v: 2.0, reference: SkyReference::Frame }
     }
 }
 
@@ -172,8 +178,10 @@ impl Default for ControlConfig {
 }
 
 impl ControlConfig {
-    /// Checks the section; `field_max` is the damper's maximum field.
-    pub fn validate(&self, field_max_kv_mm: f64) -> Result<()> {
+    /// Checks the section; `field_max` is the ER damper's maximum field, `command` and
+    /// `command_range` the seat's damper's command and its range (the voltage keys are checked
+    /// against an MR damper's range).
+    pub fn validate(&self, field_max_kv_mm: f64, command: &Signal, command_range: (f64, f64)) -> Result<()> {
         crate::error::require_positive("control.sample_rate_hz", self.sample_rate_hz)?;
         require_non_negative("control.field_lag_s", self.field_lag_s)?;
         self.smc.validate("control.smc")?;
@@ -186,6 +194,17 @@ impl ControlConfig {
         };
         in_range("control.constant.field_kv_mm", self.constant.field_kv_mm)?;
         in_range("control.skyhook.field_on_kv_mm", self.skyhook.field_on_kv_mm)?;
+        if command.unit == signals::COIL_VOLTAGE_V.unit {
+            let (lo, hi) = command_range;
+            for (key, v) in [
+                ("control.constant.voltage_v", self.constant.voltage_v),
+                ("control.skyhook.voltage_on_v", self.skyhook.voltage_on_v),
+            ] {
+                if !(v.is_finite() && (lo..=hi).contains(&v)) {
+                    return Err(Error::invalid(key, format!("in the MR damper's range [{lo}, {hi}] V"), v));
+                }
+            }
+        }
         require_non_negative("control.skyhook.c_sky_ns_m", self.skyhook.c_sky_ns_m)?;
         require_non_negative("control.groundhook.c_ground_ns_m", self.groundhook.c_ground_ns_m)?;
         require_non_negative("control.hybrid.gain_ns_m", self.hybrid.gain_ns_m)?;
@@ -217,26 +236,31 @@ pub enum AnyController {
 
 impl AnyController {
     /// Builds the controller `kind` from its parameters; the sliding-mode controller's model is
-    /// the `nominal` seat (driver mass m20), `actual` is the plant it reports its poles for.
+    /// the `nominal` seat (driver mass m20), `actual` is the plant it reports its poles for. The
+    /// laws that give a command take it in the unit of `command` (the field keys for kV/mm, the
+    /// voltage keys for V; zero for a damper with nothing to command).
     pub fn build(
         kind: ControllerKind,
         cfg: &ControlConfig,
+        command: &Signal,
         nominal: &LinearSeat,
         actual: &LinearSeat,
     ) -> Result<Self> {
+        let (constant, on) = match command.unit {
+            u if u == signals::FIELD_KV_MM.unit => (cfg.constant.field_kv_mm, cfg.skyhook.field_on_kv_mm),
+            u if u == signals::COIL_VOLTAGE_V.unit => (cfg.constant.voltage_v, cfg.skyhook.voltage_on_v),
+            _ => (0.0, 0.0),
+        };
         Ok(match kind {
             ControllerKind::Passive => AnyController::Passive(Passive),
-            ControllerKind::Constant => {
-                AnyController::Constant(ConstantField { command: cfg.constant.field_kv_mm })
-            }
+            ControllerKind::Constant => AnyController::Constant(ConstantField { command: constant }),
             ControllerKind::Skyhook => AnyController::Skyhook(Skyhook {
                 c_sky_ns_m: cfg.skyhook.c_sky_ns_m,
                 reference: cfg.skyhook.reference,
             }),
-            ControllerKind::SkyhookOnoff => AnyController::SkyhookOnOff(SkyhookOnOff {
-                command_on: cfg.skyhook.field_on_kv_mm,
-                reference: cfg.skyhook.reference,
-            }),
+            ControllerKind::SkyhookOnoff => {
+                AnyController::SkyhookOnOff(SkyhookOnOff { command_on: on, reference: cfg.skyhook.reference })
+            }
             ControllerKind::Groundhook => {
                 AnyController::Groundhook(Groundhook { c_ground_ns_m: cfg.groundhook.c_ground_ns_m })
             }

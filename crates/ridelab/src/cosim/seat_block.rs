@@ -150,7 +150,6 @@ impl<D: Damper, O: Occupant, C: Controller> Block for HeldSeatBlock<D, O, C> {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
     use crate::control::ControllerKind;
     use crate::system::System;
 

@@ -1,5 +1,6 @@
 //! The damper's scenario section: geometry, accumulator gas, where k_e and c_e come from.
 
+use super::{DamperModel, SpencerConfig, TanhConfig};
 use crate::error::{require_non_negative, require_positive, Error, Result};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -103,6 +104,9 @@ pub enum ParameterMode {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct DamperConfig {
+    /// The seat's damper: `er` (the paper's, default), `mr-spencer`, `mr-tanh` or `linear` (the
+    /// ER damper with the field off). The ER keys below describe the ER damper whichever runs.
+    pub model: DamperModel,
     /// `identified` (the paper's Section 4.1 values, default) or `design` (from geometry).
     pub parameter_mode: ParameterMode,
     /// k_e, identified gas-spring stiffness, N/m (used in `identified` mode).
@@ -119,6 +123,11 @@ pub struct DamperConfig {
     pub geometry: DamperGeometry,
     /// The accumulator gas (design mode).
     pub gas: GasState,
+    /// The Spencer MR damper's parameters (`damper.model = "mr-spencer"`).
+    pub mr_spencer: SpencerConfig,
+    /// The tanh MR damper's parameters (`damper.model = "mr-tanh"`): no defaults.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mr_tanh: Option<TanhConfig>,
 }
 
 impl Default for DamperConfig {
@@ -131,6 +140,9 @@ impl Default for DamperConfig {
             er_force_scale: 1.0,
             geometry: DamperGeometry::default(),
             gas: GasState::default(),
+            model: DamperModel::Er,
+            mr_spencer: SpencerConfig::default(),
+            mr_tanh: None,
         }
     }
 }
@@ -145,7 +157,19 @@ impl DamperConfig {
         self.geometry.validate(&format!("{p}.geometry"))?;
         require_positive(&format!("{p}.gas.volume_m3"), self.gas.volume_m3)?;
         require_positive(&format!("{p}.gas.pressure_pa"), self.gas.pressure_pa)?;
-        require_positive(&format!("{p}.gas.polytropic_index"), self.gas.polytropic_index)
+        require_positive(&format!("{p}.gas.polytropic_index"), self.gas.polytropic_index)?;
+        self.mr_spencer.validate(&format!("{p}.mr_spencer"))?;
+        match (&self.mr_tanh, self.model) {
+            (Some(t), _) => t.validate(&format!("{p}.mr_tanh")),
+            (None, DamperModel::MrTanh) => Err(Error::invalid(
+                format!("{p}.mr_tanh"),
+                format!(
+                    "given for {p}.model = \"mr-tanh\" (no published set: write [{p}.mr_tanh] or fit one with `ridelab identify damper --damper mr-tanh`)"
+                ),
+                "no section",
+            )),
+            (None, _) => Ok(()),
+        }
     }
 }
 

@@ -70,7 +70,7 @@ pub fn opposing(force_n: f64, v_m_s: f64) -> f64 {
 /// assert!((f - (11.1486 + 142.984)).abs() < 1e-9);
 /// // Plugged into the paper's seat: the passive transmissibility peak near 1.6 Hz.
 /// let system = ridelab::System::default();
-/// let seat = system.seat().with_damper(d);
+/// let seat = system.er_seat().with_damper(d);
 /// let peak = ridelab::linear::peak(0.5, 10.0, |f| {
 ///     ridelab::linear::seat_transmissibility(&seat.linear_model(), f).norm()
 /// });
@@ -85,8 +85,15 @@ pub trait Damper {
     fn command_range(&self) -> (f64, f64);
     /// The state at rest with the minimum command.
     fn initial_state(&self) -> Self::State;
-    /// The force for the stroke `stroke` in state `state`, N.
+    /// The force for the stroke `stroke` in state `state`, N, from the static equilibrium: a
+    /// constant preload ([`preload_n`](Damper::preload_n)) is not in it.
     fn force_n(&self, state: &Self::State, stroke: Stroke) -> f64;
+    /// The constant force at rest that [`force_n`](Damper::force_n) leaves out, N (an MR
+    /// damper's accumulator preload): the seat's height adjustment balances it at rest as it
+    /// balances gravity, so the seat does not feel it; a dyno measures it.
+    fn preload_n(&self) -> f64 {
+        0.0
+    }
     /// The force `command` would add at this instant to the force of the minimum command, N
     /// (positive opposing a positive stroke velocity).
     fn controllable_force_n(&self, state: &Self::State, stroke: Stroke, command: f64) -> f64;

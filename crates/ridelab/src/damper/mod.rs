@@ -1,11 +1,19 @@
 //! Dampers of the seat suspension behind one trait ([`Damper`]): the paper's ER damper
-//! (Section 2.2, Eqs. 2–8 and the inverse of Eq. 19) and the passive linear damper.
+//! (Section 2.2, Eqs. 2–8 and the inverse of Eq. 19), two MR dampers (Spencer's modified
+//! Bouc–Wen model and the hyperbolic-tangent model) and the passive linear damper, selected by
+//! name through [`DamperModel`].
 
+mod any;
 mod config;
 mod er;
 mod interface;
+mod spencer;
+mod tanh;
 pub mod thermal;
 
+pub use any::{AnyDamper, DamperModel};
 pub use config::{DamperConfig, DamperGeometry, GasState, ParameterMode};
 pub use er::{ErDamper, ErState, FieldCommand};
 pub use interface::{opposing, Damper, LinearCoefficients, LinearDamper, PassiveDamper, Stroke};
+pub use spencer::{SpencerConfig, SpencerDamper, SpencerState};
+pub use tanh::{TanhConfig, TanhDamper, TanhState};

@@ -49,8 +49,9 @@ pub struct CompareRow {
     pub travel_rms_m: f64,
     /// End-stop hits.
     pub end_stop_hits: usize,
-    /// Mean applied field, kV/mm.
-    pub field_mean_kv_mm: f64,
+    /// Mean applied command: `field_mean_kv_mm` for ER, `coil_voltage_mean_v` for MR.
+    #[serde(flatten)]
+    pub command_mean: CommandMean,
     /// a_w over passive's on the same road, speed, mass and seed.
     pub aw_rel_passive: f64,
     /// VDV over passive's.
@@ -286,7 +287,7 @@ fn run_cell(
             rms_m_s2: r.cushion.rms_m_s2,
             travel_rms_m: r.travel.rms_m,
             end_stop_hits: r.travel.end_stop_hits,
-            field_mean_kv_mm: r.field.mean_kv_mm,
+            command_mean: CommandMean { signal: r.command.signal, value: r.command.mean },
             aw_rel_passive: rel(r.cushion.aw_m_s2, passive.cushion.aw_m_s2),
             vdv_rel_passive: rel(r.cushion.vdv_m_s175, passive.cushion.vdv_m_s175),
             rms_rel_passive: rel(r.cushion.rms_m_s2, passive.cushion.rms_m_s2),
@@ -294,6 +295,32 @@ fn run_cell(
         });
     }
     Ok(rows)
+}
+
+/// The mean applied command of a ride, keyed `{quantity}_mean_{unit}` (`field_mean_kv_mm`).
+#[derive(Debug, Clone, Copy)]
+pub struct CommandMean {
+    /// The damper's command signal.
+    pub signal: &'static crate::signals::Signal,
+    /// The mean, in its unit.
+    pub value: f64,
+}
+
+impl CommandMean {
+    /// The key, `field_mean_kv_mm` for the ER damper.
+    pub fn key(&self) -> String {
+        let (quantity, unit) = self.signal.quantity_and_unit();
+        format!("{quantity}_mean_{unit}")
+    }
+}
+
+impl Serialize for CommandMean {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(1))?;
+        m.serialize_entry(&self.key(), &self.value)?;
+        m.end()
+    }
 }
 
 #[cfg(test)]

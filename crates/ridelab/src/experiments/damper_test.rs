@@ -1,9 +1,13 @@
 //! Damper characterisation (the paper's Fig. 2b): sinusoidal piston displacement at several
-//! frequencies and fields; force against displacement and velocity, peak force against peak
-//! velocity.
+//! frequencies and commands (fields for ER, coil voltages for MR); force against displacement
+//! and velocity, peak force against peak velocity. Every damper is driven through its own
+//! dynamics ([`Damper::begin_step`], [`Damper::end_step`]) for several cycles; the last cycle is
+//! the loop, the last two give the force range of each level. Forces are what a dyno measures:
+//! a damper's preload ([`Damper::preload_n`]) included.
 
 use crate::damper::{Damper, Stroke};
 use crate::error::{require_positive, Error, Result};
+use crate::signals;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -15,10 +19,14 @@ pub struct DamperTestConfig {
     pub amplitude_m: f64,
     /// Excitation frequencies, Hz (paper: 0.5 to 3.5).
     pub freqs_hz: Vec<f64>,
-    /// Fields, kV/mm (paper: 0 to 5).
+    /// Fields for an ER damper, kV/mm (paper: 0 to 5).
     pub fields_kv_mm: Vec<f64>,
-    /// Samples per cycle of each loop.
+    /// Coil voltages for an MR damper, V.
+    pub voltages_v: Vec<f64>,
+    /// Samples per cycle of each loop (the integration step is one sample).
     pub samples_per_cycle: usize,
+    /// Cycles driven at each level (≥ 2): the last is the loop, the last two the force range.
+    pub cycles: usize,
 }
 
 impl Default for DamperTestConfig {
@@ -27,51 +35,73 @@ impl Default for DamperTestConfig {
             amplitude_m: 0.02,
             freqs_hz: vec![0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5],
             fields_kv_mm: vec![0.0, 1.0, 2.0, 3.0, 4.0, 5.0],
+            voltages_v: vec![0.0, 0.5, 1.0, 1.5, 2.0],
             samples_per_cycle: 400,
+            cycles: 3,
         }
     }
 }
 
 impl DamperTestConfig {
-    /// Checks the section; `p` is its scenario name, `field_max_kv_mm` the amplifier's limit.
-    pub fn validate(&self, p: &str, field_max_kv_mm: f64) -> Result<()> {
+    /// The commands of the levels, and their key, for a damper commanded in `unit` within
+    /// `range` (kV/mm: the fields, V: the voltages; a damper with one command: that one).
+    pub fn commands(&self, unit: &str, range: (f64, f64)) -> (&'static str, Vec<f64>) {
+        if range.0 == range.1 {
+            ("commands", vec![range.0])
+        } else if unit == signals::FIELD_KV_MM.unit {
+            ("fields_kv_mm", self.fields_kv_mm.clone())
+        } else if unit == signals::COIL_VOLTAGE_V.unit {
+            ("voltages_v", self.voltages_v.clone())
+        } else {
+            ("commands", vec![range.0])
+        }
+    }
+
+    /// Checks the section; `p` is its scenario name, `key` and `commands` the levels and
+    /// `command_range` the damper's admissible commands.
+    pub fn validate(&self, p: &str, key: &str, commands: &[f64], command_range: (f64, f64)) -> Result<()> {
         require_positive(&format!("{p}.amplitude_m"), self.amplitude_m)?;
-        if self.freqs_hz.is_empty() || self.fields_kv_mm.is_empty() {
-            return Err(Error::invalid(format!("{p}.freqs_hz / fields_kv_mm"), "non-empty", "[]"));
+        if self.freqs_hz.is_empty() || commands.is_empty() {
+            return Err(Error::invalid(format!("{p}.freqs_hz / {key}"), "non-empty", "[]"));
         }
         for (i, f) in self.freqs_hz.iter().enumerate() {
             require_positive(&format!("{p}.freqs_hz[{i}]"), *f)?;
         }
-        for (i, e) in self.fields_kv_mm.iter().enumerate() {
-            if !(e.is_finite() && (0.0..=field_max_kv_mm).contains(e)) {
-                return Err(Error::invalid(
-                    format!("{p}.fields_kv_mm[{i}]"),
-                    format!("in [0, {field_max_kv_mm}]"),
-                    e,
-                ));
+        let (lo, hi) = command_range;
+        for (i, e) in commands.iter().enumerate() {
+            if !(e.is_finite() && (lo..=hi).contains(e)) {
+                return Err(Error::invalid(format!("{p}.{key}[{i}]"), format!("in [{lo}, {hi}]"), e));
             }
         }
         if self.samples_per_cycle < 16 {
             return Err(Error::invalid(format!("{p}.samples_per_cycle"), ">= 16", self.samples_per_cycle));
         }
-        let loops = (self.fields_kv_mm.len() * self.freqs_hz.len()) as u64;
+        if !(2..=100).contains(&self.cycles) {
+            return Err(Error::invalid(format!("{p}.cycles"), "in [2, 100]", self.cycles));
+        }
+        let loops = (commands.len() * self.freqs_hz.len()) as u64;
         crate::budget::count(
             &format!("{p}.samples_per_cycle"),
             self.samples_per_cycle as u64,
             crate::budget::MAX_SAMPLES / loops.max(1),
         )?;
+        crate::budget::count(
+            &format!("{p}.cycles × samples_per_cycle"),
+            (self.cycles * self.samples_per_cycle) as u64 * loops,
+            crate::budget::MAX_STEPS,
+        )?;
         Ok(())
     }
 }
 
-/// One force loop over a cycle.
+/// One force loop over the last cycle.
 #[derive(Debug, Clone, Serialize)]
 pub struct DamperLoop {
-    /// The command (field, kV/mm).
-    pub field_kv_mm: f64,
+    /// The command, in the damper's unit.
+    pub command: f64,
     /// Excitation frequency, Hz.
     pub freq_hz: f64,
-    /// s.
+    /// Time within the cycle, s.
     pub time_s: Vec<f64>,
     /// Piston displacement, m.
     pub displacement_m: Vec<f64>,
@@ -84,40 +114,62 @@ pub struct DamperLoop {
 /// A row of the peak table.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct PeakRow {
-    /// The command (field, kV/mm).
-    pub field_kv_mm: f64,
+    /// The command, in the damper's unit.
+    pub command: f64,
     /// Excitation frequency, Hz.
     pub freq_hz: f64,
     /// Peak piston velocity, m/s.
     pub peak_velocity_m_s: f64,
-    /// Peak |force|, N.
+    /// Peak |force| over the last cycle, N.
     pub peak_force_n: f64,
-    /// ∮F dx over the cycle, J.
+    /// ∮F dx over the last cycle, J.
     pub loop_energy_j: f64,
 }
 
-/// F_ER at a field.
+/// The force range of one level over the last two cycles.
 #[derive(Debug, Clone, Copy, Serialize)]
-pub struct FieldForce {
-    /// The command (field, kV/mm).
-    pub field_kv_mm: f64,
-    /// Its controllable force at a positive stroke velocity, N.
+pub struct Level {
+    /// The command, in the damper's unit.
+    pub command: f64,
+    /// Excitation frequency, Hz.
+    pub freq_hz: f64,
+    /// The smallest force, N.
+    pub force_min_n: f64,
+    /// The largest force, N.
+    pub force_max_n: f64,
+}
+
+/// The controllable force of a command.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct CommandForce {
+    /// The command, in the damper's unit.
+    pub command: f64,
+    /// The force it adds to the minimum command's at the start of the last cycle at the highest
+    /// frequency (x = 0, the peak velocity; F_ER for the ER damper), N.
     pub force_n: f64,
 }
 
 /// Result of `ridelab damper`.
 #[derive(Debug, Clone, Serialize)]
 pub struct DamperTestResult {
+    /// The damper's command signal (`field_kv_mm`, `coil_voltage_v`).
+    pub command_signal: &'static str,
+    /// Its unit.
+    pub command_unit: &'static str,
     /// Piston amplitude, m.
     pub amplitude_m: f64,
-    /// The damper's passive stiffness (k_e), N/m.
-    pub ke_n_m: f64,
-    /// The damper's passive damping (c_e), N·s/m.
-    pub ce_ns_m: f64,
+    /// The damper's passive linear stiffness (k_e for ER), N/m.
+    pub linear_stiffness_n_m: f64,
+    /// The damper's passive linear damping (c_e for ER), N·s/m.
+    pub linear_damping_ns_m: f64,
+    /// The constant force at rest included in every force below (an accumulator's), N.
+    pub preload_n: f64,
     /// The controllable force of each command.
-    pub controllable_force_n: Vec<FieldForce>,
+    pub controllable_force_n: Vec<CommandForce>,
     /// Per command and frequency.
     pub peaks: Vec<PeakRow>,
+    /// Per command and frequency: the force range over the last two cycles.
+    pub levels: Vec<Level>,
     /// The force loops.
     #[serde(skip)]
     pub loops: Vec<DamperLoop>,
@@ -126,20 +178,27 @@ pub struct DamperTestResult {
 /// Long enough for any damper's command dynamics to settle, s.
 const SETTLE_S: f64 = 1.0e3;
 
-/// Runs the characterisation of `damper`: each command held, the piston driven by a sine.
+/// Runs the characterisation of `damper` with the levels of `cfg` in its command's unit: each
+/// command held, the piston driven by a sine for `cfg.cycles` cycles.
 pub fn run<D: Damper>(damper: &D, cfg: &DamperTestConfig) -> Result<DamperTestResult> {
-    // The command line may have set the fields after the scenario was checked: check them
+    let signal = damper.command_signal();
+    let (key, commands) = cfg.commands(signal.unit, damper.command_range());
+    // The command line may have set the levels after the scenario was checked: check them
     // against this damper, and every size against the budget, before anything is allocated.
-    cfg.validate("damper_test", damper.command_range().1)?;
-    let x0 = cfg.amplitude_m;
-    let mut loops = Vec::new();
-    let mut peaks = Vec::new();
-    for &e in &cfg.fields_kv_mm {
+    cfg.validate("damper_test", key, &commands, damper.command_range())?;
+    let (x0, n, preload) = (cfg.amplitude_m, cfg.samples_per_cycle, damper.preload_n());
+    let f_top = cfg.freqs_hz.iter().copied().fold(0.0, f64::max);
+    let (mut loops, mut peaks, mut levels, mut at_top) = (vec![], vec![], vec![], vec![]);
+    for &e in &commands {
         for &f in &cfg.freqs_hz {
             let w = 2.0 * PI * f;
-            let n = cfg.samples_per_cycle;
+            let dt = 1.0 / (n as f64 * f);
+            let stroke = |i: usize| {
+                let t = (i % n) as f64 * dt;
+                Stroke { x_m: x0 * (w * t).sin(), v_m_s: x0 * w * (w * t).cos() }
+            };
             let mut lp = DamperLoop {
-                field_kv_mm: e,
+                command: e,
                 freq_hz: f,
                 time_s: vec![],
                 displacement_m: vec![],
@@ -150,13 +209,25 @@ pub fn run<D: Damper>(damper: &D, cfg: &DamperTestConfig) -> Result<DamperTestRe
             damper.hold(&mut state, e);
             // The characterisation is at a settled command: any command dynamics run out first.
             damper.begin_step(&mut state, SETTLE_S);
-            for i in 0..=n {
-                let t = i as f64 / (n as f64 * f);
-                let (x, v) = (x0 * (w * t).sin(), x0 * w * (w * t).cos());
-                lp.time_s.push(t);
-                lp.displacement_m.push(x);
-                lp.velocity_m_s.push(v);
-                lp.force_n.push(damper.force_n(&state, Stroke { x_m: x, v_m_s: v }));
+            let (last, two) = ((cfg.cycles - 1) * n, (cfg.cycles - 2) * n);
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for i in 0..=cfg.cycles * n {
+                let s = stroke(i);
+                damper.begin_step(&mut state, dt);
+                let force = damper.force_n(&state, s) + preload;
+                if i >= two {
+                    (lo, hi) = (lo.min(force), hi.max(force));
+                }
+                if i == last && f == f_top {
+                    at_top.push((e, state));
+                }
+                if i >= last {
+                    lp.time_s.push((i - last) as f64 * dt);
+                    lp.displacement_m.push(s.x_m);
+                    lp.velocity_m_s.push(s.v_m_s);
+                    lp.force_n.push(force);
+                }
+                damper.end_step(&mut state, s, stroke(i + 1), dt);
             }
             // ∮F dx = ∫F·v dt by the trapezoid rule.
             let energy: f64 = (0..n)
@@ -166,28 +237,36 @@ pub fn run<D: Damper>(damper: &D, cfg: &DamperTestConfig) -> Result<DamperTestRe
                 })
                 .sum();
             peaks.push(PeakRow {
-                field_kv_mm: e,
+                command: e,
                 freq_hz: f,
                 peak_velocity_m_s: x0 * w,
                 peak_force_n: lp.force_n.iter().fold(0.0f64, |m, v| m.max(v.abs())),
                 loop_energy_j: energy,
             });
+            levels.push(Level { command: e, freq_hz: f, force_min_n: lo, force_max_n: hi });
             loops.push(lp);
         }
     }
     let lin = damper.linear();
-    let rest = damper.initial_state();
-    let forward = Stroke { x_m: 0.0, v_m_s: 1.0 };
+    let min_command = damper.command_range().0;
+    let forward = Stroke { x_m: 0.0, v_m_s: x0 * 2.0 * PI * f_top };
     Ok(DamperTestResult {
+        command_signal: signal.name,
+        command_unit: signal.unit,
         amplitude_m: x0,
-        ke_n_m: lin.stiffness_n_m,
-        ce_ns_m: lin.damping_ns_m,
-        controllable_force_n: cfg
-            .fields_kv_mm
+        linear_stiffness_n_m: lin.stiffness_n_m,
+        linear_damping_ns_m: lin.damping_ns_m,
+        preload_n: preload,
+        controllable_force_n: at_top
             .iter()
-            .map(|&e| FieldForce { field_kv_mm: e, force_n: damper.controllable_force_n(&rest, forward, e) })
+            .map(|(e, s)| CommandForce {
+                command: *e,
+                force_n: damper.controllable_force_n(s, forward, *e)
+                    - damper.controllable_force_n(s, forward, min_command),
+            })
             .collect(),
         peaks,
+        levels,
         loops,
     })
 }
@@ -206,8 +285,7 @@ mod tests {
         for p in &r.peaks {
             let w = 2.0 * PI * p.freq_hz;
             let x = r.amplitude_m;
-            let expected =
-                PI * d.ce_ns_m * w * x * x + 4.0 * d.controllable_force_magnitude_n(p.field_kv_mm) * x;
+            let expected = PI * d.ce_ns_m * w * x * x + 4.0 * d.controllable_force_magnitude_n(p.command) * x;
             assert_relative_eq!(p.loop_energy_j, expected, max_relative = 1e-4);
         }
     }

@@ -9,7 +9,7 @@
 use super::rig::{sine_rig, RigTiming};
 use crate::control::{Controller, ControllerKind};
 use crate::damper::thermal::ThermalModel;
-use crate::error::{require_positive, Result};
+use crate::error::{require_positive, Error, Result};
 use crate::sim::{PlatformInput, SinePlatform};
 use crate::system::System;
 use serde::{Deserialize, Serialize};
@@ -110,7 +110,14 @@ pub fn run_one<C: Controller>(
 ) -> Result<DurabilityRun> {
     let platform = SinePlatform { amplitude_m: cfg.amplitude_m, freq_hz: cfg.freq_hz };
     let name = controller.name().to_string();
-    let seat = system.seat().with_damper(system.damper.with_thermal(cfg.thermal));
+    if let Some(other) = system.other_damper {
+        return Err(Error::invalid(
+            "damper.model",
+            "er for the durability test (it heats the ER fluid)",
+            format!("\"{}\"", other.model()),
+        ));
+    }
+    let seat = system.seat_with(system.damper.with_thermal(cfg.thermal));
     let mut rig = sine_rig(seat, controller, platform, RigTiming::of(system))?;
     let dt = system.dt_s;
     crate::budget::steps("durability.duration_s", cfg.duration_s, "sim.dt_s", dt)?;

@@ -8,7 +8,7 @@ use super::ride::{self, RideConfig};
 use super::transmissibility::{self, TransmissibilityConfig};
 use super::{modes, surface};
 use crate::control::ControllerKind;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::identify::{self, examples, Identification};
 use crate::system::System;
 use crate::truck::{Coupling, TruckConfig};
@@ -111,6 +111,13 @@ pub fn run(
     quick: bool,
     progress: &(dyn Fn(&str) + Sync),
 ) -> Result<Reproduction> {
+    if let Some(other) = system.other_damper {
+        return Err(Error::invalid(
+            "damper.model",
+            "er for reproduce (it reproduces the paper's ER seat; ride, compare, damper, sine and transmissibility take any damper)",
+            format!("\"{}\"", other.model()),
+        ));
+    }
     let heavy_mass = system.seat.nominal_driver_mass_kg + PAPER_DELTA_M_KG;
     let with_mass = |m: f64| system.with_driver_mass(m);
     let modes = modes::run(system)?;
@@ -271,8 +278,8 @@ fn audit(s: &System, r: &Reproduction) -> Vec<AuditRow> {
         format!(
             "F_ER ≤ {f_max:.1} N at {} kV/mm; the viscous force c_e·V is {:.0}–{:.0} N at the test velocities",
             s.damper.field_max_kv_mm,
-            r.damper.ce_ns_m * v_lo,
-            r.damper.ce_ns_m * v_hi
+            r.damper.linear_damping_ns_m * v_lo,
+            r.damper.linear_damping_ns_m * v_hi
         ),
         "differs",
     ));

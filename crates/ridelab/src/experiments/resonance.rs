@@ -137,7 +137,12 @@ pub fn run(system: &System, cfg: &SineTestConfig, kind: ControllerKind) -> Resul
         freq_hz: cfg.freq_hz,
         amplitude_m: cfg.amplitude_m,
         driver_mass_kg: system.seat.driver_mass_kg,
-        passive: one(system.seat(), system.controller(ControllerKind::Passive)?, timing, cfg)?,
-        controlled: one(system.seat(), system.controller(kind)?, timing, cfg)?,
+        passive: crate::with_seat!(system, |seat| one(
+            seat,
+            system.controller(ControllerKind::Passive)?,
+            timing,
+            cfg
+        ))?,
+        controlled: crate::with_seat!(system, |seat| one(seat, system.controller(kind)?, timing, cfg))?,
     })
 }

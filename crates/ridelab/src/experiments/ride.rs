@@ -20,6 +20,7 @@ use crate::occupant::Occupant;
 use crate::road::{gaussian, MeasuredProfile, RearInput, RoadConfig, RoadInput, RoadSignal, RoadSpec};
 use crate::seat::Seat;
 use crate::signal::Psd;
+use crate::signals::Signal;
 use crate::sim::{MountedStateOf, StateVector, TruckOnRoad};
 use crate::system::System;
 use nalgebra::Complex;
@@ -105,15 +106,37 @@ impl RideConfig {
     }
 }
 
-/// The command's statistics under the ER damper's name for it.
-#[derive(Debug, Clone, Copy, Serialize)]
-pub struct FieldMetrics {
-    /// r.m.s. of the applied field, kV/mm.
-    pub rms_kv_mm: f64,
-    /// Mean of the applied field, kV/mm.
-    pub mean_kv_mm: f64,
-    /// Fraction of samples at which the demand saturated the field.
+/// The damper command's statistics, named after the damper's command signal: in a summary
+/// `"field": {"rms_kv_mm", "mean_kv_mm", "saturated_fraction"}` for the ER damper,
+/// `"coil_voltage": {"rms_v", "mean_v", …}` for an MR damper.
+#[derive(Debug, Clone, Copy)]
+pub struct CommandMetrics {
+    /// The damper's command signal.
+    pub signal: &'static Signal,
+    /// r.m.s. of the applied command, in its unit.
+    pub rms: f64,
+    /// Mean of the applied command, in its unit.
+    pub mean: f64,
+    /// Fraction of samples at which the demand saturated the command.
     pub saturated_fraction: f64,
+}
+
+impl Serialize for CommandMetrics {
+    /// One entry, `{quantity: {rms_unit, mean_unit, saturated_fraction}}`, flattened into the
+    /// summary.
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let (quantity, unit) = self.signal.quantity_and_unit();
+        let inner: std::collections::BTreeMap<String, f64> = [
+            (format!("rms_{unit}"), self.rms),
+            (format!("mean_{unit}"), self.mean),
+            ("saturated_fraction".to_string(), self.saturated_fraction),
+        ]
+        .into();
+        let mut m = s.serialize_map(Some(1))?;
+        m.serialize_entry(quantity, &inner)?;
+        m.end()
+    }
 }
 
 /// The road as driven.
@@ -148,8 +171,9 @@ pub struct RideSummary {
     pub seat_effective_amplitude_transmissibility: f64,
     /// The suspension travel.
     pub travel: TravelMetrics,
-    /// The applied field.
-    pub field: FieldMetrics,
+    /// The applied command (`field` for the ER damper, `coil_voltage` for MR).
+    #[serde(flatten)]
+    pub command: CommandMetrics,
     /// The road.
     pub road: RoadMetrics,
     /// The cushion PSD against the FDP boundary.
@@ -216,7 +240,9 @@ pub fn metrics_config(cfg: &RideConfig, dt_s: f64) -> RideMetricsConfig {
     }
 }
 
-/// The summary of a ride from the comfort sink's report.
+/// The summary of a ride from the comfort sink's report; `command` is the damper's command
+/// signal.
+#[allow(clippy::too_many_arguments)]
 pub fn summarize(
     controller: &str,
     driver_mass_kg: f64,
@@ -224,6 +250,7 @@ pub fn summarize(
     roads: &RoadConfig,
     spec: &RoadSpec,
     speed_m_s: f64,
+    command: &'static Signal,
     m: &RideMetricsReport,
 ) -> RideSummary {
     RideSummary {
@@ -235,9 +262,10 @@ pub fn summarize(
         floor: m.floor,
         seat_effective_amplitude_transmissibility: m.seat_effective_amplitude_transmissibility,
         travel: m.travel,
-        field: FieldMetrics {
-            rms_kv_mm: m.command.rms,
-            mean_kv_mm: m.command.mean,
+        command: CommandMetrics {
+            signal: command,
+            rms: m.command.rms,
+            mean: m.command.mean,
             saturated_fraction: m.command.saturated_fraction,
         },
         road: RoadMetrics {
@@ -285,7 +313,8 @@ pub fn run_on(
     spec: &RoadSpec,
     road: &RoadSignal,
 ) -> Result<RideResult> {
-    run_seat(system.seat(), system, cfg, system.controller(kind)?, spec, road)
+    let controller = system.controller(kind)?;
+    crate::with_seat!(system, |seat| run_seat(seat, system, cfg, controller, spec, road))
 }
 
 /// Runs a ride of any controller on the road of `cfg`.
@@ -296,7 +325,7 @@ pub fn run_with<C: Controller>(
     profile: Option<&MeasuredProfile>,
 ) -> Result<RideResult> {
     let (spec, road) = road_signal(system, cfg, profile)?;
-    run_seat(system.seat(), system, cfg, controller, &spec, &road)
+    crate::with_seat!(system, |seat| run_seat(seat, system, cfg, controller, &spec, &road))
 }
 
 /// The ride of any seat under any controller on the system's truck: the seat block on the truck,
@@ -311,7 +340,7 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller>(
 ) -> Result<RideResult> {
     let dt = system.dt_s;
     let (_, speed) = cfg.road_and_speed(&system.roads)?;
-    let mass = seat.occupant.mass_kg();
+    let (mass, command) = (seat.occupant.mass_kg(), seat.damper.command_signal());
     let base = TruckOnRoad { truck: system.truck, road };
     let mut block = SeatBlock::new(seat, base, controller, dt, system.control.sample_rate_hz)?;
     let warm = (cfg.warmup_s / dt).round() as usize;
@@ -349,7 +378,8 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller>(
         return Err(Error::Numerical("the ride diverged (non-finite state)".into()));
     }
     let report = metrics.finish()?;
-    let summary = summarize(block.lp.controller.name(), mass, cfg, &system.roads, spec, speed, &report);
+    let summary =
+        summarize(block.lp.controller.name(), mass, cfg, &system.roads, spec, speed, command, &report);
     Ok(RideResult { summary, cushion_psd: report.cushion_psd, history: hist })
 }
 
@@ -360,15 +390,14 @@ pub fn passive_cushion_rms_prediction(system: &System, cfg: &RideConfig) -> Resu
     let (spec, v) = cfg.road_and_speed(&system.roads)?;
     let Some(g) = spec.gaussian(&system.roads) else { return Ok(None) };
     let still = RoadSignal::new(0.0, 1.0, Vec::new(), None, 0.0);
-    let plant = system.ride_plant(&still);
+    let plant = system.linear_ride_plant(&still);
     let a = plant.state_matrix(&RoadInput::default());
     let bf = plant.input_column(&RoadInput { front_m: 1.0, rear_m: 0.0 });
     let br = plant.input_column(&RoadInput { front_m: 0.0, rear_m: 1.0 });
     // The cushion acceleration is linear in (s, road): its row from the derivative's columns.
-    let lin = plant.linearised();
     let cushion = |ds: &[f64]| {
         let ds: MountedStateOf<TruckOnRoad, crate::occupant::RigidOccupant> = StateVector::read_from(ds);
-        lin.seat.occupant.contact_accel(&ds.seat.occupant)
+        plant.seat.occupant.contact_accel(&ds.seat.occupant)
     };
     let n = a.nrows();
     let c_row: Vec<f64> = (0..n).map(|j| cushion(a.column(j).as_slice())).collect();

@@ -158,7 +158,13 @@ pub fn curve(
     kind: ControllerKind,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Curve> {
-    curve_with(&system.seat(), || system.controller(kind), RigTiming::of(system), cfg, progress)
+    crate::with_seat!(system, |seat| curve_with(
+        &seat,
+        || system.controller(kind),
+        RigTiming::of(system),
+        cfg,
+        progress
+    ))
 }
 
 /// Passive and `kind` curves with the analytic passive curve.

@@ -100,7 +100,9 @@ impl Scenario {
             self.control.clone(),
             self.sim.dt_s,
         )?;
-        self.damper_test.validate("damper_test", self.damper.field_max_kv_mm)?;
+        let damper = system.seat_damper();
+        let (key, commands) = self.damper_test.commands(damper.command_signal().unit, damper.command_range());
+        self.damper_test.validate("damper_test", key, &commands, damper.command_range())?;
         self.transmissibility.validate("transmissibility")?;
         self.sine.validate("sine")?;
         self.durability.validate("durability")?;
