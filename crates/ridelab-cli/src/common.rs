@@ -3,6 +3,7 @@
 use anyhow::{anyhow, Context, Result};
 use ridelab::control::ControllerKind;
 use ridelab::damper::DamperModel;
+use ridelab::occupant::OccupantModel;
 use ridelab::scenario::Scenario;
 use serde::Serialize;
 use std::io::Read;
@@ -18,6 +19,14 @@ pub struct ScenarioArgs {
     /// Bouc-Wen MR damper), mr-tanh (needs [damper.mr_tanh]) or linear (the ER damper, field off).
     #[arg(long, value_name = "NAME", value_parser = damper_model)]
     pub damper: Option<DamperModel>,
+    /// The occupant on the cushion, overriding seat.occupant: rigid (the paper's), fairley-griffin,
+    /// wan-schimmels, boileau-rakheja (both unverified values) or custom (needs [seat.custom_occupant]).
+    #[arg(long, value_name = "NAME", value_parser = occupant_model)]
+    pub occupant: Option<OccupantModel>,
+}
+
+fn occupant_model(s: &str) -> Result<OccupantModel, String> {
+    s.parse().map_err(|e: ridelab::Error| e.to_string())
 }
 
 fn damper_model(s: &str) -> Result<DamperModel, String> {
@@ -37,6 +46,9 @@ impl ScenarioArgs {
         };
         if let Some(model) = self.damper {
             scenario.damper.model = model;
+        }
+        if let Some(model) = self.occupant {
+            scenario.seat.occupant = model;
         }
         Ok(scenario)
     }

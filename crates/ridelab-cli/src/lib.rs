@@ -17,6 +17,7 @@ mod hil_cmd;
 mod hil_plots;
 mod identify_cmd;
 mod modes_cmd;
+mod occupant_cmd;
 mod plot;
 mod reproduce_cmd;
 mod ride_cmd;
@@ -66,6 +67,8 @@ enum Command {
     /// Natural frequencies, damping ratios and the passive transmissibility peak of the seat and
     /// the truck.
     Modes(modes_cmd::Args),
+    /// An occupant model alone on a rigid seat: apparent mass and seat-to-head transmissibility.
+    Occupant(occupant_cmd::Args),
     /// Design the sliding surface from desired poles and analyse any C (Eqs. 14-17).
     Surface(surface_cmd::Args),
     /// Damper characterisation: force loops and peak force against velocity per field (Fig. 2b).
@@ -109,6 +112,7 @@ fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Compare(a) => compare_cmd::run(a),
         Command::Config(a) => config_cmd::run(a),
         Command::Modes(a) => modes_cmd::run(a),
+        Command::Occupant(a) => occupant_cmd::run(a),
         Command::Surface(a) => surface_cmd::run(a),
         Command::Damper(a) => damper_cmd::run(a),
         Command::Transmissibility(a) => transmissibility_cmd::run(a),

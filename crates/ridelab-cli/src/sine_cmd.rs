@@ -45,17 +45,21 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(dir) = args.output.dir()? {
         write(dir, &r)?;
     }
-    let summary = serde_json::json!({
+    let c = &r.controlled;
+    let mut summary = serde_json::json!({
         "freq_hz": r.freq_hz,
         "amplitude_m": r.amplitude_m,
         "driver_mass_kg": r.driver_mass_kg,
-        "controller": r.controlled.controller,
-        "q2_amplitude_m": r.controlled.q2_amplitude_m,
-        "accel_amplitude_m_s2": r.controlled.accel_amplitude_m_s2,
-        "field_rms_kv_mm": r.controlled.field_rms_kv_mm,
-        "field_saturated_fraction": r.controlled.field_saturated_fraction,
+        "controller": c.controller,
+        "q2_amplitude_m": c.q2_amplitude_m,
+        "accel_amplitude_m_s2": c.accel_amplitude_m_s2,
+        c.command_rms.key(): c.command_rms.value,
+        c.saturated_fraction.key(): c.saturated_fraction.value,
         "passive": r.passive,
     });
+    if let Some(h) = c.head_accel_amplitude_m_s2 {
+        summary["head_accel_amplitude_m_s2"] = h.into();
+    }
     args.output.finish(&summary, || table(&r))
 }
 
@@ -63,7 +67,8 @@ pub fn run(args: Args) -> Result<()> {
 pub fn write(dir: &std::path::Path, r: &SineResult) -> Result<()> {
     let (p, c) = (&r.passive.history, &r.controlled.history);
     let name = r.controlled.controller.to_string();
-    let (cq, ca, cf) = (format!("{name}_q2_m"), format!("{name}_accel_m_s2"), format!("{name}_field_kv_mm"));
+    let (cq, ca, cf) =
+        (format!("{name}_q2_m"), format!("{name}_accel_m_s2"), format!("{name}_{}", c.command_signal));
     write_columns(
         &dir.join("sine_history.csv"),
         &[
@@ -73,7 +78,7 @@ pub fn write(dir: &std::path::Path, r: &SineResult) -> Result<()> {
             ("passive_accel_m_s2", &p.accel_m_s2),
             (&cq, &c.q2_m),
             (&ca, &c.accel_m_s2),
-            (&cf, &c.field_kv_mm),
+            (&cf, &c.command),
         ],
     )?;
     let title = |what: &str| format!("{what} at {} Hz, ±{} mm (Fig. 7)", r.freq_hz, r.amplitude_m * 1e3);
@@ -86,9 +91,13 @@ pub fn write(dir: &std::path::Path, r: &SineResult) -> Result<()> {
         .with(Series::line("passive (field off)", points(&p.time_s, &p.accel_m_s2)))
         .with(Series::line(&name, points(&c.time_s, &c.accel_m_s2)))
         .save(dir, "sine_acceleration")?;
-    Figure::new(title("Applied field"), "time (s)", "field (kV/mm)")
-        .with(Series::line(format!("{name} field"), points(&c.time_s, &c.field_kv_mm)))
-        .save(dir, "sine_field")?;
+    Figure::new(
+        title("Applied command"),
+        "time (s)",
+        format!("{} ({})", c.command_signal, r.controlled.command_rms.signal.unit),
+    )
+    .with(Series::line(format!("{name} command"), points(&c.time_s, &c.command)))
+    .save(dir, "sine_field")?;
     Ok(())
 }
 
@@ -102,7 +111,11 @@ fn table(r: &SineResult) -> String {
     let _ = writeln!(
         o,
         "{:>14} {:>12} {:>14} {:>14} {:>12}",
-        "controller", "q2 (m)", "q̈2 (m/s²)", "E rms (kV/mm)", "saturated"
+        "controller",
+        "q2 (m)",
+        "q̈2 (m/s²)",
+        format!("cmd rms ({})", r.controlled.command_rms.signal.unit),
+        "saturated"
     );
     for s in [&r.passive, &r.controlled] {
         let _ = writeln!(
@@ -111,8 +124,8 @@ fn table(r: &SineResult) -> String {
             s.controller.to_string(),
             s.q2_amplitude_m,
             s.accel_amplitude_m_s2,
-            s.field_rms_kv_mm,
-            100.0 * s.field_saturated_fraction
+            s.command_rms.value,
+            100.0 * s.saturated_fraction.value
         );
     }
     let _ = writeln!(

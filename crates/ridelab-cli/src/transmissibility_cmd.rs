@@ -69,10 +69,16 @@ pub fn write(dir: &std::path::Path, r: &TransmissibilityResult) -> Result<()> {
         ("passive_displacement_ratio".into(), &r.passive.displacement),
         ("passive_acceleration_ratio".into(), &r.passive.acceleration),
     ];
+    if let Some(h) = &r.passive.head_acceleration {
+        cols.push(("passive_head_acceleration_ratio".into(), h));
+    }
     if let Some(c) = &r.controlled {
         cols.push((format!("{}_displacement_ratio", c.controller), &c.displacement));
         cols.push((format!("{}_acceleration_ratio", c.controller), &c.acceleration));
-        cols.push((format!("{}_field_rms_kv_mm", c.controller), &c.field_rms_kv_mm));
+        if let Some(h) = &c.head_acceleration {
+            cols.push((format!("{}_head_acceleration_ratio", c.controller), h));
+        }
+        cols.push((format!("{}_{}", c.controller, c.command_rms.key()), &c.command_rms.value));
     }
     let named: Vec<(&str, &[f64])> = cols.iter().map(|(n, c)| (n.as_str(), *c)).collect();
     write_columns(&dir.join("transmissibility.csv"), &named)?;

@@ -143,6 +143,39 @@ fn the_mr_damper_levels_rise_with_the_voltage_and_the_wrong_unit_is_refused() {
 }
 
 #[test]
+fn occupants_answer_with_their_apparent_mass_and_the_ride_gains_a_head() {
+    let dir = temp_dir("occupant");
+    let d = dir.to_str().unwrap();
+    let v = json(&ridelab(&["occupant", "--model", "wan-schimmels", "--json", "--out", d]));
+    for k in [
+        "apparent_mass_peak_kg",
+        "apparent_mass_peak_hz",
+        "apparent_mass_0p5hz_kg",
+        "stht_peak",
+        "stht_peak_hz",
+        "moving_mass_kg",
+    ] {
+        assert!(v[k].is_f64(), "{k}: {v}");
+    }
+    assert_eq!((v["unverified"].as_bool(), v["mass_source"].as_str()), (Some(true), Some("published")));
+    for name in ["occupant_response.csv", "occupant_apparent_mass.svg", "occupant_stht.svg"] {
+        assert!(dir.join(name).exists(), "{name}");
+    }
+    let v = json(&ridelab(&["occupant", "--model", "fairley-griffin", "--mass", "70", "--json"]));
+    assert!(v["stht_peak"].is_null() && v["stht_peak_hz"].is_null());
+    assert!((v["apparent_mass_0p5hz_kg"].as_f64().unwrap() / 70.0 - 1.0).abs() < 0.02, "{v}");
+    let v = json(&ridelab(&["ride", "--occupant", "boileau-rakheja", "--duration", "20", "--json"]));
+    assert!(v["head"]["rms_m_s2"].as_f64().unwrap() > 0.0, "{v}");
+    let v = json(&ridelab(&["ride", "--duration", "20", "--json"]));
+    assert!(v.get("head").is_none(), "the paper's rigid driver has no head");
+    let out = ridelab(&["reproduce", "--quick", "--occupant", "wan-schimmels", "--out", d]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("er / rigid for reproduce"));
+    let out = ridelab(&["ride", "--occupant", "custom"]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("seat.custom_occupant must be given"));
+}
+
+#[test]
 fn rig_tests_write_data_plots_and_json() {
     let dir = temp_dir("rig");
     let d = dir.to_str().unwrap();

@@ -66,10 +66,11 @@ impl Instance {
     fn build(&self) -> Result<SeatFmuBlock, String> {
         let s = self.scenario()?;
         let system = s.system().map_err(|e| e.to_string())?;
-        if let Some(other) = system.other_damper {
+        if !system.is_paper_seat() {
             return Err(format!(
-                "damper.model = \"{}\": the FMU's variables are the ER seat's (its command output is field_kv_mm); use damper.model = \"er\"",
-                other.model()
+                "damper.model = \"{}\", seat.occupant = \"{}\": the FMU's variables are the paper's seat's (its command output is field_kv_mm); use \"er\" and \"rigid\"",
+                system.seat_damper().model(),
+                system.seat.occupant
             ));
         }
         let controller = system.controller(s.control.controller).map_err(|e| e.to_string())?;

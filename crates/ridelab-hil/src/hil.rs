@@ -376,6 +376,8 @@ fn run_with<C: Controller, R: Rig + ?Sized, D: Damper>(
                 command: applied,
                 saturated: act.saturated,
                 road_m: inputs[0].front_m,
+                // The rig measures the cushion, not the occupant's head.
+                head_m_s2: f64::NAN,
             });
         }
         z = next;

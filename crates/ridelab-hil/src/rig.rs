@@ -305,7 +305,7 @@ impl<D: Damper, O: Occupant> SimRig<D, O> {
         let plant = &self.lp.plant;
         let state = self.lp.state();
         let (p, _) = plant.base.floor(&plant.base.input(t), &state.base);
-        let accel = plant.seat.occupant.contact_accel(&self.lp.slope_now().seat.occupant);
+        let accel = plant.seat.cushion_accel(&state.seat, &self.lp.slope_now().seat);
         let x = plant.seat.paper_state(&state.seat);
         let mut n = |sd: f64| {
             if sd > 0.0 {

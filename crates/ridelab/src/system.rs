@@ -7,10 +7,10 @@ use crate::cosim::{Block, HeldSeatBlock};
 use crate::damper::{
     AnyDamper, Damper, DamperConfig, DamperModel, ErDamper, LinearDamper, SpencerDamper, TanhDamper,
 };
-use crate::error::{require_positive, Result};
+use crate::error::{require_positive, Error, Result};
 use crate::fluid::BinghamFluid;
 use crate::linear;
-use crate::occupant::RigidOccupant;
+use crate::occupant::{AnyOccupant, Link, RigidOccupant};
 use crate::road::{RoadConfig, RoadSignal};
 use crate::seat::{LinearSeat, Seat, SeatConfig};
 use crate::sim::{check_step, SeatOn, TruckOnRoad};
@@ -20,6 +20,9 @@ use nalgebra::DMatrix;
 /// The models of one run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct System {
+    /// The occupant model of `seat.occupant` at its reference mass ([`System::occupant`] gives
+    /// it for the driver mass).
+    pub occupant: AnyOccupant,
     /// The ER damper of the damper section (with the field lag of the controllers' section):
     /// the paper's, and the seat's unless `other_damper` says otherwise.
     pub damper: ErDamper,
@@ -84,7 +87,11 @@ impl System {
             seat_damper.command_signal(),
             seat_damper.command_range(),
         )?;
-        let s = Self { damper: er, other_damper, seat, truck: Truck::new(truck), roads, control, dt_s };
+        let occupant =
+            crate::occupant::build(seat.occupant, &seat.fairley_griffin, seat.custom_occupant.as_ref())?;
+        let s =
+            Self { damper: er, other_damper, occupant, seat, truck: Truck::new(truck), roads, control, dt_s };
+        s.check_contact()?;
         s.check_step()?;
         Ok(s)
     }
@@ -103,9 +110,31 @@ impl System {
         Ok(s)
     }
 
-    /// The occupant: a rigid driver of `seat.driver_mass_kg`.
-    pub fn occupant(&self) -> RigidOccupant {
-        RigidOccupant::new(self.seat.driver_mass_kg)
+    /// A massless contact point needs damping beside it: its velocity is the balance of the
+    /// cushion's and its links' forces.
+    fn check_contact(&self) -> Result<()> {
+        let links = match self.occupant {
+            AnyOccupant::Rigid(_) => return Ok(()),
+            AnyOccupant::OneDof(o) => contact_damping(o.masses_kg(), o.links()),
+            AnyOccupant::FourDof(o) => contact_damping(o.masses_kg(), o.links()),
+            AnyOccupant::Custom(o) => contact_damping(o.masses_kg(), o.links()),
+        };
+        match links {
+            Some(c) if c + self.seat.c2_ns_m <= 0.0 => Err(Error::invalid(
+                "seat.c2_ns_m",
+                format!(
+                    "> 0 with a massless contact point whose links have no damping (seat.occupant = \"{}\")",
+                    self.seat.occupant
+                ),
+                self.seat.c2_ns_m,
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    /// The occupant on the seat: `seat.occupant` for a driver of `seat.driver_mass_kg`.
+    pub fn occupant(&self) -> AnyOccupant {
+        self.occupant.for_driver(self.seat.driver_mass_kg, self.seat.occupant_mass)
     }
 
     /// The seat's damper, of the model `damper.model` names; generic code takes the concrete
@@ -114,16 +143,22 @@ impl System {
         self.other_damper.unwrap_or(AnyDamper::Er(self.damper))
     }
 
-    /// The seat with `damper` and the occupant.
+    /// The seat with `damper` and the paper's rigid driver of `seat.driver_mass_kg`.
     pub fn seat_with<D: Damper>(&self, damper: D) -> Seat<D, RigidOccupant> {
-        Seat::new(&self.seat, damper, self.occupant())
+        Seat::new(&self.seat, damper, RigidOccupant::new(self.seat.driver_mass_kg))
     }
 
-    /// The paper's seat: the ER damper of the damper section, whatever `damper.model` says
-    /// (`reproduce`, the durability test and the ER identification use it). Everything that
-    /// simulates the seat of the scenario takes it through [`with_seat!`](crate::with_seat).
+    /// The paper's seat: the ER damper of the damper section and the rigid driver, whatever
+    /// `damper.model` and `seat.occupant` say (`reproduce` and the ER identification use it,
+    /// and refuse other models). Everything that simulates the seat of the scenario takes it
+    /// through [`with_seat!`](crate::with_seat).
     pub fn er_seat(&self) -> PaperSeat {
         self.seat_with(self.damper)
+    }
+
+    /// Whether the seat is the paper's: the ER damper and the rigid driver.
+    pub fn is_paper_seat(&self) -> bool {
+        self.other_damper.is_none() && matches!(self.occupant, AnyOccupant::Rigid(_))
     }
 
     /// The paper's linear seat (Eq. 10) with the actual driver mass and the seat's damper's
@@ -149,20 +184,14 @@ impl System {
         SeatOn { base: TruckOnRoad { truck: self.truck, road }, seat: self.er_seat() }
     }
 
-    /// The seat linearised (its damper's passive linear part) on the truck driven by `road`.
-    pub fn linear_ride_plant<'a>(
-        &self,
-        road: &'a RoadSignal,
-    ) -> SeatOn<TruckOnRoad<'a>, LinearDamper, RigidOccupant> {
-        let seat = crate::with_seat!(self, |seat| seat.linearised());
-        SeatOn { base: TruckOnRoad { truck: self.truck, road }, seat }
-    }
-
-    /// The state matrix of the truck carrying the linearised seat (16 × 16 with the paper's
-    /// driver).
+    /// The state matrix of the truck carrying the linearised seat (the damper's passive linear
+    /// part; 16 × 16 with the paper's driver).
     pub fn ride_state_matrix(&self) -> DMatrix<f64> {
         let still = RoadSignal::new(0.0, 1.0, Vec::new(), None, 0.0);
-        self.linear_ride_plant(&still).state_matrix(&Default::default())
+        crate::with_seat!(self, |seat| {
+            SeatOn { base: TruckOnRoad { truck: self.truck, road: &still }, seat: seat.linearised() }
+                .state_matrix(&Default::default())
+        })
     }
 
     /// The seat under the built-in controller `kind` as a co-simulation block driven by a floor
@@ -177,8 +206,8 @@ impl System {
 }
 
 /// Evaluates `$body` with `$seat` bound to the seat of the system `$system` (its damper of
-/// `damper.model` and its occupant) as a concrete [`Seat`]: one match per run, the body
-/// monomorphised for each model.
+/// `damper.model` and its occupant of `seat.occupant`) as a concrete [`Seat`]: one match per
+/// run, the body monomorphised for each pair of models.
 ///
 /// ```
 /// use ridelab::damper::Damper;
@@ -193,10 +222,17 @@ macro_rules! with_seat {
     ($system:expr, |$seat:ident| $body:expr) => {{
         let system: &$crate::System = &$system;
         $crate::with_damper!(system.seat_damper(), |damper| {
-            let $seat = system.seat_with(damper);
-            $body
+            $crate::with_occupant!(system.occupant(), |occupant| {
+                let $seat = $crate::seat::Seat::new(&system.seat, damper, occupant);
+                $body
+            })
         })
     }};
+}
+
+/// The damping of the links at a massless contact point (`None` when it has mass), N·s/m.
+fn contact_damping(masses_kg: &[f64], links: &[Link]) -> Option<f64> {
+    (masses_kg[0] == 0.0).then(|| links.iter().filter(|l| l.a == 0 || l.b == 0).map(|l| l.c_ns_m).sum())
 }
 
 #[cfg(test)]

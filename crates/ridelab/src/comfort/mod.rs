@@ -15,7 +15,7 @@ pub use metrics::{
     EU_ACTION_VDV, EU_LIMIT_AW_M_S2, EU_LIMIT_VDV,
 };
 pub use ride_metrics::{
-    CommandMetrics, CushionMetrics, FdpPsdCheck, FloorMetrics, RideMetrics, RideMetricsConfig,
+    CommandMetrics, CushionMetrics, FdpPsdCheck, FloorMetrics, HeadMetrics, RideMetrics, RideMetricsConfig,
     RideMetricsReport, RideSample, TravelMetrics,
 };
 pub use weighting::{

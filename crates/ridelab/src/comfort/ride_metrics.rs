@@ -40,6 +40,8 @@ pub struct RideSample {
     pub saturated: bool,
     /// Road elevation under the front tyre, m.
     pub road_m: f64,
+    /// Head acceleration, m/s² (NaN for an occupant without a head).
+    pub head_m_s2: f64,
 }
 
 /// ISO 2631 quantities of the cushion.
@@ -55,6 +57,18 @@ pub struct CushionMetrics {
     pub mtvv_m_s2: f64,
     /// Peak over r.m.s. of the weighted signal.
     pub crest_factor: f64,
+}
+
+/// The occupant's head, for occupants that have one (ISO 2631-1 weights the seat, not the head:
+/// these are unweighted).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct HeadMetrics {
+    /// Unweighted r.m.s., m/s².
+    pub rms_m_s2: f64,
+    /// Largest |acceleration|, m/s².
+    pub peak_m_s2: f64,
+    /// Head r.m.s. over the cushion's (the seat-to-head r.m.s. transmissibility).
+    pub rms_over_cushion_rms: f64,
 }
 
 /// The cabin floor under the seat.
@@ -118,6 +132,8 @@ pub struct RideMetricsReport {
     pub travel: TravelMetrics,
     /// The command.
     pub command: CommandMetrics,
+    /// The head, for occupants that have one.
+    pub head: Option<HeadMetrics>,
     /// Sample variance of the road under the front tyre, m².
     pub road_variance_m2: f64,
     /// The cushion PSD against the FDP boundary.
@@ -133,6 +149,9 @@ pub struct RideMetrics {
     cfg: RideMetricsConfig,
     cushion: Vec<f64>,
     floor: Vec<f64>,
+    head_sq: f64,
+    head_peak: f64,
+    head_samples: usize,
     travel_sq: f64,
     travel_max: f64,
     hits: usize,
@@ -151,6 +170,9 @@ impl RideMetrics {
             cfg,
             cushion: Vec::with_capacity(capacity),
             floor: Vec::with_capacity(capacity),
+            head_sq: 0.0,
+            head_peak: 0.0,
+            head_samples: 0,
             travel_sq: 0.0,
             travel_max: 0.0,
             hits: 0,
@@ -178,6 +200,11 @@ impl RideMetrics {
         self.saturated += s.saturated as usize;
         self.road_sum += s.road_m;
         self.road_sq += s.road_m * s.road_m;
+        if !s.head_m_s2.is_nan() {
+            self.head_sq += s.head_m_s2 * s.head_m_s2;
+            self.head_peak = self.head_peak.max(s.head_m_s2.abs());
+            self.head_samples += 1;
+        }
     }
 
     /// The report over every sample pushed.
@@ -225,6 +252,14 @@ impl RideMetrics {
                 mean: self.command_sum / nf,
                 saturated_fraction: self.saturated as f64 / nf,
             },
+            head: (self.head_samples > 0).then(|| {
+                let rms = (self.head_sq / self.head_samples as f64).sqrt();
+                HeadMetrics {
+                    rms_m_s2: rms,
+                    peak_m_s2: self.head_peak,
+                    rms_over_cushion_rms: if c.rms_m_s2 > 0.0 { rms / c.rms_m_s2 } else { 0.0 },
+                }
+            }),
             road_variance_m2: self.road_sq / nf - mean_road * mean_road,
             fdp: FdpPsdCheck {
                 exposure_h: cfg.fdp_exposure_h,

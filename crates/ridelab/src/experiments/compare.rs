@@ -2,6 +2,7 @@
 //! roads, speeds, driver masses and seeds, run in parallel, each cell reduced to its metrics at
 //! once (no histories kept) and set against passive on the same road, speed, mass and seed.
 
+use super::by_command::ByCommand;
 use super::ride::{self, RideConfig};
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
@@ -51,7 +52,7 @@ pub struct CompareRow {
     pub end_stop_hits: usize,
     /// Mean applied command: `field_mean_kv_mm` for ER, `coil_voltage_mean_v` for MR.
     #[serde(flatten)]
-    pub command_mean: CommandMean,
+    pub command_mean: ByCommand<f64>,
     /// a_w over passive's on the same road, speed, mass and seed.
     pub aw_rel_passive: f64,
     /// VDV over passive's.
@@ -287,7 +288,7 @@ fn run_cell(
             rms_m_s2: r.cushion.rms_m_s2,
             travel_rms_m: r.travel.rms_m,
             end_stop_hits: r.travel.end_stop_hits,
-            command_mean: CommandMean { signal: r.command.signal, value: r.command.mean },
+            command_mean: ByCommand::new(r.command.signal, "mean", r.command.mean),
             aw_rel_passive: rel(r.cushion.aw_m_s2, passive.cushion.aw_m_s2),
             vdv_rel_passive: rel(r.cushion.vdv_m_s175, passive.cushion.vdv_m_s175),
             rms_rel_passive: rel(r.cushion.rms_m_s2, passive.cushion.rms_m_s2),
@@ -295,32 +296,6 @@ fn run_cell(
         });
     }
     Ok(rows)
-}
-
-/// The mean applied command of a ride, keyed `{quantity}_mean_{unit}` (`field_mean_kv_mm`).
-#[derive(Debug, Clone, Copy)]
-pub struct CommandMean {
-    /// The damper's command signal.
-    pub signal: &'static crate::signals::Signal,
-    /// The mean, in its unit.
-    pub value: f64,
-}
-
-impl CommandMean {
-    /// The key, `field_mean_kv_mm` for the ER damper.
-    pub fn key(&self) -> String {
-        let (quantity, unit) = self.signal.quantity_and_unit();
-        format!("{quantity}_mean_{unit}")
-    }
-}
-
-impl Serialize for CommandMean {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        use serde::ser::SerializeMap;
-        let mut m = s.serialize_map(Some(1))?;
-        m.serialize_entry(&self.key(), &self.value)?;
-        m.end()
-    }
 }
 
 #[cfg(test)]

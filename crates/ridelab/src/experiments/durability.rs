@@ -9,7 +9,10 @@
 use super::rig::{sine_rig, RigTiming};
 use crate::control::{Controller, ControllerKind};
 use crate::damper::thermal::ThermalModel;
+use crate::damper::ErDamper;
 use crate::error::{require_positive, Error, Result};
+use crate::occupant::Occupant;
+use crate::seat::Seat;
 use crate::sim::{PlatformInput, SinePlatform};
 use crate::system::System;
 use serde::{Deserialize, Serialize};
@@ -117,7 +120,22 @@ pub fn run_one<C: Controller>(
             format!("\"{}\"", other.model()),
         ));
     }
-    let seat = system.seat_with(system.damper.with_thermal(cfg.thermal));
+    let damper = system.damper.with_thermal(cfg.thermal);
+    crate::with_occupant!(system.occupant(), |occupant| {
+        run_seat(Seat::new(&system.seat, damper, occupant), system, cfg, controller, platform, name, progress)
+    })
+}
+
+/// [`run_one`] on `seat`.
+fn run_seat<O: Occupant, C: Controller>(
+    seat: Seat<ErDamper, O>,
+    system: &System,
+    cfg: &DurabilityConfig,
+    controller: C,
+    platform: SinePlatform,
+    name: String,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<DurabilityRun> {
     let mut rig = sine_rig(seat, controller, platform, RigTiming::of(system))?;
     let dt = system.dt_s;
     crate::budget::steps("durability.duration_s", cfg.duration_s, "sim.dt_s", dt)?;

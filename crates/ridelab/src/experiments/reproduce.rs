@@ -111,11 +111,11 @@ pub fn run(
     quick: bool,
     progress: &(dyn Fn(&str) + Sync),
 ) -> Result<Reproduction> {
-    if let Some(other) = system.other_damper {
+    if !system.is_paper_seat() {
         return Err(Error::invalid(
-            "damper.model",
-            "er for reproduce (it reproduces the paper's ER seat; ride, compare, damper, sine and transmissibility take any damper)",
-            format!("\"{}\"", other.model()),
+            "damper.model / seat.occupant",
+            "er / rigid for reproduce (it reproduces the paper's seat; ride, compare, damper, sine, transmissibility and hil take any)",
+            format!("\"{}\" / \"{}\"", system.seat_damper().model(), system.seat.occupant),
         ));
     }
     let heavy_mass = system.seat.nominal_driver_mass_kg + PAPER_DELTA_M_KG;
@@ -322,8 +322,8 @@ fn audit(s: &System, r: &Reproduction) -> Vec<AuditRow> {
             sn.passive.q2_amplitude_m,
             sn.controlled.q2_amplitude_m,
             pct(sn.controlled.q2_amplitude_m, sn.passive.q2_amplitude_m),
-            sn.controlled.field_rms_kv_mm,
-            100.0 * sn.controlled.field_saturated_fraction
+            sn.controlled.command_rms.value,
+            100.0 * sn.controlled.saturated_fraction.value
         ),
         if sn.controlled.q2_amplitude_m < sn.passive.q2_amplitude_m { "agrees" } else { "differs" },
     ));

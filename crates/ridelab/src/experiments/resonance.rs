@@ -1,6 +1,7 @@
 //! The response at resonance (the paper's Fig. 7): time histories of the driver displacement,
 //! acceleration and field, uncontrolled against controlled.
 
+use super::by_command::ByCommand;
 use super::rig::{sine_response, RigTiming};
 use crate::control::{Controller, ControllerKind};
 use crate::damper::Damper;
@@ -58,8 +59,10 @@ pub struct History {
     pub q2_m: Vec<f64>,
     /// Its acceleration, m/s².
     pub accel_m_s2: Vec<f64>,
-    /// Applied field, kV/mm.
-    pub field_kv_mm: Vec<f64>,
+    /// The applied command, in the damper's unit (its signal is `command_signal`).
+    pub command: Vec<f64>,
+    /// The damper's command signal's name (`field_kv_mm` for ER).
+    pub command_signal: &'static str,
 }
 
 /// Steady-state summary of one run.
@@ -71,10 +74,16 @@ pub struct SineSummary {
     pub q2_amplitude_m: f64,
     /// Fundamental amplitude of q̈2, m/s².
     pub accel_amplitude_m_s2: f64,
-    /// r.m.s. applied field over the fitted periods, kV/mm.
-    pub field_rms_kv_mm: f64,
-    /// Fraction of the fitted periods' samples at which the demand saturated the field.
-    pub field_saturated_fraction: f64,
+    /// Fundamental amplitude of the head's acceleration, m/s², for occupants with a head.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub head_accel_amplitude_m_s2: Option<f64>,
+    /// r.m.s. applied command over the fitted periods (`field_rms_kv_mm` for ER).
+    #[serde(flatten)]
+    pub command_rms: ByCommand<f64>,
+    /// Fraction of the fitted periods' samples at which the demand saturated the damper
+    /// (`field_saturated_fraction` for ER).
+    #[serde(flatten)]
+    pub saturated_fraction: ByCommand<f64>,
     /// The time histories.
     #[serde(skip)]
     pub history: History,
@@ -110,13 +119,15 @@ pub fn one<D: Damper, O: Occupant, C: Controller>(
     let periods = (cfg.duration_s * cfg.freq_hz / 2.0).floor() as usize;
     let settle = cfg.duration_s - periods as f64 / cfg.freq_hz;
     let name = controller.name().to_string();
+    let signal = seat.damper.command_signal();
+    h.command_signal = signal.name;
     let r = sine_response(seat, controller, timing, platform, settle, periods, |s| {
         if i.is_multiple_of(every) {
             h.time_s.push(s.t_s);
             h.q0_m.push(s.platform.q0_m);
             h.q2_m.push(s.x[1]);
             h.accel_m_s2.push(s.accel_m_s2);
-            h.field_kv_mm.push(s.actuation.applied);
+            h.command.push(s.actuation.applied);
         }
         i += 1;
     })?;
@@ -124,8 +135,9 @@ pub fn one<D: Damper, O: Occupant, C: Controller>(
         controller: name,
         q2_amplitude_m: r.q2.amplitude,
         accel_amplitude_m_s2: r.accel.amplitude,
-        field_rms_kv_mm: r.field_rms_kv_mm,
-        field_saturated_fraction: r.field_saturated_fraction,
+        head_accel_amplitude_m_s2: r.head_accel.map(|f| f.amplitude),
+        command_rms: ByCommand::new(signal, "rms", r.command_rms),
+        saturated_fraction: ByCommand::new(signal, "saturated_fraction", r.saturated_fraction),
         history: h,
     })
 }

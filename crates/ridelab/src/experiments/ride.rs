@@ -8,12 +8,12 @@
 
 use crate::comfort::fdp::{Boundary, FdpLimit, PsdConversion};
 use crate::comfort::{
-    CushionMetrics, FdpPsdCheck, FloorMetrics, RideMetrics, RideMetricsConfig, RideMetricsReport, RideSample,
-    TravelMetrics,
+    CushionMetrics, FdpPsdCheck, FloorMetrics, HeadMetrics, RideMetrics, RideMetricsConfig,
+    RideMetricsReport, RideSample, TravelMetrics,
 };
 use crate::control::{Controller, ControllerKind};
 use crate::cosim::SeatBlock;
-use crate::damper::Damper;
+use crate::damper::{Damper, LinearDamper};
 use crate::error::{require_non_negative, require_positive, Error, Result};
 use crate::linear;
 use crate::occupant::Occupant;
@@ -21,7 +21,7 @@ use crate::road::{gaussian, MeasuredProfile, RearInput, RoadConfig, RoadInput, R
 use crate::seat::Seat;
 use crate::signal::Psd;
 use crate::signals::Signal;
-use crate::sim::{MountedStateOf, StateVector, TruckOnRoad};
+use crate::sim::{MountedStateOf, SeatOn, StateVector, TruckOnRoad};
 use crate::system::System;
 use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
@@ -174,6 +174,9 @@ pub struct RideSummary {
     /// The applied command (`field` for the ER damper, `coil_voltage` for MR).
     #[serde(flatten)]
     pub command: CommandMetrics,
+    /// The occupant's head, for occupants that have one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub head: Option<HeadMetrics>,
     /// The road.
     pub road: RoadMetrics,
     /// The cushion PSD against the FDP boundary.
@@ -197,8 +200,10 @@ pub struct RideHistory {
     pub cushion_accel_m_s2: Vec<f64>,
     /// m/s².
     pub floor_accel_m_s2: Vec<f64>,
-    /// kV/mm.
-    pub field_kv_mm: Vec<f64>,
+    /// The damper's command, in its unit.
+    pub command: Vec<f64>,
+    /// The name of the damper's command signal (`field_kv_mm` for ER).
+    pub command_signal: &'static str,
 }
 
 impl RideHistory {
@@ -213,7 +218,7 @@ impl RideHistory {
             (sig::TRAVEL_M.name, &self.travel_m),
             (sig::CUSHION_ACCEL_M_S2.name, &self.cushion_accel_m_s2),
             (sig::FLOOR_ACCEL_M_S2.name, &self.floor_accel_m_s2),
-            (sig::FIELD_KV_MM.name, &self.field_kv_mm),
+            (self.command_signal, &self.command),
         ]
     }
 }
@@ -268,6 +273,7 @@ pub fn summarize(
             mean: m.command.mean,
             saturated_fraction: m.command.saturated_fraction,
         },
+        head: m.head,
         road: RoadMetrics {
             spec: spec.to_string(),
             speed_m_s,
@@ -346,7 +352,8 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller>(
     let warm = (cfg.warmup_s / dt).round() as usize;
     let n = (cfg.duration_s / dt).round() as usize;
     let mut metrics = RideMetrics::new(metrics_config(cfg, dt), n);
-    let mut hist = (cfg.history_decimation > 0).then(RideHistory::default);
+    let mut hist = (cfg.history_decimation > 0)
+        .then(|| RideHistory { command_signal: command.name, ..Default::default() });
     for i in 0..warm + n {
         let start = block.advance();
         if i >= warm {
@@ -359,6 +366,7 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller>(
                 command: o.command,
                 saturated: o.saturated,
                 road_m,
+                head_m_s2: o.head_accel_m_s2,
             });
             if let Some(h) = hist.as_mut() {
                 if (i - warm).is_multiple_of(cfg.history_decimation) {
@@ -369,7 +377,7 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller>(
                     h.travel_m.push(o.travel_m);
                     h.cushion_accel_m_s2.push(o.cushion_accel_m_s2);
                     h.floor_accel_m_s2.push(o.floor_accel_m_s2);
-                    h.field_kv_mm.push(o.command);
+                    h.command.push(o.command);
                 }
             }
         }
@@ -390,18 +398,35 @@ pub fn passive_cushion_rms_prediction(system: &System, cfg: &RideConfig) -> Resu
     let (spec, v) = cfg.road_and_speed(&system.roads)?;
     let Some(g) = spec.gaussian(&system.roads) else { return Ok(None) };
     let still = RoadSignal::new(0.0, 1.0, Vec::new(), None, 0.0);
-    let plant = system.linear_ride_plant(&still);
+    crate::with_seat!(system, |seat| {
+        let plant =
+            SeatOn { base: TruckOnRoad { truck: system.truck, road: &still }, seat: seat.linearised() };
+        predict_cushion_rms(system, &plant, g, v).map(Some)
+    })
+}
+
+/// The prediction of [`passive_cushion_rms_prediction`] on the linear `plant`.
+fn predict_cushion_rms<O: Occupant + Clone>(
+    system: &System,
+    plant: &SeatOn<TruckOnRoad<'_>, LinearDamper, O>,
+    g: crate::road::GaussianRoad,
+    v: f64,
+) -> Result<f64> {
     let a = plant.state_matrix(&RoadInput::default());
     let bf = plant.input_column(&RoadInput { front_m: 1.0, rear_m: 0.0 });
     let br = plant.input_column(&RoadInput { front_m: 0.0, rear_m: 1.0 });
-    // The cushion acceleration is linear in (s, road): its row from the derivative's columns.
-    let cushion = |ds: &[f64]| {
-        let ds: MountedStateOf<TruckOnRoad, crate::occupant::RigidOccupant> = StateVector::read_from(ds);
-        plant.seat.occupant.contact_accel(&ds.seat.occupant)
-    };
+    // The cushion acceleration is linear in (s, road): its row from the state and the derivative
+    // of each unit state, and its feed-through from the derivative of each unit road input.
     let n = a.nrows();
-    let c_row: Vec<f64> = (0..n).map(|j| cushion(a.column(j).as_slice())).collect();
-    let (df, dr) = (cushion(&bf), cushion(&br));
+    let cushion = |s: &[f64], ds: &[f64]| {
+        let (s, ds): (MountedStateOf<TruckOnRoad, O>, MountedStateOf<TruckOnRoad, O>) =
+            (StateVector::read_from(s), StateVector::read_from(ds));
+        plant.seat.cushion_accel(&s.seat, &ds.seat)
+    };
+    let unit = |j: usize| (0..n).map(|i| if i == j { 1.0 } else { 0.0 }).collect::<Vec<f64>>();
+    let zero = vec![0.0; n];
+    let c_row: Vec<f64> = (0..n).map(|j| cushion(&unit(j), a.column(j).as_slice())).collect();
+    let (df, dr) = (cushion(&zero, &bf), cushion(&zero, &br));
     let reduced = linear::HessenbergResponse::new(&a);
     let (c_red, bf_red, br_red) =
         (reduced.reduce_output(&c_row), reduced.reduce_input(&bf), reduced.reduce_input(&br));
@@ -430,7 +455,7 @@ pub fn passive_cushion_rms_prediction(system: &System, cfg: &RideConfig) -> Resu
         }
         prev = Some((f, y));
     }
-    Ok(Some(ms.sqrt()))
+    Ok(ms.sqrt())
 }
 
 #[cfg(test)]

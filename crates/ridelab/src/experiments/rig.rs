@@ -23,6 +23,8 @@ pub struct RigSample {
     pub x: PaperState,
     /// Cushion (seat-contact) acceleration q̈2, m/s².
     pub accel_m_s2: f64,
+    /// Head acceleration, m/s² (NaN for an occupant without a head).
+    pub head_m_s2: f64,
     /// The platform at that time.
     pub platform: PlatformMotion,
     /// What the stage did at the last sample.
@@ -67,9 +69,18 @@ pub fn run_rig<D: Damper, O: Occupant, C: Controller>(
         let t1 = rig.lp.time_s();
         let platform = rig.lp.plant.base.motion.at(t1);
         let seat = &rig.lp.plant.seat;
-        let accel = seat.occupant.contact_accel(&rig.lp.slope_now().seat.occupant);
+        let slope = rig.lp.slope_now();
+        let accel = seat.cushion_accel(&rig.lp.state().seat, &slope.seat);
+        let head = seat.occupant.head_accel(&slope.seat.occupant).unwrap_or(f64::NAN);
         let x = seat.paper_state(&rig.lp.state().seat);
-        on_step(&RigSample { t_s: t1, x, accel_m_s2: accel, platform, actuation: *rig.lp.actuation() });
+        on_step(&RigSample {
+            t_s: t1,
+            x,
+            accel_m_s2: accel,
+            head_m_s2: head,
+            platform,
+            actuation: *rig.lp.actuation(),
+        });
     }
 }
 
@@ -80,10 +91,12 @@ pub struct SineResponse {
     pub q2: SineFit,
     /// Of q̈2.
     pub accel: SineFit,
-    /// r.m.s. of the applied command over the fit window (kV/mm for ER).
-    pub field_rms_kv_mm: f64,
+    /// Of the head's acceleration, for occupants that have a head.
+    pub head_accel: Option<SineFit>,
+    /// r.m.s. of the applied command over the fit window, in the damper's unit.
+    pub command_rms: f64,
     /// Fraction of the fit window's samples at which the demand saturated the damper.
-    pub field_saturated_fraction: f64,
+    pub saturated_fraction: f64,
 }
 
 /// Runs the rig at `platform` for `settle_s` plus `measure_periods` whole periods and fits the
@@ -104,8 +117,8 @@ pub fn sine_response<D: Damper, O: Occupant, C: Controller>(
     let settle = (settle_s / period).ceil() * period;
     let total = settle + measure_periods as f64 * period;
     let cap = (measure_periods as f64 * period / dt) as usize + 2;
-    let (mut t, mut q2, mut acc) =
-        (Vec::with_capacity(cap), Vec::with_capacity(cap), Vec::with_capacity(cap));
+    let (mut t, mut q2, mut acc, mut head) =
+        (Vec::with_capacity(cap), Vec::with_capacity(cap), Vec::with_capacity(cap), Vec::with_capacity(cap));
     let (mut field_sq, mut saturated) = (0.0, 0usize);
     run_rig(&mut rig, total, |s| {
         history(s);
@@ -113,6 +126,7 @@ pub fn sine_response<D: Damper, O: Occupant, C: Controller>(
             t.push(s.t_s);
             q2.push(s.x[1]);
             acc.push(s.accel_m_s2);
+            head.push(s.head_m_s2);
             field_sq += s.actuation.applied.powi(2);
             saturated += s.actuation.saturated as usize;
         }
@@ -122,7 +136,12 @@ pub fn sine_response<D: Damper, O: Occupant, C: Controller>(
     Ok(SineResponse {
         q2: fit_sine(&t, &q2, platform.freq_hz).ok_or_else(fail)?,
         accel: fit_sine(&t, &acc, platform.freq_hz).ok_or_else(fail)?,
-        field_rms_kv_mm: (field_sq / n).sqrt(),
-        field_saturated_fraction: saturated as f64 / n,
+        head_accel: if head.iter().all(|h| h.is_finite()) {
+            fit_sine(&t, &head, platform.freq_hz)
+        } else {
+            None
+        },
+        command_rms: (field_sq / n).sqrt(),
+        saturated_fraction: saturated as f64 / n,
     })
 }

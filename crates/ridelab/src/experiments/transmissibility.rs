@@ -1,11 +1,12 @@
 //! Transmissibility by stepped sine (the paper's Fig. 6): at each frequency the rig runs to
 //! steady state and the fundamentals of q2 and q̈2 are fitted over whole periods.
 
+use super::by_command::ByCommand;
 use super::rig::{sine_response, RigTiming};
 use crate::control::{Controller, ControllerKind};
 use crate::damper::Damper;
 use crate::error::{require_positive, Error, Result};
-use crate::linear::{seat_transmissibility, Peak};
+use crate::linear::Peak;
 use crate::occupant::Occupant;
 use crate::seat::Seat;
 use crate::sim::SinePlatform;
@@ -86,8 +87,12 @@ pub struct Curve {
     pub displacement: Vec<f64>,
     /// |q̈2|/|q̈0| of the fundamentals.
     pub acceleration: Vec<f64>,
-    /// r.m.s. field at each frequency, kV/mm.
-    pub field_rms_kv_mm: Vec<f64>,
+    /// |q̈_head|/|q̈0| of the fundamentals, for occupants with a head.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub head_acceleration: Option<Vec<f64>>,
+    /// r.m.s. command at each frequency (`field_rms_kv_mm` for ER).
+    #[serde(flatten)]
+    pub command_rms: ByCommand<Vec<f64>>,
     /// The largest displacement transmissibility on the grid.
     pub peak: Peak,
 }
@@ -127,7 +132,7 @@ pub fn curve_with<D: Damper + Clone, O: Occupant + Clone, C: Controller>(
         timing.dt_s,
     )?;
     let freqs = cfg.grid();
-    let (mut d, mut a, mut e) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut d, mut a, mut e, mut head) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut name = String::new();
     for &f in &freqs {
         let platform = SinePlatform { amplitude_m: cfg.amplitude_m, freq_hz: f };
@@ -137,7 +142,10 @@ pub fn curve_with<D: Damper + Clone, O: Occupant + Clone, C: Controller>(
         let w = 2.0 * PI * f;
         d.push(r.q2.amplitude / cfg.amplitude_m);
         a.push(r.accel.amplitude / (cfg.amplitude_m * w * w));
-        e.push(r.field_rms_kv_mm);
+        e.push(r.command_rms);
+        if let Some(h) = r.head_accel {
+            head.push(h.amplitude / (cfg.amplitude_m * w * w));
+        }
         progress();
     }
     let k = (0..d.len()).max_by(|&i, &j| d[i].total_cmp(&d[j])).unwrap_or(0);
@@ -147,7 +155,8 @@ pub fn curve_with<D: Damper + Clone, O: Occupant + Clone, C: Controller>(
         freq_hz: freqs,
         displacement: d,
         acceleration: a,
-        field_rms_kv_mm: e,
+        head_acceleration: (!head.is_empty()).then_some(head),
+        command_rms: ByCommand::new(seat.damper.command_signal(), "rms", e),
     })
 }
 
@@ -174,13 +183,16 @@ pub fn run(
     kind: ControllerKind,
     progress: &(dyn Fn() + Sync),
 ) -> Result<TransmissibilityResult> {
-    let seat = system.linear_seat();
     let grid = cfg.grid();
+    let analytic = crate::with_seat!(system, |seat| grid
+        .iter()
+        .map(|&f| seat.floor_transmissibility(f).norm())
+        .collect());
     Ok(TransmissibilityResult {
         amplitude_m: cfg.amplitude_m,
         driver_mass_kg: system.seat.driver_mass_kg,
         nominal_driver_mass_kg: system.seat.nominal_driver_mass_kg,
-        analytic_passive: grid.iter().map(|&f| seat_transmissibility(&seat, f).norm()).collect(),
+        analytic_passive: analytic,
         passive: curve(system, cfg, ControllerKind::Passive, progress)?,
         controlled: if kind == ControllerKind::Passive {
             None
@@ -203,6 +215,26 @@ mod tests {
             assert!((sim / exact - 1.0).abs() < 0.005, "{f} Hz: {sim} vs {exact}");
             // For a sinusoid the acceleration ratio equals the displacement ratio.
             assert!((r.passive.acceleration[i] / exact - 1.0).abs() < 0.005, "{f} Hz accel");
+        }
+    }
+
+    #[test]
+    fn with_a_biodynamic_occupant_the_simulated_curve_is_the_linear_one() {
+        let cfg = TransmissibilityConfig { points: 8, ..Default::default() };
+        for occupant in
+            [crate::occupant::OccupantModel::FairleyGriffin, crate::occupant::OccupantModel::WanSchimmels]
+        {
+            let mut s = crate::scenario::Scenario::default();
+            s.seat.occupant = occupant;
+            let r = run(&s.system().unwrap(), &cfg, ControllerKind::Passive, &|| {}).unwrap();
+            for (i, f) in r.passive.freq_hz.iter().enumerate() {
+                let (sim, exact) = (r.passive.displacement[i], r.analytic_passive[i]);
+                assert!((sim / exact - 1.0).abs() < 0.005, "{occupant} at {f} Hz: {sim} vs {exact}");
+            }
+            assert_eq!(
+                r.passive.head_acceleration.is_some(),
+                occupant == crate::occupant::OccupantModel::WanSchimmels
+            );
         }
     }
 

@@ -24,8 +24,13 @@ impl Cushion {
 }
 
 /// An occupant of the seat: a rigid mass (the paper's driver, [`RigidOccupant`](super::RigidOccupant))
-/// or a multi-body model. Its state size is a compile-time constant of its state type; only the
-/// occupant reads its own states.
+/// or a lumped biodynamic model ([`LumpedOccupant`](super::LumpedOccupant)). Its state size is a
+/// compile-time constant of its state type; only the occupant reads its own states.
+///
+/// The occupant's seat-contact point (q2 of the paper) rests on the cushion; it may carry a mass
+/// or none (a point between the cushion and the body's own tissue), so its velocity and
+/// acceleration may depend on the frame's motion and the cushion: every method that gives them
+/// takes the frame's motion and the cushion.
 pub trait Occupant {
     /// The occupant's states.
     type State: StateVector;
@@ -35,8 +40,9 @@ pub trait Occupant {
     fn rest(&self) -> Self::State {
         Self::State::zero()
     }
-    /// Displacement (m) and velocity (m/s) of the seat-contact point (q2, q̇2 of the paper).
-    fn contact(&self, s: &Self::State) -> (f64, f64);
+    /// Displacement (m) and velocity (m/s) of the seat-contact point (q2, q̇2 of the paper) on a
+    /// frame at `frame_m` (q1), `frame_m_s` (q̇1) through `cushion`.
+    fn contact(&self, s: &Self::State, frame_m: f64, frame_m_s: f64, cushion: &Cushion) -> (f64, f64);
     /// The occupant's state derivative on a seat frame at `frame_m` (q1) and `frame_m_s` (q̇1)
     /// through the cushion, and the force the cushion puts on the frame, N (upward positive).
     fn derivative(
@@ -46,9 +52,9 @@ pub trait Occupant {
         frame_m_s: f64,
         cushion: &Cushion,
     ) -> (Self::State, f64);
-    /// Acceleration of the seat-contact point (q̈2, the cushion accelerometer) from a state
-    /// derivative, m/s².
-    fn contact_accel(&self, ds: &Self::State) -> f64;
+    /// Acceleration of the seat-contact point (q̈2, the cushion accelerometer), m/s², from a state
+    /// derivative `ds` with the frame at velocity `frame_m_s` and acceleration `frame_m_s2`.
+    fn contact_accel(&self, ds: &Self::State, frame_m_s: f64, frame_m_s2: f64, cushion: &Cushion) -> f64;
     /// Head acceleration from a state derivative, m/s², for occupants that have a head.
     fn head_accel(&self, _ds: &Self::State) -> Option<f64> {
         None

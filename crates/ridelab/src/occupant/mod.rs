@@ -1,8 +1,16 @@
-//! The occupant on the seat cushion behind one trait ([`Occupant`]): the paper's rigid driver
-//! today; multi-body biodynamic models plug in the same way.
+//! The occupant on the seat cushion behind one trait ([`Occupant`]): the paper's rigid driver and
+//! lumped biodynamic models (Fairley–Griffin, Wan–Schimmels, Boileau–Rakheja, a user's own chain
+//! or tree), selected by name through [`OccupantModel`].
 
 mod interface;
+mod lumped;
+mod models;
 mod rigid;
 
 pub use interface::{Cushion, Occupant};
+pub use lumped::{Link, LumpedOccupant, Response, Support, MAX_LINKS, MAX_MASSES};
+pub use models::{
+    boileau_rakheja, build, wan_schimmels, AnyOccupant, CustomOccupantConfig, FairleyGriffinConfig,
+    LinkConfig, OccupantMass, OccupantModel,
+};
 pub use rigid::RigidOccupant;

@@ -25,7 +25,7 @@ impl Occupant for RigidOccupant {
     }
 
     #[inline(always)]
-    fn contact(&self, s: &Vector2<f64>) -> (f64, f64) {
+    fn contact(&self, s: &Vector2<f64>, _: f64, _: f64, _: &Cushion) -> (f64, f64) {
         (s[0], s[1])
     }
 
@@ -37,7 +37,7 @@ impl Occupant for RigidOccupant {
     }
 
     #[inline(always)]
-    fn contact_accel(&self, ds: &Vector2<f64>) -> f64 {
+    fn contact_accel(&self, ds: &Vector2<f64>, _: f64, _: f64, _: &Cushion) -> f64 {
         ds[1]
     }
 }
@@ -52,6 +52,6 @@ mod tests {
         let c = Cushion { stiffness_n_m: 8000.0, damping_ns_m: 150.0 };
         let (ds, on_frame) = o.derivative(&Vector2::new(0.01, 0.0), 0.0, 0.0, &c);
         assert_eq!(on_frame, 80.0);
-        assert_eq!(o.contact_accel(&ds), -80.0 / 50.0);
+        assert_eq!(o.contact_accel(&ds, 0.0, 0.0, &c), -80.0 / 50.0);
     }
 }

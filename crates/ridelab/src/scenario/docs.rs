@@ -47,6 +47,11 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("seat.ks_n_m", "N/m; suspension spring k_s, k1 = k_s + k_e (paper 4.1: 6300)"),
     ("seat.k2_n_m", "N/m; cushion stiffness k2 (paper 4.1: 8228.78)"),
     ("seat.c2_ns_m", "N·s/m; cushion damping c2 (paper 4.1: 152.8)"),
+    ("seat.occupant", "\"rigid\" (paper), \"fairley-griffin\", \"wan-schimmels\" and \"boileau-rakheja\" (UNVERIFIED values), \"custom\""),
+    ("seat.occupant_mass", "\"driver-mass\" (a model scaled to driver_mass_kg, frequencies kept) or \"published\""),
+    ("seat.fairley_griffin.natural_freq_hz", "Hz; Fairley & Griffin 1989 one-DOF model (5)"),
+    ("seat.fairley_griffin.damping_ratio", "1; its damping ratio (0.475)"),
+    ("seat.fairley_griffin.fixed_fraction", "1; the fraction of the mass fixed to the seat, m0/M (0)"),
     ("truck.coupling", "\"one-way\" (Eq. 21 as printed) or \"two-way\" (mount and seat reactions)"),
     ("truck.mp1_kg", "kg; front unsprung mass m_p1 (Table 1: 803)"),
     ("truck.mp2_kg", "kg; rear unsprung mass m_p2 (Table 1: 1503)"),
@@ -148,7 +153,11 @@ const SECTION_DOCS: &[(&str, &str)] = &[
 calibration of github.com/waqasmbaig/Semi-Active-MR-Damper-Control, not Spencer's 1997 table.\n\
 # Model \"mr-tanh\" needs a [damper.mr_tanh] section (no published set): ca_ns_m, cb_ns_m_v, k_n_m, alpha_a_n,\n\
 # alpha_b_n_v, beta_s_m, delta_ratio, f0_n, lag_s, voltage_max_v; F: c·v + k·x + α·tanh(β·v + δ·sgn x) + f0"),
-    ("seat", "2-DOF seat suspension (Eqs. 9-13, Section 4.1)"),
+    ("seat", "2-DOF seat suspension (Eqs. 9-13, Section 4.1) and its occupant; on the cushion the occupant's seat-contact \
+point carries the cushion in series with the model's own seat link.\n\
+# seat.occupant \"custom\" needs [seat.custom_occupant]: masses_kg (the first is the contact point, 0 for a massless one; up to 8 more),\n\
+# links (a list of { from, to, k_n_m, c_ns_m }, 0 the contact point) and head (an index, optional)"),
+    ("seat.fairley_griffin", "Fairley & Griffin 1989 apparent-mass model (seat.occupant \"fairley-griffin\")"),
     ("truck", "pitch-plane truck (Eqs. 21-22, Table 1)"),
     ("control", "controllers; every one goes through Eq. 18 and Eq. 19"),
     ("control.smc", "sliding-mode controller (Eqs. 14-17)"),

@@ -94,7 +94,7 @@ impl Scenario {
         let system = System::new(
             &self.fluid,
             &self.damper,
-            self.seat,
+            self.seat.clone(),
             self.truck,
             self.road.clone(),
             self.control.clone(),

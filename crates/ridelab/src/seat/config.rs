@@ -1,10 +1,11 @@
 //! The seat's scenario section (paper, Section 4.1).
 
 use crate::error::{require_non_negative, require_positive, Result};
+use crate::occupant::{CustomOccupantConfig, FairleyGriffinConfig, OccupantMass, OccupantModel};
 use serde::{Deserialize, Serialize};
 
 /// Scenario section of the seat (paper, Section 4.1).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SeatConfig {
     /// m1, mass of the seat frame, kg (paper: 20).
@@ -19,6 +20,16 @@ pub struct SeatConfig {
     pub k2_n_m: f64,
     /// c2, cushion damping, N·s/m (paper: 152.8).
     pub c2_ns_m: f64,
+    /// The occupant on the cushion: `rigid` (the paper's, default), `fairley-griffin`,
+    /// `wan-schimmels`, `boileau-rakheja` (the two four-DOF sets unverified) or `custom`.
+    pub occupant: OccupantModel,
+    /// `driver-mass` (a multi-body model scaled to driver_mass_kg, default) or `published`.
+    pub occupant_mass: OccupantMass,
+    /// The Fairley–Griffin model's parameters.
+    pub fairley_griffin: FairleyGriffinConfig,
+    /// A user's own occupant (`occupant = "custom"`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub custom_occupant: Option<CustomOccupantConfig>,
 }
 
 impl Default for SeatConfig {
@@ -30,6 +41,10 @@ impl Default for SeatConfig {
             ks_n_m: 6300.0,
             k2_n_m: 8228.78,
             c2_ns_m: 152.8,
+            occupant: OccupantModel::Rigid,
+            occupant_mass: OccupantMass::DriverMass,
+            fairley_griffin: FairleyGriffinConfig::default(),
+            custom_occupant: None,
         }
     }
 }

@@ -6,6 +6,7 @@ use super::linear::{LinearSeat, PaperState};
 use crate::damper::{Damper, LinearDamper, Stroke};
 use crate::occupant::{Cushion, Occupant};
 use crate::state::StateVector;
+use nalgebra::{Complex, DMatrix, DVector};
 
 /// The seat's states: the frame's q1 (m) and q̇1 (m/s), then the occupant's own.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -135,10 +136,22 @@ impl<D: Damper, O: Occupant> Seat<D, O> {
         (ds, suspension)
     }
 
+    /// The occupant's seat-contact point q2 (m) and q̇2 (m/s).
+    #[inline(always)]
+    pub fn contact(&self, s: &SeatState<O::State>) -> (f64, f64) {
+        self.occupant.contact(&s.occupant, s.q1_m, s.v1_m_s, &self.cushion)
+    }
+
+    /// The cushion accelerometer, q̈2 (m/s²), from the state `s` and its derivative `ds`.
+    #[inline(always)]
+    pub fn cushion_accel(&self, s: &SeatState<O::State>, ds: &SeatState<O::State>) -> f64 {
+        self.occupant.contact_accel(&ds.occupant, s.v1_m_s, ds.v1_m_s, &self.cushion)
+    }
+
     /// The paper's X = [q1, q2, q̇1, q̇2], q2 the occupant's seat-contact point.
     #[inline(always)]
     pub fn paper_state(&self, s: &SeatState<O::State>) -> PaperState {
-        let (q2, v2) = self.occupant.contact(&s.occupant);
+        let (q2, v2) = self.contact(s);
         PaperState::new(s.q1_m, q2, s.v1_m_s, v2)
     }
 
@@ -173,6 +186,42 @@ impl<D: Damper, O: Occupant> Seat<D, O> {
     }
 }
 
+impl<D: Damper, O: Occupant + Clone> Seat<D, O> {
+    /// q2/q0 of the linearised seat (the damper's passive linear part) on a floor moving
+    /// harmonically at `freq_hz`: X = (jω·I − A)⁻¹·(B_q + jω·B_v) with A and B probed from the
+    /// seat's own derivative, for any occupant.
+    pub fn floor_transmissibility(&self, freq_hz: f64) -> Complex<f64> {
+        let lin = self.linearised();
+        let n = SeatState::<O::State>::LEN;
+        let jw = Complex::new(0.0, 2.0 * std::f64::consts::PI * freq_hz);
+        let slope = |s: &[f64], q0: f64, v0: f64| {
+            let (ds, _) = lin.derivative(&SeatState::read_from(s), q0, v0, &());
+            let mut out = vec![0.0; n];
+            ds.write_to(&mut out);
+            out
+        };
+        let mut m = DMatrix::<Complex<f64>>::zeros(n, n);
+        let mut unit = vec![0.0; n];
+        for j in 0..n {
+            unit[j] = 1.0;
+            for (i, a) in slope(&unit, 0.0, 0.0).into_iter().enumerate() {
+                m[(i, j)] = Complex::new(-a, 0.0);
+            }
+            m[(j, j)] += jw;
+            unit[j] = 0.0;
+        }
+        let (bq, bv) = (slope(&unit, 1.0, 0.0), slope(&unit, 0.0, 1.0));
+        let rhs = DVector::from_fn(n, |i, _| Complex::new(bq[i], 0.0) + jw * bv[i]);
+        let Some(x) = m.lu().solve(&rhs) else { return Complex::new(f64::NAN, f64::NAN) };
+        // q2 is linear in the state: its real and imaginary parts from the parts of X.
+        let q2 = |part: fn(&Complex<f64>) -> f64| {
+            let v: Vec<f64> = x.iter().map(part).collect();
+            lin.contact(&SeatState::read_from(&v)).0
+        };
+        Complex::new(q2(|c| c.re), q2(|c| c.im))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -194,6 +243,19 @@ mod tests {
         let dxs = seat.paper_state(&ds);
         for i in 0..4 {
             assert_relative_eq!(dxs[i], dx[i], max_relative = 1e-12);
+        }
+    }
+
+    #[test]
+    fn the_probed_floor_transmissibility_is_the_closed_form_of_eq10() {
+        let d = ErDamper::new(&DamperConfig::default(), &BinghamFluid::default());
+        let seat = Seat::new(&SeatConfig::default(), d, RigidOccupant::new(50.0));
+        for f in [0.5, 1.6, 3.0, 10.0] {
+            let (a, b) = (
+                seat.floor_transmissibility(f),
+                crate::linear::seat_transmissibility(&seat.linear_model(), f),
+            );
+            assert!((a - b).norm() < 1e-12 * b.norm(), "{f} Hz: {a} vs {b}");
         }
     }
 }
