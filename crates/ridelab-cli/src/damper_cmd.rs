@@ -41,23 +41,19 @@ pub fn run(args: Args) -> Result<()> {
     let damper = system.seat_damper();
     let mut cfg = scenario.damper_test.clone();
     let unit = damper.command_signal().unit;
-    if let Some(f) = &args.fields {
-        if unit != ridelab::signals::FIELD_KV_MM.unit {
-            bail!(
-                "--fields is for an ER damper; the {} damper is commanded in {unit} (use --voltages)",
-                damper.model()
-            );
+    for (flag, given, wants, other, levels) in [
+        ("fields", &args.fields, ridelab::signals::FIELD_KV_MM.unit, "voltages", &mut cfg.fields_kv_mm),
+        ("voltages", &args.voltages, ridelab::signals::COIL_VOLTAGE_V.unit, "fields", &mut cfg.voltages_v),
+    ] {
+        if let Some(text) = given {
+            if unit != wants {
+                bail!(
+                    "--{flag} is for a damper commanded in {wants}; the {} damper is commanded in {unit} (use --{other})",
+                    damper.model()
+                );
+            }
+            *levels = list(text, flag, number)?;
         }
-        cfg.fields_kv_mm = list(f, "fields", number)?;
-    }
-    if let Some(v) = &args.voltages {
-        if unit != ridelab::signals::COIL_VOLTAGE_V.unit {
-            bail!(
-                "--voltages is for an MR damper; the {} damper is commanded in {unit} (use --fields)",
-                damper.model()
-            );
-        }
-        cfg.voltages_v = list(v, "voltages", number)?;
     }
     if let Some(f) = &args.freq {
         cfg.freqs_hz = list(f, "freq", number)?;

@@ -1,6 +1,6 @@
 //! Speed of the hot paths: `cargo bench -p ridelab`.
 //! - one RK4 step of the coupled truck + seat + SMC (with the semi-active stage), with the ER
-//!   damper and with the Spencer MR damper;
+//!   damper, with the Spencer MR damper and with the Wan–Schimmels occupant;
 //! - a 100 s asphalt ride at a 1 ms step with its comfort metrics;
 //! - a Welch PSD of 2^20 samples;
 //! - `compare` throughput on one core and on all cores, and the scaling between them.
@@ -49,6 +49,9 @@ fn coupled_step(c: &mut Criterion) {
     let mut mr = ridelab::scenario::Scenario::default();
     mr.damper.model = ridelab::damper::DamperModel::MrSpencer;
     bench_seat_step(&mut g, "truck+seat(mr-spencer)+smc, 10k steps", &mr.system().unwrap());
+    let mut ws = ridelab::scenario::Scenario::default();
+    ws.seat.occupant = ridelab::occupant::OccupantModel::WanSchimmels;
+    bench_seat_step(&mut g, "truck+seat(wan-schimmels)+smc, 10k steps", &ws.system().unwrap());
     g.finish();
 }
 

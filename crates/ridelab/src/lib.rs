@@ -27,6 +27,7 @@ pub mod experiments;
 pub mod fluid;
 pub mod identify;
 pub mod linear;
+mod names;
 pub mod occupant;
 pub mod road;
 pub mod scenario;

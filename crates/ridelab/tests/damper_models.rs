@@ -9,18 +9,7 @@ use ridelab::scenario::Scenario;
 
 /// A made-up tanh set for the tests only (not a calibration).
 fn tanh_set() -> TanhConfig {
-    TanhConfig {
-        ca_ns_m: 800.0,
-        cb_ns_m_v: 1500.0,
-        k_n_m: 500.0,
-        alpha_a_n: 100.0,
-        alpha_b_n_v: 400.0,
-        beta_s_m: 40.0,
-        delta_ratio: 0.3,
-        f0_n: -15.0,
-        lag_s: 0.005,
-        voltage_max_v: 2.0,
-    }
+    toml::from_str(include_str!("data/mr_tanh_test.toml")).unwrap()
 }
 
 fn scenario(model: DamperModel) -> Scenario {

@@ -3,7 +3,6 @@
 //! so that no step matches on the model.
 
 use super::{Damper, ErDamper, LinearCoefficients, LinearDamper, SpencerDamper, TanhDamper};
-use crate::error::{Error, Result};
 use crate::signals::Signal;
 use serde::{Deserialize, Serialize};
 
@@ -38,21 +37,7 @@ impl DamperModel {
     }
 }
 
-impl std::fmt::Display for DamperModel {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for DamperModel {
-    type Err = Error;
-    fn from_str(s: &str) -> Result<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == s).ok_or_else(|| {
-            let names: Vec<&str> = Self::ALL.iter().map(|k| k.name()).collect();
-            Error::invalid("damper", format!("one of {}", names.join(", ")), format!("\"{s}\""))
-        })
-    }
-}
+crate::names::named_choice!(DamperModel, "damper");
 
 /// A built damper of any model. It is not itself a [`Damper`]: generic code receives the
 /// concrete one through [`with_damper!`](crate::with_damper).

@@ -164,7 +164,7 @@ impl DamperConfig {
             (None, DamperModel::MrTanh) => Err(Error::invalid(
                 format!("{p}.mr_tanh"),
                 format!(
-                    "given for {p}.model = \"mr-tanh\" (no published set: write [{p}.mr_tanh] or fit one with `ridelab identify damper --damper mr-tanh`)"
+                    "given for {p}.model = \"mr-tanh\" (no published set: write a [{p}.mr_tanh] section, keys in `ridelab config`)"
                 ),
                 "no section",
             )),

@@ -3,7 +3,7 @@
 //! which follows the command through a first-order lag.
 //!
 //! No published parameter set is at hand: the parameters come from the scenario
-//! (`[damper.mr_tanh]`) or from `ridelab identify damper --damper mr-tanh`.
+//! (`[damper.mr_tanh]`).
 
 use super::interface::{Damper, LinearCoefficients, Stroke};
 use crate::error::{require_finite, require_non_negative, require_positive, Result};
@@ -176,25 +176,13 @@ impl Damper for TanhDamper {
 }
 
 #[cfg(test)]
-pub(crate) mod tests {
+mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
-    /// A made-up set for the tests only (not a calibration): a 100 N yield force at 0 V rising by
-    /// 400 N/V, 800 N·s/m rising by 1500 N·s/(m·V).
-    pub(crate) fn example() -> TanhConfig {
-        TanhConfig {
-            ca_ns_m: 800.0,
-            cb_ns_m_v: 1500.0,
-            k_n_m: 500.0,
-            alpha_a_n: 100.0,
-            alpha_b_n_v: 400.0,
-            beta_s_m: 40.0,
-            delta_ratio: 0.3,
-            f0_n: -15.0,
-            lag_s: 0.005,
-            voltage_max_v: 2.0,
-        }
+    /// The tests' made-up set (tests/data/mr_tanh_test.toml, shared with the integration tests).
+    fn example() -> TanhConfig {
+        toml::from_str(include_str!("../../tests/data/mr_tanh_test.toml")).unwrap()
     }
 
     #[test]

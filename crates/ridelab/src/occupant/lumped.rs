@@ -170,18 +170,38 @@ impl<const S: usize> LumpedOccupant<S> {
         if !self.massless_contact() {
             return s[1];
         }
-        let p = s[0];
+        Self::balance(
+            s[0] - q1,
+            v1,
+            cushion,
+            self.contact_links().map(|(o, l)| (l, s[0] - s[2 * o], s[2 * o + 1])),
+        )
+    }
+
+    /// The links at the contact point, each with the mass at its other end.
+    #[inline(always)]
+    fn contact_links(&self) -> impl Iterator<Item = (usize, &Link)> {
+        self.links().iter().filter_map(|l| match (l.a, l.b) {
+            (0, o) | (o, 0) => Some((o, l)),
+            _ => None,
+        })
+    }
+
+    /// The rate r that balances, at a massless point, the cushion stretched by `dx` (m) over a
+    /// frame moving at `v` and each link stretched by its `dx` to a mass moving at its `v`:
+    /// −k2·dx − c2·(r − v) + Σ[−k·dx − c·(r − v_o)] = 0. With displacements and velocities it
+    /// is the point's velocity; with velocities and accelerations, its acceleration.
+    #[inline(always)]
+    fn balance<'a>(
+        dx: f64,
+        v: f64,
+        cushion: &Cushion,
+        links: impl Iterator<Item = (&'a Link, f64, f64)>,
+    ) -> f64 {
         let (mut num, mut den) =
-            (-cushion.stiffness_n_m * (p - q1) + cushion.damping_ns_m * v1, cushion.damping_ns_m);
-        for l in self.links() {
-            let other = if l.a == 0 {
-                l.b
-            } else if l.b == 0 {
-                l.a
-            } else {
-                continue;
-            };
-            num += -l.k_n_m * (p - s[2 * other]) + l.c_ns_m * s[2 * other + 1];
+            (-cushion.stiffness_n_m * dx + cushion.damping_ns_m * v, cushion.damping_ns_m);
+        for (l, dx_l, v_l) in links {
+            num += -l.k_n_m * dx_l + l.c_ns_m * v_l;
             den += l.c_ns_m;
         }
         num / den
@@ -278,20 +298,12 @@ impl<const S: usize> Occupant for LumpedOccupant<S> {
             return ds[1];
         }
         let v0 = ds[0];
-        let (mut num, mut den) =
-            (-cushion.stiffness_n_m * (v0 - v1) + cushion.damping_ns_m * a1, cushion.damping_ns_m);
-        for l in self.links() {
-            let other = if l.a == 0 {
-                l.b
-            } else if l.b == 0 {
-                l.a
-            } else {
-                continue;
-            };
-            num += -l.k_n_m * (v0 - ds[2 * other]) + l.c_ns_m * ds[2 * other + 1];
-            den += l.c_ns_m;
-        }
-        num / den
+        Self::balance(
+            v0 - v1,
+            a1,
+            cushion,
+            self.contact_links().map(|(o, l)| (l, v0 - ds[2 * o], ds[2 * o + 1])),
+        )
     }
 
     fn head_accel(&self, ds: &SVector<f64, S>) -> Option<f64> {

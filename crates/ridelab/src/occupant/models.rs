@@ -56,21 +56,7 @@ impl OccupantModel {
     }
 }
 
-impl std::fmt::Display for OccupantModel {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for OccupantModel {
-    type Err = Error;
-    fn from_str(s: &str) -> Result<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == s).ok_or_else(|| {
-            let names: Vec<&str> = Self::ALL.iter().map(|k| k.name()).collect();
-            Error::invalid("occupant", format!("one of {}", names.join(", ")), format!("\"{s}\""))
-        })
-    }
-}
+crate::names::named_choice!(OccupantModel, "occupant");
 
 /// `seat.fairley_griffin`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
