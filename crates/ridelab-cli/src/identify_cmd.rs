@@ -4,6 +4,7 @@ use crate::common::{OutputArgs, ScenarioArgs};
 use crate::plot::{Figure, Series};
 use crate::table_input::Table;
 use anyhow::{anyhow, bail, Result};
+use ridelab::damper::DamperModel;
 use ridelab::identify::{self, examples, Identification};
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -14,9 +15,13 @@ use std::path::PathBuf;
 fluid    field_kv_mm,shear_rate_1_s,shear_stress_pa   → fluid.alpha_pa, fluid.chi, fluid.viscosity_pa_s\n  \
 spring   deflection_m,force_n                         → seat.ks_n_m\n  \
 cushion  time_s,displacement_m,force_n                → seat.k2_n_m, seat.c2_ns_m (Eq. 20, X = amplitude)\n  \
-damper   time_s,field_kv_mm,displacement_m,force_n    → damper.ke_n_m, damper.ce_ns_m, effective α and χ\n\n\
+damper   time_s,field_kv_mm,displacement_m,force_n    → damper.ke_n_m, damper.ce_ns_m, effective α and χ\n  \
+damper --damper mr-spencer   time_s,coil_voltage_v,displacement_m,force_n → [damper.mr_spencer] (starting from the scenario's set)\n  \
+damper --damper mr-tanh      time_s,coil_voltage_v,displacement_m,force_n → [damper.mr_tanh]\n\
+MR loops are sines at held voltages (3 cycles or more each); the fit is bounded nonlinear least squares (argmin's Nelder-Mead).\n\n\
 Examples:\n  ridelab identify --example cushion > cushion.csv\n  ridelab identify cushion cushion.csv\n  \
-ridelab identify damper examples/data/damper.csv --emit-toml > damper.toml\n  ridelab identify fluid examples/data/fluid.csv --out results/fluid --json")]
+ridelab identify damper examples/data/damper.csv --emit-toml > damper.toml\n  \
+ridelab identify --example mr-spencer > mr.csv; ridelab identify damper --damper mr-spencer mr.csv --emit-toml\n  ridelab identify fluid examples/data/fluid.csv --out results/fluid --json")]
 pub struct Args {
     /// fluid, spring, cushion or damper.
     #[arg(value_name = "KIND", required_unless_present = "example")]
@@ -87,13 +92,29 @@ pub fn run(args: Args) -> Result<()> {
                 args.freq,
             )
         }
-        "damper" => identify::damper(
-            t.column("time_s")?,
-            t.column("field_kv_mm")?,
-            t.column("displacement_m")?,
-            t.column("force_n")?,
-            &crate::common::built(&scenario)?.damper,
-        ),
+        "damper" => match scenario.damper.model {
+            DamperModel::Er | DamperModel::Linear => identify::damper(
+                t.column("time_s")?,
+                t.column("field_kv_mm")?,
+                t.column("displacement_m")?,
+                t.column("force_n")?,
+                &crate::common::built(&scenario)?.damper,
+            ),
+            DamperModel::MrSpencer => identify::mr_spencer(
+                t.column("time_s")?,
+                t.column("coil_voltage_v")?,
+                t.column("displacement_m")?,
+                t.column("force_n")?,
+                &scenario.damper.mr_spencer,
+            ),
+            DamperModel::MrTanh => identify::mr_tanh(
+                t.column("time_s")?,
+                t.column("coil_voltage_v")?,
+                t.column("displacement_m")?,
+                t.column("force_n")?,
+                scenario.damper.mr_tanh.as_ref(),
+            ),
+        },
         other => bail!("unknown kind \"{other}\": one of {}", examples::KINDS.join(", ")),
     }
     .map_err(prefix)?;

@@ -143,6 +143,24 @@ fn the_mr_damper_levels_rise_with_the_voltage_and_the_wrong_unit_is_refused() {
 }
 
 #[test]
+fn an_mr_damper_is_identified_from_its_loops_into_a_scenario_that_rides() {
+    let dir = temp_dir("identify-mr");
+    let csv = dir.join("mr.csv");
+    let out = ridelab(&["identify", "--example", "mr-spencer"]);
+    assert!(out.status.success());
+    std::fs::write(&csv, &out.stdout).unwrap();
+    let out =
+        ridelab(&["identify", "damper", "--damper", "mr-spencer", csv.to_str().unwrap(), "--emit-toml"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let toml = String::from_utf8(out.stdout).unwrap();
+    assert!(toml.contains("model = \"mr-spencer\"") && toml.contains("[damper.mr_spencer]"), "{toml}");
+    let cfg = dir.join("mr.toml");
+    std::fs::write(&cfg, toml).unwrap();
+    let v = json(&ridelab(&["ride", "--config", cfg.to_str().unwrap(), "--duration", "10", "--json"]));
+    assert!(v["coil_voltage"]["rms_v"].as_f64().unwrap() > 0.0, "{v}");
+}
+
+#[test]
 fn occupants_answer_with_their_apparent_mass_and_the_ride_gains_a_head() {
     let dir = temp_dir("occupant");
     let d = dir.to_str().unwrap();

@@ -79,6 +79,17 @@ def test_each_experiment_returns_the_command_lines_json(name, args, kwargs):
     assert plain(f(**kwargs)) == cli(name, *args)
 
 
+def test_mr_dampers_and_occupants_are_the_command_lines():
+    v = ridelab.damper_test(damper="mr-spencer", voltages=[0, 1, 2], freq=[2.5], amplitude=0.015)
+    assert plain(v) == cli("damper", "--damper", "mr-spencer", "--voltages", "0,1,2", "--freq", "2.5", "--amplitude", 0.015)
+    assert [l["command"] for l in v["levels"]] == [0.0, 1.0, 2.0]
+    o = ridelab.occupant("wan-schimmels")
+    assert plain(o) == cli("occupant", "--model", "wan-schimmels")
+    assert o["unverified"] and 2.0 < o["apparent_mass_peak_hz"] < 10.0
+    r = ridelab.ride(damper="mr-spencer", occupant="boileau-rakheja", controller="skyhook", duration_s=10, history=False)
+    assert r.summary["coil_voltage"]["rms_v"] > 0 and r.summary["head"]["rms_m_s2"] > 0
+
+
 def test_identify_gives_back_the_examples_parameters():
     data = pd.read_csv(ROOT / "examples" / "data" / "cushion.csv", comment="#")
     r = ridelab.identify("cushion", data)
@@ -143,24 +154,18 @@ def test_bad_input_raises_value_error_naming_the_key():
         ridelab.ride(road="gravel")
 
 
-def test_two_threads_are_not_slower_than_one():
-    def work():
-        ridelab.ride(road="paved", duration_s=200, history=False)
-
-    def timed(threads):
-        t0 = time.perf_counter()
-        ts = [threading.Thread(target=work) for _ in range(threads)]
-        for t in ts:
-            t.start()
-        for t in ts:
-            t.join()
-        return (time.perf_counter() - t0) / threads
-
-    per_ride_1 = min(timed(1) for _ in range(3))
-    per_ride_2 = min(timed(2) for _ in range(3))
-    print(f"per ride: 1 thread {per_ride_1 * 1e3:.1f} ms, 2 threads {per_ride_2 * 1e3:.1f} ms")
-    # A held GIL would make two threads take as long per ride as one; released, they overlap.
-    assert per_ride_2 < 0.9 * per_ride_1
+def test_a_long_call_releases_the_gil():
+    # While a ride computes in another thread, this thread keeps running Python: a call that held
+    # the GIL would stop it for the whole ride (no timing is asserted, only that it ran at all).
+    done = threading.Event()
+    worker = threading.Thread(target=lambda: (ridelab.ride(road="paved", duration_s=600, history=False), done.set()))
+    worker.start()
+    time.sleep(0.005)  # let the worker enter the library
+    spins = 0
+    while not done.is_set():
+        spins += 1
+    worker.join()
+    assert spins > 1000, f"this thread ran {spins} loop iterations during the ride"
 
 
 def test_ctrl_c_stops_a_long_call():

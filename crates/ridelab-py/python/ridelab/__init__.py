@@ -34,6 +34,7 @@ __all__ = [
     "transmissibility",
     "sine",
     "damper_test",
+    "occupant",
     "durability",
     "modes",
     "surface",
@@ -137,7 +138,8 @@ def _opt(args, flag, value):
 class RideResult:
     """One ride: ``summary`` (the dict ``ridelab ride --json`` prints), ``history`` (every step's
     time histories as numpy arrays: ``time_s``, ``road_front_m``, ``floor_m``, ``q2_m``,
-    ``travel_m``, ``cushion_accel_m_s2``, ``floor_accel_m_s2``, ``field_kv_mm``) and ``psd``
+    ``travel_m``, ``cushion_accel_m_s2``, ``floor_accel_m_s2`` and the damper's command,
+    ``field_kv_mm`` for ER, ``coil_voltage_v`` for MR) and ``psd``
     (the cushion acceleration's Welch PSD: ``freq_hz``, ``density_m2_s4_hz``)."""
 
     def __init__(self, summary, history, psd):
@@ -151,7 +153,7 @@ class RideResult:
 
 
 def ride(scenario=None, controller=None, road=None, speed=None, duration_s=None, seed=None,
-         driver_mass=None, history=True, prediction=True) -> RideResult:
+         driver_mass=None, history=True, prediction=True, damper=None, occupant=None) -> RideResult:
     """The truck with the seat over a road, judged by ISO 2631 (the paper's Fig. 11).
 
     ``None`` keeps the scenario's value. ``road`` as ``ridelab ride --road`` (``"asphalt"``,
@@ -159,8 +161,14 @@ def ride(scenario=None, controller=None, road=None, speed=None, duration_s=None,
     unless ``speed`` in m/s is given), ``duration_s`` the evaluated time (s), ``driver_mass`` in kg.
     ``prediction=False`` leaves out the summary's ``passive_prediction_rms_m_s2`` (the passive
     seat's r.m.s. from its frequency response, about 40 ms of work whatever the ride's length).
+    ``damper`` (``"er"``, ``"mr-spencer"``, ``"mr-tanh"``, ``"linear"``) and ``occupant``
+    (``"rigid"``, ``"fairley-griffin"``, ``"wan-schimmels"``, ``"boileau-rakheja"``, ``"custom"``)
+    set ``damper.model`` and ``seat.occupant``.
     """
     s = _scenario(scenario)
+    for key, value in [("damper.model", damper), ("seat.occupant", occupant)]:
+        if value is not None:
+            s[key] = value
     if road is not None:
         s["ride.road"] = road
         s["ride.speed_m_s"] = 0.0
@@ -193,9 +201,26 @@ def sine(scenario=None, controller=None, driver_mass=None, freq=None, amplitude=
     return _run(s, args)
 
 
-def damper_test(scenario=None):
-    """The damper's characterisation: force against displacement and velocity (Fig. 2b)."""
-    return _run(_scenario(scenario), ["damper"])
+def damper_test(scenario=None, damper=None, fields=None, voltages=None, freq=None, amplitude=None):
+    """The damper's characterisation: force against displacement and velocity (Fig. 2b), and the
+    force range of each command level (``levels``). ``damper`` names the model; ``fields``
+    (kV/mm, ER) or ``voltages`` (V, MR) and ``freq`` (Hz) are lists, ``amplitude`` in m."""
+    args = ["damper"]
+    join = lambda v: None if v is None else ",".join(str(x) for x in v)
+    for flag, v in [("--damper", damper), ("--fields", join(fields)), ("--voltages", join(voltages)),
+                    ("--freq", join(freq)), ("--amplitude", amplitude)]:
+        _opt(args, flag, v)
+    return _run(_scenario(scenario), args)
+
+
+def occupant(model=None, scenario=None, mass=None, points=None):
+    """An occupant model alone on a rigid seat: apparent mass and seat-to-head transmissibility over
+    0.2-20 Hz (``points`` arrays under ``points``), with its published masses unless ``mass`` (kg)
+    scales it. The four-DOF models' values are unverified (``"unverified": True``)."""
+    args = ["occupant"]
+    for flag, v in [("--model", model), ("--mass", mass), ("--points", points)]:
+        _opt(args, flag, v)
+    return _run(_scenario(scenario), args)
 
 
 def durability(scenario=None, controller=None, driver_mass=None, duration=None):

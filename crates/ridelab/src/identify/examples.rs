@@ -1,14 +1,17 @@
 //! Synthetic measurements made from the paper's parameters with noise, so that a new user can
 //! try every kind of identification (`ridelab identify --example KIND`).
 
+use crate::damper::{AnyDamper, Damper, SpencerConfig, SpencerDamper, Stroke};
 use crate::error::{Error, Result};
 use crate::system::System;
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal};
 use std::f64::consts::PI;
 
-/// The kinds of identification.
+/// The kinds of identification (an MR damper is `damper` with its model).
 pub const KINDS: [&str; 4] = ["fluid", "spring", "cushion", "damper"];
+/// The kinds of example data: the identifications' and an MR damper's dyno loops.
+pub const EXAMPLES: [&str; 5] = ["fluid", "spring", "cushion", "damper", "mr-spencer"];
 
 /// A synthetic data file: column names (with units) and rows.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,6 +32,42 @@ pub const SPRING_NOISE_N: f64 = 2.0;
 pub const CUSHION_NOISE_N: f64 = 1.0;
 /// Noise of the damper example, N.
 pub const DAMPER_NOISE_N: f64 = 3.0;
+/// Noise of the MR damper example, N.
+pub const MR_NOISE_N: f64 = 5.0;
+
+/// A dyno record of `damper`: for each voltage of `voltages`, `cycles` cycles of a 2.5 Hz, 15 mm
+/// sine at 1 kHz from rest (the voltage settled), the preload included, with Gaussian noise of
+/// standard deviation `noise_n` from `rng`. Columns: time_s (each voltage 10 s after the last),
+/// coil_voltage_v, displacement_m, force_n.
+pub fn mr_dyno<D: Damper>(
+    damper: &D,
+    voltages: &[f64],
+    cycles: usize,
+    noise_n: f64,
+    rng: &mut impl rand::Rng,
+) -> [Vec<f64>; 4] {
+    let noise = Normal::new(0.0, noise_n.max(0.0)).ok();
+    let (w, dt, n) = (2.0 * PI * 2.5, 1e-3, 400 * cycles);
+    let [mut t, mut u, mut x, mut f] = [vec![], vec![], vec![], vec![]];
+    let at = |k: usize| Stroke {
+        x_m: 0.015 * (w * k as f64 * dt).sin(),
+        v_m_s: 0.015 * w * (w * k as f64 * dt).cos(),
+    };
+    for (j, &v) in voltages.iter().enumerate() {
+        let mut s = damper.initial_state();
+        damper.hold(&mut s, v);
+        damper.begin_step(&mut s, 1e3);
+        for k in 0..n {
+            t.push(j as f64 * 10.0 + k as f64 * dt);
+            u.push(v);
+            x.push(at(k).x_m);
+            f.push(damper.force_n(&s, at(k)) + damper.preload_n() + noise.map_or(0.0, |d| d.sample(rng)));
+            damper.begin_step(&mut s, dt);
+            damper.end_step(&mut s, at(k), at(k + 1), dt);
+        }
+    }
+    [t, u, x, f]
+}
 
 /// Makes the example of `kind` from the system's parameters with seeded Gaussian noise.
 pub fn make(kind: &str, system: &System, seed: u64) -> Result<ExampleData> {
@@ -36,6 +75,20 @@ pub fn make(kind: &str, system: &System, seed: u64) -> Result<ExampleData> {
     let mut noise = |sd: f64| Normal::new(0.0, sd).map(|n| n.sample(&mut rng)).unwrap_or(0.0);
     let fl = &system.damper.fluid;
     Ok(match kind {
+        "mr-spencer" => {
+            let d = match system.seat_damper() {
+                AnyDamper::MrSpencer(d) => d,
+                _ => SpencerDamper::new(&SpencerConfig::default()),
+            };
+            let [t, u, x, f] = mr_dyno(&d, &[0.0, 0.5, 1.0, 1.5, 2.0], 3, MR_NOISE_N, &mut rng);
+            ExampleData {
+                headers: vec!["time_s", "coil_voltage_v", "displacement_m", "force_n"],
+                rows: (0..t.len()).map(|i| vec![t[i], u[i], x[i], f[i]]).collect(),
+                description: format!(
+                    "Spencer MR damper (damper.mr_spencer), 0-2 V, 2.5 Hz ±15 mm, 3 cycles each, noise {MR_NOISE_N} N"
+                ),
+            }
+        }
         "fluid" => {
             // Viscometer sweep as in Section 2.1: 0.5 to 5 kV/mm, shear rates up to ~1000 1/s.
             let eta = 0.05; // Pa·s: a particle-laden ER fluid, well above the base oil's 0.0027
@@ -106,8 +159,8 @@ pub fn make(kind: &str, system: &System, seed: u64) -> Result<ExampleData> {
         }
         _ => {
             return Err(Error::invalid(
-                "identification kind",
-                "fluid, spring, cushion or damper",
+                "example kind",
+                format!("one of {}", EXAMPLES.join(", ")),
                 format!("\"{kind}\""),
             ))
         }

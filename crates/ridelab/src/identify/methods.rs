@@ -20,7 +20,7 @@ pub struct Param {
 
 /// An identification whose every estimate, standard error and R² is finite: otherwise the data
 /// could not determine it, and an error says which (never a NaN in a result or an --emit-toml).
-fn checked(id: Identification) -> Result<Identification> {
+pub(super) fn checked(id: Identification) -> Result<Identification> {
     if !id.r2.is_finite() {
         return Err(Error::Numerical(format!(
             "the {} fit's R² is not finite: the data do not determine it",
@@ -38,7 +38,7 @@ fn checked(id: Identification) -> Result<Identification> {
     Ok(id)
 }
 
-fn param(key: &str, value: f64, stderr: f64) -> Param {
+pub(super) fn param(key: &str, value: f64, stderr: f64) -> Param {
     Param { key: key.into(), value, stderr }
 }
 
@@ -103,6 +103,9 @@ impl Identification {
             }
         }
         let mut out = format!("# identified by ridelab identify {} (R² = {:.5})\n", self.kind, self.r2);
+        if self.kind.starts_with("mr-") {
+            out.push_str(&format!("[damper]\nmodel = \"{}\"\n", self.kind));
+        }
         for (s, lines) in sections {
             out.push_str(&format!("[{s}]\n"));
             for l in lines {
@@ -393,21 +396,7 @@ pub fn damper(
         ));
     }
     let n = t.len();
-    let mut v = vec![0.0; n];
-    let mut freqs = Vec::new();
-    for (e, rows) in &g {
-        need(rows.len(), 16, &format!("samples at {e} kV/mm"))?;
-        let tt: Vec<f64> = rows.iter().map(|&i| t[i]).collect();
-        let xx: Vec<f64> = rows.iter().map(|&i| displacement_m[i]).collect();
-        let f = find_frequency(&tt, &xx)?;
-        whole_periods(&tt, f).map_err(|e2| Error::Parse(format!("at {e} kV/mm: {e2}")))?;
-        let s = fit_sine(&tt, &xx, f).ok_or_else(|| Error::Numerical("sine fit failed".into()))?;
-        let w = 2.0 * PI * f;
-        for &i in rows {
-            v[i] = s.amplitude * w * (w * t[i] + s.phase_rad).cos();
-        }
-        freqs.push(f);
-    }
+    let (v, freqs) = sine_velocity_and_freqs(t, displacement_m, &g, "kV/mm")?;
     let mut cols = vec![displacement_m.to_vec(), v.clone()];
     for (_, rows) in &g {
         let mut c = vec![0.0; n];
@@ -457,6 +446,55 @@ pub fn damper(
         x_label: "piston velocity (m/s)".into(),
         y_label: "damper force (N)".into(),
     })
+}
+
+/// The held command levels of `values` with their rows, at least `min` of them (a dyno's
+/// coil-voltage levels).
+pub(super) fn voltage_groups(values: &[f64], min: usize) -> Result<Vec<(f64, Vec<usize>)>> {
+    let g = groups(values);
+    if g.len() < min {
+        return Err(Error::invalid(
+            "number of distinct voltages in coil_voltage_v",
+            format!(">= {min}"),
+            g.len(),
+        ));
+    }
+    Ok(g)
+}
+
+/// The piston velocity of each level's record from the sine fit of its displacement (no
+/// numerical differentiation); `unit` names the levels in errors.
+pub(super) fn sine_velocity(
+    t: &[f64],
+    x: &[f64],
+    groups: &[(f64, Vec<usize>)],
+    unit: &str,
+) -> Result<Vec<f64>> {
+    sine_velocity_and_freqs(t, x, groups, unit).map(|(v, _)| v)
+}
+
+fn sine_velocity_and_freqs(
+    t: &[f64],
+    x: &[f64],
+    groups: &[(f64, Vec<usize>)],
+    unit: &str,
+) -> Result<(Vec<f64>, Vec<f64>)> {
+    let mut v = vec![0.0; t.len()];
+    let mut freqs = Vec::new();
+    for (e, rows) in groups {
+        need(rows.len(), 16, &format!("samples at {e} {unit}"))?;
+        let tt: Vec<f64> = rows.iter().map(|&i| t[i]).collect();
+        let xx: Vec<f64> = rows.iter().map(|&i| x[i]).collect();
+        let f = find_frequency(&tt, &xx)?;
+        whole_periods(&tt, f).map_err(|e2| Error::Parse(format!("at {e} {unit}: {e2}")))?;
+        let s = fit_sine(&tt, &xx, f).ok_or_else(|| Error::Numerical("sine fit failed".into()))?;
+        let w = 2.0 * PI * f;
+        for &i in rows {
+            v[i] = s.amplitude * w * (w * t[i] + s.phase_rad).cos();
+        }
+        freqs.push(f);
+    }
+    Ok((v, freqs))
 }
 
 #[cfg(test)]
