@@ -181,6 +181,21 @@ fn stderrs(
     Ok(DVector::from_iterator(p, (0..p).map(|k| (sigma2 * cov[(k, k)]).sqrt())).iter().copied().collect())
 }
 
+/// The Spencer parameters the fit searches, in the order of their names.
+fn searched(c: &mut SpencerConfig) -> [&mut f64; 9] {
+    [
+        &mut c.c0a_ns_m,
+        &mut c.c0b_ns_m_v,
+        &mut c.k0_n_m,
+        &mut c.c1a_ns_m,
+        &mut c.c1b_ns_m_v,
+        &mut c.alpha_a_n_m,
+        &mut c.alpha_b_n_m_v,
+        &mut c.gamma_per_m_n,
+        &mut c.beta_per_m_n,
+    ]
+}
+
 /// Spencer's parameters from dyno loops; `start` is the starting set (and gives A, n, η).
 pub fn spencer(
     t: &[f64],
@@ -202,32 +217,13 @@ pub fn spencer(
         "beta_per_m_n",
     ];
     let get = |c: &SpencerConfig| {
-        [
-            c.c0a_ns_m,
-            c.c0b_ns_m_v,
-            c.k0_n_m,
-            c.c1a_ns_m,
-            c.c1b_ns_m_v,
-            c.alpha_a_n_m,
-            c.alpha_b_n_m_v,
-            c.gamma_per_m_n,
-            c.beta_per_m_n,
-        ]
+        let mut c = *c;
+        searched(&mut c).map(|v| *v)
     };
     let bounds: Vec<Bounded> = get(start).iter().map(|v| Bounded::around(*v)).collect();
     let with = |p: &[f64]| {
         let mut c = SpencerConfig { k1_n_m: 0.0, x0_m: 0.0, ..*start };
-        [
-            c.c0a_ns_m,
-            c.c0b_ns_m_v,
-            c.k0_n_m,
-            c.c1a_ns_m,
-            c.c1b_ns_m_v,
-            c.alpha_a_n_m,
-            c.alpha_b_n_m_v,
-            c.gamma_per_m_n,
-            c.beta_per_m_n,
-        ] = [p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8]];
+        searched(&mut c).into_iter().zip(p).for_each(|(field, v)| *field = *v);
         c
     };
     let values = |u: &[f64]| -> Vec<f64> { u.iter().zip(&bounds).map(|(u, b)| b.value(*u)).collect() };
