@@ -56,13 +56,12 @@ pub fn run(args: Args) -> Result<()> {
     let mut scenario =
         ScenarioArgs { config: args.config.clone(), damper: None, occupant: args.model }.load()?;
     let model = scenario.seat.occupant;
-    let fixed_mass = matches!(model, OccupantModel::Rigid | OccupantModel::FairleyGriffin);
     let (mass, source) = match args.mass {
         Some(m) => {
             scenario.seat.driver_mass_kg = m;
             (OccupantMass::DriverMass, "--mass")
         }
-        None if fixed_mass => (OccupantMass::DriverMass, "driver_mass_kg"),
+        None if model.takes_driver_mass() => (OccupantMass::DriverMass, "driver_mass_kg"),
         None => (OccupantMass::Published, "published"),
     };
     scenario.seat.occupant_mass = mass;

@@ -10,7 +10,7 @@ use crate::damper::{
 use crate::error::{require_positive, Error, Result};
 use crate::fluid::BinghamFluid;
 use crate::linear;
-use crate::occupant::{AnyOccupant, Link, RigidOccupant};
+use crate::occupant::{AnyOccupant, RigidOccupant};
 use crate::road::{RoadConfig, RoadSignal};
 use crate::seat::{LinearSeat, Seat, SeatConfig};
 use crate::sim::{check_step, SeatOn, TruckOnRoad};
@@ -113,12 +113,7 @@ impl System {
     /// A massless contact point needs damping beside it: its velocity is the balance of the
     /// cushion's and its links' forces.
     fn check_contact(&self) -> Result<()> {
-        let links = match self.occupant {
-            AnyOccupant::Rigid(_) => return Ok(()),
-            AnyOccupant::OneDof(o) => contact_damping(o.masses_kg(), o.links()),
-            AnyOccupant::FourDof(o) => contact_damping(o.masses_kg(), o.links()),
-            AnyOccupant::Custom(o) => contact_damping(o.masses_kg(), o.links()),
-        };
+        let links = self.occupant.massless_contact_damping_ns_m();
         match links {
             Some(c) if c + self.seat.c2_ns_m <= 0.0 => Err(Error::invalid(
                 "seat.c2_ns_m",
@@ -228,11 +223,6 @@ macro_rules! with_seat {
             })
         })
     }};
-}
-
-/// The damping of the links at a massless contact point (`None` when it has mass), N·s/m.
-fn contact_damping(masses_kg: &[f64], links: &[Link]) -> Option<f64> {
-    (masses_kg[0] == 0.0).then(|| links.iter().filter(|l| l.a == 0 || l.b == 0).map(|l| l.c_ns_m).sum())
 }
 
 #[cfg(test)]

@@ -120,6 +120,8 @@ pub struct SpencerDamper {
     pub params: SpencerConfig,
     /// z_max = (A/(γ + β))^(1/n), the saturated hysteresis variable, m.
     z_max_m: f64,
+    /// n·(|γ| + β)·z_max^(n−1), 1/m: times the relative velocity, the stiffness of z at saturation.
+    z_stiffness_per_m: f64,
 }
 
 /// The Spencer damper's state.
@@ -147,10 +149,10 @@ impl SpencerDamper {
     /// The damper of `params` (checked by [`SpencerConfig::validate`]).
     pub fn new(params: &SpencerConfig) -> Self {
         let p = params;
-        Self {
-            params: *p,
-            z_max_m: (p.a_ratio / (p.gamma_per_m_n + p.beta_per_m_n)).powf(1.0 / p.n_exponent),
-        }
+        let z_max_m = (p.a_ratio / (p.gamma_per_m_n + p.beta_per_m_n)).powf(1.0 / p.n_exponent);
+        let z_stiffness_per_m =
+            p.n_exponent * (p.gamma_per_m_n.abs() + p.beta_per_m_n) * z_max_m.powf(p.n_exponent - 1.0);
+        Self { params: *p, z_max_m, z_stiffness_per_m }
     }
 
     /// The saturated hysteresis variable z_max, m.
@@ -309,11 +311,7 @@ impl Damper for SpencerDamper {
         let w = from.v_m_s.abs().max(to.v_m_s.abs())
             + (c.alpha * self.z_max_m + p.k0_n_m * (from.x_m.abs().max(to.x_m.abs()) + s.y_m.abs()))
                 / (c.c0 + c.c1);
-        let rate = p.n_exponent
-            * (p.gamma_per_m_n.abs() + p.beta_per_m_n)
-            * self.z_max_m.powf(p.n_exponent - 1.0)
-            * w
-            + p.a_ratio * c.alpha / (c.c0 + c.c1);
+        let rate = self.z_stiffness_per_m * w + p.a_ratio * c.alpha / (c.c0 + c.c1);
         let n = (rate * dt_s / SUB_STEP_STIFFNESS).ceil().clamp(1.0, MAX_SUB_STEPS);
         let h = dt_s / n;
         let (dx, dv) = ((to.x_m - from.x_m) / n, (to.v_m_s - from.v_m_s) / n);

@@ -4,7 +4,7 @@
 
 use crate::error::{require_positive, Error, Result};
 use crate::linear;
-use crate::occupant::{AnyOccupant, Response, Support};
+use crate::occupant::AnyOccupant;
 use nalgebra::Complex;
 use serde::Serialize;
 
@@ -51,33 +51,6 @@ pub struct OccupantResult {
     pub points: Vec<OccupantPoint>,
 }
 
-/// The response of `occupant` at `freq_hz` on a rigid seat.
-pub fn response(occupant: &AnyOccupant, freq_hz: f64) -> Result<Response> {
-    match occupant {
-        AnyOccupant::Rigid(o) => {
-            use crate::occupant::Occupant;
-            Ok(Response {
-                apparent_mass_kg: Complex::new(o.mass_kg(), 0.0),
-                contact: Complex::new(1.0, 0.0),
-                head: None,
-            })
-        }
-        AnyOccupant::OneDof(o) => o.response(freq_hz, Support::RigidSeat),
-        AnyOccupant::FourDof(o) => o.response(freq_hz, Support::RigidSeat),
-        AnyOccupant::Custom(o) => o.response(freq_hz, Support::RigidSeat),
-    }
-}
-
-/// The mass of `occupant` fixed to the seat, kg (all of a rigid occupant's).
-fn fixed_mass_kg(occupant: &AnyOccupant) -> f64 {
-    match occupant {
-        AnyOccupant::Rigid(_) => occupant.mass_kg(),
-        AnyOccupant::OneDof(o) => o.masses_kg()[0],
-        AnyOccupant::FourDof(o) => o.masses_kg()[0],
-        AnyOccupant::Custom(o) => o.masses_kg()[0],
-    }
-}
-
 /// The response of `occupant` (named `model`) at `points` log-spaced frequencies over
 /// [`BAND_HZ`], with its peaks.
 pub fn run(model: &str, unverified: bool, occupant: &AnyOccupant, points: usize) -> Result<OccupantResult> {
@@ -91,7 +64,7 @@ pub fn run(model: &str, unverified: bool, occupant: &AnyOccupant, points: usize)
     let pts = (0..points)
         .map(|i| {
             let f = f_at(i);
-            let r = response(occupant, f)?;
+            let r = occupant.rigid_seat_response(f)?;
             let head = r.head.unwrap_or(Complex::new(f64::NAN, f64::NAN));
             Ok(OccupantPoint {
                 freq_hz: f,
@@ -103,17 +76,19 @@ pub fn run(model: &str, unverified: bool, occupant: &AnyOccupant, points: usize)
         })
         .collect::<Result<Vec<_>>>()?;
     // The peaks by a refined search (the responses are smooth); a failed solve reads as 0.
-    let am = |f: f64| response(occupant, f).map(|r| r.apparent_mass_kg.norm()).unwrap_or(0.0);
+    let am = |f: f64| occupant.rigid_seat_response(f).map(|r| r.apparent_mass_kg.norm()).unwrap_or(0.0);
     let am_peak = linear::peak(lo, hi, am);
-    let has_head = response(occupant, 1.0)?.head.is_some();
+    let has_head = occupant.rigid_seat_response(1.0)?.head.is_some();
     let stht_peak = has_head.then(|| {
-        linear::peak(lo, hi, |f| response(occupant, f).ok().and_then(|r| r.head).map_or(0.0, |h| h.norm()))
+        linear::peak(lo, hi, |f| {
+            occupant.rigid_seat_response(f).ok().and_then(|r| r.head).map_or(0.0, |h| h.norm())
+        })
     });
     Ok(OccupantResult {
         model: model.to_string(),
         unverified,
         mass_kg: occupant.mass_kg(),
-        moving_mass_kg: occupant.mass_kg() - fixed_mass_kg(occupant),
+        moving_mass_kg: occupant.mass_kg() - occupant.fixed_mass_kg(),
         apparent_mass_peak_kg: am_peak.value,
         apparent_mass_peak_hz: am_peak.freq_hz,
         apparent_mass_0p5hz_kg: am(0.5),
@@ -140,7 +115,7 @@ mod tests {
             let w = 2.0 * std::f64::consts::PI * f;
             let jw = Complex::new(0.0, w);
             let expected = m0 + m1 * (k + jw * c) / (k - w * w * m1 + jw * c);
-            let got = response(&o, f).unwrap().apparent_mass_kg;
+            let got = o.rigid_seat_response(f).unwrap().apparent_mass_kg;
             assert_relative_eq!(got.re, expected.re, max_relative = 1e-10);
             assert_relative_eq!(got.im, expected.im, max_relative = 1e-10);
         }

@@ -19,7 +19,7 @@ use crate::damper::{Damper, SpencerConfig, SpencerDamper, Stroke, TanhConfig};
 use crate::error::{Error, Result};
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::neldermead::NelderMead;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 
 /// The most Nelder–Mead iterations of a fit.
 const MAX_ITERS: u64 = 4000;
@@ -178,7 +178,7 @@ fn stderrs(
     let cov = (j.transpose() * &j).try_inverse().ok_or_else(|| {
         Error::Numerical("the MR fit's parameters are not determined by the data (singular Jacobian)".into())
     })?;
-    Ok(DVector::from_iterator(p, (0..p).map(|k| (sigma2 * cov[(k, k)]).sqrt())).iter().copied().collect())
+    Ok((0..p).map(|k| (sigma2 * cov[(k, k)]).sqrt()).collect())
 }
 
 /// The Spencer parameters the fit searches, in the order of their names.

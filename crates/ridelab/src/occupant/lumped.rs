@@ -158,6 +158,12 @@ impl<const S: usize> LumpedOccupant<S> {
         self.head
     }
 
+    /// The damping of the links at the contact point when it carries no mass, N·s/m (its
+    /// velocity needs damping beside it); `None` when it has mass.
+    pub fn massless_contact_damping_ns_m(&self) -> Option<f64> {
+        self.massless_contact().then(|| self.contact_links().map(|(_, l)| l.c_ns_m).sum())
+    }
+
     /// Whether the contact point carries no mass.
     fn massless_contact(&self) -> bool {
         self.masses_kg[0] == 0.0

@@ -50,6 +50,12 @@ impl OccupantModel {
         }
     }
 
+    /// Whether the model has no mass of its own and takes the driver's (the rigid driver and
+    /// Fairley–Griffin): see [`AnyOccupant::for_driver`].
+    pub fn takes_driver_mass(self) -> bool {
+        matches!(self, OccupantModel::Rigid | OccupantModel::FairleyGriffin)
+    }
+
     /// Whether the model's values are as reproduced in reviews, not checked against the source.
     pub fn unverified(self) -> bool {
         matches!(self, OccupantModel::WanSchimmels | OccupantModel::BoileauRakheja)
@@ -272,6 +278,42 @@ impl AnyOccupant {
                 AnyOccupant::Custom(o.scaled(factor(o.mass_kg())))
             }
             (o, OccupantMass::Published) => o,
+        }
+    }
+
+    /// The mass fixed to the seat, kg: all of a rigid occupant's, the contact point's otherwise.
+    pub fn fixed_mass_kg(&self) -> f64 {
+        match self {
+            AnyOccupant::Rigid(_) => self.mass_kg(),
+            AnyOccupant::OneDof(o) => o.masses_kg()[0],
+            AnyOccupant::FourDof(o) => o.masses_kg()[0],
+            AnyOccupant::Custom(o) => o.masses_kg()[0],
+        }
+    }
+
+    /// The damping of the links at a massless contact point, N·s/m (`None` when the contact
+    /// point has mass, or for the rigid occupant).
+    pub fn massless_contact_damping_ns_m(&self) -> Option<f64> {
+        match self {
+            AnyOccupant::Rigid(_) => None,
+            AnyOccupant::OneDof(o) => o.massless_contact_damping_ns_m(),
+            AnyOccupant::FourDof(o) => o.massless_contact_damping_ns_m(),
+            AnyOccupant::Custom(o) => o.massless_contact_damping_ns_m(),
+        }
+    }
+
+    /// The response at `freq_hz` on a rigid seat.
+    pub fn rigid_seat_response(&self, freq_hz: f64) -> Result<super::Response> {
+        use nalgebra::Complex;
+        match self {
+            AnyOccupant::Rigid(_) => Ok(super::Response {
+                apparent_mass_kg: Complex::new(self.mass_kg(), 0.0),
+                contact: Complex::new(1.0, 0.0),
+                head: None,
+            }),
+            AnyOccupant::OneDof(o) => o.response(freq_hz, super::Support::RigidSeat),
+            AnyOccupant::FourDof(o) => o.response(freq_hz, super::Support::RigidSeat),
+            AnyOccupant::Custom(o) => o.response(freq_hz, super::Support::RigidSeat),
         }
     }
 
