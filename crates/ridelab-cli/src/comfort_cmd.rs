@@ -3,10 +3,10 @@
 use crate::common::{write_csv, OutputArgs};
 use crate::plot::{Figure, Series};
 use crate::table_input::Table;
-use anyhow::{bail, Result};
+use anyhow::{anyhow, bail, Result};
 use ridelab::comfort::assess::{assess, AssessOptions, Assessment, Axis};
 use ridelab::comfort::fdp::Boundary;
-use ridelab::comfort::{nominal_third_octaves, Weighting};
+use ridelab::comfort::{nominal_third_octaves, EuExposure, Sex, SpineDose, SpinePerson, Weighting};
 use serde_json::json;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -33,16 +33,24 @@ fn parse_boundary(s: &str) -> std::result::Result<Boundary, String> {
     }
 }
 
-/// Evaluate a measured (or simulated) acceleration per ISO 2631-1.
+/// Evaluate a measured (or simulated) acceleration per ISO 2631-1, and per ISO 2631-5 for shocks.
 #[derive(clap::Args, Debug)]
 #[command(after_help = "FILE is a CSV with a header row: `time_s` (uniformly sampled) and one to three of \
 `accel_x_m_s2`, `accel_y_m_s2`, `accel_z_m_s2` (or any column named with --column). Axes take the seat-surface \
 weightings (x, y: Wd; z: Wk) unless --weighting is given with a single axis or column.\n\n\
+A working day of several partial exposures: give each record as FILE.csv:HOURS; A(8) = (Σ a_w²·T/8 h)^½ and the daily \
+VDV = (Σ VDV⁴·T/t_meas)^¼ (ISO 2631-1, EU 2002/44/EC) are judged against the action and limit values \
+(0.5 / 1.15 m/s², 9.1 / 21 m/s^1.75) and the ISO 2631-1 Annex B caution zone; the table and plots are of the first \
+record. --iso2631-5 adds the spine dose of ISO 2631-5:2018 (for records with shocks) and, with --start-age, --years \
+and --days-per-year, the Annex C risk factor R and the probability of injury.\n\n\
 Examples:\n  ridelab comfort cushion.csv\n  ridelab comfort cab.csv --axis z --weighting Wk --exposure-h 6 --json\n  \
+ridelab comfort haul.csv:5 loading.csv:2.5 --json\n  \
+ridelab comfort bumps.csv --iso2631-5 --exposure-h 8 --sex male --start-age 20 --years 30 --days-per-year 240\n  \
 ridelab comfort run.csv --column accel_m_s2 --out results/comfort")]
 pub struct ComfortArgs {
-    /// The CSV file.
-    file: PathBuf,
+    /// The CSV file, or FILE.csv:HOURS for each part of a working day.
+    #[arg(required = true, num_args = 1.., value_name = "FILE[:HOURS]")]
+    files: Vec<String>,
     /// Weighting of the single axis or column: Wk, Wd, Wf, Wc, We, Wj or Wb.
     #[arg(long, value_parser = parse_weighting)]
     weighting: Option<Weighting>,
@@ -52,47 +60,128 @@ pub struct ComfortArgs {
     /// Evaluate this column as the vertical (z) axis instead of accel_*_m_s2.
     #[arg(long, value_name = "NAME")]
     column: Option<String>,
-    /// Daily exposure for A(8), hours.
-    #[arg(long, value_name = "H", default_value_t = 8.0, allow_hyphen_values = true)]
-    exposure_h: f64,
+    /// Daily exposure to a single record, hours (default 8; several records take FILE:HOURS).
+    #[arg(long, value_name = "H", allow_hyphen_values = true)]
+    exposure_h: Option<f64>,
     /// Exposure time of the withdrawn ISO 2631 boundary, hours: 8, 4, 2.5, 1, 0.4167, 0.2667 or 0.01667.
     #[arg(long, value_name = "H", default_value_t = 1.0, allow_hyphen_values = true)]
     fdp_exposure_h: f64,
     /// Which withdrawn boundary: fdp, exposure-limit (×2) or reduced-comfort (÷3.15).
     #[arg(long, value_parser = parse_boundary, default_value = "fdp")]
     fdp_boundary: Boundary,
+    /// ISO 2631-5:2018: the lumbar spine's acceleration dose D_z, the daily dose and stress.
+    #[arg(long = "iso2631-5")]
+    iso2631_5: bool,
+    /// The person of ISO 2631-5 Annex C: male or female (m_z, S_age, α, β).
+    #[arg(long, value_parser = parse_sex, default_value = "male")]
+    sex: Sex,
+    /// Age at the start of the exposure, years (Annex C's b; with --years and --days-per-year).
+    #[arg(long, value_name = "Y", allow_hyphen_values = true)]
+    start_age: Option<f64>,
+    /// Years of exposure (Annex C's n).
+    #[arg(long, value_name = "N")]
+    years: Option<u32>,
+    /// Exposure days a year (Annex C's N).
+    #[arg(long, value_name = "D", allow_hyphen_values = true)]
+    days_per_year: Option<f64>,
     #[command(flatten)]
     output: OutputArgs,
 }
 
-pub fn run_comfort(args: ComfortArgs) -> Result<()> {
-    let table = Table::read(&args.file)?;
-    let fs = table.uniform_rate("time_s")?;
+fn parse_sex(s: &str) -> std::result::Result<Sex, String> {
+    s.parse().map_err(|e: ridelab::Error| e.to_string())
+}
+
+/// `FILE` or `FILE:HOURS`: the hours after the last colon when they are a number.
+fn split_hours(entry: &str) -> Result<(PathBuf, Option<f64>)> {
+    if let Some((path, hours)) = entry.rsplit_once(':') {
+        if let Ok(h) = hours.parse::<f64>() {
+            if !(h.is_finite() && h > 0.0) {
+                bail!("{entry}: the exposure hours must be > 0, got {hours}");
+            }
+            return Ok((PathBuf::from(path), Some(h)));
+        }
+    }
+    Ok((PathBuf::from(entry), None))
+}
+
+/// The records with their daily hours.
+fn records(args: &ComfortArgs) -> Result<Vec<(PathBuf, f64)>> {
+    let parsed = args.files.iter().map(|f| split_hours(f)).collect::<Result<Vec<_>>>()?;
+    if let [(path, hours)] = parsed.as_slice() {
+        if hours.is_some() && args.exposure_h.is_some() {
+            bail!("give the exposure either as FILE:HOURS or with --exposure-h, not both");
+        }
+        let h = hours.or(args.exposure_h).unwrap_or(8.0);
+        if !(h.is_finite() && h > 0.0) {
+            bail!("--exposure-h: must be > 0, got {h}");
+        }
+        return Ok(vec![(path.clone(), h)]);
+    }
+    if args.exposure_h.is_some() {
+        bail!("--exposure-h applies to a single record: give each of several as FILE.csv:HOURS");
+    }
+    parsed
+        .into_iter()
+        .map(|(p, h)| {
+            h.map(|h| (p.clone(), h))
+                .ok_or_else(|| anyhow!("{}: give its daily hours as {}:HOURS", p.display(), p.display()))
+        })
+        .collect()
+}
+
+/// The Annex C person, when any of its flags is given (then all are needed).
+fn person(args: &ComfortArgs) -> Result<Option<SpinePerson>> {
+    match (args.start_age, args.years, args.days_per_year) {
+        (None, None, None) => Ok(None),
+        (Some(b), Some(n), Some(d)) => {
+            Ok(Some(SpinePerson { sex: args.sex, start_age_y: b, years: n, days_per_year: d }))
+        }
+        _ => bail!("the ISO 2631-5 risk factor needs all of --start-age, --years and --days-per-year"),
+    }
+}
+
+/// One record's axes: (axis, samples, weighting).
+fn axes<'t>(table: &'t Table, args: &ComfortArgs) -> Result<Vec<(Axis, &'t [f64], Weighting)>> {
     let mut axes: Vec<(Axis, &[f64], Weighting)> = Vec::new();
     if let Some(col) = &args.column {
         axes.push((Axis::Z, table.column(col)?, args.weighting.unwrap_or(Weighting::Wk)));
-    } else {
-        for (axis, name) in [(Axis::X, "accel_x_m_s2"), (Axis::Y, "accel_y_m_s2"), (Axis::Z, "accel_z_m_s2")]
-        {
-            if args.axis.is_some_and(|a| a != axis) || !table.has(name) {
-                continue;
-            }
-            axes.push((axis, table.column(name)?, axis.default_weighting()));
-        }
-        if axes.is_empty() {
-            bail!(
-                "{}: no acceleration column (expected accel_x_m_s2, accel_y_m_s2 or accel_z_m_s2, or --column NAME; columns: {})",
-                table.path,
-                table.headers.join(", ")
-            );
-        }
-        if let Some(w) = args.weighting {
-            if axes.len() > 1 {
-                bail!("--weighting applies to one axis: choose it with --axis");
-            }
-            axes[0].2 = w;
-        }
+        return Ok(axes);
     }
+    for (axis, name) in [(Axis::X, "accel_x_m_s2"), (Axis::Y, "accel_y_m_s2"), (Axis::Z, "accel_z_m_s2")] {
+        if args.axis.is_some_and(|a| a != axis) || !table.has(name) {
+            continue;
+        }
+        axes.push((axis, table.column(name)?, axis.default_weighting()));
+    }
+    if axes.is_empty() {
+        bail!(
+            "{}: no acceleration column (expected accel_x_m_s2, accel_y_m_s2 or accel_z_m_s2, or --column NAME; columns: {})",
+            table.path,
+            table.headers.join(", ")
+        );
+    }
+    if let Some(w) = args.weighting {
+        if axes.len() > 1 {
+            bail!("--weighting applies to one axis: choose it with --axis");
+        }
+        axes[0].2 = w;
+    }
+    Ok(axes)
+}
+
+/// One record read and assessed.
+struct Record {
+    path: PathBuf,
+    table: Table,
+    fs: f64,
+    assessment: Assessment,
+}
+
+fn assess_record(path: &std::path::Path, hours: f64, args: &ComfortArgs) -> Result<Record> {
+    let table = Table::read(path)?;
+    let fs = table.uniform_rate("time_s")?;
+    let axes = axes(&table, args)?;
     let duration = table.column("time_s")?.len() as f64 / fs;
     if duration < 1.0 {
         bail!(
@@ -101,11 +190,47 @@ pub fn run_comfort(args: ComfortArgs) -> Result<()> {
         );
     }
     let opts = AssessOptions {
-        exposure_h: args.exposure_h,
+        exposure_h: hours,
         fdp_exposure_h: args.fdp_exposure_h,
         fdp_boundary: args.fdp_boundary,
     };
-    let a = assess(&axes, fs, &opts)?;
+    let assessment = assess(&axes, fs, &opts)?;
+    Ok(Record { path: path.to_path_buf(), table, fs, assessment })
+}
+
+/// The spine dose of the day's records (their vertical axes).
+fn spine_dose(records: &[Record], args: &ComfortArgs) -> Result<SpineDose> {
+    let person = person(args)?;
+    let mut parts = Vec::with_capacity(records.len());
+    let (mut peaks, mut peak) = (0usize, 0.0f64);
+    for r in records {
+        let vertical = axes(&r.table, args)?.into_iter().find(|a| a.0 == Axis::Z).ok_or_else(|| {
+            anyhow!("{}: --iso2631-5 needs the vertical axis (accel_z_m_s2 or --column)", r.path.display())
+        })?;
+        let (dz, n, p) = ridelab::comfort::spine::record_dose(vertical.1, r.fs)?;
+        parts.push((dz, vertical.1.len() as f64 / r.fs, r.assessment.exposure_part.exposure_h));
+        peaks += n;
+        peak = peak.max(p);
+    }
+    let day = SpineDose::of_day(&parts, args.sex, person.as_ref())?;
+    Ok(SpineDose { peaks, peak_m_s2: peak, ..day })
+}
+
+pub fn run_comfort(args: ComfortArgs) -> Result<()> {
+    let records = records(&args)?
+        .iter()
+        .map(|(path, hours)| assess_record(path, *hours, &args))
+        .collect::<Result<Vec<_>>>()?;
+    let day = EuExposure::of(&records.iter().map(|r| r.assessment.exposure_part).collect::<Vec<_>>())?;
+    let spine = if args.iso2631_5 {
+        Some(spine_dose(&records, &args)?)
+    } else {
+        if person(&args)?.is_some() {
+            bail!("--start-age, --years and --days-per-year belong to --iso2631-5");
+        }
+        None
+    };
+    let (a, fs) = (&records[0].assessment, records[0].fs);
     if let Some(dir) = args.output.dir()? {
         write_csv(
             &dir.join("bands.csv"),
@@ -128,8 +253,54 @@ pub fn run_comfort(args: ComfortArgs) -> Result<()> {
         }
         fig.save(dir, "bands")?;
     }
-    let summary = summary(&a, fs);
-    args.output.finish(&summary, || table_text(&a, fs))
+    let mut summary = summary(a, fs, &day);
+    if records.len() > 1 {
+        summary["exposures"] = json!(records
+            .iter()
+            .map(|r| {
+                let p = &r.assessment.exposure_part;
+                json!({
+                    "file": r.path.display().to_string(), "exposure_h": p.exposure_h, "aw_m_s2": p.aw_m_s2,
+                    "vdv_m_s175": p.vdv_m_s175, "measured_s": p.measured_s,
+                })
+            })
+            .collect::<Vec<_>>());
+    }
+    if let Some(d) = &spine {
+        summary["iso2631_5"] = serde_json::to_value(d)?;
+    }
+    args.output.finish(&summary, || {
+        let mut o = table_text(a, fs, &day);
+        if records.len() > 1 {
+            for r in &records {
+                let p = &r.assessment.exposure_part;
+                let _ = writeln!(
+                    o,
+                    "  part {}: {} h at a_w {:.4} m/s², VDV {:.4} m/s^1.75 over {:.1} s",
+                    r.path.display(),
+                    p.exposure_h,
+                    p.aw_m_s2,
+                    p.vdv_m_s175,
+                    p.measured_s
+                );
+            }
+        }
+        if let Some(d) = &spine {
+            o.push_str(&spine_text(d));
+        }
+        o
+    })
+}
+
+fn spine_text(d: &SpineDose) -> String {
+    let mut o = format!(
+        "ISO 2631-5:2018: D_z {:.4} m/s² ({} peaks, largest {:.3} m/s²), D_zd {:.4} m/s² for {} h, S_d {:.4} MPa ({:?})\n",
+        d.dz_m_s2, d.peaks, d.peak_m_s2, d.dzd_m_s2, d.exposure_h, d.sd_mpa, d.sex
+    );
+    if let (Some(r), Some(p)) = (d.r_factor, d.injury_probability) {
+        let _ = writeln!(o, "  Annex C: R = {r:.4}, probability of injury {:.2} %", 100.0 * p);
+    }
+    o
 }
 
 fn boundary_name(b: Boundary) -> &'static str {
@@ -140,7 +311,7 @@ fn boundary_name(b: Boundary) -> &'static str {
     }
 }
 
-fn summary(a: &Assessment, fs: f64) -> serde_json::Value {
+fn summary(a: &Assessment, fs: f64, day: &EuExposure) -> serde_json::Value {
     let main = a.axes.iter().find(|r| r.axis == Axis::Z).unwrap_or(&a.axes[0]);
     let r = &main.report;
     json!({
@@ -155,7 +326,7 @@ fn summary(a: &Assessment, fs: f64) -> serde_json::Value {
         "crest_factor": r.crest_factor,
         "comfort": a.comfort.join(" / "),
         "warnings": r.warnings,
-        "a8": a.daily_exposure,
+        "a8": day,
         "vibration_total_value_comfort_m_s2": a.vibration_total_value_comfort_m_s2,
         "vibration_total_value_health_m_s2": a.vibration_total_value_health_m_s2,
         "fdp": a.fdp.as_ref().map(|f| json!({
@@ -166,7 +337,7 @@ fn summary(a: &Assessment, fs: f64) -> serde_json::Value {
     })
 }
 
-fn table_text(a: &Assessment, fs: f64) -> String {
+fn table_text(a: &Assessment, fs: f64, e: &EuExposure) -> String {
     let mut o = String::new();
     let _ = writeln!(o, "ISO 2631-1:1997, sample rate {fs:.1} Hz");
     let _ = writeln!(
@@ -202,7 +373,15 @@ fn table_text(a: &Assessment, fs: f64) -> String {
         a.vibration_total_value_comfort_m_s2, a.vibration_total_value_health_m_s2
     );
     let _ = writeln!(o, "comfort reaction (Annex C): {}", a.comfort.join(" / "));
-    let e = &a.daily_exposure;
+    let verdict = |above_limit: bool, above_action: bool| {
+        if above_limit {
+            ": ABOVE THE LIMIT VALUE"
+        } else if above_action {
+            ": above the action value"
+        } else {
+            ""
+        }
+    };
     let _ = writeln!(
         o,
         "daily exposure {} h → A(8) = {:.4} m/s² (EU 2002/44/EC action {} / limit {}){}",
@@ -210,13 +389,17 @@ fn table_text(a: &Assessment, fs: f64) -> String {
         e.a8_m_s2,
         e.action_value_m_s2,
         e.limit_value_m_s2,
-        if e.above_limit {
-            ": ABOVE THE LIMIT VALUE"
-        } else if e.above_action {
-            ": above the action value"
-        } else {
-            ""
-        }
+        verdict(e.above_limit, e.above_action)
+    );
+    let _ = writeln!(
+        o,
+        "  daily VDV = {:.4} m/s^1.75 (action {} / limit {}){}; ISO 2631-1 Annex B caution zone: {:?} (A(8)), {:?} (VDV)",
+        e.vdv_day_m_s175,
+        e.vdv_action_value_m_s175,
+        e.vdv_limit_value_m_s175,
+        verdict(e.vdv_above_limit, e.vdv_above_action),
+        e.hgcz,
+        e.hgcz_vdv
     );
     if let Some(f) = &a.fdp {
         let _ = writeln!(

@@ -23,7 +23,9 @@ mod reproduce_cmd;
 mod ride_cmd;
 mod rig_cmd;
 mod rig_link;
+mod seat_test_cmd;
 mod sine_cmd;
+mod spectrum_cmd;
 mod surface_cmd;
 pub mod table_input;
 mod transmissibility_cmd;
@@ -91,6 +93,10 @@ enum Command {
     Fmu(fmu_cmd::Args),
     /// A rig emulator serving the rig protocol over UDP (docs/rig-protocol.md).
     Rig(rig_cmd::RigArgs),
+    /// An input class of the seat-test standards (ISO 7096, EN 13490, ISO 5007): PSD and a drive signal.
+    Spectrum(spectrum_cmd::Args),
+    /// The laboratory seat tests of the standards: SEAT for two test persons and the damping test.
+    SeatTest(seat_test_cmd::Args),
     /// ISO 2631-1 evaluation of an acceleration CSV: a_w, MTVV, VDV, comfort, A(8), FDP boundary.
     Comfort(comfort_cmd::ComfortArgs),
     /// An ISO 2631-1 frequency weighting at the one-third-octave frequencies, with a plot.
@@ -120,6 +126,8 @@ fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Durability(a) => durability_cmd::run(a),
         Command::Ride(a) => ride_cmd::run(a),
         Command::Identify(a) => identify_cmd::run(a),
+        Command::Spectrum(a) => spectrum_cmd::run(a),
+        Command::SeatTest(a) => seat_test_cmd::run(a),
         Command::Comfort(a) => comfort_cmd::run_comfort(a),
         Command::Weighting(a) => comfort_cmd::run_weighting(a),
     };

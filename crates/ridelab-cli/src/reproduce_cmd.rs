@@ -2,8 +2,10 @@
 //! figures, an audit of the paper's statements, and one self-contained `report.html`.
 
 use crate::common::{progress_bar, OutputArgs, ScenarioArgs};
+use crate::plot::{Figure, Series};
 use anyhow::{Context, Result};
 use ridelab::experiments::reproduce::{self, AuditRow, Reproduction};
+use ridelab::experiments::seat_test::SeatCell;
 use serde_json::json;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -83,6 +85,7 @@ fn write_all(
         let d = sub(&format!("fig11_{}_{}kg", f.road, f.driver_mass_kg))?;
         crate::ride_cmd::write_outputs(&d, &scenario.ride, &f.smc, Some(&f.passive), None)?;
     }
+    write_seat_table(&sub("seat_test")?, &rep.seat_table)?;
     let mut figs = Vec::new();
     for entry in walk(dir)? {
         if entry.extension().is_some_and(|e| e == "svg") {
@@ -92,6 +95,98 @@ fn write_all(
     }
     figs.sort();
     Ok(figs)
+}
+
+/// The controllers of the seat table, in its order.
+fn seat_controllers(cells: &[SeatCell]) -> Vec<&'static str> {
+    let mut names: Vec<&'static str> = Vec::new();
+    for c in cells {
+        if !names.contains(&c.controller) {
+            names.push(c.controller);
+        }
+    }
+    names
+}
+
+/// The seat table's rows: (class, mass) with the cells of every controller.
+fn seat_rows(cells: &[SeatCell]) -> Vec<(&'static str, f64, Vec<&SeatCell>)> {
+    let mut rows: Vec<(&'static str, f64, Vec<&SeatCell>)> = Vec::new();
+    for c in cells {
+        match rows.last_mut() {
+            Some(r) if r.0 == c.class && r.1 == c.driver_mass_kg => r.2.push(c),
+            _ => rows.push((c.class, c.driver_mass_kg, vec![c])),
+        }
+    }
+    rows
+}
+
+/// `seat_test/seat_table.csv` (one row per class and test person; EM n as `class_number`) and
+/// its figure.
+fn write_seat_table(dir: &Path, cells: &[SeatCell]) -> Result<()> {
+    let names = seat_controllers(cells);
+    let rows = seat_rows(cells);
+    let number = |class: &str| {
+        class.trim_start_matches(|c: char| c.is_ascii_alphabetic()).parse::<f64>().unwrap_or(f64::NAN)
+    };
+    let mut header = vec!["class_number".to_string(), "driver_mass_kg".into(), "linear_passive_seat".into()];
+    header.extend(names.iter().map(|n| format!("{n}_seat")));
+    let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    crate::common::write_csv(
+        &dir.join("seat_table.csv"),
+        &header_refs,
+        rows.iter().map(|(class, m, cs)| {
+            let mut row =
+                vec![number(class), *m, cs.first().map_or(f64::NAN, |c| c.seat_value_linear_prediction)];
+            row.extend(cs.iter().map(|c| c.seat_value));
+            row
+        }),
+    )?;
+    let mut masses: Vec<f64> = rows.iter().map(|r| r.1).collect();
+    masses.sort_by(f64::total_cmp);
+    masses.dedup();
+    let mut fig = Figure::new(
+        "SEAT of the paper's seat on the ISO 7096 inputs EM1–EM9",
+        "input class EM n",
+        "SEAT = a_w(cushion)/a_w(platform)",
+    );
+    for &m in &masses {
+        for (j, name) in names.iter().enumerate() {
+            let pts: Vec<(f64, f64)> =
+                rows.iter().filter(|r| r.1 == m).map(|r| (number(r.0), r.2[j].seat_value)).collect();
+            fig = fig.with(Series::line(format!("{name}, {m} kg"), pts));
+        }
+    }
+    fig.save(dir, "seat_table")
+}
+
+/// The seat table as HTML: one row per class and test person, one column per controller, the
+/// lowest SEAT of a row in bold.
+fn seat_table_html(cells: &[SeatCell]) -> String {
+    let names = seat_controllers(cells);
+    let mut h = String::from("<table><tr><th>class</th><th>test person (kg)</th><th>linear passive</th>");
+    for n in &names {
+        let _ = write!(h, "<th>{n}</th>");
+    }
+    h.push_str("</tr>");
+    for (class, m, cs) in seat_rows(cells) {
+        let best = cs.iter().map(|c| c.seat_value).fold(f64::INFINITY, f64::min);
+        let _ = write!(
+            h,
+            "<tr><td>{class}</td><td>{m}</td><td>{:.3}</td>",
+            cs.first().map_or(f64::NAN, |c| c.seat_value_linear_prediction)
+        );
+        for c in cs {
+            let mark = if c.runs_within_tolerance { "" } else { " †" };
+            if c.seat_value == best {
+                let _ = write!(h, "<td><b>{:.3}</b>{mark}</td>", c.seat_value);
+            } else {
+                let _ = write!(h, "<td>{:.3}{mark}</td>", c.seat_value);
+            }
+        }
+        h.push_str("</tr>");
+    }
+    h.push_str("</table><p>Mean SEAT of the runs (seeds ride.seed, +1, +2); † a run is more than ±5 % from the mean.</p>");
+    h
 }
 
 fn walk(dir: &Path) -> Result<Vec<PathBuf>> {
@@ -174,6 +269,9 @@ fn report_html(
         if !csvs.is_empty() {
             let _ = write!(h, "<p class=\"data\">Data: {}</p>", csvs.join(", "));
         }
+        if id == "seat_test" {
+            h.push_str(&seat_table_html(&rep.seat_table));
+        }
         for (rel, path) in figs {
             let svg = crate::common::read_own_output(path)?;
             let body = svg.find("<svg").map(|i| &svg[i..]).unwrap_or(&svg);
@@ -200,6 +298,7 @@ const FIGURES: &[(&str, &str, &str)] = &[
     ("fig7", "Fig. 7: response at resonance", "The driver's displacement and acceleration and the field, uncontrolled against the sliding-mode controller, on a 1.6 Hz ±20 mm platform sine; q0 is the platform."),
     ("fig8", "Fig. 8: durability", "30 min at 1.6 Hz ±20 mm while the fluid warms (lumped thermal model, documented estimates): the q2 amplitude per cycle and the fluid's temperature."),
     ("fig11", "Fig. 11: the truck ride", "Cushion acceleration PSD on the paper's asphalt and paved roads, passive and with the sliding-mode controller, against the withdrawn ISO 2631 FDP 1 h boundary (commonly quoted values)."),
+    ("seat_test", "Beyond the paper: the seat by the standards' test", "SEAT (ISO 10326-1, Wk) of the paper's seat on the platform inputs EM1–EM9 of EN ISO 7096 (HVLab's class definitions; EM7's G0 misses its own r.m.s. target by 4.7 %, the signal follows the target), for the standards' light and heavy test persons, passive and with every controller, beside the linear passive seat's prediction from the PSD. The standards' acceptance values are not public here."),
 ];
 
 fn sections(figures: &[(String, PathBuf)]) -> Vec<Section<'_>> {

@@ -195,5 +195,29 @@ fn table(s: &RideSummary, other: Option<&RideSummary>) -> String {
         None => "not one of the paper's Gaussian roads".to_string(),
     };
     let _ = writeln!(o, "road sample variance {:.3e} m² ({expected})", s.road.sample_variance_m2);
+    for r in std::iter::once(s).chain(other) {
+        let h = &r.hours_to;
+        let _ = writeln!(
+            o,
+            "{}: hours a day of this ride to the EU 2002/44/EC values: A(8) action {:.1} h, limit {:.1} h; VDV action {:.1} h, limit {:.1} h",
+            r.controller, h.a8_action_h, h.a8_limit_h, h.vdv_action_h, h.vdv_limit_h
+        );
+        if let Some(d) = &r.iso2631_5 {
+            let _ = writeln!(
+                o,
+                "{}: ISO 2631-5 D_z {:.4} m/s² ({} peaks), D_zd {:.4} m/s² for 8 h, S_d {:.4} MPa (male){}",
+                r.controller,
+                d.dz_m_s2,
+                d.peaks,
+                d.dzd_m_s2,
+                d.sd_mpa,
+                if d.travel_reached_end_stops {
+                    "; the travel reached the end stops, which are counted, not modelled: the dose lacks their shocks"
+                } else {
+                    ""
+                }
+            );
+        }
+    }
     o
 }

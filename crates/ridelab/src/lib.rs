@@ -37,6 +37,7 @@ pub mod signals;
 pub mod sim;
 pub mod state;
 pub mod system;
+pub mod test_input;
 pub mod truck;
 
 pub use error::{Error, Result};

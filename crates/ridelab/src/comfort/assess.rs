@@ -2,10 +2,11 @@
 //! vibration total value, the comfort reaction, A(8) against EU 2002/44/EC, and the one-third-
 //! octave bands of the vertical axis against the withdrawn FDP boundary.
 
+use super::exposure::{EuExposure, PartialExposure};
 use super::fdp::{Boundary, FdpLimit, FDP_SOURCE};
 use super::metrics::{
     analysis_psd, band_rms, comfort_reaction, evaluate, vibration_total_value, AxisFactors, BandLevel,
-    ComfortReport, EuExposure,
+    ComfortReport,
 };
 use super::weighting::Weighting;
 use crate::error::{Error, Result};
@@ -84,7 +85,10 @@ pub struct Assessment {
     pub vibration_total_value_health_m_s2: f64,
     /// Annex C reactions for the comfort a_v.
     pub comfort: Vec<&'static str>,
-    /// A(8) from the largest of 1.4·a_wx, 1.4·a_wy, a_wz (EU 2002/44/EC).
+    /// This record as a part of a working day: the largest of 1.4·a_wx, 1.4·a_wy, a_wz and of the
+    /// VDVs with the same factors (EU 2002/44/EC Annex B), exposed for `exposure_h`.
+    pub exposure_part: PartialExposure,
+    /// A(8) and the daily VDV of a day of this record alone.
     pub daily_exposure: EuExposure,
     /// One-third-octave band r.m.s. of the vertical axis (unweighted), m/s².
     pub bands: Vec<BandLevel>,
@@ -120,11 +124,24 @@ pub fn assess(axes: &[(Axis, &[f64], Weighting)], fs_hz: f64, opts: &AssessOptio
     for &(axis, x, w) in axes {
         reports.push(AxisReport { axis, report: evaluate(x, fs_hz, w)? });
     }
-    let aw = |a: Axis| reports.iter().find(|r| r.axis == a).map(|r| r.report.aw_m_s2).unwrap_or(0.0);
+    let of =
+        |a: Axis, q: fn(&ComfortReport) -> f64| reports.iter().find(|r| r.axis == a).map(|r| q(&r.report));
+    let aw = |a: Axis| of(a, |r| r.aw_m_s2).unwrap_or(0.0);
     let (ax, ay, az) = (aw(Axis::X), aw(Axis::Y), aw(Axis::Z));
     let comfort_av = vibration_total_value(ax, ay, az, AxisFactors::COMFORT);
     let health = AxisFactors::HEALTH;
-    let a8_basis = (health.kx * ax).max(health.ky * ay).max(health.kz * az);
+    let worst = |q: fn(&ComfortReport) -> f64| {
+        [(Axis::X, health.kx), (Axis::Y, health.ky), (Axis::Z, health.kz)]
+            .iter()
+            .map(|&(a, k)| k * of(a, q).unwrap_or(0.0))
+            .fold(0.0, f64::max)
+    };
+    let part = PartialExposure {
+        aw_m_s2: worst(|r| r.aw_m_s2),
+        vdv_m_s175: worst(|r| r.vdv_m_s175),
+        measured_s: reports[0].report.duration_s,
+        exposure_h: opts.exposure_h,
+    };
     let vertical = axes.iter().find(|a| a.0 == Axis::Z).or(axes.first()).map(|a| a.1).unwrap_or(&[]);
     let bands = band_rms(&analysis_psd(vertical, fs_hz, 1 << 16)?);
     let fdp = axes.iter().any(|a| a.0 == Axis::Z).then(|| fdp_check(&bands, &limit));
@@ -133,7 +150,8 @@ pub fn assess(axes: &[(Axis, &[f64], Weighting)], fs_hz: f64, opts: &AssessOptio
         vibration_total_value_comfort_m_s2: comfort_av,
         vibration_total_value_health_m_s2: vibration_total_value(ax, ay, az, health),
         comfort: comfort_reaction(comfort_av),
-        daily_exposure: EuExposure::new(a8_basis, opts.exposure_h),
+        exposure_part: part,
+        daily_exposure: EuExposure::of(&[part])?,
         bands,
         fdp,
     })

@@ -6,15 +6,6 @@ use crate::error::{Error, Result};
 use crate::signal::{welch_psd, Psd};
 use serde::Serialize;
 
-/// EU 2002/44/EC whole-body exposure action value A(8), m/s².
-pub const EU_ACTION_AW_M_S2: f64 = 0.5;
-/// EU 2002/44/EC whole-body exposure limit value A(8), m/s².
-pub const EU_LIMIT_AW_M_S2: f64 = 1.15;
-/// EU 2002/44/EC whole-body action value as VDV, m/s^1.75.
-pub const EU_ACTION_VDV: f64 = 9.1;
-/// EU 2002/44/EC whole-body limit value as VDV, m/s^1.75.
-pub const EU_LIMIT_VDV: f64 = 21.0;
-
 /// The basic evaluation method of ISO 2631-1 clause 6.2.1 is adequate up to this crest factor.
 pub const CREST_FACTOR_BASIC_LIMIT: f64 = 9.0;
 
@@ -162,43 +153,6 @@ pub fn comfort_reaction(av_m_s2: f64) -> Vec<&'static str> {
         (2.0, f64::INFINITY, "extremely uncomfortable"),
     ];
     TABLE.iter().filter(|(lo, hi, _)| av_m_s2 >= *lo && av_m_s2 < *hi).map(|(_, _, s)| *s).collect()
-}
-
-/// Daily exposure A(8) = a_w·√(T/8 h), m/s².
-pub fn daily_exposure_a8(aw_m_s2: f64, exposure_h: f64) -> f64 {
-    aw_m_s2 * (exposure_h / 8.0).sqrt()
-}
-
-/// A(8) against the EU 2002/44/EC whole-body values.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct EuExposure {
-    /// Daily exposure, h.
-    pub exposure_h: f64,
-    /// A(8), m/s².
-    pub a8_m_s2: f64,
-    /// The action value, m/s².
-    pub action_value_m_s2: f64,
-    /// The limit value, m/s².
-    pub limit_value_m_s2: f64,
-    /// A(8) above the action value.
-    pub above_action: bool,
-    /// A(8) above the limit value.
-    pub above_limit: bool,
-}
-
-impl EuExposure {
-    /// From a_w (m/s², with the health factors applied) and the daily exposure in hours.
-    pub fn new(aw_m_s2: f64, exposure_h: f64) -> Self {
-        let a8 = daily_exposure_a8(aw_m_s2, exposure_h);
-        Self {
-            exposure_h,
-            a8_m_s2: a8,
-            action_value_m_s2: EU_ACTION_AW_M_S2,
-            limit_value_m_s2: EU_LIMIT_AW_M_S2,
-            above_action: a8 > EU_ACTION_AW_M_S2,
-            above_limit: a8 > EU_LIMIT_AW_M_S2,
-        }
-    }
 }
 
 /// The r.m.s. of one one-third-octave band.
@@ -349,11 +303,9 @@ mod tests {
     }
 
     #[test]
-    fn a8_and_total_value() {
-        assert!((daily_exposure_a8(1.0, 2.0) - 0.5).abs() < 1e-12);
+    fn total_value() {
         let av = vibration_total_value(0.3, 0.4, 0.5, AxisFactors::HEALTH);
         assert!((av - ((0.42f64).powi(2) + 0.56f64.powi(2) + 0.25).sqrt()).abs() < 1e-12);
-        assert!(EuExposure::new(0.6, 8.0).above_action);
     }
 
     #[test]

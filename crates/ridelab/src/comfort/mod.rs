@@ -1,23 +1,29 @@
-//! Ride comfort per ISO 2631-1:1997, and the withdrawn ISO 2631 (1974/1985) boundaries that the
-//! paper uses. Works on any uniformly sampled acceleration, measured or simulated.
+//! Ride comfort and health per ISO 2631-1:1997 and ISO 2631-5:2018, daily exposure per EU
+//! 2002/44/EC, and the withdrawn ISO 2631 (1974/1985) boundaries that the paper uses. Works on any uniformly sampled acceleration, measured or simulated.
 
 pub mod assess;
 mod biquad;
+pub mod exposure;
 pub mod fdp;
 pub mod metrics;
 mod ride_metrics;
+pub mod spine;
 pub mod weighting;
 
 pub use assess::{assess, AssessOptions, Assessment, Axis};
+pub use exposure::{
+    daily_exposure_a8, EuExposure, HoursToValues, PartialExposure, Zone, EU_ACTION_AW_M_S2, EU_ACTION_VDV,
+    EU_LIMIT_AW_M_S2, EU_LIMIT_VDV,
+};
 pub use metrics::{
-    analysis_psd, aw_from_psd, band_rms, comfort_reaction, daily_exposure_a8, evaluate,
-    vibration_total_value, AxisFactors, BandLevel, ComfortReport, EuExposure, EU_ACTION_AW_M_S2,
-    EU_ACTION_VDV, EU_LIMIT_AW_M_S2, EU_LIMIT_VDV,
+    analysis_psd, aw_from_psd, band_rms, comfort_reaction, evaluate, vibration_total_value, AxisFactors,
+    BandLevel, ComfortReport,
 };
 pub use ride_metrics::{
     CommandMetrics, CushionMetrics, FdpPsdCheck, FloorMetrics, HeadMetrics, RideMetrics, RideMetricsConfig,
-    RideMetricsReport, RideSample, TravelMetrics,
+    RideMetricsReport, RideSample, RideSpineDose, TravelMetrics,
 };
+pub use spine::{Sex, SpineDose, SpinePerson};
 pub use weighting::{
     nominal_third_octaves, weight_in_frequency_domain, weight_signal, Weighting, WeightingFilter,
     WeightingMethod,

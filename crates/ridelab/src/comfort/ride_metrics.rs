@@ -3,8 +3,10 @@
 //! statistics and the cushion PSD against the withdrawn FDP boundary. Nothing here knows the
 //! models that made the samples.
 
+use super::exposure::HoursToValues;
 use super::fdp::{Boundary, FdpLimit, PsdConversion, FDP_SOURCE};
 use super::metrics::evaluate;
+use super::spine::{record_dose, Sex, SpineDose};
 use super::weighting::Weighting;
 use crate::error::Result;
 use crate::signal::{welch_psd, Psd};
@@ -23,6 +25,8 @@ pub struct RideMetricsConfig {
     pub fdp_exposure_h: f64,
     /// How the boundary's band r.m.s. becomes a PSD.
     pub fdp_psd_conversion: PsdConversion,
+    /// Whether to evaluate the cushion by ISO 2631-5 (a record with shocks).
+    pub spine_dose: bool,
 }
 
 /// One sample of a ride.
@@ -119,6 +123,25 @@ pub struct FdpPsdCheck {
     pub source: &'static str,
 }
 
+/// ISO 2631-5:2018 of a ride over shocks: the cushion's spine dose for a daily 8 h of such
+/// riding (male m_z), and whether the travel reached the end stops (counted, not modelled: the
+/// shocks of a real seat hitting them are missing from the dose).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct RideSpineDose {
+    /// D_z over the evaluated ride, m/s².
+    pub dz_m_s2: f64,
+    /// D_zd for 8 h a day of this ride, m/s².
+    pub dzd_m_s2: f64,
+    /// S_d = m_z·D_zd (male), MPa.
+    pub sd_mpa: f64,
+    /// Positive peaks of the spine's acceleration.
+    pub peaks: usize,
+    /// The largest, m/s².
+    pub peak_m_s2: f64,
+    /// Whether |q1 − q0| went beyond the end stops' travel during the ride.
+    pub travel_reached_end_stops: bool,
+}
+
 /// What a ride's samples add up to.
 #[derive(Debug, Clone)]
 pub struct RideMetricsReport {
@@ -140,6 +163,10 @@ pub struct RideMetricsReport {
     pub fdp: FdpPsdCheck,
     /// The cushion PSD.
     pub cushion_psd: Psd,
+    /// Hours of this ride a day until the EU 2002/44/EC values are reached.
+    pub hours_to: HoursToValues,
+    /// ISO 2631-5, when asked for (rides over shocks).
+    pub iso2631_5: Option<RideSpineDose>,
 }
 
 /// The sink: the cushion and floor accelerations are kept (for the weighting and the PSD), the
@@ -227,6 +254,20 @@ impl RideMetrics {
             }
         }
         let mean_road = self.road_sum / nf;
+        let iso2631_5 = if cfg.spine_dose {
+            let (dz, peaks, peak) = record_dose(&self.cushion, fs)?;
+            let day = SpineDose::of_day(&[(dz, self.cushion.len() as f64 * cfg.dt_s, 8.0)], Sex::Male, None)?;
+            Some(RideSpineDose {
+                dz_m_s2: dz,
+                dzd_m_s2: day.dzd_m_s2,
+                sd_mpa: day.sd_mpa,
+                peaks,
+                peak_m_s2: peak,
+                travel_reached_end_stops: self.hits > 0,
+            })
+        } else {
+            None
+        };
         Ok(RideMetricsReport {
             cushion: CushionMetrics {
                 rms_m_s2: c.rms_m_s2,
@@ -269,6 +310,8 @@ impl RideMetrics {
                 source: FDP_SOURCE,
             },
             cushion_psd: psd,
+            hours_to: HoursToValues::new(c.aw_m_s2, c.vdv_m_s175, c.duration_s),
+            iso2631_5,
         })
     }
 }

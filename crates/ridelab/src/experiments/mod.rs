@@ -12,5 +12,6 @@ pub mod reproduce;
 pub mod resonance;
 pub mod ride;
 pub mod rig;
+pub mod seat_test;
 pub mod surface;
 pub mod transmissibility;

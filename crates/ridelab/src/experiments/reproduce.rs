@@ -5,6 +5,7 @@ use super::damper_test::{self, DamperTestConfig};
 use super::durability::{self, DurabilityConfig};
 use super::resonance::{self, SineTestConfig};
 use super::ride::{self, RideConfig};
+use super::seat_test::{self, SeatCell, SeatTestConfig, SeatTestPlan};
 use super::transmissibility::{self, TransmissibilityConfig};
 use super::{modes, surface};
 use crate::control::ControllerKind;
@@ -63,6 +64,9 @@ pub struct Reproduction {
     pub durability: durability::DurabilityResult,
     /// Fig. 11: both roads, both driver masses.
     pub rides: Vec<Fig11Ride>,
+    /// Beyond the paper: SEAT of the paper's seat on EM1–EM9 for the standards' light and heavy
+    /// test persons, passive and with every controller.
+    pub seat_table: Vec<SeatCell>,
     /// The paper's statements against the models.
     pub audit: Vec<AuditRow>,
     /// Scenario keys whose value differs from the paper's print.
@@ -70,7 +74,10 @@ pub struct Reproduction {
 }
 
 /// The number of progress steps of [`run`].
-pub const STEPS: u64 = 16;
+pub const STEPS: u64 = 17;
+
+/// The classes of the report's seat-test table: the earth-moving machinery classes of ISO 7096.
+pub const SEAT_TABLE_CLASSES: [&str; 9] = ["EM1", "EM2", "EM3", "EM4", "EM5", "EM6", "EM7", "EM8", "EM9"];
 
 /// The paper's Δm of Section 4.2, kg.
 pub const PAPER_DELTA_M_KG: f64 = 15.0;
@@ -88,6 +95,8 @@ pub struct ReproduceConfig {
     pub durability: DurabilityConfig,
     /// Fig. 11.
     pub ride: RideConfig,
+    /// Beyond the paper: the standards' seat test.
+    pub seat_test: SeatTestConfig,
 }
 
 impl ReproduceConfig {
@@ -97,6 +106,7 @@ impl ReproduceConfig {
         c.transmissibility.points = 14;
         c.durability.duration_s = 300.0;
         c.ride.duration_s = 20.0;
+        c.seat_test.duration_s = 30.0;
         c
     }
 }
@@ -168,6 +178,15 @@ pub fn run(
             rides.push(Fig11Ride { road: road.into(), driver_mass_kg: m, passive, smc });
         }
     }
+    let classes = SEAT_TABLE_CLASSES
+        .iter()
+        .map(|c| crate::test_input::SpectralClass::by_name(c))
+        .collect::<Result<Vec<_>>>()?;
+    let st = &cfg.seat_test;
+    let plan = SeatTestPlan { cfg: *st, seed: cfg.ride.seed, travel_limit_m: cfg.ride.travel_limit_m };
+    let masses = [st.light_mass_kg, st.heavy_mass_kg];
+    let seat_table = seat_test::seat_table(system, &classes, &ControllerKind::ALL, &masses, &plan, &|| {})?;
+    progress("seat tests (beyond the paper)");
     let mut rep = Reproduction {
         quick,
         modes,
@@ -178,6 +197,7 @@ pub fn run(
         sine,
         durability,
         rides,
+        seat_table,
         audit: Vec::new(),
         differs_from_print,
     };

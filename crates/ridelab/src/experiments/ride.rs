@@ -8,8 +8,8 @@
 
 use crate::comfort::fdp::{Boundary, FdpLimit, PsdConversion};
 use crate::comfort::{
-    CushionMetrics, FdpPsdCheck, FloorMetrics, HeadMetrics, RideMetrics, RideMetricsConfig,
-    RideMetricsReport, RideSample, TravelMetrics,
+    CushionMetrics, FdpPsdCheck, FloorMetrics, HeadMetrics, HoursToValues, RideMetrics, RideMetricsConfig,
+    RideMetricsReport, RideSample, RideSpineDose, TravelMetrics,
 };
 use crate::control::{Controller, ControllerKind};
 use crate::cosim::SeatBlock;
@@ -181,6 +181,11 @@ pub struct RideSummary {
     pub road: RoadMetrics,
     /// The cushion PSD against the FDP boundary.
     pub fdp_1h: FdpPsdCheck,
+    /// Hours a day of this ride until the EU 2002/44/EC action and limit values are reached.
+    pub hours_to: HoursToValues,
+    /// ISO 2631-5 of the cushion, on roads with shocks (`step:`, `bump:`, `haversine:`, `pothole:`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub iso2631_5: Option<RideSpineDose>,
 }
 
 /// Decimated time histories (columns named by [`signals`](crate::signals)).
@@ -242,6 +247,7 @@ pub fn metrics_config(cfg: &RideConfig, dt_s: f64) -> RideMetricsConfig {
         psd_segment: cfg.psd_segment,
         fdp_exposure_h: cfg.fdp_exposure_h,
         fdp_psd_conversion: cfg.fdp_psd_conversion,
+        spine_dose: cfg.road.parse::<RoadSpec>().is_ok_and(|r| r.is_shock()),
     }
 }
 
@@ -281,6 +287,8 @@ pub fn summarize(
             expected_variance_m2: spec.gaussian(roads).map(|g| g.variance_m2),
         },
         fdp_1h: m.fdp,
+        hours_to: m.hours_to,
+        iso2631_5: m.iso2631_5,
     }
 }
 

@@ -12,7 +12,7 @@ use crate::sim::{PlatformInput, PlatformMotion, Prescribed, SinePlatform};
 use crate::system::System;
 
 /// The seat block on a sine platform.
-pub type SineRig<D, O, C> = SeatBlock<Prescribed<SinePlatform>, D, O, C>;
+pub type SineRig<D, O, C> = Rig<SinePlatform, D, O, C>;
 
 /// What one integration step produced.
 #[derive(Debug, Clone, Copy)]
@@ -57,9 +57,12 @@ pub fn sine_rig<D: Damper, O: Occupant, C: Controller>(
     SeatBlock::new(seat, Prescribed { motion: platform }, controller, timing.dt_s, timing.sample_rate_hz)
 }
 
+/// The seat block on any prescribed platform.
+pub type Rig<P, D, O, C> = SeatBlock<Prescribed<P>, D, O, C>;
+
 /// Steps the rig from rest for `duration_s`, calling `on_step` after every step.
-pub fn run_rig<D: Damper, O: Occupant, C: Controller>(
-    rig: &mut SineRig<D, O, C>,
+pub fn run_rig<P: PlatformInput, D: Damper, O: Occupant, C: Controller>(
+    rig: &mut Rig<P, D, O, C>,
     duration_s: f64,
     mut on_step: impl FnMut(&RigSample),
 ) {

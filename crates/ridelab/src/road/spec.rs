@@ -302,6 +302,17 @@ impl RoadSpec {
     }
 
     /// The deterministic elevation at distance `x` (m) for the closed-form roads.
+    /// Whether the road is a single event (a shock for ISO 2631-5): a step, bump, haversine or pothole.
+    pub fn is_shock(&self) -> bool {
+        matches!(
+            self,
+            RoadSpec::Step { .. }
+                | RoadSpec::Bump { .. }
+                | RoadSpec::Haversine { .. }
+                | RoadSpec::Pothole { .. }
+        )
+    }
+
     fn elevation(&self, x: f64, start: f64) -> f64 {
         let local = x - start;
         match *self {

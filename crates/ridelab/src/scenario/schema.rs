@@ -8,6 +8,7 @@ use crate::experiments::durability::DurabilityConfig;
 use crate::experiments::reproduce::ReproduceConfig;
 use crate::experiments::resonance::SineTestConfig;
 use crate::experiments::ride::RideConfig;
+use crate::experiments::seat_test::SeatTestConfig;
 use crate::experiments::transmissibility::TransmissibilityConfig;
 use crate::fluid::BinghamFluid;
 use crate::road::RoadConfig;
@@ -52,6 +53,8 @@ pub struct Scenario {
     pub sine: SineTestConfig,
     /// The durability test (Fig. 8).
     pub durability: DurabilityConfig,
+    /// The seat tests of the standards (not in the paper).
+    pub seat_test: SeatTestConfig,
     /// The roads (Section 5.2).
     pub road: RoadConfig,
     /// The ride (Fig. 11).
@@ -106,6 +109,7 @@ impl Scenario {
         self.transmissibility.validate("transmissibility")?;
         self.sine.validate("sine")?;
         self.durability.validate("durability")?;
+        self.seat_test.validate("seat_test")?;
         self.ride.validate("ride", &self.road)?;
         Ok(system)
     }
@@ -119,6 +123,7 @@ impl Scenario {
             sine: self.sine,
             durability: self.durability,
             ride: self.ride.clone(),
+            seat_test: self.seat_test,
         };
         let cfg = if quick { all.quick() } else { all };
         let run = Scenario {
@@ -127,6 +132,7 @@ impl Scenario {
             sine: cfg.sine,
             durability: cfg.durability,
             ride: cfg.ride.clone(),
+            seat_test: cfg.seat_test,
             ..self.clone()
         };
         (cfg, run.differs_from_print())

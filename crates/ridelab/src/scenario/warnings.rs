@@ -54,6 +54,20 @@ impl Scenario {
                 self.ride.speed_m_s * 3.6
             ));
         }
+        let shock = self.ride.road.parse::<crate::road::RoadSpec>().is_ok_and(|r| r.is_shock());
+        if shock && self.ride.speed_m_s > 0.0 {
+            let t = self.road.event_start_m / self.ride.speed_m_s;
+            if t < self.ride.warmup_s {
+                w.push(format!(
+                    "ride.road \"{}\" begins at road.event_start_m = {} m, reached at {t:.2} s: inside the {} s run-in \
+                     (ride.warmup_s), so the evaluated ride does not see it; set road.event_start_m >= {} m",
+                    self.ride.road,
+                    self.road.event_start_m,
+                    self.ride.warmup_s,
+                    self.ride.speed_m_s * self.ride.warmup_s
+                ));
+            }
+        }
         w
     }
 }
@@ -72,5 +86,12 @@ mod tests {
         assert_eq!(w.len(), 2, "{w:?}");
         assert!(w[0].starts_with("seat.driver_mass_kg = 500 kg is outside"));
         assert!(w[1].contains("1.7 steps per period"), "{w:?}");
+        // A bump ridden over during the run-in.
+        let mut s = Scenario::default();
+        (s.ride.road, s.ride.speed_m_s) = ("bump:0.05:0.5".into(), 10.0);
+        let w = s.warnings();
+        assert!(w.len() == 1 && w[0].contains("inside the 5 s run-in"), "{w:?}");
+        s.road.event_start_m = 60.0;
+        assert!(s.warnings().is_empty());
     }
 }

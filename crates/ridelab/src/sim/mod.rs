@@ -18,6 +18,6 @@ pub use bases::{Prescribed, TruckOnRoad};
 pub use closed_loop::{ClosedLoop, DamperStateOf, StepStart};
 pub use coupling::{MountedState, MountedStateOf, SeatOn};
 pub use plant::{Base, Plant};
-pub use platform::{Held, PlatformInput, PlatformMotion, SinePlatform, Trajectory};
+pub use platform::{Held, PlatformInput, PlatformMotion, SampledPlatform, SinePlatform, Trajectory};
 pub use rk4::{rk4_step, rk4_step_with_inputs, rk4_step_with_slope};
 pub use stability::{check_step, max_stable_step, rk4_amplification};

@@ -81,3 +81,40 @@ impl PlatformInput for Trajectory {
         }
     }
 }
+
+/// A platform replaying a sampled motion (a test signal, a measured floor): samples at t = i·dt,
+/// linearly interpolated between them, held at the last sample after the end.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampledPlatform {
+    dt_s: f64,
+    inverse_dt: f64,
+    motion: Vec<PlatformMotion>,
+}
+
+impl SampledPlatform {
+    /// The samples `motion`, `dt_s` apart (at least one).
+    pub fn new(dt_s: f64, motion: Vec<PlatformMotion>) -> Self {
+        Self { dt_s, inverse_dt: 1.0 / dt_s, motion }
+    }
+
+    /// The duration of the samples, s.
+    pub fn duration_s(&self) -> f64 {
+        self.motion.len() as f64 * self.dt_s
+    }
+}
+
+impl PlatformInput for SampledPlatform {
+    #[inline(always)]
+    fn at(&self, t: f64) -> PlatformMotion {
+        let x = (t * self.inverse_dt).max(0.0);
+        let i = x as usize;
+        let Some(&a) = self.motion.get(i) else { return self.motion.last().copied().unwrap_or_default() };
+        let Some(&b) = self.motion.get(i + 1) else { return a };
+        let f = x - i as f64;
+        PlatformMotion {
+            q0_m: a.q0_m + f * (b.q0_m - a.q0_m),
+            v0_m_s: a.v0_m_s + f * (b.v0_m_s - a.v0_m_s),
+            a0_m_s2: a.a0_m_s2 + f * (b.a0_m_s2 - a.a0_m_s2),
+        }
+    }
+}

@@ -1,0 +1,545 @@
+//! The laboratory tests of a suspension seat by the standards (EN ISO 7096:2000, EN 13490:2001,
+//! BS ISO 5007:2003): SEAT on the platform with a class's test input (ISO 10326-1), for a light
+//! and a heavy test person and three runs each, and the damping test at resonance (ISO 7096 5.5,
+//! with the control operating for a semi-active seat, 5.5.3) with an inert mass.
+
+use crate::comfort::{evaluate, Weighting};
+use crate::control::{Controller, ControllerKind};
+use crate::cosim::SeatBlock;
+use crate::damper::Damper;
+use crate::error::{require_positive, Error, Result};
+use crate::experiments::rig::{run_rig, RigTiming};
+use crate::experiments::transmissibility::{curve_with, TransmissibilityConfig};
+use crate::occupant::Occupant;
+use crate::seat::Seat;
+use crate::sim::Prescribed;
+use crate::system::System;
+use crate::test_input::{integrate_log, SpectralClass, TestSignal};
+use serde::{Deserialize, Serialize};
+
+/// Scenario section `seat_test`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SeatTestConfig {
+    /// The light test person, kg (ISO 7096 / ISO 10326-1: 52–55 kg).
+    pub light_mass_kg: f64,
+    /// The heavy test person, kg (98–103 kg).
+    pub heavy_mass_kg: f64,
+    /// Runs per test person, each with its own seed.
+    pub runs: usize,
+    /// Length of each run's test input, s.
+    pub duration_s: f64,
+    /// Largest deviation of a run's SEAT from the mean of the runs (ISO 10326-1: ±5 %).
+    pub run_tolerance: f64,
+    /// The inert mass of the damping test, kg (ISO 10326-1: 75 kg).
+    pub damping_mass_kg: f64,
+    /// The damping test's platform peak-to-peak displacement as a fraction of the seat's total
+    /// stroke 2·`ride.travel_limit_m` (ISO 7096 5.5.2: 40 %).
+    pub damping_stroke_fraction: f64,
+    /// Frequencies of the damping test's stepped sine, log-spaced over 0.5–2 × the linear seat's
+    /// resonance.
+    pub damping_points: usize,
+    /// Run-in before each fit of the damping test, s.
+    pub damping_settle_s: f64,
+    /// Periods fitted at each frequency of the damping test.
+    pub damping_measure_periods: usize,
+}
+
+impl Default for SeatTestConfig {
+    fn default() -> Self {
+        Self {
+            light_mass_kg: 55.0,
+            heavy_mass_kg: 98.0,
+            runs: 3,
+            duration_s: 120.0,
+            run_tolerance: 0.05,
+            damping_mass_kg: 75.0,
+            damping_stroke_fraction: 0.4,
+            damping_points: 25,
+            damping_settle_s: 6.0,
+            damping_measure_periods: 8,
+        }
+    }
+}
+
+impl SeatTestConfig {
+    /// Checks the section; `p` is its scenario name.
+    pub fn validate(&self, p: &str) -> Result<()> {
+        require_positive(&format!("{p}.light_mass_kg"), self.light_mass_kg)?;
+        require_positive(&format!("{p}.heavy_mass_kg"), self.heavy_mass_kg)?;
+        if !(1..=100).contains(&self.runs) {
+            return Err(Error::invalid(format!("{p}.runs"), "1 to 100", self.runs));
+        }
+        require_positive(&format!("{p}.duration_s"), self.duration_s)?;
+        require_positive(&format!("{p}.run_tolerance"), self.run_tolerance)?;
+        require_positive(&format!("{p}.damping_mass_kg"), self.damping_mass_kg)?;
+        require_positive(&format!("{p}.damping_stroke_fraction"), self.damping_stroke_fraction)?;
+        if self.damping_stroke_fraction > 1.0 {
+            return Err(Error::invalid(
+                format!("{p}.damping_stroke_fraction"),
+                "<= 1",
+                self.damping_stroke_fraction,
+            ));
+        }
+        self.damping_sweep(1.0, 0.01).validate(p)
+    }
+
+    /// The stepped sine of the damping test around `resonance_hz` with amplitude `amplitude_m`.
+    fn damping_sweep(&self, resonance_hz: f64, amplitude_m: f64) -> TransmissibilityConfig {
+        TransmissibilityConfig {
+            f_min_hz: 0.5 * resonance_hz,
+            f_max_hz: 2.0 * resonance_hz,
+            points: self.damping_points,
+            amplitude_m,
+            settle_s: self.damping_settle_s,
+            measure_periods: self.damping_measure_periods,
+        }
+    }
+}
+
+/// How the tests of one invocation run: the section, the first run's seed and the seat's end
+/// stops.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeatTestPlan {
+    /// The `seat_test` section.
+    pub cfg: SeatTestConfig,
+    /// Seed of the first run; the others take the next ones.
+    pub seed: u64,
+    /// |q1 − q0| at the end stops, m (`ride.travel_limit_m`).
+    pub travel_limit_m: f64,
+}
+
+/// One seat's SEAT runs for one test person.
+#[derive(Debug, Clone, Serialize)]
+pub struct SeatRuns {
+    /// SEAT = a_w(cushion)/a_w(platform), Wk, of each run.
+    pub runs: Vec<f64>,
+    /// Their mean.
+    pub seat_value: f64,
+    /// Whether every run is within `run_tolerance` of the mean.
+    pub runs_within_tolerance: bool,
+    /// The largest |q1 − q0| over the runs, m.
+    pub max_travel_m: f64,
+    /// Samples beyond `ride.travel_limit_m` over the runs (the end stops are counted, not
+    /// modelled).
+    pub end_stop_hits: usize,
+}
+
+/// SEAT of one test person.
+#[derive(Debug, Clone, Serialize)]
+pub struct MassResult {
+    /// The test person's mass, kg.
+    pub driver_mass_kg: f64,
+    /// The chosen controller's mean SEAT.
+    pub seat_value: f64,
+    /// Its runs.
+    pub runs: Vec<f64>,
+    /// Whether every run is within the tolerance of the mean.
+    pub runs_within_tolerance: bool,
+    /// The largest suspension travel, m.
+    pub max_travel_m: f64,
+    /// Samples at the end stops.
+    pub end_stop_hits: usize,
+    /// SEAT of the linear passive seat (field off) from the class's PSD:
+    /// (∫G·|T|²·|Wk|² df / ∫G·|Wk|² df)^½.
+    pub seat_value_linear_prediction: f64,
+    /// The passive seat's runs, when the controller is not passive.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub passive: Option<SeatRuns>,
+}
+
+/// The test input as run.
+#[derive(Debug, Clone, Serialize)]
+pub struct InputSummary {
+    /// The class.
+    pub class: &'static str,
+    /// Band r.m.s. of the runs' platform acceleration (mean), m/s².
+    pub rms_m_s2: f64,
+    /// Wk-weighted r.m.s. of the platform acceleration (mean of the runs), m/s².
+    pub aw_m_s2: f64,
+    /// Peak-to-peak platform displacement, largest over the runs, m.
+    pub stroke_m: f64,
+    /// The seeds of the runs.
+    pub seeds: Vec<u64>,
+    /// Length of each run, s.
+    pub duration_s: f64,
+}
+
+/// One stepped-sine damping test.
+#[derive(Debug, Clone, Serialize)]
+pub struct DampingCurve {
+    /// The peak of |q̈2|/|q̈0|.
+    pub peak_transmissibility: f64,
+    /// Where it is, Hz (a parabola through the grid's three best points in log f).
+    pub peak_hz: f64,
+    /// The grid, Hz.
+    pub freq_hz: Vec<f64>,
+    /// |q̈2|/|q̈0| on it.
+    pub acceleration: Vec<f64>,
+}
+
+/// The damping test at resonance.
+#[derive(Debug, Clone, Serialize)]
+pub struct DampingTest {
+    /// The inert mass, kg.
+    pub mass_kg: f64,
+    /// Platform amplitude, m.
+    pub amplitude_m: f64,
+    /// The linear passive seat's resonance the sweep is centred on, Hz.
+    pub linear_resonance_hz: f64,
+    /// Peak of the chosen controller.
+    pub peak_transmissibility: f64,
+    /// Its frequency, Hz.
+    pub peak_hz: f64,
+    /// The chosen controller's curve.
+    pub curve: DampingCurve,
+    /// The passive seat's curve, when the controller is not passive.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub passive: Option<DampingCurve>,
+}
+
+/// What `seat-test` measured.
+#[derive(Debug, Clone, Serialize)]
+pub struct SeatTestResult {
+    /// The controller's name.
+    pub controller: String,
+    /// `seat.occupant`.
+    pub occupant: String,
+    /// The input.
+    pub input: InputSummary,
+    /// Per test person.
+    pub masses: Vec<MassResult>,
+    /// The damping test (absent when not asked).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping_test: Option<DampingTest>,
+}
+
+/// One run: the seat on the platform replaying `signal` under `controller`; returns SEAT, the
+/// platform's a_w, the largest travel and the end-stop samples.
+fn one_run<D: Damper, O: Occupant, C: Controller>(
+    seat: Seat<D, O>,
+    controller: C,
+    timing: RigTiming,
+    signal: &TestSignal,
+    travel_limit_m: f64,
+) -> Result<(f64, f64, f64, usize)> {
+    let mut rig = SeatBlock::new(
+        seat,
+        Prescribed { motion: signal.platform() },
+        controller,
+        timing.dt_s,
+        timing.sample_rate_hz,
+    )?;
+    let n = signal.accel_m_s2.len();
+    let (mut cushion, mut floor) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    let (mut max_travel, mut hits) = (0.0f64, 0usize);
+    run_rig(&mut rig, signal.duration_s(), |s| {
+        cushion.push(s.accel_m_s2);
+        floor.push(s.platform.a0_m_s2);
+        let travel = (s.x[0] - s.platform.q0_m).abs();
+        max_travel = max_travel.max(travel);
+        hits += (travel > travel_limit_m) as usize;
+    });
+    if !rig.lp.is_finite() {
+        return Err(Error::Numerical("the seat-test run diverged".into()));
+    }
+    let fs = 1.0 / timing.dt_s;
+    let (c, f) = (evaluate(&cushion, fs, Weighting::Wk)?, evaluate(&floor, fs, Weighting::Wk)?);
+    Ok((c.aw_m_s2 / f.aw_m_s2, f.aw_m_s2, max_travel, hits))
+}
+
+/// The runs of one controller for one test person.
+fn runs(
+    system: &System,
+    kind: ControllerKind,
+    signals: &[TestSignal],
+    plan: &SeatTestPlan,
+    progress: &(dyn Fn() + Sync),
+) -> Result<(SeatRuns, Vec<f64>)> {
+    let travel_limit_m = plan.travel_limit_m;
+    let timing = RigTiming::of(system);
+    let mut out = Vec::with_capacity(signals.len());
+    for s in signals {
+        let c = system.controller(kind)?;
+        out.push(crate::with_seat!(system, |seat| one_run(seat, c, timing, s, travel_limit_m))?);
+        progress();
+    }
+    let seat: Vec<f64> = out.iter().map(|r| r.0).collect();
+    let mean = seat.iter().sum::<f64>() / seat.len() as f64;
+    Ok((
+        SeatRuns {
+            runs_within_tolerance: seat.iter().all(|v| (v / mean - 1.0).abs() <= plan.cfg.run_tolerance),
+            seat_value: mean,
+            runs: seat,
+            max_travel_m: out.iter().map(|r| r.2).fold(0.0, f64::max),
+            end_stop_hits: out.iter().map(|r| r.3).sum(),
+        },
+        out.iter().map(|r| r.1).collect(),
+    ))
+}
+
+/// SEAT of the system's linear passive seat from the class's PSD.
+pub fn linear_seat_prediction(system: &System, class: &SpectralClass) -> f64 {
+    let wk = Weighting::Wk.response_fn();
+    let (num, den) = crate::with_seat!(system, |seat| {
+        let t2 = |f: f64| seat.floor_transmissibility(f).norm_sqr();
+        let g = |f: f64| class.psd(f) * wk(f).norm_sqr();
+        (integrate_log(0.1, 200.0, 4000, |f| g(f) * t2(f)), integrate_log(0.1, 200.0, 4000, g))
+    });
+    (num / den).sqrt()
+}
+
+/// The runs' seeds: `seed`, `seed + 1`, ….
+pub fn seeds(seed: u64, runs: usize) -> Vec<u64> {
+    (0..runs as u64).map(|i| seed.wrapping_add(i)).collect()
+}
+
+/// SEAT of `class` under `kind` for each of `masses_kg` (every run's signal from its seed), with
+/// the passive seat beside a controlled one. `progress` is called after every run.
+pub fn seat_values(
+    system: &System,
+    class: &SpectralClass,
+    kind: ControllerKind,
+    masses_kg: &[f64],
+    plan: &SeatTestPlan,
+    progress: &(dyn Fn() + Sync),
+) -> Result<(InputSummary, Vec<MassResult>)> {
+    let cfg = &plan.cfg;
+    let seeds = seeds(plan.seed, cfg.runs);
+    let signals = seeds
+        .iter()
+        .map(|&s| TestSignal::generate(class, cfg.duration_s, system.dt_s, s))
+        .collect::<Result<Vec<_>>>()?;
+    let mut input_aw = Vec::new();
+    let mut masses = Vec::with_capacity(masses_kg.len());
+    for &m in masses_kg {
+        let sys = system.with_driver_mass(m)?;
+        let (chosen, aw) = runs(&sys, kind, &signals, plan, progress)?;
+        input_aw = aw;
+        let passive = if kind == ControllerKind::Passive {
+            None
+        } else {
+            Some(runs(&sys, ControllerKind::Passive, &signals, plan, progress)?.0)
+        };
+        masses.push(MassResult {
+            driver_mass_kg: m,
+            seat_value: chosen.seat_value,
+            runs: chosen.runs,
+            runs_within_tolerance: chosen.runs_within_tolerance,
+            max_travel_m: chosen.max_travel_m,
+            end_stop_hits: chosen.end_stop_hits,
+            seat_value_linear_prediction: linear_seat_prediction(&sys, class),
+            passive,
+        });
+    }
+    let bands = signals.iter().map(|s| s.band_rms_m_s2(class)).collect::<Result<Vec<_>>>()?;
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+    Ok((
+        InputSummary {
+            class: class.name,
+            rms_m_s2: mean(&bands),
+            aw_m_s2: mean(&input_aw),
+            stroke_m: signals.iter().map(|s| s.stroke_m()).fold(0.0, f64::max),
+            seeds,
+            duration_s: cfg.duration_s,
+        },
+        masses,
+    ))
+}
+
+/// One cell of the SEAT table: a class, a test person, a controller.
+#[derive(Debug, Clone, Serialize)]
+pub struct SeatCell {
+    /// The class.
+    pub class: &'static str,
+    /// The test person, kg.
+    pub driver_mass_kg: f64,
+    /// The controller.
+    pub controller: &'static str,
+    /// Mean SEAT over the runs.
+    pub seat_value: f64,
+    /// The runs.
+    pub runs: Vec<f64>,
+    /// Whether the runs are within the tolerance of their mean.
+    pub runs_within_tolerance: bool,
+    /// The linear passive seat's SEAT from the PSD.
+    pub seat_value_linear_prediction: f64,
+    /// Samples at the end stops over the runs.
+    pub end_stop_hits: usize,
+}
+
+/// SEAT for every class × test person × controller, the same seeded signals for every cell of
+/// a class (common random numbers); classes run in parallel, the cells come out in order.
+pub fn seat_table(
+    system: &System,
+    classes: &[SpectralClass],
+    kinds: &[ControllerKind],
+    masses_kg: &[f64],
+    plan: &SeatTestPlan,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<SeatCell>> {
+    let cfg = &plan.cfg;
+    use rayon::prelude::*;
+    let systems = masses_kg.iter().map(|&m| system.with_driver_mass(m)).collect::<Result<Vec<_>>>()?;
+    let per_class = classes
+        .par_iter()
+        .map(|class| -> Result<Vec<SeatCell>> {
+            let signals = seeds(plan.seed, cfg.runs)
+                .into_iter()
+                .map(|s| TestSignal::generate(class, cfg.duration_s, system.dt_s, s))
+                .collect::<Result<Vec<_>>>()?;
+            let mut cells = Vec::with_capacity(kinds.len() * systems.len());
+            for sys in &systems {
+                let linear = linear_seat_prediction(sys, class);
+                for &kind in kinds {
+                    let (r, _) = runs(sys, kind, &signals, plan, &|| {})?;
+                    cells.push(SeatCell {
+                        class: class.name,
+                        driver_mass_kg: sys.seat.driver_mass_kg,
+                        controller: kind.name(),
+                        seat_value: r.seat_value,
+                        runs: r.runs,
+                        runs_within_tolerance: r.runs_within_tolerance,
+                        seat_value_linear_prediction: linear,
+                        end_stop_hits: r.end_stop_hits,
+                    });
+                    progress();
+                }
+            }
+            Ok(cells)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(per_class.into_iter().flatten().collect())
+}
+
+/// The stepped-sine damping curve of one controller on the inert-mass seat.
+fn damping_curve<D: Damper + Clone, O: Occupant + Clone>(
+    system: &System,
+    seat: &Seat<D, O>,
+    kind: ControllerKind,
+    sweep: &TransmissibilityConfig,
+    progress: &(dyn Fn() + Sync),
+) -> Result<DampingCurve> {
+    let c = curve_with(seat, || system.controller(kind), RigTiming::of(system), sweep, progress)?;
+    let (peak_hz, peak) = refined_peak(&c.freq_hz, &c.acceleration);
+    Ok(DampingCurve {
+        peak_transmissibility: peak,
+        peak_hz,
+        freq_hz: c.freq_hz,
+        acceleration: c.acceleration,
+    })
+}
+
+/// The largest value of `y` on the grid `f`, refined by a parabola in log f through its
+/// neighbours (the grid's own value where the best point is at an end).
+fn refined_peak(f: &[f64], y: &[f64]) -> (f64, f64) {
+    let k = (0..y.len()).max_by(|&i, &j| y[i].total_cmp(&y[j])).unwrap_or(0);
+    if k == 0 || k + 1 >= y.len() {
+        return (f[k], y[k]);
+    }
+    let (x0, x1, x2) = (f[k - 1].ln(), f[k].ln(), f[k + 1].ln());
+    let (y0, y1, y2) = (y[k - 1], y[k], y[k + 1]);
+    // The vertex of the parabola through three points.
+    let d = (x0 - x1) * (x0 - x2) * (x1 - x2);
+    let a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
+    let b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
+    if a >= 0.0 {
+        return (f[k], y[k]);
+    }
+    let xv = -b / (2.0 * a);
+    let yv = y1 + a * (xv - x1) * (xv - x1) + (2.0 * a * x1 + b) * (xv - x1);
+    (xv.exp(), yv.max(y1))
+}
+
+/// The damping test: the seat with the inert mass (a rigid load) of `cfg.damping_mass_kg`, a
+/// stepped sine over 0.5–2 × its linear resonance at 40 % of the stroke, under `kind` and passive.
+pub fn damping_test(
+    system: &System,
+    kind: ControllerKind,
+    plan: &SeatTestPlan,
+    progress: &(dyn Fn() + Sync),
+) -> Result<DampingTest> {
+    let (cfg, travel_limit_m) = (&plan.cfg, plan.travel_limit_m);
+    let sys = system.with_driver_mass(cfg.damping_mass_kg)?;
+    let amplitude = 0.5 * cfg.damping_stroke_fraction * 2.0 * travel_limit_m;
+    crate::with_damper!(sys.seat_damper(), |damper| {
+        let seat = sys.seat_with(damper);
+        let grid: Vec<f64> = (0..2000).map(|i| 0.2 * (100f64).powf(i as f64 / 1999.0)).collect();
+        let t: Vec<f64> = grid.iter().map(|&f| seat.floor_transmissibility(f).norm()).collect();
+        let resonance = refined_peak(&grid, &t).0;
+        let sweep = cfg.damping_sweep(resonance, amplitude);
+        sweep.validate("seat_test")?;
+        let curve = damping_curve(&sys, &seat, kind, &sweep, progress)?;
+        let passive = if kind == ControllerKind::Passive {
+            None
+        } else {
+            Some(damping_curve(&sys, &seat, ControllerKind::Passive, &sweep, progress)?)
+        };
+        Ok(DampingTest {
+            mass_kg: cfg.damping_mass_kg,
+            amplitude_m: amplitude,
+            linear_resonance_hz: resonance,
+            peak_transmissibility: curve.peak_transmissibility,
+            peak_hz: curve.peak_hz,
+            curve,
+            passive,
+        })
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_refined_peak_of_a_parabola_in_log_f_is_its_vertex() {
+        let f: Vec<f64> = (0..9).map(|i| 1.0 * 1.2f64.powi(i)).collect();
+        let y: Vec<f64> = f.iter().map(|x| 3.0 - (x.ln() - 1.9f64.ln()).powi(2)).collect();
+        let (fp, yp) = refined_peak(&f, &y);
+        assert!((fp - 1.9).abs() < 1e-9 && (yp - 3.0).abs() < 1e-9, "{fp} {yp}");
+    }
+
+    #[test]
+    fn the_simulated_passive_seat_meets_the_linear_prediction_and_its_runs_agree() {
+        // Field off the ER seat is the linear seat (k_e, c_e): the simulated SEAT of three
+        // seeded runs is the PSD prediction within the scatter of a 120 s estimate.
+        let system = System::default();
+        let class = SpectralClass::by_name("EM3").unwrap();
+        let plan = SeatTestPlan { cfg: SeatTestConfig::default(), seed: 1, travel_limit_m: 0.05 };
+        let (input, masses) =
+            seat_values(&system, &class, ControllerKind::Passive, &[55.0, 98.0], &plan, &|| {}).unwrap();
+        assert!((input.rms_m_s2 - 1.73).abs() < 1e-9);
+        for m in &masses {
+            assert!(m.runs_within_tolerance, "{:?}", m.runs);
+            let off = m.seat_value / m.seat_value_linear_prediction - 1.0;
+            assert!(
+                off.abs() < 0.03,
+                "{} kg: {} vs {}",
+                m.driver_mass_kg,
+                m.seat_value,
+                m.seat_value_linear_prediction
+            );
+        }
+        // A heavier person lowers the seat's resonance: a different SEAT.
+        assert!((masses[0].seat_value - masses[1].seat_value).abs() > 0.01);
+    }
+
+    #[test]
+    fn the_passive_damping_peak_is_the_linear_seats() {
+        let system = System::default();
+        let cfg = SeatTestConfig { damping_points: 41, ..SeatTestConfig::default() };
+        let plan = SeatTestPlan { cfg, seed: 1, travel_limit_m: 0.05 };
+        let d = damping_test(&system, ControllerKind::Passive, &plan, &|| {}).unwrap();
+        let lin = system.with_driver_mass(75.0).unwrap();
+        let seat = lin.er_seat();
+        let t = seat.floor_transmissibility(d.peak_hz).norm();
+        assert!((d.peak_transmissibility / t - 1.0).abs() < 0.01, "{} vs {t}", d.peak_transmissibility);
+        assert!(
+            (d.peak_hz / d.linear_resonance_hz - 1.0).abs() < 0.05,
+            "{} {}",
+            d.peak_hz,
+            d.linear_resonance_hz
+        );
+        assert!((d.amplitude_m - 0.02).abs() < 1e-12);
+    }
+}
