@@ -22,7 +22,8 @@ SEAT = a_w(cushion)/a_w(platform) with Wk, for seat_test.light_mass_kg and seat_
 the test persons of ISO 7096 / ISO 10326-1) as the occupant's mass, seat_test.runs runs with the seeds --seed, \
 --seed + 1, …, checked against the ±5 % rule of the runs. Beside each mass: the passive seat and the linear \
 prediction from the PSD. The damping test loads the seat with a 75 kg inert mass and sweeps a sine over 0.5-2 × its \
-resonance at 40 % of the seat's stroke. The standards' acceptance values are not public here: give them with \
+resonance at 40 % of the seat's stroke. --driver-mass KG runs one test person of that mass instead of the two. \
+The standards' acceptance values are not public here: give them with \
 --seat-limit and --damping-limit to print pass/fail.\n\nExamples:\n  ridelab seat-test --class EM3\n  \
 ridelab seat-test --class EM3 --controller skyhook --json\n  \
 ridelab seat-test --class EM6 --occupant wan-schimmels --driver-mass 75 --seat-limit 0.8 --out results/em6"

@@ -69,10 +69,11 @@ pub fn run(args: Args) -> Result<()> {
         .zip(psd.density.iter().copied())
         .filter(|&(f, _)| f >= BAND_LOW_HZ && f <= c.band_top_hz)
         .collect();
+    let tolerance = c.tolerance();
     let within = in_band
         .iter()
         .filter(|&&(f, g)| {
-            let (lo, hi) = c.tolerance(f);
+            let (lo, hi) = tolerance(f);
             g >= lo && g <= hi
         })
         .count() as f64
@@ -94,7 +95,7 @@ pub fn run(args: Args) -> Result<()> {
         let grid: Vec<f64> = (0..=400).map(|i| 0.2 * (250f64).powf(i as f64 / 400.0)).collect();
         let target: Vec<(f64, f64)> = grid.iter().map(|&f| (f, c.psd(f))).collect();
         let tol = |hi: bool| -> Vec<(f64, f64)> {
-            grid.iter().map(|&f| (f, if hi { c.tolerance(f).1 } else { c.tolerance(f).0 })).collect()
+            grid.iter().map(|&f| (f, if hi { tolerance(f).1 } else { tolerance(f).0 })).collect()
         };
         Figure::new(
             format!("{} test input: target PSD and the signal's (seed {})", c.name, args.seed),

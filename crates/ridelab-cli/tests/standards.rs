@@ -103,6 +103,7 @@ fn seat_test_gives_seat_for_both_test_persons_and_the_damping_peak() {
         (vec!["seat-test", "--class", "EM3", "--seat-limit", "-1"], "--seat-limit"),
         (vec!["seat-test", "--class", "EM3", "--duration", "0"], "seat_test.duration_s"),
         (vec!["seat-test", "--class", "XX1"], "class"),
+        (vec!["seat-test", "--class", "EM3", "--duration", "6000"], "seat_test.runs × seat_test.duration_s"),
     ] {
         let out = ridelab(&args);
         assert!(!out.status.success(), "{args:?}");

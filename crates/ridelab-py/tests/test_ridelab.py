@@ -90,6 +90,18 @@ def test_mr_dampers_and_occupants_are_the_command_lines():
     assert r.summary["coil_voltage"]["rms_v"] > 0 and r.summary["head"]["rms_m_s2"] > 0
 
 
+def test_the_seat_test_standards_are_the_command_lines():
+    sp = ridelab.spectrum("EM7", duration_s=60, seed=2)
+    assert plain(sp) == cli("spectrum", "EM7", "--duration", 60, "--seed", 2)
+    assert sp["g0_consistent"] is False and sp["signal"]["band_rms_m_s2"] == pytest.approx(2.36, rel=1e-12)
+    st = ridelab.seat_test("EM3", controller="skyhook", driver_mass=75, duration_s=30, seat_limit=2.0)
+    assert plain(st) == cli("seat-test", "--class", "EM3", "--controller", "skyhook", "--driver-mass", 75,
+                            "--duration", 30, "--seat-limit", 2.0)
+    assert len(st["masses"]) == 1 and st["acceptance"]["seat_pass"] is True
+    with pytest.raises(ValueError, match="class"):
+        ridelab.seat_test("XX9")
+
+
 def test_identify_gives_back_the_examples_parameters():
     data = pd.read_csv(ROOT / "examples" / "data" / "cushion.csv", comment="#")
     r = ridelab.identify("cushion", data)

@@ -3,6 +3,7 @@
 //!   damper, with the Spencer MR damper and with the Wan–Schimmels occupant;
 //! - a 100 s asphalt ride at a 1 ms step with its comfort metrics;
 //! - a Welch PSD of 2^20 samples;
+//! - the seat test: a 120 s EM3 test signal, and SEAT of one test person (three 120 s runs);
 //! - `compare` throughput on one core and on all cores, and the scaling between them.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
@@ -77,6 +78,27 @@ fn welch(c: &mut Criterion) {
     g.finish();
 }
 
+fn seat_test(c: &mut Criterion) {
+    use ridelab::experiments::seat_test::{seat_values, SeatTestConfig, SeatTestPlan};
+    use ridelab::test_input::{SpectralClass, TestSignal};
+    let s = System::default();
+    let class = SpectralClass::by_name("EM3").unwrap();
+    let plan = SeatTestPlan { cfg: SeatTestConfig::default(), seed: 1, travel_limit_m: 0.05 };
+    let mut g = c.benchmark_group("seat_test");
+    g.sample_size(10);
+    g.bench_function("EM3 signal, 120 s at 1 kHz", |b| {
+        b.iter(|| black_box(TestSignal::generate(&class, 120.0, 1e-3, 1).unwrap().accel_m_s2[1000]))
+    });
+    g.bench_function("SEAT, one test person, 3 runs of 120 s, smc + passive", |b| {
+        b.iter(|| {
+            black_box(
+                seat_values(&s, &class, ControllerKind::Smc, &[75.0], &plan, &|| {}).unwrap().1[0].seat_value,
+            )
+        })
+    });
+    g.finish();
+}
+
 fn compare_throughput(c: &mut Criterion) {
     let (s, base) = (System::default(), RideConfig::default());
     let grid = compare::CompareGrid {
@@ -115,5 +137,5 @@ fn scaling(s: &System, base: &RideConfig, grid: &compare::CompareGrid) {
     );
 }
 
-criterion_group!(benches, coupled_step, ride_100s, welch, compare_throughput);
+criterion_group!(benches, coupled_step, ride_100s, welch, seat_test, compare_throughput);
 criterion_main!(benches);

@@ -35,6 +35,8 @@ __all__ = [
     "sine",
     "damper_test",
     "occupant",
+    "spectrum",
+    "seat_test",
     "durability",
     "modes",
     "surface",
@@ -219,6 +221,32 @@ def occupant(model=None, scenario=None, mass=None, points=None):
     scales it. The four-DOF models' values are unverified (``"unverified": True``)."""
     args = ["occupant"]
     for flag, v in [("--model", model), ("--mass", mass), ("--points", points)]:
+        _opt(args, flag, v)
+    return _run(_scenario(scenario), args)
+
+
+def spectrum(cls: str, duration_s=None, seed=None, sample_rate_hz=None, stroke_m=None):
+    """An input class of the seat-test standards (``"EM1"``..``"EM9"`` of EN ISO 7096, ``"IT1"``..``"IT4"``
+    of EN 13490, ``"AG1"``..``"AG3"`` of BS ISO 5007): the target PSD's peak, the band r.m.s. target,
+    a_w with Wk, whether G0 meets the target (``g0_consistent``; EM7's does not) and a seeded test
+    signal's measured values under ``signal``, checked against the rig's total ``stroke_m``."""
+    args = ["spectrum", cls]
+    for flag, v in [("--duration", duration_s), ("--seed", seed), ("--sample-rate", sample_rate_hz),
+                    ("--stroke-m", stroke_m)]:
+        _opt(args, flag, v)
+    return _arrays(_json.loads(_core.run_plain([str(a) for a in args])))
+
+
+def seat_test(cls: str, scenario=None, controller=None, occupant=None, damper=None, driver_mass=None,
+              duration_s=None, seed=None, seat_limit=None, damping_limit=None):
+    """The laboratory seat test: SEAT (ISO 10326-1) on the class's input for the light and heavy test
+    persons (or one ``driver_mass`` in kg), three seeded runs each, beside the passive seat and the
+    linear prediction; and the damping test at resonance with a 75 kg inert mass (ISO 7096 5.5).
+    ``seat_limit`` / ``damping_limit`` give ``acceptance`` its pass/fail."""
+    args = ["seat-test", "--class", cls]
+    for flag, v in [("--controller", controller), ("--occupant", occupant), ("--damper", damper),
+                    ("--driver-mass", driver_mass), ("--duration", duration_s), ("--seed", seed),
+                    ("--seat-limit", seat_limit), ("--damping-limit", damping_limit)]:
         _opt(args, flag, v)
     return _run(_scenario(scenario), args)
 

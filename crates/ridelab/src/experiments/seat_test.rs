@@ -109,6 +109,19 @@ pub struct SeatTestPlan {
     pub travel_limit_m: f64,
 }
 
+impl SeatTestPlan {
+    /// The runs' signals are kept together: their samples within [`crate::budget::MAX_SAMPLES`].
+    fn check_samples(&self, dt_s: f64) -> Result<()> {
+        let n = crate::budget::steps("seat_test.duration_s", self.cfg.duration_s, "sim.dt_s", dt_s)?;
+        crate::budget::count(
+            "seat_test.runs × seat_test.duration_s / sim.dt_s (samples kept)",
+            (self.cfg.runs * n) as u64,
+            crate::budget::MAX_SAMPLES,
+        )
+        .map(|_| ())
+    }
+}
+
 /// One seat's SEAT runs for one test person.
 #[derive(Debug, Clone, Serialize)]
 pub struct SeatRuns {
@@ -305,6 +318,7 @@ pub fn seat_values(
     progress: &(dyn Fn() + Sync),
 ) -> Result<(InputSummary, Vec<MassResult>)> {
     let cfg = &plan.cfg;
+    plan.check_samples(system.dt_s)?;
     let seeds = seeds(plan.seed, cfg.runs);
     let signals = seeds
         .iter()
@@ -378,8 +392,9 @@ pub fn seat_table(
     plan: &SeatTestPlan,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<SeatCell>> {
-    let cfg = &plan.cfg;
     use rayon::prelude::*;
+    let cfg = &plan.cfg;
+    plan.check_samples(system.dt_s)?;
     let systems = masses_kg.iter().map(|&m| system.with_driver_mass(m)).collect::<Result<Vec<_>>>()?;
     let per_class = classes
         .par_iter()

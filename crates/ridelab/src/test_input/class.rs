@@ -128,10 +128,14 @@ impl SpectralClass {
         self.g0_m2_s4_hz * self.shape(freq_hz).norm_sqr()
     }
 
-    /// The tolerance band of the PSD at `freq_hz`: G ± 0.1·max G, the lower edge floored at 0.
-    pub fn tolerance(&self, freq_hz: f64) -> (f64, f64) {
-        let (g, d) = (self.psd(freq_hz), 0.1 * self.psd_peak().1);
-        ((g - d).max(0.0), g + d)
+    /// The tolerance band of the PSD as a function of the frequency (Hz): G ± 0.1·max G, the lower
+    /// edge floored at 0 (the maximum found once).
+    pub fn tolerance(&self) -> impl Fn(f64) -> (f64, f64) + '_ {
+        let d = 0.1 * self.psd_peak().1;
+        move |freq_hz| {
+            let g = self.psd(freq_hz);
+            ((g - d).max(0.0), g + d)
+        }
     }
 
     /// |B(f)|² of the r.m.s. band: 8-pole Butterworth high-pass at 0.89 Hz and low-pass at f_top.
@@ -252,6 +256,11 @@ mod tests {
                 assert!(c.psd(f * (1.0 + df)) <= g, "{}", c.name);
             }
             assert!(f > c.high_pass_hz * 0.5 && f < c.low_pass_hz * 2.0, "{}: {f}", c.name);
+            // The band is ±10 % of the peak around G, floored at zero far from it.
+            let tol = c.tolerance();
+            let (lo, hi) = tol(f);
+            assert!((lo - 0.9 * g).abs() < 1e-12 && (hi - 1.1 * g).abs() < 1e-12);
+            assert_eq!(tol(200.0).0, 0.0);
         }
     }
 }

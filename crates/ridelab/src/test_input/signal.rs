@@ -39,7 +39,13 @@ impl TestSignal {
                 duration_s,
             ));
         }
-        crate::budget::steps("duration_s", duration_s, "dt_s", dt_s)?;
+        let n = crate::budget::steps("duration_s", duration_s, "dt_s", dt_s)?;
+        // The signal is kept whole (three histories and the spectra): samples, not steps.
+        crate::budget::count(
+            "duration_s / dt_s (samples of the signal)",
+            n as u64,
+            crate::budget::MAX_SAMPLES,
+        )?;
         let n = (duration_s / dt_s).round() as usize;
         let mut rng = rand::rngs::ChaCha8Rng::seed_from_u64(seed);
         let mut noise: Vec<f64> = (0..n).map(|_| StandardNormal.sample(&mut rng)).collect();
