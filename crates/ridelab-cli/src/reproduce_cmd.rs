@@ -137,7 +137,7 @@ fn write_seat_table(dir: &Path, cells: &[SeatCell]) -> Result<()> {
         rows.iter().map(|(class, m, cs)| {
             let mut row =
                 vec![number(class), *m, cs.first().map_or(f64::NAN, |c| c.seat_value_linear_prediction)];
-            row.extend(cs.iter().map(|c| c.seat_value));
+            row.extend(cs.iter().map(|c| c.seat.seat_value));
             row
         }),
     )?;
@@ -152,7 +152,7 @@ fn write_seat_table(dir: &Path, cells: &[SeatCell]) -> Result<()> {
     for &m in &masses {
         for (j, name) in names.iter().enumerate() {
             let pts: Vec<(f64, f64)> =
-                rows.iter().filter(|r| r.1 == m).map(|r| (number(r.0), r.2[j].seat_value)).collect();
+                rows.iter().filter(|r| r.1 == m).map(|r| (number(r.0), r.2[j].seat.seat_value)).collect();
             fig = fig.with(Series::line(format!("{name}, {m} kg"), pts));
         }
     }
@@ -169,18 +169,18 @@ fn seat_table_html(cells: &[SeatCell]) -> String {
     }
     h.push_str("</tr>");
     for (class, m, cs) in seat_rows(cells) {
-        let best = cs.iter().map(|c| c.seat_value).fold(f64::INFINITY, f64::min);
+        let best = cs.iter().map(|c| c.seat.seat_value).fold(f64::INFINITY, f64::min);
         let _ = write!(
             h,
             "<tr><td>{class}</td><td>{m}</td><td>{:.3}</td>",
             cs.first().map_or(f64::NAN, |c| c.seat_value_linear_prediction)
         );
         for c in cs {
-            let mark = if c.runs_within_tolerance { "" } else { " †" };
-            if c.seat_value == best {
-                let _ = write!(h, "<td><b>{:.3}</b>{mark}</td>", c.seat_value);
+            let mark = if c.seat.runs_within_tolerance { "" } else { " †" };
+            if c.seat.seat_value == best {
+                let _ = write!(h, "<td><b>{:.3}</b>{mark}</td>", c.seat.seat_value);
             } else {
-                let _ = write!(h, "<td>{:.3}{mark}</td>", c.seat_value);
+                let _ = write!(h, "<td>{:.3}{mark}</td>", c.seat.seat_value);
             }
         }
         h.push_str("</tr>");

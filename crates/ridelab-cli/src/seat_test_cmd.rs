@@ -96,7 +96,7 @@ pub fn run(args: Args) -> Result<()> {
     let d = r.damping_test.as_ref();
     summary["acceptance"] = json!({
         "seat_limit": args.seat_limit,
-        "seat_pass": args.seat_limit.map(|l| r.masses.iter().all(|m| m.seat_value <= l)),
+        "seat_pass": args.seat_limit.map(|l| r.masses.iter().all(|m| m.seat.seat_value <= l)),
         "damping_limit": args.damping_limit,
         "damping_pass": args.damping_limit.zip(d).map(|(l, d)| d.peak_transmissibility <= l),
     });
@@ -108,7 +108,7 @@ fn write(dir: &std::path::Path, r: &SeatTestResult) -> Result<()> {
     let mut run = Vec::new();
     let (mut chosen, mut passive) = (Vec::new(), Vec::new());
     for m in &r.masses {
-        for (i, v) in m.runs.iter().enumerate() {
+        for (i, v) in m.seat.runs.iter().enumerate() {
             mass.push(m.driver_mass_kg);
             run.push(i as f64 + 1.0);
             chosen.push(*v);
@@ -180,20 +180,20 @@ fn table(r: &SeatTestResult, seat_limit: Option<f64>, damping_limit: Option<f64>
             o,
             "{:>8.1} {:>8.4} {:>8} {:>8.4} {:>10} {:>10.4} {:>8}  {}",
             m.driver_mass_kg,
-            m.seat_value,
+            m.seat.seat_value,
             m.passive.as_ref().map_or("-".into(), |p| format!("{:.4}", p.seat_value)),
             m.seat_value_linear_prediction,
-            if m.runs_within_tolerance { "yes" } else { "NO" },
-            m.max_travel_m,
-            m.end_stop_hits,
-            m.runs.iter().map(|v| format!("{v:.4}")).collect::<Vec<_>>().join(" ")
+            if m.seat.runs_within_tolerance { "yes" } else { "NO" },
+            m.seat.max_travel_m,
+            m.seat.end_stop_hits,
+            m.seat.runs.iter().map(|v| format!("{v:.4}")).collect::<Vec<_>>().join(" ")
         );
     }
-    if r.masses.iter().any(|m| m.end_stop_hits > 0) {
+    if r.masses.iter().any(|m| m.seat.end_stop_hits > 0) {
         let _ = writeln!(o, "note: the travel reached the end stops, which are counted, not modelled");
     }
     if let Some(l) = seat_limit {
-        let pass = r.masses.iter().all(|m| m.seat_value <= l);
+        let pass = r.masses.iter().all(|m| m.seat.seat_value <= l);
         let _ = writeln!(o, "SEAT limit {l}: {}", if pass { "PASS" } else { "FAIL" });
     }
     if let Some(d) = &r.damping_test {

@@ -92,7 +92,9 @@ fn seat_test(c: &mut Criterion) {
     g.bench_function("SEAT, one test person, 3 runs of 120 s, smc + passive", |b| {
         b.iter(|| {
             black_box(
-                seat_values(&s, &class, ControllerKind::Smc, &[75.0], &plan, &|| {}).unwrap().1[0].seat_value,
+                seat_values(&s, &class, ControllerKind::Smc, &[75.0], &plan, &|| {}).unwrap().1[0]
+                    .seat
+                    .seat_value,
             )
         })
     });

@@ -203,23 +203,6 @@ impl SpineDose {
             injury_probability: r.map(|r| 1.0 - (-(r / alpha).powf(beta)).exp()),
         })
     }
-
-    /// One record exposed for `exposure_h` a day.
-    pub fn of_record(
-        accel_m_s2: &[f64],
-        fs_hz: f64,
-        exposure_h: f64,
-        sex: Sex,
-        person: Option<&SpinePerson>,
-    ) -> Result<Self> {
-        let (dz, peaks, peak) = record_dose(accel_m_s2, fs_hz)?;
-        let measured_s = accel_m_s2.len() as f64 / fs_hz;
-        Ok(Self {
-            peaks,
-            peak_m_s2: peak,
-            ..Self::of_day(&[(dz, measured_s, exposure_h)], sex, Some(person).flatten())?
-        })
-    }
 }
 
 /// R of Annex C for a daily stress `sd_mpa` over `person`'s working life.

@@ -81,7 +81,23 @@ impl SeatTestConfig {
                 self.damping_stroke_fraction,
             ));
         }
-        self.damping_sweep(1.0, 0.01).validate(p)
+        if self.damping_points < 2 {
+            return Err(Error::invalid(format!("{p}.damping_points"), ">= 2", self.damping_points));
+        }
+        crate::budget::count(
+            &format!("{p}.damping_points"),
+            self.damping_points as u64,
+            crate::budget::MAX_POINTS,
+        )?;
+        crate::error::require_non_negative(&format!("{p}.damping_settle_s"), self.damping_settle_s)?;
+        if self.damping_measure_periods < 2 {
+            return Err(Error::invalid(
+                format!("{p}.damping_measure_periods"),
+                ">= 2",
+                self.damping_measure_periods,
+            ));
+        }
+        Ok(())
     }
 
     /// The stepped sine of the damping test around `resonance_hz` with amplitude `amplitude_m`.
@@ -133,8 +149,8 @@ pub struct SeatRuns {
     pub runs_within_tolerance: bool,
     /// The largest |q1 − q0| over the runs, m.
     pub max_travel_m: f64,
-    /// Samples beyond `ride.travel_limit_m` over the runs (the end stops are counted, not
-    /// modelled).
+    /// Times |q1 − q0| went beyond `ride.travel_limit_m`, over the runs (the end stops are
+    /// counted, not modelled), as a ride counts them.
     pub end_stop_hits: usize,
 }
 
@@ -143,16 +159,9 @@ pub struct SeatRuns {
 pub struct MassResult {
     /// The test person's mass, kg.
     pub driver_mass_kg: f64,
-    /// The chosen controller's mean SEAT.
-    pub seat_value: f64,
-    /// Its runs.
-    pub runs: Vec<f64>,
-    /// Whether every run is within the tolerance of the mean.
-    pub runs_within_tolerance: bool,
-    /// The largest suspension travel, m.
-    pub max_travel_m: f64,
-    /// Samples at the end stops.
-    pub end_stop_hits: usize,
+    /// The chosen controller's runs.
+    #[serde(flatten)]
+    pub seat: SeatRuns,
     /// SEAT of the linear passive seat (field off) from the class's PSD:
     /// (∫G·|T|²·|Wk|² df / ∫G·|Wk|² df)^½.
     pub seat_value_linear_prediction: f64,
@@ -228,7 +237,7 @@ pub struct SeatTestResult {
 }
 
 /// One run: the seat on the platform replaying `signal` under `controller`; returns SEAT, the
-/// platform's a_w, the largest travel and the end-stop samples.
+/// platform's a_w, the largest travel and the times it went beyond the end stops.
 fn one_run<D: Damper, O: Occupant, C: Controller>(
     seat: Seat<D, O>,
     controller: C,
@@ -245,13 +254,15 @@ fn one_run<D: Damper, O: Occupant, C: Controller>(
     )?;
     let n = signal.accel_m_s2.len();
     let (mut cushion, mut floor) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    let (mut max_travel, mut hits) = (0.0f64, 0usize);
+    let (mut max_travel, mut hits, mut beyond) = (0.0f64, 0usize, false);
     run_rig(&mut rig, signal.duration_s(), |s| {
         cushion.push(s.accel_m_s2);
         floor.push(s.platform.a0_m_s2);
         let travel = (s.x[0] - s.platform.q0_m).abs();
         max_travel = max_travel.max(travel);
-        hits += (travel > travel_limit_m) as usize;
+        let out = travel > travel_limit_m;
+        hits += (out && !beyond) as usize;
+        beyond = out;
     });
     if !rig.lp.is_finite() {
         return Err(Error::Numerical("the seat-test run diverged".into()));
@@ -337,11 +348,7 @@ pub fn seat_values(
         };
         masses.push(MassResult {
             driver_mass_kg: m,
-            seat_value: chosen.seat_value,
-            runs: chosen.runs,
-            runs_within_tolerance: chosen.runs_within_tolerance,
-            max_travel_m: chosen.max_travel_m,
-            end_stop_hits: chosen.end_stop_hits,
+            seat: chosen,
             seat_value_linear_prediction: linear_seat_prediction(&sys, class),
             passive,
         });
@@ -370,16 +377,11 @@ pub struct SeatCell {
     pub driver_mass_kg: f64,
     /// The controller.
     pub controller: &'static str,
-    /// Mean SEAT over the runs.
-    pub seat_value: f64,
-    /// The runs.
-    pub runs: Vec<f64>,
-    /// Whether the runs are within the tolerance of their mean.
-    pub runs_within_tolerance: bool,
+    /// Its runs.
+    #[serde(flatten)]
+    pub seat: SeatRuns,
     /// The linear passive seat's SEAT from the PSD.
     pub seat_value_linear_prediction: f64,
-    /// Samples at the end stops over the runs.
-    pub end_stop_hits: usize,
 }
 
 /// SEAT for every class × test person × controller, the same seeded signals for every cell of
@@ -412,11 +414,8 @@ pub fn seat_table(
                         class: class.name,
                         driver_mass_kg: sys.seat.driver_mass_kg,
                         controller: kind.name(),
-                        seat_value: r.seat_value,
-                        runs: r.runs,
-                        runs_within_tolerance: r.runs_within_tolerance,
+                        seat: r,
                         seat_value_linear_prediction: linear,
-                        end_stop_hits: r.end_stop_hits,
                     });
                     progress();
                 }
@@ -507,6 +506,23 @@ mod tests {
     use super::*;
 
     #[test]
+    fn bad_settings_are_refused_naming_their_key() {
+        let ok = SeatTestConfig::default();
+        assert!(ok.validate("seat_test").is_ok());
+        for (cfg, key) in [
+            (SeatTestConfig { damping_points: 1, ..ok }, "seat_test.damping_points"),
+            (SeatTestConfig { damping_measure_periods: 1, ..ok }, "seat_test.damping_measure_periods"),
+            (SeatTestConfig { damping_settle_s: -1.0, ..ok }, "seat_test.damping_settle_s"),
+            (SeatTestConfig { runs: 0, ..ok }, "seat_test.runs"),
+            (SeatTestConfig { damping_stroke_fraction: 1.5, ..ok }, "seat_test.damping_stroke_fraction"),
+            (SeatTestConfig { light_mass_kg: f64::NAN, ..ok }, "seat_test.light_mass_kg"),
+        ] {
+            let e = cfg.validate("seat_test").unwrap_err().to_string();
+            assert!(e.contains(key), "{e}");
+        }
+    }
+
+    #[test]
     fn the_refined_peak_of_a_parabola_in_log_f_is_its_vertex() {
         let f: Vec<f64> = (0..9).map(|i| 1.0 * 1.2f64.powi(i)).collect();
         let y: Vec<f64> = f.iter().map(|x| 3.0 - (x.ln() - 1.9f64.ln()).powi(2)).collect();
@@ -525,18 +541,18 @@ mod tests {
             seat_values(&system, &class, ControllerKind::Passive, &[55.0, 98.0], &plan, &|| {}).unwrap();
         assert!((input.rms_m_s2 - 1.73).abs() < 1e-9);
         for m in &masses {
-            assert!(m.runs_within_tolerance, "{:?}", m.runs);
-            let off = m.seat_value / m.seat_value_linear_prediction - 1.0;
+            assert!(m.seat.runs_within_tolerance, "{:?}", m.seat.runs);
+            let off = m.seat.seat_value / m.seat_value_linear_prediction - 1.0;
             assert!(
                 off.abs() < 0.03,
                 "{} kg: {} vs {}",
                 m.driver_mass_kg,
-                m.seat_value,
+                m.seat.seat_value,
                 m.seat_value_linear_prediction
             );
         }
         // A heavier person lowers the seat's resonance: a different SEAT.
-        assert!((masses[0].seat_value - masses[1].seat_value).abs() > 0.01);
+        assert!((masses[0].seat.seat_value - masses[1].seat.seat_value).abs() > 0.01);
     }
 
     #[test]

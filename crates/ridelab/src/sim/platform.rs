@@ -86,7 +86,6 @@ impl PlatformInput for Trajectory {
 /// linearly interpolated between them, held at the last sample after the end.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SampledPlatform {
-    dt_s: f64,
     inverse_dt: f64,
     motion: Vec<PlatformMotion>,
 }
@@ -94,12 +93,7 @@ pub struct SampledPlatform {
 impl SampledPlatform {
     /// The samples `motion`, `dt_s` apart (at least one).
     pub fn new(dt_s: f64, motion: Vec<PlatformMotion>) -> Self {
-        Self { dt_s, inverse_dt: 1.0 / dt_s, motion }
-    }
-
-    /// The duration of the samples, s.
-    pub fn duration_s(&self) -> f64 {
-        self.motion.len() as f64 * self.dt_s
+        Self { inverse_dt: 1.0 / dt_s, motion }
     }
 }
 
