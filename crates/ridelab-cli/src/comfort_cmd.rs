@@ -202,18 +202,14 @@ fn assess_record(path: &std::path::Path, hours: f64, args: &ComfortArgs) -> Resu
 fn spine_dose(records: &[Record], args: &ComfortArgs) -> Result<SpineDose> {
     let person = person(args)?;
     let mut parts = Vec::with_capacity(records.len());
-    let (mut peaks, mut peak) = (0usize, 0.0f64);
     for r in records {
         let vertical = axes(&r.table, args)?.into_iter().find(|a| a.0 == Axis::Z).ok_or_else(|| {
             anyhow!("{}: --iso2631-5 needs the vertical axis (accel_z_m_s2 or --column)", r.path.display())
         })?;
-        let (dz, n, p) = ridelab::comfort::spine::record_dose(vertical.1, r.fs)?;
-        parts.push((dz, vertical.1.len() as f64 / r.fs, r.assessment.exposure_part.exposure_h));
-        peaks += n;
-        peak = peak.max(p);
+        let dose = ridelab::comfort::spine::record_dose(vertical.1, r.fs)?;
+        parts.push((dose, r.assessment.exposure_part.exposure_h));
     }
-    let day = SpineDose::of_day(&parts, args.sex, person.as_ref())?;
-    Ok(SpineDose { peaks, peak_m_s2: peak, ..day })
+    Ok(SpineDose::of_day(&parts, args.sex, person.as_ref())?)
 }
 
 pub fn run_comfort(args: ComfortArgs) -> Result<()> {

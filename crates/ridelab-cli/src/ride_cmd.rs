@@ -207,10 +207,10 @@ fn table(s: &RideSummary, other: Option<&RideSummary>) -> String {
                 o,
                 "{}: ISO 2631-5 D_z {:.4} m/s² ({} peaks), D_zd {:.4} m/s² for 8 h, S_d {:.4} MPa (male){}",
                 r.controller,
-                d.dz_m_s2,
-                d.peaks,
-                d.dzd_m_s2,
-                d.sd_mpa,
+                d.dose.dz_m_s2,
+                d.dose.peaks,
+                d.dose.dzd_m_s2,
+                d.dose.sd_mpa,
                 if d.travel_reached_end_stops {
                     "; the travel reached the end stops, which are counted, not modelled: the dose lacks their shocks"
                 } else {

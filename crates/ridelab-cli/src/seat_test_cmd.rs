@@ -4,9 +4,8 @@ use crate::common::{points, progress_bar, write_columns, ControlArgs, OutputArgs
 use crate::plot::{Figure, Series};
 use anyhow::Result;
 use ridelab::control::ControllerKind;
-use ridelab::experiments::seat_test::{self, SeatTestPlan, SeatTestResult};
+use ridelab::experiments::seat_test::{self, Acceptance, SeatTestPlan, SeatTestResult};
 use ridelab::test_input::SpectralClass;
-use serde_json::json;
 use std::fmt::Write;
 
 fn parse_class(s: &str) -> std::result::Result<SpectralClass, String> {
@@ -87,20 +86,15 @@ pub fn run(args: Args) -> Result<()> {
         occupant: scenario.seat.occupant.to_string(),
         input,
         masses: results,
-        damping_test: Some(damping),
+        damping_test: damping,
     };
     if let Some(dir) = args.output.dir()? {
         write(dir, &r)?;
     }
+    let acceptance = r.acceptance(args.seat_limit, args.damping_limit);
     let mut summary = serde_json::to_value(&r)?;
-    let d = r.damping_test.as_ref();
-    summary["acceptance"] = json!({
-        "seat_limit": args.seat_limit,
-        "seat_pass": args.seat_limit.map(|l| r.masses.iter().all(|m| m.seat.seat_value <= l)),
-        "damping_limit": args.damping_limit,
-        "damping_pass": args.damping_limit.zip(d).map(|(l, d)| d.peak_transmissibility <= l),
-    });
-    args.output.finish(&summary, || table(&r, args.seat_limit, args.damping_limit))
+    summary["acceptance"] = serde_json::to_value(acceptance)?;
+    args.output.finish(&summary, || table(&r, &acceptance))
 }
 
 fn write(dir: &std::path::Path, r: &SeatTestResult) -> Result<()> {
@@ -133,29 +127,28 @@ fn write(dir: &std::path::Path, r: &SeatTestResult) -> Result<()> {
         fig = fig.with(Series::markers("passive runs", points(&mass, &passive)));
     }
     fig.save(dir, "seat")?;
-    if let Some(d) = &r.damping_test {
-        let mut cols: Vec<(&str, &[f64])> =
-            vec![("freq_hz", &d.curve.freq_hz), ("acceleration_ratio", &d.curve.acceleration)];
-        if let Some(p) = &d.passive {
-            cols.push(("passive_acceleration_ratio", &p.acceleration));
-        }
-        write_columns(&dir.join("damping_test.csv"), &cols)?;
-        let mut fig = Figure::new(
-            format!("Damping test, {} kg inert mass, ±{:.1} mm", d.mass_kg, 1000.0 * d.amplitude_m),
-            "frequency (Hz)",
-            "|q̈2|/|q̈0|",
-        )
-        .log_x()
-        .with(Series::line(r.controller.clone(), points(&d.curve.freq_hz, &d.curve.acceleration)));
-        if let Some(p) = &d.passive {
-            fig = fig.with(Series::line("passive", points(&p.freq_hz, &p.acceleration)));
-        }
-        fig.save(dir, "damping_test")?;
+    let d = &r.damping_test;
+    let mut cols: Vec<(&str, &[f64])> =
+        vec![("freq_hz", &d.curve.freq_hz), ("acceleration_ratio", &d.curve.acceleration)];
+    if let Some(p) = &d.passive {
+        cols.push(("passive_acceleration_ratio", &p.acceleration));
     }
+    write_columns(&dir.join("damping_test.csv"), &cols)?;
+    let mut fig = Figure::new(
+        format!("Damping test, {} kg inert mass, ±{:.1} mm", d.mass_kg, 1000.0 * d.amplitude_m),
+        "frequency (Hz)",
+        "|q̈2|/|q̈0|",
+    )
+    .log_x()
+    .with(Series::line(r.controller.clone(), points(&d.curve.freq_hz, &d.curve.acceleration)));
+    if let Some(p) = &d.passive {
+        fig = fig.with(Series::line("passive", points(&p.freq_hz, &p.acceleration)));
+    }
+    fig.save(dir, "damping_test")?;
     Ok(())
 }
 
-fn table(r: &SeatTestResult, seat_limit: Option<f64>, damping_limit: Option<f64>) -> String {
+fn table(r: &SeatTestResult, a: &Acceptance) -> String {
     let mut o = String::new();
     let i = &r.input;
     let _ = writeln!(
@@ -192,31 +185,26 @@ fn table(r: &SeatTestResult, seat_limit: Option<f64>, damping_limit: Option<f64>
     if r.masses.iter().any(|m| m.seat.end_stop_hits > 0) {
         let _ = writeln!(o, "note: the travel reached the end stops, which are counted, not modelled");
     }
-    if let Some(l) = seat_limit {
-        let pass = r.masses.iter().all(|m| m.seat.seat_value <= l);
-        let _ = writeln!(o, "SEAT limit {l}: {}", if pass { "PASS" } else { "FAIL" });
+    let verdict = |pass: bool| if pass { "PASS" } else { "FAIL" };
+    if let (Some(l), Some(pass)) = (a.seat_limit, a.seat_pass) {
+        let _ = writeln!(o, "SEAT limit {l}: {}", verdict(pass));
     }
-    if let Some(d) = &r.damping_test {
-        let _ = writeln!(
-            o,
-            "damping test ({} kg, ±{:.1} mm, linear resonance {:.3} Hz): peak {:.4} at {:.3} Hz{}",
-            d.mass_kg,
-            1000.0 * d.amplitude_m,
-            d.linear_resonance_hz,
-            d.peak_transmissibility,
-            d.peak_hz,
-            d.passive.as_ref().map_or(String::new(), |p| format!(
-                "; passive {:.4} at {:.3} Hz",
-                p.peak_transmissibility, p.peak_hz
-            ))
-        );
-        if let Some(l) = damping_limit {
-            let _ = writeln!(
-                o,
-                "damping limit {l}: {}",
-                if d.peak_transmissibility <= l { "PASS" } else { "FAIL" }
-            );
-        }
+    let d = &r.damping_test;
+    let _ = writeln!(
+        o,
+        "damping test ({} kg, ±{:.1} mm, linear resonance {:.3} Hz): peak {:.4} at {:.3} Hz{}",
+        d.mass_kg,
+        1000.0 * d.amplitude_m,
+        d.linear_resonance_hz,
+        d.peak_transmissibility,
+        d.peak_hz,
+        d.passive.as_ref().map_or(String::new(), |p| format!(
+            "; passive {:.4} at {:.3} Hz",
+            p.peak_transmissibility, p.peak_hz
+        ))
+    );
+    if let (Some(l), Some(pass)) = (a.damping_limit, a.damping_pass) {
+        let _ = writeln!(o, "damping limit {l}: {}", verdict(pass));
     }
     o
 }

@@ -4,8 +4,6 @@
 use crate::common::{write_columns, OutputArgs};
 use crate::plot::{Figure, Series};
 use anyhow::{bail, Result};
-use ridelab::comfort::{evaluate, Weighting};
-use ridelab::signal::welch_psd;
 use ridelab::test_input::{SpectralClass, TestSignal, BAND_LOW_HZ, CLASS_SOURCE, TAPER_S};
 use serde_json::json;
 use std::fmt::Write;
@@ -59,25 +57,8 @@ pub fn run(args: Args) -> Result<()> {
         .map_err(|e| anyhow::anyhow!("--duration/--sample-rate: {e}"))?;
     signal.check_stroke("--stroke-m", args.stroke_m)?;
     let fs = args.sample_rate;
-    let measured = evaluate(&signal.accel_m_s2, fs, Weighting::Wk)?;
-    let segment = (fs * 16.0).round() as usize;
-    let psd = welch_psd(&signal.accel_m_s2, fs, segment.min(signal.accel_m_s2.len()))?;
-    let in_band: Vec<(f64, f64)> = psd
-        .freq_hz
-        .iter()
-        .copied()
-        .zip(psd.density.iter().copied())
-        .filter(|&(f, _)| f >= BAND_LOW_HZ && f <= c.band_top_hz)
-        .collect();
-    let tolerance = c.tolerance();
-    let within = in_band
-        .iter()
-        .filter(|&&(f, g)| {
-            let (lo, hi) = tolerance(f);
-            g >= lo && g <= hi
-        })
-        .count() as f64
-        / in_band.len().max(1) as f64;
+    let check = signal.check(&c)?;
+    let psd = &check.psd;
     if let Some(path) = &args.drive_out {
         let t: Vec<f64> = (0..signal.accel_m_s2.len()).map(|i| i as f64 * signal.dt_s).collect();
         write_columns(
@@ -90,7 +71,8 @@ pub fn run(args: Args) -> Result<()> {
             ],
         )?;
     }
-    let (peak_hz, peak) = c.psd_peak();
+    let (peak_hz, peak) = (c.psd_peak().freq_hz, c.psd_peak().value);
+    let tolerance = c.tolerance();
     if let Some(dir) = args.output.dir()? {
         let grid: Vec<f64> = (0..=400).map(|i| 0.2 * (250f64).powf(i as f64 / 400.0)).collect();
         let target: Vec<(f64, f64)> = grid.iter().map(|&f| (f, c.psd(f))).collect();
@@ -126,6 +108,16 @@ pub fn run(args: Args) -> Result<()> {
         )?;
     }
     let g0_rms = c.band_rms_of_g0_m_s2();
+    let mut signal_summary = serde_json::to_value(&check)?;
+    for (k, v) in [
+        ("seed", json!(args.seed)),
+        ("duration_s", json!(signal.duration_s())),
+        ("sample_rate_hz", json!(fs)),
+        ("taper_s", json!(TAPER_S)),
+        ("rig_stroke_m", json!(args.stroke_m)),
+    ] {
+        signal_summary[k] = v;
+    }
     let summary = json!({
         "class": c.name,
         "source": CLASS_SOURCE,
@@ -139,20 +131,7 @@ pub fn run(args: Args) -> Result<()> {
         "g0_band_rms_m_s2": g0_rms,
         "g0_consistent": !c.is_g0_inconsistent(),
         "aw_m_s2": c.signal_aw_m_s2(),
-        "signal": {
-            "seed": args.seed,
-            "duration_s": signal.duration_s(),
-            "sample_rate_hz": fs,
-            "taper_s": TAPER_S,
-            "band_rms_m_s2": signal.band_rms_m_s2(&c)?,
-            "aw_m_s2": measured.aw_m_s2,
-            "rms_m_s2": measured.rms_m_s2,
-            "stroke_m": signal.stroke_m(),
-            "rig_stroke_m": args.stroke_m,
-            "max_velocity_m_s": signal.velocity_m_s.iter().fold(0.0f64, |m, v| m.max(v.abs())),
-            "max_accel_m_s2": signal.accel_m_s2.iter().fold(0.0f64, |m, v| m.max(v.abs())),
-            "psd_within_tolerance_fraction": within,
-        },
+        "signal": signal_summary,
     });
     args.output.finish(&summary, || {
         let mut o = String::new();
@@ -185,10 +164,10 @@ pub fn run(args: Args) -> Result<()> {
 {:.0} % of the PSD bins in {BAND_LOW_HZ}-{} Hz within the tolerance",
             args.seed,
             signal.duration_s(),
-            measured.aw_m_s2,
-            signal.stroke_m(),
+            check.aw_m_s2,
+            check.stroke_m,
             args.stroke_m,
-            100.0 * within,
+            100.0 * check.psd_within_tolerance_fraction,
             c.band_top_hz
         );
         o

@@ -128,16 +128,9 @@ pub struct FdpPsdCheck {
 /// shocks of a real seat hitting them are missing from the dose).
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct RideSpineDose {
-    /// D_z over the evaluated ride, m/s².
-    pub dz_m_s2: f64,
-    /// D_zd for 8 h a day of this ride, m/s².
-    pub dzd_m_s2: f64,
-    /// S_d = m_z·D_zd (male), MPa.
-    pub sd_mpa: f64,
-    /// Positive peaks of the spine's acceleration.
-    pub peaks: usize,
-    /// The largest, m/s².
-    pub peak_m_s2: f64,
+    /// The dose of 8 h a day of this ride (male).
+    #[serde(flatten)]
+    pub dose: SpineDose,
     /// Whether |q1 − q0| went beyond the end stops' travel during the ride.
     pub travel_reached_end_stops: bool,
 }
@@ -255,14 +248,9 @@ impl RideMetrics {
         }
         let mean_road = self.road_sum / nf;
         let iso2631_5 = if cfg.spine_dose {
-            let (dz, peaks, peak) = record_dose(&self.cushion, fs)?;
-            let day = SpineDose::of_day(&[(dz, self.cushion.len() as f64 * cfg.dt_s, 8.0)], Sex::Male, None)?;
+            let record = record_dose(&self.cushion, fs)?;
             Some(RideSpineDose {
-                dz_m_s2: dz,
-                dzd_m_s2: day.dzd_m_s2,
-                sd_mpa: day.sd_mpa,
-                peaks,
-                peak_m_s2: peak,
+                dose: SpineDose::of_day(&[(record, 8.0)], Sex::Male, None)?,
                 travel_reached_end_stops: self.hits > 0,
             })
         } else {

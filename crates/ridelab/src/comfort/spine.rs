@@ -164,26 +164,43 @@ pub struct SpineDose {
     pub injury_probability: Option<f64>,
 }
 
-/// A record's dose D_z (m/s²) and its peak count and largest peak.
-pub fn record_dose(accel_m_s2: &[f64], fs_hz: f64) -> Result<(f64, usize, f64)> {
+/// One record's dose.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RecordDose {
+    /// D_z = 1.07·(Σ A_i⁶)^⅙ over the record's positive spine peaks, m/s².
+    pub dz_m_s2: f64,
+    /// Number of positive peaks.
+    pub peaks: usize,
+    /// The largest, m/s².
+    pub peak_m_s2: f64,
+    /// Length of the record, s.
+    pub measured_s: f64,
+}
+
+/// The dose of a seat acceleration `accel_m_s2` sampled at `fs_hz`.
+pub fn record_dose(accel_m_s2: &[f64], fs_hz: f64) -> Result<RecordDose> {
     let spine = spine_acceleration(accel_m_s2, fs_hz)?;
     let peaks = positive_peaks(&spine);
-    let dz = 1.07 * peaks.iter().map(|a| a.powi(6)).sum::<f64>().powf(1.0 / 6.0);
-    Ok((dz, peaks.len(), peaks.iter().copied().fold(0.0, f64::max)))
+    Ok(RecordDose {
+        dz_m_s2: 1.07 * peaks.iter().map(|a| a.powi(6)).sum::<f64>().powf(1.0 / 6.0),
+        peaks: peaks.len(),
+        peak_m_s2: peaks.iter().copied().fold(0.0, f64::max),
+        measured_s: accel_m_s2.len() as f64 / fs_hz,
+    })
 }
 
 impl SpineDose {
-    /// The day of the parts (D_z, m/s²; measured, s; daily exposure, h): D_zd = (Σ D_zi⁶·t_di/t_mi)^⅙;
+    /// The day of the parts (each record with its daily exposure, h): D_zd = (Σ D_zi⁶·t_di/t_mi)^⅙;
     /// R and the probability when `person` is given.
-    pub fn of_day(parts: &[(f64, f64, f64)], sex: Sex, person: Option<&SpinePerson>) -> Result<Self> {
+    pub fn of_day(parts: &[(RecordDose, f64)], sex: Sex, person: Option<&SpinePerson>) -> Result<Self> {
         if parts.is_empty() {
             return Err(Error::invalid("exposures", "at least one", 0));
         }
         let mut sum = 0.0;
-        for &(dz, measured_s, exposure_h) in parts {
-            require_positive("exposure (h)", exposure_h)?;
-            require_positive("measurement duration (s)", measured_s)?;
-            sum += dz.powi(6) * exposure_h * 3600.0 / measured_s;
+        for (r, exposure_h) in parts {
+            require_positive("exposure (h)", *exposure_h)?;
+            require_positive("measurement duration (s)", r.measured_s)?;
+            sum += r.dz_m_s2.powi(6) * exposure_h * 3600.0 / r.measured_s;
         }
         let dzd = sum.powf(1.0 / 6.0);
         let mz = sex.mz_mpa_per_m_s2();
@@ -191,13 +208,13 @@ impl SpineDose {
         let r = person.map(|p| risk_factor(sd, s_stat, p)).transpose()?;
         let (alpha, beta) = sex.weibull();
         Ok(Self {
-            dz_m_s2: parts.iter().map(|p| p.0.powi(6)).sum::<f64>().powf(1.0 / 6.0),
+            dz_m_s2: parts.iter().map(|p| p.0.dz_m_s2.powi(6)).sum::<f64>().powf(1.0 / 6.0),
             dzd_m_s2: dzd,
             sd_mpa: sd,
             s_stat_mpa: s_stat,
-            peaks: 0,
-            peak_m_s2: 0.0,
-            exposure_h: parts.iter().map(|p| p.2).sum(),
+            peaks: parts.iter().map(|p| p.0.peaks).sum(),
+            peak_m_s2: parts.iter().map(|p| p.0.peak_m_s2).fold(0.0, f64::max),
+            exposure_h: parts.iter().map(|p| p.1).sum(),
             sex,
             r_factor: r,
             injury_probability: r.map(|r| 1.0 - (-(r / alpha).powf(beta)).exp()),
@@ -248,17 +265,18 @@ mod tests {
         let (fs, f, amp, secs) = (1000.0, 2.0, 3.0, 20.0);
         let n = (fs * secs) as usize;
         let x: Vec<f64> = (0..n).map(|i| amp * (2.0 * PI * f * i as f64 / fs).sin()).collect();
-        let (dz, peaks, _) = record_dose(&x, fs).unwrap();
-        assert_eq!(peaks, 40);
+        let d = record_dose(&x, fs).unwrap();
+        assert_eq!(d.peaks, 40);
         let want = 1.07 * amp * spine_response(f).norm() * 40f64.powf(1.0 / 6.0);
-        assert!((dz / want - 1.0).abs() < 0.01, "{dz} vs {want}");
+        assert!((d.dz_m_s2 / want - 1.0).abs() < 0.01, "{} vs {want}", d.dz_m_s2);
     }
 
     #[test]
     fn the_daily_dose_and_the_risk_follow_annex_c() {
         let person = SpinePerson { sex: Sex::Male, start_age_y: 20.0, years: 2, days_per_year: 240.0 };
         // One part of D_z = 10 m/s² over 1 h, worked 8 h: D_zd = 10·8^⅙.
-        let d = SpineDose::of_day(&[(10.0, 3600.0, 8.0)], Sex::Male, Some(&person)).unwrap();
+        let hour = RecordDose { dz_m_s2: 10.0, peaks: 5, peak_m_s2: 3.0, measured_s: 3600.0 };
+        let d = SpineDose::of_day(&[(hour, 8.0)], Sex::Male, Some(&person)).unwrap();
         let dzd = 10.0 * 8f64.powf(1.0 / 6.0);
         assert!((d.dzd_m_s2 - dzd).abs() < 1e-12);
         assert!((d.sd_mpa - 0.029 * dzd).abs() < 1e-12);
@@ -270,7 +288,7 @@ mod tests {
         assert!((d.injury_probability.unwrap() - p).abs() < 1e-12);
         // Too old for the strength model: refused, naming the age.
         let old = SpinePerson { start_age_y: 125.0, ..person };
-        let e = SpineDose::of_day(&[(10.0, 3600.0, 8.0)], Sex::Male, Some(&old)).unwrap_err().to_string();
+        let e = SpineDose::of_day(&[(hour, 8.0)], Sex::Male, Some(&old)).unwrap_err().to_string();
         assert!(e.contains("age"), "{e}");
     }
 }

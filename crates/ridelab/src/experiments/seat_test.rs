@@ -12,7 +12,7 @@ use crate::experiments::rig::{run_rig, RigTiming};
 use crate::experiments::transmissibility::{curve_with, TransmissibilityConfig};
 use crate::occupant::Occupant;
 use crate::seat::Seat;
-use crate::sim::Prescribed;
+use crate::sim::{PlatformInput, Prescribed, SampledPlatform};
 use crate::system::System;
 use crate::test_input::{integrate_log, SpectralClass, TestSignal};
 use serde::{Deserialize, Serialize};
@@ -231,33 +231,76 @@ pub struct SeatTestResult {
     pub input: InputSummary,
     /// Per test person.
     pub masses: Vec<MassResult>,
-    /// The damping test (absent when not asked).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub damping_test: Option<DampingTest>,
+    /// The damping test.
+    pub damping_test: DampingTest,
 }
 
-/// One run: the seat on the platform replaying `signal` under `controller`; returns SEAT, the
-/// platform's a_w, the largest travel and the times it went beyond the end stops.
+/// Pass and fail against acceptance values the user gives (the standards' are not public here):
+/// SEAT of every test person at most `seat_limit`, the damping peak at most `damping_limit`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Acceptance {
+    /// The SEAT limit given.
+    pub seat_limit: Option<f64>,
+    /// Whether every test person's SEAT is within it.
+    pub seat_pass: Option<bool>,
+    /// The damping test's limit given.
+    pub damping_limit: Option<f64>,
+    /// Whether the damping peak is within it.
+    pub damping_pass: Option<bool>,
+}
+
+impl SeatTestResult {
+    /// The result against the given limits (a verdict only where a limit is given).
+    pub fn acceptance(&self, seat_limit: Option<f64>, damping_limit: Option<f64>) -> Acceptance {
+        Acceptance {
+            seat_limit,
+            seat_pass: seat_limit.map(|l| self.masses.iter().all(|m| m.seat.seat_value <= l)),
+            damping_limit,
+            damping_pass: damping_limit.map(|l| self.damping_test.peak_transmissibility <= l),
+        }
+    }
+}
+
+/// A test signal as the rig replays it, with what every run on it shares: the platform's Wk
+/// a_w, sampled at the end of each step as the runs sample the cushion.
+struct Replay {
+    platform: SampledPlatform,
+    steps: usize,
+    duration_s: f64,
+    platform_aw_m_s2: f64,
+}
+
+impl Replay {
+    fn new(signal: &TestSignal) -> Result<Self> {
+        let (platform, steps) = (signal.platform(), signal.accel_m_s2.len());
+        let floor: Vec<f64> = (1..=steps).map(|i| platform.at(i as f64 * signal.dt_s).a0_m_s2).collect();
+        let platform_aw_m_s2 = evaluate(&floor, 1.0 / signal.dt_s, Weighting::Wk)?.aw_m_s2;
+        Ok(Self { platform, steps, duration_s: signal.duration_s(), platform_aw_m_s2 })
+    }
+}
+
+/// What one run gives.
+struct Run {
+    seat_value: f64,
+    max_travel_m: f64,
+    end_stop_hits: usize,
+}
+
+/// One run: the seat on the platform replaying `replay` under `controller`.
 fn one_run<D: Damper, O: Occupant, C: Controller>(
     seat: Seat<D, O>,
     controller: C,
     timing: RigTiming,
-    signal: &TestSignal,
+    replay: &Replay,
     travel_limit_m: f64,
-) -> Result<(f64, f64, f64, usize)> {
-    let mut rig = SeatBlock::new(
-        seat,
-        Prescribed { motion: signal.platform() },
-        controller,
-        timing.dt_s,
-        timing.sample_rate_hz,
-    )?;
-    let n = signal.accel_m_s2.len();
-    let (mut cushion, mut floor) = (Vec::with_capacity(n), Vec::with_capacity(n));
+) -> Result<Run> {
+    let motion = replay.platform.clone();
+    let mut rig =
+        SeatBlock::new(seat, Prescribed { motion }, controller, timing.dt_s, timing.sample_rate_hz)?;
+    let mut cushion = Vec::with_capacity(replay.steps);
     let (mut max_travel, mut hits, mut beyond) = (0.0f64, 0usize, false);
-    run_rig(&mut rig, signal.duration_s(), |s| {
+    run_rig(&mut rig, replay.duration_s, |s| {
         cushion.push(s.accel_m_s2);
-        floor.push(s.platform.a0_m_s2);
         let travel = (s.x[0] - s.platform.q0_m).abs();
         max_travel = max_travel.max(travel);
         let out = travel > travel_limit_m;
@@ -267,39 +310,45 @@ fn one_run<D: Damper, O: Occupant, C: Controller>(
     if !rig.lp.is_finite() {
         return Err(Error::Numerical("the seat-test run diverged".into()));
     }
-    let fs = 1.0 / timing.dt_s;
-    let (c, f) = (evaluate(&cushion, fs, Weighting::Wk)?, evaluate(&floor, fs, Weighting::Wk)?);
-    Ok((c.aw_m_s2 / f.aw_m_s2, f.aw_m_s2, max_travel, hits))
+    let c = evaluate(&cushion, 1.0 / timing.dt_s, Weighting::Wk)?;
+    Ok(Run { seat_value: c.aw_m_s2 / replay.platform_aw_m_s2, max_travel_m: max_travel, end_stop_hits: hits })
 }
 
 /// The runs of one controller for one test person.
 fn runs(
     system: &System,
     kind: ControllerKind,
-    signals: &[TestSignal],
+    replays: &[Replay],
     plan: &SeatTestPlan,
     progress: &(dyn Fn() + Sync),
-) -> Result<(SeatRuns, Vec<f64>)> {
-    let travel_limit_m = plan.travel_limit_m;
+) -> Result<SeatRuns> {
     let timing = RigTiming::of(system);
-    let mut out = Vec::with_capacity(signals.len());
-    for s in signals {
+    let mut out = Vec::with_capacity(replays.len());
+    for r in replays {
         let c = system.controller(kind)?;
-        out.push(crate::with_seat!(system, |seat| one_run(seat, c, timing, s, travel_limit_m))?);
+        out.push(crate::with_seat!(system, |seat| one_run(seat, c, timing, r, plan.travel_limit_m))?);
         progress();
     }
-    let seat: Vec<f64> = out.iter().map(|r| r.0).collect();
+    let seat: Vec<f64> = out.iter().map(|r| r.seat_value).collect();
     let mean = seat.iter().sum::<f64>() / seat.len() as f64;
-    Ok((
-        SeatRuns {
-            runs_within_tolerance: seat.iter().all(|v| (v / mean - 1.0).abs() <= plan.cfg.run_tolerance),
-            seat_value: mean,
-            runs: seat,
-            max_travel_m: out.iter().map(|r| r.2).fold(0.0, f64::max),
-            end_stop_hits: out.iter().map(|r| r.3).sum(),
-        },
-        out.iter().map(|r| r.1).collect(),
-    ))
+    Ok(SeatRuns {
+        runs_within_tolerance: seat.iter().all(|v| (v / mean - 1.0).abs() <= plan.cfg.run_tolerance),
+        seat_value: mean,
+        runs: seat,
+        max_travel_m: out.iter().map(|r| r.max_travel_m).fold(0.0, f64::max),
+        end_stop_hits: out.iter().map(|r| r.end_stop_hits).sum(),
+    })
+}
+
+/// The seeded signals of `class` for the plan's runs, and their replays.
+fn signals(class: &SpectralClass, plan: &SeatTestPlan, dt_s: f64) -> Result<(Vec<TestSignal>, Vec<Replay>)> {
+    plan.check_samples(dt_s)?;
+    let signals = seeds(plan.seed, plan.cfg.runs)
+        .into_iter()
+        .map(|s| TestSignal::generate(class, plan.cfg.duration_s, dt_s, s))
+        .collect::<Result<Vec<_>>>()?;
+    let replays = signals.iter().map(Replay::new).collect::<Result<Vec<_>>>()?;
+    Ok((signals, replays))
 }
 
 /// SEAT of the system's linear passive seat from the class's PSD.
@@ -328,23 +377,15 @@ pub fn seat_values(
     plan: &SeatTestPlan,
     progress: &(dyn Fn() + Sync),
 ) -> Result<(InputSummary, Vec<MassResult>)> {
-    let cfg = &plan.cfg;
-    plan.check_samples(system.dt_s)?;
-    let seeds = seeds(plan.seed, cfg.runs);
-    let signals = seeds
-        .iter()
-        .map(|&s| TestSignal::generate(class, cfg.duration_s, system.dt_s, s))
-        .collect::<Result<Vec<_>>>()?;
-    let mut input_aw = Vec::new();
+    let (signals, replays) = signals(class, plan, system.dt_s)?;
     let mut masses = Vec::with_capacity(masses_kg.len());
     for &m in masses_kg {
         let sys = system.with_driver_mass(m)?;
-        let (chosen, aw) = runs(&sys, kind, &signals, plan, progress)?;
-        input_aw = aw;
+        let chosen = runs(&sys, kind, &replays, plan, progress)?;
         let passive = if kind == ControllerKind::Passive {
             None
         } else {
-            Some(runs(&sys, ControllerKind::Passive, &signals, plan, progress)?.0)
+            Some(runs(&sys, ControllerKind::Passive, &replays, plan, progress)?)
         };
         masses.push(MassResult {
             driver_mass_kg: m,
@@ -359,10 +400,10 @@ pub fn seat_values(
         InputSummary {
             class: class.name,
             rms_m_s2: mean(&bands),
-            aw_m_s2: mean(&input_aw),
+            aw_m_s2: mean(&replays.iter().map(|r| r.platform_aw_m_s2).collect::<Vec<_>>()),
             stroke_m: signals.iter().map(|s| s.stroke_m()).fold(0.0, f64::max),
-            seeds,
-            duration_s: cfg.duration_s,
+            seeds: seeds(plan.seed, plan.cfg.runs),
+            duration_s: plan.cfg.duration_s,
         },
         masses,
     ))
@@ -395,21 +436,16 @@ pub fn seat_table(
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<SeatCell>> {
     use rayon::prelude::*;
-    let cfg = &plan.cfg;
-    plan.check_samples(system.dt_s)?;
     let systems = masses_kg.iter().map(|&m| system.with_driver_mass(m)).collect::<Result<Vec<_>>>()?;
     let per_class = classes
         .par_iter()
         .map(|class| -> Result<Vec<SeatCell>> {
-            let signals = seeds(plan.seed, cfg.runs)
-                .into_iter()
-                .map(|s| TestSignal::generate(class, cfg.duration_s, system.dt_s, s))
-                .collect::<Result<Vec<_>>>()?;
+            let (_, replays) = signals(class, plan, system.dt_s)?;
             let mut cells = Vec::with_capacity(kinds.len() * systems.len());
             for sys in &systems {
                 let linear = linear_seat_prediction(sys, class);
                 for &kind in kinds {
-                    let (r, _) = runs(sys, kind, &signals, plan, &|| {})?;
+                    let r = runs(sys, kind, &replays, plan, &|| {})?;
                     cells.push(SeatCell {
                         class: class.name,
                         driver_mass_kg: sys.seat.driver_mass_kg,
@@ -478,9 +514,7 @@ pub fn damping_test(
     let amplitude = 0.5 * cfg.damping_stroke_fraction * 2.0 * travel_limit_m;
     crate::with_damper!(sys.seat_damper(), |damper| {
         let seat = sys.seat_with(damper);
-        let grid: Vec<f64> = (0..2000).map(|i| 0.2 * (100f64).powf(i as f64 / 1999.0)).collect();
-        let t: Vec<f64> = grid.iter().map(|&f| seat.floor_transmissibility(f).norm()).collect();
-        let resonance = refined_peak(&grid, &t).0;
+        let resonance = crate::linear::peak(0.2, 20.0, |f| seat.floor_transmissibility(f).norm()).freq_hz;
         let sweep = cfg.damping_sweep(resonance, amplitude);
         sweep.validate("seat_test")?;
         let curve = damping_curve(&sys, &seat, kind, &sweep, progress)?;

@@ -5,6 +5,7 @@
 //! band G ± 0.1·max G and an r.m.s. target in a band 0.89 Hz – f_top (8-pole Butterworth edges).
 
 use crate::error::{Error, Result};
+use crate::linear::Peak;
 use nalgebra::Complex;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -131,7 +132,7 @@ impl SpectralClass {
     /// The tolerance band of the PSD as a function of the frequency (Hz): G ± 0.1·max G, the lower
     /// edge floored at 0 (the maximum found once).
     pub fn tolerance(&self) -> impl Fn(f64) -> (f64, f64) + '_ {
-        let d = 0.1 * self.psd_peak().1;
+        let d = 0.1 * self.psd_peak().value;
         move |freq_hz| {
             let g = self.psd(freq_hz);
             ((g - d).max(0.0), g + d)
@@ -144,17 +145,9 @@ impl SpectralClass {
             .norm_sqr()
     }
 
-    /// The frequency (Hz) and value ((m/s²)²/Hz) of the PSD's maximum.
-    pub fn psd_peak(&self) -> (f64, f64) {
-        // A log grid with 0.01 % steps, then a parabola through the best three points in log f.
-        let grid = log_grid(0.1, 100.0, 70_000);
-        let k =
-            (1..grid.len() - 1).max_by(|&i, &j| self.psd(grid[i]).total_cmp(&self.psd(grid[j]))).unwrap_or(1);
-        let (l0, l1) = (grid[k - 1].ln(), grid[k].ln());
-        let (y0, y1, y2) = (self.psd(grid[k - 1]), self.psd(grid[k]), self.psd(grid[k + 1]));
-        let denom = y0 - 2.0 * y1 + y2;
-        let f = if denom < 0.0 { (l1 + 0.5 * (l1 - l0) * (y0 - y2) / denom).exp() } else { grid[k] };
-        (f, self.psd(f).max(y1))
+    /// The PSD's maximum: its frequency (Hz) and value ((m/s²)²/Hz).
+    pub fn psd_peak(&self) -> Peak {
+        crate::linear::peak(0.1, 100.0, |f| self.psd(f))
     }
 
     /// ∫ G(f)·g(f) df, m²/s⁴ times the unit of g.
@@ -251,7 +244,7 @@ mod tests {
     #[test]
     fn the_peak_is_where_the_psd_is_largest() {
         for c in CLASSES {
-            let (f, g) = c.psd_peak();
+            let Peak { freq_hz: f, value: g } = c.psd_peak();
             for df in [-0.01, 0.01] {
                 assert!(c.psd(f * (1.0 + df)) <= g, "{}", c.name);
             }

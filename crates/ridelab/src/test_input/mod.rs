@@ -6,4 +6,4 @@ mod class;
 mod signal;
 
 pub use class::{butterworth, integrate_log, SpectralClass, BAND_LOW_HZ, CLASSES, CLASS_SOURCE};
-pub use signal::{TestSignal, TAPER_S};
+pub use signal::{SignalCheck, TestSignal, TAPER_S};

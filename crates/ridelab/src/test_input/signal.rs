@@ -3,16 +3,41 @@
 //! at both ends. Displacement, velocity and acceleration are one smooth motion (the taper is
 //! applied to the displacement and differentiated exactly), so a rig can replay it without drift.
 
-use super::class::SpectralClass;
+use super::class::{SpectralClass, BAND_LOW_HZ};
+use crate::comfort::{evaluate, Weighting};
 use crate::error::{Error, Result};
+use crate::signal::{welch_psd, Psd};
 use crate::sim::{PlatformMotion, SampledPlatform};
 use nalgebra::Complex;
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
+use serde::Serialize;
 use std::f64::consts::PI;
 
 /// Length of the cosine taper at each end, s.
 pub const TAPER_S: f64 = 0.5;
+
+/// A test signal measured against its class: what a lab checks before it runs the rig.
+#[derive(Debug, Clone, Serialize)]
+pub struct SignalCheck {
+    /// r.m.s. in the class's band, m/s² (the target, by construction).
+    pub band_rms_m_s2: f64,
+    /// Wk-weighted r.m.s. (ISO 2631-1), m/s².
+    pub aw_m_s2: f64,
+    /// Unweighted r.m.s., m/s².
+    pub rms_m_s2: f64,
+    /// Peak-to-peak displacement, m.
+    pub stroke_m: f64,
+    /// Largest |velocity|, m/s.
+    pub max_velocity_m_s: f64,
+    /// Largest |acceleration|, m/s².
+    pub max_accel_m_s2: f64,
+    /// Fraction of the Welch PSD's bins in the band that lie inside the class's tolerance.
+    pub psd_within_tolerance_fraction: f64,
+    /// The acceleration's Welch PSD (16 s segments), (m/s²)²/Hz.
+    #[serde(skip)]
+    pub psd: Psd,
+}
 
 /// A platform time history, sampled uniformly from t = 0.
 #[derive(Debug, Clone, PartialEq)]
@@ -113,6 +138,34 @@ impl TestSignal {
         Ok(ms.sqrt())
     }
 
+    /// The signal measured against `class`.
+    pub fn check(&self, class: &SpectralClass) -> Result<SignalCheck> {
+        let fs = 1.0 / self.dt_s;
+        let measured = evaluate(&self.accel_m_s2, fs, Weighting::Wk)?;
+        let segment = ((fs * 16.0).round() as usize).min(self.accel_m_s2.len());
+        let psd = welch_psd(&self.accel_m_s2, fs, segment)?;
+        let tolerance = class.tolerance();
+        let (mut inside, mut bins) = (0usize, 0usize);
+        for (&f, &g) in psd.freq_hz.iter().zip(&psd.density) {
+            if (BAND_LOW_HZ..=class.band_top_hz).contains(&f) {
+                let (lo, hi) = tolerance(f);
+                bins += 1;
+                inside += (lo..=hi).contains(&g) as usize;
+            }
+        }
+        let max_abs = |x: &[f64]| x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        Ok(SignalCheck {
+            band_rms_m_s2: self.band_rms_m_s2(class)?,
+            aw_m_s2: measured.aw_m_s2,
+            rms_m_s2: measured.rms_m_s2,
+            stroke_m: self.stroke_m(),
+            max_velocity_m_s: max_abs(&self.velocity_m_s),
+            max_accel_m_s2: max_abs(&self.accel_m_s2),
+            psd_within_tolerance_fraction: inside as f64 / bins.max(1) as f64,
+            psd,
+        })
+    }
+
     /// Peak-to-peak displacement, m.
     pub fn stroke_m(&self) -> f64 {
         let (lo, hi) = self
@@ -187,6 +240,11 @@ mod tests {
     fn the_signal_meets_its_band_rms_and_is_the_same_for_the_same_seed() {
         let (c, s) = em3(1);
         assert!((s.band_rms_m_s2(&c).unwrap() - 1.73).abs() < 1e-12);
+        // Independently of the Parseval sum that scaled it: the Welch PSD through the band's gain.
+        let check = s.check(&c).unwrap();
+        let welch = check.psd.integrate(|f| c.band_gain_sq(f)).sqrt();
+        assert!((welch / 1.73 - 1.0).abs() < 0.02, "{welch}");
+        assert!(check.psd_within_tolerance_fraction > 0.5 && check.stroke_m == s.stroke_m());
         assert_eq!(s, em3(1).1);
         assert_ne!(s, em3(2).1);
     }
