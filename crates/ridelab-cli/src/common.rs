@@ -154,6 +154,18 @@ fn writable_dir(s: &str) -> std::result::Result<PathBuf, String> {
     Ok(dir)
 }
 
+/// An output file's path (`--parquet FILE`) checked before anything is computed: not a
+/// directory, in a directory that [`writable_dir`] accepts (created when written).
+pub fn writable_file(s: &str) -> std::result::Result<PathBuf, String> {
+    let path = PathBuf::from(s);
+    if path.is_dir() || s.ends_with('/') {
+        return Err(format!("{s} is a directory, not a file"));
+    }
+    let parent = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    writable_dir(&parent.to_string_lossy())?;
+    Ok(path)
+}
+
 /// A file being written: a new temporary file beside `path` (created exclusively under a random
 /// name, so a link planted in the directory is never followed), renamed over `path` by [`commit`]
 /// (a rename replaces a link there, it does not write through it). Dropped uncommitted, it is

@@ -1,23 +1,37 @@
 //! `ridelab compare`: a grid of rides over controllers, roads, speeds, masses and seeds.
 
 use crate::common::{list, number, progress_bar, OutputArgs, ScenarioArgs};
-use crate::plot::BarChart;
+use crate::sweep_output::{manifest, GridCommand, GridResult};
 use anyhow::Result;
 use ridelab::control::ControllerKind;
-use ridelab::experiments::compare::{self, CompareGrid, CompareRow, CompareSummary};
+use ridelab::experiments::compare::CompareGrid;
+use ridelab::scenario::Scenario;
+use ridelab::sweep::{Shard, SweepAxis, SweepPlan, SweepRow};
 use std::fmt::Write;
+use std::path::PathBuf;
 
 /// Compare controllers over a grid of roads, speeds, driver masses and seeds, in parallel.
 #[derive(clap::Args, Debug)]
 #[command(
     after_help = "Each cell is one ride; every metric is also given relative to passive on the same road, \
-speed, mass and seed. Runs on all cores; only the metrics of each ride are kept.\n\n\
+speed, mass and seed. Runs on all cores; only the metrics of each ride are kept. Files: compare.csv (a row per ride), \
+compare_summary.csv (per controller, road and speed over seeds and masses), compare_aw.svg/png.\n\n\
 Examples:\n  ridelab compare\n  ridelab compare --controllers passive,skyhook,smc --roads asphalt,paved,iso8608:C \
---speeds 10,20 --driver-masses 50,65,80 --seeds 3 --duration 60 --out results/compare"
+--speeds 10,20 --driver-masses 50,65,80 --seeds 3 --duration 60 --out results/compare\n  \
+ridelab compare --seeds 100 --shard 2/8 --out results/part2   # one of 8 jobs; join with `ridelab merge`"
 )]
 pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
+    #[command(flatten)]
+    grid: GridArgs,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+/// The grid of `compare` and `sweep`, how it runs and where its rows go besides `--out`.
+#[derive(clap::Args, Debug)]
+pub struct GridArgs {
     /// Controllers, comma-separated.
     #[arg(long, default_value = "passive,constant,skyhook,skyhook-onoff,groundhook,hybrid,smc")]
     controllers: String,
@@ -36,146 +50,80 @@ pub struct Args {
     /// Evaluated time of each ride, s.
     #[arg(long, default_value_t = 60.0, allow_hyphen_values = true)]
     duration: f64,
-    /// Threads (0 = all cores).
+    /// Threads (0 = all cores); the numbers are the same for any count.
     #[arg(long, default_value_t = 0)]
     threads: usize,
-    #[command(flatten)]
-    output: OutputArgs,
+    /// Run only part I of N of the grid's cells (1 <= I <= N), e.g. `$SLURM_ARRAY_TASK_ID/N`;
+    /// `ridelab merge` joins the parts' --out directories into the files of one run.
+    #[arg(long, value_name = "I/N", value_parser = shard)]
+    shard: Option<Shard>,
+    /// Also write the rows as a Parquet file (units in each field's metadata).
+    #[arg(long, value_name = "FILE", value_parser = crate::common::writable_file)]
+    parquet: Option<PathBuf>,
+}
+
+fn shard(s: &str) -> Result<Shard, String> {
+    Shard::parse(s).map_err(|e| e.to_string())
+}
+
+impl GridArgs {
+    /// Runs the plan of `axes` over this grid on `scenario` and writes what `output` asks for.
+    pub fn run(
+        &self,
+        command: GridCommand,
+        scenario: &Scenario,
+        axes: Vec<SweepAxis>,
+        output: &OutputArgs,
+    ) -> Result<()> {
+        let grid = CompareGrid {
+            controllers: list(&self.controllers, "controllers", |x| {
+                x.parse::<ControllerKind>().map_err(Into::into)
+            })?,
+            roads: list(&self.roads, "roads", |x| Ok(x.to_string()))?,
+            speeds_m_s: list(&self.speeds, "speeds", number)?,
+            driver_masses_kg: list(&self.driver_masses, "driver-masses", number)?,
+            seeds: self.seeds,
+            duration_s: self.duration,
+        };
+        crate::common::built(scenario)?;
+        let plan = SweepPlan { axes, grid };
+        let shard = self.shard.unwrap_or_default();
+        plan.validate(scenario, shard)?;
+        let described = describe(&plan, scenario)?;
+        let bar = progress_bar(plan.rides(shard) as u64, "rides");
+        let rows = plan.run(scenario, shard, self.threads, &|| bar.inc(1))?;
+        bar.finish_and_clear();
+        let manifest = manifest(command, shard, plan.cells(), &described);
+        let result = GridResult { command, keys: plan.keys(), rows, plan: described };
+        result.finish(output, self.parquet.as_deref(), manifest.as_ref())
+    }
+}
+
+/// The plan as JSON: axes, grid and the scenario's TOML (what makes two shards parts of one run).
+fn describe(plan: &SweepPlan, scenario: &Scenario) -> Result<serde_json::Value> {
+    let g = &plan.grid;
+    let axes: Vec<serde_json::Value> =
+        plan.axes.iter().map(|a| serde_json::json!({ "key": a.key, "values": a.values })).collect();
+    Ok(serde_json::json!({
+        "axes": axes,
+        "controllers": g.controllers,
+        "roads": g.roads,
+        "speeds_m_s": g.speeds_m_s,
+        "driver_masses_kg": g.driver_masses_kg,
+        "seeds": g.seeds,
+        "duration_s": g.duration_s,
+        "scenario": toml::to_string(scenario)?,
+    }))
 }
 
 pub fn run(args: Args) -> Result<()> {
     let scenario = args.scenario.load()?;
-    let grid = CompareGrid {
-        controllers: list(&args.controllers, "controllers", |x| {
-            x.parse::<ControllerKind>().map_err(Into::into)
-        })?,
-        roads: list(&args.roads, "roads", |x| Ok(x.to_string()))?,
-        speeds_m_s: list(&args.speeds, "speeds", number)?,
-        driver_masses_kg: list(&args.driver_masses, "driver-masses", number)?,
-        seeds: args.seeds,
-        duration_s: args.duration,
-    };
-    let system = crate::common::built(&scenario)?;
-    grid.validate(&system, &scenario.ride)?;
-    let bar = progress_bar(grid.rides() as u64, "rides");
-    let rows = compare::run(&system, &scenario.ride, &grid, args.threads, &|| bar.inc(1))?;
-    bar.finish_and_clear();
-    if let Some(dir) = args.output.dir()? {
-        write(dir, &rows)?;
-    }
-    let summary = compare::summarize(&rows);
-    let out = serde_json::json!({ "rows": rows, "summary": summary });
-    args.output.finish(&out, || table(&rows) + &summary_table(&summary))
+    args.grid.run(GridCommand::Compare, &scenario, Vec::new(), &args.output)
 }
 
-/// Writes `compare.csv` and the grouped bar plot of mean a_w per road and controller.
-pub fn write(dir: &std::path::Path, rows: &[CompareRow]) -> Result<()> {
-    let header = [
-        "controller",
-        "road",
-        "speed_m_s",
-        "driver_mass_kg",
-        "seed",
-        "aw_m_s2",
-        "vdv_m_s175",
-        "rms_m_s2",
-        "travel_rms_m",
-        "end_stop_hits",
-        "command_mean",
-        "aw_rel_passive",
-        "vdv_rel_passive",
-        "rms_rel_passive",
-        "travel_rel_passive",
-    ];
-    let roads = unique(rows.iter().map(|r| r.road.clone()));
-    let ctls = unique(rows.iter().map(|r| r.controller.to_string()));
-    let mut text = String::from("controller,road,");
-    let command = rows.first().map_or("field_mean_kv_mm".to_string(), |r| r.command_mean.key());
-    text.push_str(&header[2..].join(",").replace("command_mean", &command));
-    text.push('\n');
-    for r in rows {
-        let _ = writeln!(
-            text,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            r.controller,
-            r.road,
-            r.speed_m_s,
-            r.driver_mass_kg,
-            r.seed,
-            r.aw_m_s2,
-            r.vdv_m_s175,
-            r.rms_m_s2,
-            r.travel_rms_m,
-            r.end_stop_hits,
-            r.command_mean.value,
-            r.aw_rel_passive,
-            r.vdv_rel_passive,
-            r.rms_rel_passive,
-            r.travel_rel_passive
-        );
-    }
-    crate::common::write_file(&dir.join("compare.csv"), text.as_bytes())?;
-    let series = ctls
-        .iter()
-        .map(|c| {
-            let means = roads
-                .iter()
-                .map(|road| {
-                    let v: Vec<f64> = rows
-                        .iter()
-                        .filter(|r| &r.road == road && &r.controller.to_string() == c)
-                        .map(|r| r.aw_m_s2)
-                        .collect();
-                    v.iter().sum::<f64>() / v.len().max(1) as f64
-                })
-                .collect();
-            (c.clone(), means)
-        })
-        .collect();
-    BarChart {
-        title: "Cushion a_w (Wk) by road and controller, mean over the grid".into(),
-        y_label: "a_w (m/s²)".into(),
-        categories: roads,
-        series,
-    }
-    .save(dir, "compare_aw")
-}
-
-fn unique(it: impl Iterator<Item = String>) -> Vec<String> {
-    let mut out: Vec<String> = Vec::new();
-    for x in it {
-        if !out.contains(&x) {
-            out.push(x);
-        }
-    }
-    out
-}
-
-fn summary_table(summary: &[CompareSummary]) -> String {
-    let mut o = String::from("\nover seeds and driver masses (mean ± sd, min–max):\n");
-    for s in summary {
-        let _ = writeln!(
-            o,
-            "{:>14} {:>12} {:>6.1} m/s  a_w {:.4} ± {:.4} ({:.4}–{:.4}) m/s²  a_w/passive {:.3} ± {:.3} ({:.3}–{:.3})  {} rides",
-            s.controller.to_string(),
-            s.road,
-            s.speed_m_s,
-            s.aw_m_s2.mean,
-            s.aw_m_s2.sd,
-            s.aw_m_s2.min,
-            s.aw_m_s2.max,
-            s.aw_rel_passive.mean,
-            s.aw_rel_passive.sd,
-            s.aw_rel_passive.min,
-            s.aw_rel_passive.max,
-            s.rides
-        );
-    }
-    o
-}
-
-fn table(rows: &[CompareRow]) -> String {
-    let mut sorted: Vec<&CompareRow> = rows.iter().collect();
+/// The rows sorted by road, then a_w, as a table.
+pub fn table(rows: &[SweepRow]) -> String {
+    let mut sorted: Vec<&ridelab::experiments::compare::CompareRow> = rows.iter().map(|r| &r.row).collect();
     sorted.sort_by(|a, b| a.road.cmp(&b.road).then(a.aw_m_s2.total_cmp(&b.aw_m_s2)));
     let mut o = String::new();
     let _ = writeln!(
@@ -212,7 +160,7 @@ fn table(rows: &[CompareRow]) -> String {
             r.command_mean.value
         );
     }
-    let command = rows.first().map_or("field_mean_kv_mm".to_string(), |r| r.command_mean.key());
+    let command = rows.first().map_or("field_mean_kv_mm".to_string(), |r| r.row.command_mean.key());
     let _ =
         writeln!(o, "units: a_w and r.m.s. m/s², VDV m/s^1.75; command: {command}; sorted by road, then a_w");
     o

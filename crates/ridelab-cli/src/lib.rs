@@ -16,8 +16,10 @@ pub mod fuzz_checks;
 mod hil_cmd;
 mod hil_plots;
 mod identify_cmd;
+mod merge_cmd;
 mod modes_cmd;
 mod occupant_cmd;
+mod parquet_out;
 mod plot;
 mod reproduce_cmd;
 mod ride_cmd;
@@ -27,6 +29,8 @@ mod seat_test_cmd;
 mod sine_cmd;
 mod spectrum_cmd;
 mod surface_cmd;
+mod sweep_cmd;
+mod sweep_output;
 pub mod table_input;
 mod transmissibility_cmd;
 
@@ -48,6 +52,7 @@ use std::process::ExitCode;
 ridelab config > results/my.toml                    # every parameter with its unit and source\n  \
 ridelab ride --road paved --controller smc --compare passive --out results/fig11\n  \
 ridelab compare --controllers passive,skyhook,smc --roads paved --seeds 4 --json\n  \
+ridelab sweep --set damper.ce_ns_m=400:1600:7 --controllers passive,skyhook --roads paved --out results/sweep\n  \
 ridelab transmissibility --controller smc --driver-mass 65 --out results/fig6\n  \
 ridelab fmu results/seat.fmu --controller smc        # the seat for your own vehicle model\n\n\
 Every command that computes takes --out DIR (CSV with units in the column names, SVG/PNG plots) and --json (one \
@@ -64,6 +69,10 @@ enum Command {
     Reproduce(reproduce_cmd::Args),
     /// Compare controllers over a grid of roads, speeds, driver masses and seeds, in parallel.
     Compare(compare_cmd::Args),
+    /// Sweep any scenario keys (--set KEY=A,B,C or LO:HI:N) over the compare grid; CSV, Parquet, shards.
+    Sweep(sweep_cmd::Args),
+    /// Join the --out directories of `sweep --shard I/N` into the files of one run.
+    Merge(merge_cmd::Args),
     /// Print the complete default scenario as commented TOML (units and sources on every key).
     Config(config_cmd::Args),
     /// Natural frequencies, damping ratios and the passive transmissibility peak of the seat and
@@ -116,6 +125,8 @@ fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Cosim(a) => cosim_cmd::run(a),
         Command::Reproduce(a) => reproduce_cmd::run(a),
         Command::Compare(a) => compare_cmd::run(a),
+        Command::Sweep(a) => sweep_cmd::run(a),
+        Command::Merge(a) => merge_cmd::run(a),
         Command::Config(a) => config_cmd::run(a),
         Command::Modes(a) => modes_cmd::run(a),
         Command::Occupant(a) => occupant_cmd::run(a),

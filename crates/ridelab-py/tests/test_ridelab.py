@@ -193,3 +193,24 @@ def test_ctrl_c_stops_a_long_call():
         assert time.perf_counter() - t0 < 5
     finally:
         signal.signal(signal.SIGINT, previous)
+
+
+def test_sweep_is_a_dataframe_of_the_command_lines_rows_with_parquet_units(tmp_path):
+    grid = {"control.smc.k": [10, 100], "damper.ce_ns_m": np.linspace(400, 1600, 3)}
+    pq = tmp_path / "sweep.parquet"
+    df = ridelab.sweep(None, grid, controllers=["smc"], roads=["paved"], driver_masses=[50], seeds=2,
+                       duration_s=4, parquet=pq)
+    rows = cli("sweep", "--set", "control.smc.k=10,100", "--set", "damper.ce_ns_m=400:1600:3",
+               "--controllers", "smc", "--roads", "paved", "--driver-masses", 50, "--seeds", 2, "--duration", 4)
+    assert len(df) == 2 * 3 * 2
+    assert list(df.columns[:3]) == ["control.smc.k", "damper.ce_ns_m", "controller"]
+    assert df.to_dict("records") == rows["rows"]
+    assert sorted(set(df["damper.ce_ns_m"])) == [400.0, 1000.0, 1600.0]
+    pa = pytest.importorskip("pyarrow.parquet")
+    table = pa.read_table(pq)
+    assert table.to_pandas().to_dict("records") == df.to_dict("records")
+    assert str(table.schema.field("seed").type) == "uint64" and str(table.schema.field("aw_m_s2").type) == "double"
+    units = {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in table.schema}
+    assert units["aw_m_s2"] == "m/s²" and units["damper.ce_ns_m"] == "N·s/m" and units["field_mean_kv_mm"] == "kV/mm"
+    with pytest.raises(ValueError, match="control.smc.nope"):
+        ridelab.sweep(None, {"control.smc.nope": [1]}, duration_s=1)

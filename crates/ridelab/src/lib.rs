@@ -36,6 +36,7 @@ pub mod signal;
 pub mod signals;
 pub mod sim;
 pub mod state;
+pub mod sweep;
 pub mod system;
 pub mod test_input;
 pub mod truck;

@@ -3,7 +3,8 @@
 The models, controllers and tests of Choi & Han, "Vibration Control of an ER Seat Suspension for
 a Commercial Vehicle" (ASME JDSMC 125, 2003) and beyond, at the speed of the Rust library. Every
 experiment is a function that returns what ``ridelab COMMAND --json`` prints, with arrays as
-numpy arrays; ``compare`` returns a pandas DataFrame; ``SeatBlock`` is the seat one step at a
+numpy arrays; ``compare`` and ``sweep`` return a pandas DataFrame (``ridelab.dask.sweep`` the
+same from a Dask cluster); ``SeatBlock`` is the seat one step at a
 time for a vehicle model of your own.
 
 Units are SI (m, s, kg, N) except the electric field, in kV/mm as in the paper; every name
@@ -45,6 +46,7 @@ __all__ = [
     "weighting",
     "reproduce",
     "compare",
+    "sweep",
 ]
 
 
@@ -307,6 +309,24 @@ def reproduce(out_dir, quick: bool = True, scenario=None):
     return _run(_scenario(scenario), args)
 
 
+def _grid_args(controllers, roads, speeds, driver_masses, seeds, duration_s, threads):
+    args = ["--seeds", int(seeds), "--duration", float(duration_s), "--threads", int(threads or 0)]
+    for flag, v in [("--controllers", controllers), ("--roads", roads), ("--speeds", speeds),
+                    ("--driver-masses", driver_masses)]:
+        if v is not None:
+            args += [flag, ",".join(str(x) for x in v)]
+    return args
+
+
+def _set_args(grid):
+    args = []
+    for key, values in (grid or {}).items():
+        if isinstance(values, (int, float, _np.number)):
+            values = [values]
+        args += ["--set", "{}={}".format(key, ",".join(repr(float(v)) for v in values))]
+    return args
+
+
 def compare(scenario=None, controllers: Optional[Iterable[str]] = None, roads: Optional[Iterable[str]] = None,
             speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0, threads: Optional[int] = None):
     """Controllers over a grid of roads, speeds (m/s; 0 = the preset's), driver masses (kg) and
@@ -314,11 +334,29 @@ def compare(scenario=None, controllers: Optional[Iterable[str]] = None, roads: O
     (``aw_m_s2``, ``aw_rel_passive``, …). ``threads`` None or 0 = all cores."""
     import pandas as pd
 
-    args = ["compare", "--seeds", int(seeds), "--duration", float(duration_s), "--threads", int(threads or 0)]
-    for flag, v in [("--controllers", controllers), ("--roads", roads), ("--speeds", speeds),
-                    ("--driver-masses", driver_masses)]:
-        if v is not None:
-            args += [flag, ",".join(str(x) for x in v)]
+    args = ["compare"] + _grid_args(controllers, roads, speeds, driver_masses, seeds, duration_s, threads)
+    out = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
+    return pd.DataFrame(out["rows"])
+
+
+def sweep(scenario=None, grid: Optional[Dict[str, Iterable[float]]] = None, controllers=None, roads=None,
+          speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0,
+          threads: Optional[int] = None, parquet=None, shard=None):
+    """``ridelab sweep``: the compare grid at every combination of ``grid``'s values, ``grid`` a
+    dict from scenario key to a list of values (``{"control.smc.k": [10, 35, 100],
+    "damper.ce_ns_m": numpy.linspace(400, 1600, 7)}``; the first key outermost). A pandas
+    DataFrame with a row per ride: the grid's keys, ``controller``, ``road``, ``speed_m_s``,
+    ``driver_mass_kg``, ``seed`` and the metrics as the CLI's rows (``aw_m_s2``,
+    ``aw_rel_passive``, …). ``parquet`` also writes the rows as Parquet (units in the fields'
+    metadata); ``shard=(i, n)`` runs part i of n (see :func:`ridelab.dask.sweep`)."""
+    import pandas as pd
+
+    args = ["sweep"] + _set_args(grid) + _grid_args(controllers, roads, speeds, driver_masses, seeds,
+                                                    duration_s, threads)
+    if parquet is not None:
+        args += ["--parquet", str(parquet)]
+    if shard is not None:
+        args += ["--shard", "{}/{}".format(*shard)]
     out = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
     return pd.DataFrame(out["rows"])
 

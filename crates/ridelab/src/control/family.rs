@@ -10,7 +10,7 @@ use crate::signals::{self, Signal};
 use serde::{Deserialize, Serialize};
 
 /// The controllers by name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum ControllerKind {
     /// Field off (E = 0).

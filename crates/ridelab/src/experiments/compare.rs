@@ -63,79 +63,9 @@ pub struct CompareRow {
     pub travel_rel_passive: f64,
 }
 
-/// Mean, standard deviation, least and largest of a quantity over a group of rides.
-#[derive(Debug, Clone, Copy, Serialize)]
-pub struct Spread {
-    /// Mean.
-    pub mean: f64,
-    /// Sample standard deviation (0 for one ride).
-    pub sd: f64,
-    /// Least.
-    pub min: f64,
-    /// Largest.
-    pub max: f64,
-}
-
-impl Spread {
-    fn of(v: &[f64]) -> Self {
-        let n = v.len().max(1) as f64;
-        let mean = v.iter().sum::<f64>() / n;
-        let var =
-            if v.len() > 1 { v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0) } else { 0.0 };
-        let (min, max) = v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
-        Self { mean, sd: var.sqrt(), min, max }
-    }
-}
-
-/// One controller on one road at one speed, over the grid's seeds and driver masses.
-#[derive(Debug, Clone, Serialize)]
-pub struct CompareSummary {
-    /// The controller.
-    pub controller: ControllerKind,
-    /// The road.
-    pub road: String,
-    /// Speed, m/s.
-    pub speed_m_s: f64,
-    /// Rides in the group.
-    pub rides: usize,
-    /// Cushion a_w (Wk), m/s².
-    pub aw_m_s2: Spread,
-    /// a_w over passive's on the same road, speed, mass and seed.
-    pub aw_rel_passive: Spread,
-}
-
-/// The rows grouped by controller, road and speed, in the rows' order of first appearance.
-pub fn summarize(rows: &[CompareRow]) -> Vec<CompareSummary> {
-    let mut keys: Vec<(ControllerKind, String, f64)> = Vec::new();
-    for r in rows {
-        let k = (r.controller, r.road.clone(), r.speed_m_s);
-        if !keys.contains(&k) {
-            keys.push(k);
-        }
-    }
-    keys.into_iter()
-        .map(|(controller, road, speed)| {
-            let group: Vec<&CompareRow> = rows
-                .iter()
-                .filter(|r| r.controller == controller && r.road == road && r.speed_m_s == speed)
-                .collect();
-            let aw: Vec<f64> = group.iter().map(|r| r.aw_m_s2).collect();
-            let rel: Vec<f64> = group.iter().map(|r| r.aw_rel_passive).collect();
-            CompareSummary {
-                controller,
-                road,
-                speed_m_s: speed,
-                rides: group.len(),
-                aw_m_s2: Spread::of(&aw),
-                aw_rel_passive: Spread::of(&rel),
-            }
-        })
-        .collect()
-}
-
-/// A cell's inputs.
+/// A cell's inputs: the rides of every controller on one road, speed, driver mass and seed.
 #[derive(Debug, Clone)]
-struct Cell {
+pub(crate) struct Cell {
     road: String,
     speed: f64,
     mass: f64,
@@ -185,7 +115,8 @@ impl CompareGrid {
         Ok(())
     }
 
-    fn cells(&self) -> Vec<Cell> {
+    /// The cells in grid order (road, speed, mass, seed).
+    pub(crate) fn cells(&self) -> Vec<Cell> {
         let mut out = Vec::new();
         for road in &self.roads {
             for &speed in &self.speeds_m_s {
@@ -210,10 +141,19 @@ impl CompareGrid {
         }
     }
 
-    /// Number of rides (passive is always run as the reference).
+    /// Number of cells (road × speed × mass × seed).
+    pub fn cell_count(&self) -> usize {
+        self.roads.len() * self.speeds_m_s.len() * self.driver_masses_kg.len() * self.seeds as usize
+    }
+
+    /// Rides per cell (passive is always run as the reference).
+    pub fn rides_per_cell(&self) -> usize {
+        self.controllers.len() + usize::from(!self.controllers.contains(&ControllerKind::Passive))
+    }
+
+    /// Number of rides.
     pub fn rides(&self) -> usize {
-        let extra = usize::from(!self.controllers.contains(&ControllerKind::Passive));
-        self.cells().len() * (self.controllers.len() + extra)
+        self.cell_count() * self.rides_per_cell()
     }
 }
 
@@ -227,11 +167,7 @@ pub fn run(
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<CompareRow>> {
     grid.validate(system, base)?;
-    crate::budget::count("threads", threads as u64, crate::budget::MAX_THREADS)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| Error::Numerical(format!("thread pool: {e}")))?;
+    let pool = thread_pool(threads)?;
     let cells = grid.cells();
     let per_cell: Vec<Result<Vec<CompareRow>>> =
         pool.install(|| cells.par_iter().map(|c| run_cell(system, base, grid, c, progress)).collect());
@@ -242,7 +178,17 @@ pub fn run(
     Ok(rows)
 }
 
-fn run_cell(
+/// A pool of `threads` workers (0 = all cores), within the budget.
+pub(crate) fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
+    crate::budget::count("threads", threads as u64, crate::budget::MAX_THREADS)?;
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error::Numerical(format!("thread pool: {e}")))
+}
+
+/// The rows of one cell: each controller's ride and passive's as the reference.
+pub(crate) fn run_cell(
     system: &System,
     base: &RideConfig,
     grid: &CompareGrid,

@@ -1,0 +1,74 @@
+"""A sweep on a Dask cluster: the grid split into shards, each run by the Rust kernel inside a
+worker, joined on the client by ``ridelab merge`` into the rows (and Parquet) of one local run.
+
+>>> from dask.distributed import Client, LocalCluster          # doctest: +SKIP
+>>> client = Client(LocalCluster(n_workers=2, threads_per_worker=1))  # doctest: +SKIP
+>>> df = ridelab.dask.sweep(client, None, {"control.smc.k": [10, 35, 100]}, roads=["paved"])  # doctest: +SKIP
+
+On Slurm, PBS or LSF the client is the same over ``dask_jobqueue`` (``SLURMCluster``); see the
+README.
+"""
+
+import json as _json
+import math as _math
+import os as _os
+import tempfile as _tempfile
+from typing import Dict, Iterable, Optional
+
+from . import Scenario, _core, _grid_args, _scenario, _set_args
+
+__all__ = ["sweep"]
+
+# The grid's defaults where a keyword is left out, as the command line's.
+_DEFAULT_CELLS = {"roads": 2, "speeds": 1, "driver_masses": 2}
+
+
+def _run_shard(toml: str, args, index: int, count: int):
+    """In a worker: shard ``index``/``count`` into a scratch directory; its manifest and rows."""
+    with _tempfile.TemporaryDirectory(prefix="ridelab-shard-") as d:
+        out = _os.path.join(d, "part")
+        _core.run_command(Scenario(toml)._s, list(args) + ["--shard", f"{index}/{count}", "--out", out])
+        with open(_os.path.join(out, "sweep.shard.json"), encoding="utf-8") as f:
+            manifest = f.read()
+        with open(_os.path.join(out, "sweep.csv"), encoding="utf-8") as f:
+            rows = f.read()
+    return index, manifest, rows
+
+
+def sweep(client, scenario=None, grid: Optional[Dict[str, Iterable[float]]] = None, controllers=None,
+          roads=None, speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0,
+          chunks: Optional[int] = None, threads_per_chunk: int = 1, parquet=None):
+    """:func:`ridelab.sweep` on the cluster of ``client`` (a ``dask.distributed.Client``), the same
+    keywords; the same DataFrame, row for row and bit for bit, and with ``parquet`` the same
+    file. ``chunks`` (default: 4 per worker, at most the grid's cells) shards are run by the
+    workers, each on ``threads_per_chunk`` threads; the client joins them with ``ridelab merge``."""
+    import pandas as pd
+
+    s = _scenario(scenario)
+    grid = {k: ([v] if isinstance(v, (int, float)) else list(v)) for k, v in (grid or {}).items()}
+    cells = int(seeds) * _math.prod(len(v) for v in grid.values())
+    for name, v in [("roads", roads), ("speeds", speeds), ("driver_masses", driver_masses)]:
+        cells *= _DEFAULT_CELLS[name] if v is None else len(list(v))
+    if chunks is None:
+        workers = max(1, len(client.scheduler_info().get("workers", {})))
+        chunks = 4 * workers
+    chunks = max(1, min(int(chunks), cells))
+    args = ["sweep"] + _set_args(grid) + _grid_args(controllers, roads, speeds, driver_masses, seeds,
+                                                    duration_s, threads_per_chunk)
+    args = [str(a) for a in args]
+    toml = s.to_toml()
+    futures = [client.submit(_run_shard, toml, args, i, chunks, pure=False) for i in range(1, chunks + 1)]
+    parts = client.gather(futures)
+    with _tempfile.TemporaryDirectory(prefix="ridelab-merge-") as d:
+        dirs = []
+        for index, manifest, rows in parts:
+            part = _os.path.join(d, f"part{index}")
+            _os.makedirs(part)
+            with open(_os.path.join(part, "sweep.shard.json"), "w", encoding="utf-8") as f:
+                f.write(manifest)
+            with open(_os.path.join(part, "sweep.csv"), "w", encoding="utf-8") as f:
+                f.write(rows)
+            dirs.append(part)
+        merge = ["merge", *dirs] + (["--parquet", str(parquet)] if parquet is not None else [])
+        out = _json.loads(_core.run_plain(merge))
+    return pd.DataFrame(out["rows"])

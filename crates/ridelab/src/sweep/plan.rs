@@ -1,0 +1,251 @@
+//! The plan of a sweep (its axes over the compare grid), checked whole before anything runs, and
+//! its rides run in parallel with rows in plan order whatever the thread count.
+
+use super::axis::SweepAxis;
+use super::shard::Shard;
+use crate::error::{Error, Result};
+use crate::experiments::compare::{self, CompareGrid, CompareRow};
+use crate::experiments::ride::RideConfig;
+use crate::scenario::Scenario;
+use crate::system::System;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::sync::Arc;
+
+/// Axes of scenario keys over a compare grid: every combination of the axes' values (the first
+/// axis outermost) is a scenario of its own, run over the whole grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepPlan {
+    /// The scenario keys swept (none: the grid alone, as `compare`).
+    pub axes: Vec<SweepAxis>,
+    /// Controllers, roads, speeds, driver masses, seeds and duration.
+    pub grid: CompareGrid,
+}
+
+/// The swept keys' values of a row, serialised as one entry per key (`"control.smc.k": 35`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SetValues {
+    /// The keys, shared by every row of a sweep.
+    pub keys: Arc<[String]>,
+    /// Their values, in the keys' units.
+    pub values: Vec<f64>,
+}
+
+impl Serialize for SetValues {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(self.keys.len()))?;
+        for (k, v) in self.keys.iter().zip(&self.values) {
+            m.serialize_entry(k, v)?;
+        }
+        m.end()
+    }
+}
+
+/// One ride of a sweep: the swept values, then the compare row.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepRow {
+    /// The swept keys' values.
+    #[serde(flatten)]
+    pub set: SetValues,
+    /// The ride's metrics and their ratios to passive.
+    #[serde(flatten)]
+    pub row: CompareRow,
+}
+
+impl SweepPlan {
+    /// The swept keys.
+    pub fn keys(&self) -> Arc<[String]> {
+        self.axes.iter().map(|a| a.key.clone()).collect()
+    }
+
+    /// Number of combinations of the axes' values (1 without axes).
+    pub fn combos(&self) -> usize {
+        self.axes.iter().map(|a| a.values.len()).product()
+    }
+
+    /// Number of cells: combinations × the grid's cells.
+    pub fn cells(&self) -> usize {
+        self.combos() * self.grid.cell_count()
+    }
+
+    /// Number of rides of `shard`.
+    pub fn rides(&self, shard: Shard) -> usize {
+        shard.range(self.cells()).len() * self.grid.rides_per_cell()
+    }
+
+    /// The axes' values of combination `i`, the last axis fastest.
+    fn combo(&self, mut i: usize) -> Vec<f64> {
+        let mut out = vec![0.0; self.axes.len()];
+        for (slot, axis) in out.iter_mut().zip(&self.axes).rev() {
+            *slot = axis.values[i % axis.values.len()];
+            i /= axis.values.len();
+        }
+        out
+    }
+
+    /// The scenario of combination `i` and its built system.
+    fn point(&self, scenario: &Scenario, i: usize) -> Result<(System, RideConfig)> {
+        let values = self.combo(i);
+        let mut s = scenario.clone();
+        let set: Vec<(&str, f64)> =
+            self.axes.iter().map(|a| a.key.as_str()).zip(values.iter().copied()).collect();
+        s.set_many(&set).map_err(|e| at_point(&set, e))?;
+        let system = s.system().map_err(|e| at_point(&set, e))?;
+        Ok((system, s.ride))
+    }
+
+    /// Checks every axis, the size of the whole sweep and every combination's scenario against
+    /// the grid, so that an error comes before the first ride, naming the key and the value.
+    pub fn validate(&self, scenario: &Scenario, shard: Shard) -> Result<()> {
+        for (i, a) in self.axes.iter().enumerate() {
+            a.validate(scenario)?;
+            if self.axes[..i].iter().any(|b| b.key == a.key) {
+                return Err(Error::invalid("--set", "each key once", &a.key));
+            }
+        }
+        let combos = self.axes.iter().fold(1u128, |n, a| n.saturating_mul(a.values.len() as u128));
+        let cells = [self.grid.roads.len(), self.grid.speeds_m_s.len(), self.grid.driver_masses_kg.len()]
+            .iter()
+            .fold(combos.saturating_mul(u128::from(self.grid.seeds)), |n, &k| n.saturating_mul(k as u128));
+        let rides = cells.saturating_mul((self.grid.controllers.len() + 1) as u128);
+        if rides > crate::budget::MAX_RIDES as u128 {
+            return Err(Error::invalid(
+                "sweep (set values × controllers × roads × speeds × driver masses × seeds)",
+                format!("at most {} rides", crate::budget::MAX_RIDES),
+                format!("{rides} rides"),
+            ));
+        }
+        for i in 0..self.combos() {
+            let (system, ride) = self.point(scenario, i)?;
+            self.grid.validate(&system, &ride)?;
+        }
+        shard.check(self.cells())
+    }
+
+    /// Runs `shard` of the sweep on `threads` threads (0 = all cores), calling `progress` after
+    /// each ride. Rows come in plan order (set values, road, speed, mass, seed, controller).
+    pub fn run(
+        &self,
+        scenario: &Scenario,
+        shard: Shard,
+        threads: usize,
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<Vec<SweepRow>> {
+        self.validate(scenario, shard)?;
+        let pool = compare::thread_pool(threads)?;
+        let range = shard.range(self.cells());
+        let per_combo = self.grid.cell_count();
+        let first = range.start / per_combo;
+        let points = (first..range.end.div_ceil(per_combo))
+            .map(|i| self.point(scenario, i))
+            .collect::<Result<Vec<_>>>()?;
+        let cells = self.grid.cells();
+        let per_cell: Vec<Result<Vec<CompareRow>>> = pool.install(|| {
+            range
+                .clone()
+                .into_par_iter()
+                .map(|g| {
+                    let (system, ride) = &points[g / per_combo - first];
+                    compare::run_cell(system, ride, &self.grid, &cells[g % per_combo], progress)
+                })
+                .collect()
+        });
+        let keys = self.keys();
+        let mut rows = Vec::with_capacity(range.len() * self.grid.controllers.len());
+        for (g, cell) in range.zip(per_cell) {
+            let values = self.combo(g / per_combo);
+            rows.extend(
+                cell?.into_iter().map(|row| SweepRow {
+                    set: SetValues { keys: keys.clone(), values: values.clone() },
+                    row,
+                }),
+            );
+        }
+        Ok(rows)
+    }
+}
+
+/// An error of one combination, naming its values.
+fn at_point(set: &[(&str, f64)], e: Error) -> Error {
+    if set.is_empty() {
+        return e;
+    }
+    let at: Vec<String> = set.iter().map(|(k, v)| format!("{k}={v}")).collect();
+    Error::Parse(format!("{e} (at {})", at.join(", ")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::ControllerKind;
+
+    fn plan(axes: &[&str]) -> SweepPlan {
+        SweepPlan {
+            axes: axes.iter().map(|a| SweepAxis::parse(a).unwrap()).collect(),
+            grid: CompareGrid {
+                controllers: vec![ControllerKind::Skyhook, ControllerKind::Smc],
+                roads: vec!["paved".into()],
+                speeds_m_s: vec![0.0],
+                driver_masses_kg: vec![50.0, 65.0],
+                seeds: 2,
+                duration_s: 4.0,
+            },
+        }
+    }
+
+    #[test]
+    fn a_sweep_point_is_the_compare_grid_of_its_own_scenario() {
+        let s = Scenario::default();
+        let p = plan(&["damper.ce_ns_m=400,1600", "control.smc.k=10,35"]);
+        let rows = p.run(&s, Shard::default(), 0, &|| {}).unwrap();
+        assert_eq!(rows.len(), 2 * 2 * 2 * 2 * 2);
+        assert_eq!(rows[0].set.values, vec![400.0, 10.0]);
+        assert_eq!(rows[8].set.values, vec![400.0, 35.0]);
+        assert_eq!(rows[31].set.values, vec![1600.0, 35.0]);
+        let mut one = s.clone();
+        one.set_many(&[("damper.ce_ns_m", 1600.0), ("control.smc.k", 35.0)]).unwrap();
+        let alone = compare::run(&one.system().unwrap(), &one.ride, &p.grid, 1, &|| {}).unwrap();
+        let tail: Vec<&CompareRow> = rows[24..].iter().map(|r| &r.row).collect();
+        assert_eq!(serde_json::to_string(&tail).unwrap(), serde_json::to_string(&alone).unwrap());
+        // The SMC gain moves SMC's rides, not skyhook's; c_e moves both.
+        assert_eq!(rows[0].row.aw_m_s2, rows[8].row.aw_m_s2);
+        assert_ne!(rows[1].row.aw_m_s2, rows[9].row.aw_m_s2);
+        assert_ne!(rows[0].row.aw_m_s2, rows[16].row.aw_m_s2);
+        let j = serde_json::to_value(&rows[0]).unwrap();
+        assert_eq!(j["damper.ce_ns_m"], 400.0);
+        assert_eq!(j["controller"], "skyhook");
+    }
+
+    #[test]
+    fn shards_joined_in_order_are_the_whole_sweep_on_any_thread_count() {
+        let s = Scenario::default();
+        let p = plan(&["control.smc.k=10,35,100"]);
+        let whole = serde_json::to_string(&p.run(&s, Shard::default(), 1, &|| {}).unwrap()).unwrap();
+        let mut joined = Vec::new();
+        for index in 1..=5 {
+            joined.extend(p.run(&s, Shard { index, count: 5 }, 0, &|| {}).unwrap());
+        }
+        assert_eq!(serde_json::to_string(&joined).unwrap(), whole);
+        assert_eq!(p.rides(Shard { index: 1, count: 5 }), 2 * 3);
+    }
+
+    #[test]
+    fn every_point_is_checked_before_any_ride() {
+        let s = Scenario::default();
+        let e = plan(&["control.smc.k=10,35", "x.y=1"]).validate(&s, Shard::default()).unwrap_err();
+        assert!(e.to_string().contains("\"x.y\""), "{e}");
+        let e = plan(&["control.smc.k=1,1"]).validate(&s, Shard::default());
+        assert!(e.is_ok(), "repeated values are the user's choice");
+        let e = plan(&["control.smc.k=1", "control.smc.k=2"]).validate(&s, Shard::default()).unwrap_err();
+        assert!(e.to_string().contains("each key once"), "{e}");
+        let big = plan(&["control.smc.k=1:2:1000", "damper.ce_ns_m=400:1600:1000"]);
+        assert!(big
+            .validate(&s, Shard::default())
+            .unwrap_err()
+            .to_string()
+            .contains("at most 1000000 rides"));
+        let e = plan(&[]).validate(&s, Shard { index: 1, count: 9 }).unwrap_err();
+        assert!(e.to_string().contains("at most 4 shards"), "{e}");
+    }
+}
