@@ -1,6 +1,7 @@
 //! Arguments and file handling shared by every command.
 
 use anyhow::{anyhow, Context, Result};
+use ridelab::comfort::WeightingMethod;
 use ridelab::control::ControllerKind;
 use ridelab::damper::DamperModel;
 use ridelab::occupant::OccupantModel;
@@ -353,6 +354,35 @@ pub struct RoadArgs {
     /// Seed of random roads (overrides ride.seed).
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
+    #[command(flatten)]
+    pub weighting: WeightingArgs,
+}
+
+/// `--weighting-method`: how a ride weights the cushion and floor by Wk.
+#[derive(clap::Args, Debug, Clone)]
+pub struct WeightingArgs {
+    /// time-domain (the Wk filter as the ride runs, in memory independent of its length; within
+    /// 0.5 % of |Wk| up to 80 Hz at 1 kHz; the default) or frequency-domain (exact magnitude and
+    /// phase from the whole record, which is kept): overrides ride.weighting_method.
+    #[arg(long, value_name = "METHOD", value_parser = weighting_method)]
+    pub weighting_method: Option<WeightingMethod>,
+}
+
+impl WeightingArgs {
+    /// Applies the flag to the scenario.
+    pub fn apply(&self, scenario: &mut Scenario) {
+        if let Some(m) = self.weighting_method {
+            scenario.ride.weighting_method = m;
+        }
+    }
+}
+
+fn weighting_method(s: &str) -> Result<WeightingMethod, String> {
+    match s {
+        "time-domain" => Ok(WeightingMethod::TimeDomain),
+        "frequency-domain" => Ok(WeightingMethod::FrequencyDomain),
+        _ => Err(format!("--weighting-method must be time-domain or frequency-domain, got \"{s}\"")),
+    }
 }
 
 impl RoadArgs {
@@ -371,5 +401,6 @@ impl RoadArgs {
         if let Some(s) = self.seed {
             scenario.ride.seed = s;
         }
+        self.weighting.apply(scenario);
     }
 }

@@ -1,6 +1,6 @@
 //! `ridelab compare`: a grid of rides over controllers, roads, speeds, masses and seeds.
 
-use crate::common::{list, number, progress_bar, OutputArgs, ScenarioArgs};
+use crate::common::{list, number, progress_bar, OutputArgs, ScenarioArgs, WeightingArgs};
 use crate::sweep_output::{manifest, GridCommand, GridResult};
 use anyhow::Result;
 use ridelab::control::ControllerKind;
@@ -57,6 +57,8 @@ pub struct GridArgs {
     /// `ridelab merge` joins the parts' --out directories into the files of one run.
     #[arg(long, value_name = "I/N", value_parser = shard)]
     shard: Option<Shard>,
+    #[command(flatten)]
+    weighting: WeightingArgs,
     /// Also write the rows as a Parquet file (units in each field's metadata).
     #[arg(long, value_name = "FILE", value_parser = crate::common::writable_file)]
     parquet: Option<PathBuf>,
@@ -85,6 +87,9 @@ impl GridArgs {
             seeds: self.seeds,
             duration_s: self.duration,
         };
+        let mut scenario = scenario.clone();
+        self.weighting.apply(&mut scenario);
+        let scenario = &scenario;
         crate::common::built(scenario)?;
         let plan = SweepPlan { axes, grid };
         let shard = self.shard.unwrap_or_default();

@@ -22,6 +22,7 @@ haversine:HEIGHT_M:LENGTH_M, pothole:DEPTH_M:LENGTH_M, file:PATH (CSV with dista
 The FDP limit drawn over the PSD is the withdrawn ISO 2631 fatigue-decreased proficiency boundary (commonly quoted \
 values; no public copy of the table was found).\n\nExamples:\n  ridelab ride --road asphalt --controller smc --compare passive\n  \
 ridelab ride --road paved --driver-mass 65 --duration 120 --seed 7 --out results/paved --json\n  \
+ridelab ride --road asphalt --controller passive --prediction --json   # beside the frequency-domain prediction\n  \
 ridelab ride --road iso8608:C --speed 15 --controller skyhook")]
 pub struct Args {
     #[command(flatten)]
@@ -41,6 +42,10 @@ pub struct Args {
     /// loses everything above half of that; 0 writes no history.
     #[arg(long, value_name = "N")]
     history: Option<usize>,
+    /// Add `passive_prediction_rms_m_s2`: the passive linear seat's cushion r.m.s. on the paper's
+    /// Gaussian roads from the frequency domain (20 000 frequencies, ≈ 45 ms), a check of the ride.
+    #[arg(long)]
+    prediction: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -83,9 +88,9 @@ pub fn run(args: Args) -> Result<()> {
     let cfg = &scenario.ride;
     let (spec, _) = cfg.road_and_speed(&system.roads)?;
     let profile = load_profile(&spec)?;
-    let (spec, road) = ride::road_signal(&system, cfg, profile.as_ref())?;
-    let main = ride::run_on(&system, cfg, kind, &spec, &road)?;
-    let other = args.compare.map(|k| ride::run_on(&system, cfg, k, &spec, &road)).transpose()?;
+    let (spec, road) = ride::ride_road(&system, cfg, profile.as_ref())?;
+    let main = ride::run_on_road(&system, cfg, kind, &spec, &road)?;
+    let other = args.compare.map(|k| ride::run_on_road(&system, cfg, k, &spec, &road)).transpose()?;
     if let Some(dir) = args.output.dir()? {
         write_outputs(dir, cfg, &main, other.as_ref(), args.psd_range)?;
     }
@@ -93,7 +98,9 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(o) = &other {
         summary["compare"] = serde_json::to_value(&o.summary)?;
     }
-    summary["passive_prediction_rms_m_s2"] = json!(ride::passive_cushion_rms_prediction(&system, cfg)?);
+    if args.prediction {
+        summary["passive_prediction_rms_m_s2"] = json!(ride::passive_cushion_rms_prediction(&system, cfg)?);
+    }
     args.output.finish(&summary, || table(&main.summary, other.as_ref().map(|o| &o.summary)))
 }
 

@@ -146,9 +146,11 @@ fn rig_tests_are_unchanged() {
 #[test]
 fn rides_are_unchanged() {
     let mut d = Vec::new();
-    d.extend(check_json("ride_asphalt_smc.json", &run(&["ride", "--json"]), SWITCHING, &[]));
+    d.extend(check_json("ride_asphalt_smc.json", &run(&["ride", "--prediction", "--json"]), SWITCHING, &[]));
+    // The fixtures hold the frequency-domain prediction, which `ride` computes on request now.
     let sky = run(&[
         "ride",
+        "--prediction",
         "--road",
         "paved",
         "--controller",
@@ -164,6 +166,7 @@ fn rides_are_unchanged() {
     d.extend(check_json("ride_paved_skyhook_65.json", &sky, SWITCHING, &[]));
     let iso = run(&[
         "ride",
+        "--prediction",
         "--road",
         "iso8608:C",
         "--speed",
@@ -181,6 +184,7 @@ fn rides_are_unchanged() {
     let out = dir.to_str().unwrap();
     let hist = run(&[
         "ride",
+        "--prediction",
         "--road",
         "paved",
         "--duration",

@@ -285,7 +285,7 @@ fn run_with<C: Controller, R: Rig + ?Sized, D: Damper>(
     let base = TruckOnRoad { truck: system.truck, road: &road };
     let warm = (ride_cfg.warmup_s / dt).round() as u64;
     let n = (ride_cfg.duration_s / dt).round() as u64;
-    let mut metrics = RideMetrics::new(ride::metrics_config(ride_cfg, dt), n as usize);
+    let mut metrics = RideMetrics::new(ride::metrics_config(ride_cfg, dt), n as usize)?;
     let mut exec = Executive::new(Duration::from_secs_f64(dt), opts.as_fast_as_possible);
     let (mut jitter, mut compute) =
         (Vec::with_capacity((warm + n) as usize), Vec::with_capacity((warm + n) as usize));

@@ -58,6 +58,9 @@ def test_ride_summary_is_the_command_lines_and_history_adds_up():
     r = ridelab.ride(controller="smc", road="paved", duration_s=10, driver_mass=65, seed=3)
     assert r.summary == cli("ride", "--road", "paved", "--controller", "smc", "--duration", 10,
                             "--driver-mass", 65, "--seed", 3)
+    p = ridelab.ride(controller="smc", road="paved", duration_s=2, prediction=True, history=False).summary
+    assert "passive_prediction_rms_m_s2" not in r.summary
+    assert p == cli("ride", "--road", "paved", "--controller", "smc", "--duration", 2, "--prediction")
     h = r.history
     assert len(h["time_s"]) == 10_000 and h["time_s"][1] == pytest.approx(1e-3)
     rms = float(np.sqrt(np.mean(h["cushion_accel_m_s2"] ** 2)))

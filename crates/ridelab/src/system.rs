@@ -175,7 +175,10 @@ impl System {
     }
 
     /// The paper's seat on the truck driven by `road`.
-    pub fn ride_plant<'a>(&self, road: &'a RoadSignal) -> SeatOn<TruckOnRoad<'a>, ErDamper, RigidOccupant> {
+    pub fn ride_plant<'a>(
+        &self,
+        road: &'a RoadSignal,
+    ) -> SeatOn<TruckOnRoad<&'a RoadSignal>, ErDamper, RigidOccupant> {
         SeatOn { base: TruckOnRoad { truck: self.truck, road }, seat: self.er_seat() }
     }
 

@@ -157,14 +157,15 @@ class RideResult:
 
 
 def ride(scenario=None, controller=None, road=None, speed=None, duration_s=None, seed=None,
-         driver_mass=None, history=True, prediction=True, damper=None, occupant=None) -> RideResult:
+         driver_mass=None, history=True, prediction=False, damper=None, occupant=None) -> RideResult:
     """The truck with the seat over a road, judged by ISO 2631 (the paper's Fig. 11).
 
     ``None`` keeps the scenario's value. ``road`` as ``ridelab ride --road`` (``"asphalt"``,
     ``"paved"``, ``"iso8608:C"``, ``"bump:0.05:0.5"``, …; a new road takes its preset's speed
     unless ``speed`` in m/s is given), ``duration_s`` the evaluated time (s), ``driver_mass`` in kg.
-    ``prediction=False`` leaves out the summary's ``passive_prediction_rms_m_s2`` (the passive
-    seat's r.m.s. from its frequency response, about 40 ms of work whatever the ride's length).
+    ``prediction=True`` adds ``passive_prediction_rms_m_s2`` to the summary (the passive seat's
+    r.m.s. from its frequency response, about 40 ms of work whatever the ride's length), as
+    ``ridelab ride --prediction``.
     ``damper`` (``"er"``, ``"mr-spencer"``, ``"mr-tanh"``, ``"linear"``) and ``occupant``
     (``"rigid"``, ``"fairley-griffin"``, ``"wan-schimmels"``, ``"boileau-rakheja"``, ``"custom"``)
     set ``damper.model`` and ``seat.occupant``.

@@ -1,8 +1,12 @@
 //! The evaluation quantities of ISO 2631-1:1997 (clauses 6 and 8, Annexes B and C) and of
 //! EU Directive 2002/44/EC.
 
-use super::weighting::{nominal_third_octaves, weight_signal, Weighting, WeightingMethod};
-use crate::error::{Error, Result};
+use super::running::RunningComfort;
+use super::weighting::{
+    nominal_third_octaves, time_domain_filter, weight_in_frequency_domain, Weighting, WeightingFilter,
+    WeightingMethod,
+};
+use crate::error::Result;
 use crate::signal::{welch_psd, Psd};
 use serde::Serialize;
 
@@ -14,7 +18,7 @@ pub const CREST_FACTOR_BASIC_LIMIT: f64 = 9.0;
 pub struct ComfortReport {
     /// The weighting applied.
     pub weighting: Weighting,
-    /// How the signal was weighted: the recursive filter where it matches |W(f)| within 1 % at
+    /// How the signal was weighted: the recursive filter where it matches |W(f)| within 0.5 % at
     /// the sample rate, otherwise exactly in the frequency domain.
     pub method: WeightingMethod,
     /// Weighted r.m.s. a_w (Eq. 1), m/s².
@@ -40,83 +44,42 @@ pub struct ComfortReport {
 /// The largest acceleration evaluated, m/s² (10⁵ g).
 pub const MAX_ACCEL_M_S2: f64 = 1e6;
 
-/// Evaluates a weighted acceleration `accel_m_s2` sampled at `fs_hz` with `weighting`.
-/// The signal must be at least τ = 1 s long.
+/// Evaluates a weighted acceleration `accel_m_s2` sampled at `fs_hz` with `weighting`: in the
+/// time domain where the filter matches |W(f)| within 0.5 % at this rate, otherwise exactly in
+/// the frequency domain. The signal must be at least τ = 1 s long.
 pub fn evaluate(accel_m_s2: &[f64], fs_hz: f64, weighting: Weighting) -> Result<ComfortReport> {
-    let peak =
-        accel_m_s2.iter().fold(0.0f64, |m, a| if a.is_finite() { m.max(a.abs()) } else { f64::INFINITY });
-    if peak > MAX_ACCEL_M_S2 {
-        // Beyond any accelerometer (and the fourth powers of the VDV would overflow): a unit or
-        // scaling error in the data, not a ride to rate.
-        return Err(Error::invalid(
-            "acceleration samples",
-            format!("finite and at most {MAX_ACCEL_M_S2:e} m/s² in magnitude (check the unit)"),
-            format!("a peak of {peak:e} m/s²"),
-        ));
-    }
-    let duration = accel_m_s2.len() as f64 / fs_hz;
-    if duration < 1.0 {
-        return Err(Error::invalid(
-            "signal duration (s)",
-            ">= 1 s (the running r.m.s. has τ = 1 s)",
-            duration,
-        ));
-    }
-    let (aw_sig, method) = weight_signal(weighting, accel_m_s2, fs_hz)?;
-    let ms = |x: &[f64]| x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64;
-    let aw = ms(&aw_sig).sqrt();
-    let rms = ms(accel_m_s2).sqrt();
-    let (mtvv, mtvv_exp) = running_rms_max(&aw_sig, fs_hz, 1.0);
-    let vdv = (aw_sig.iter().map(|v| v.powi(4)).sum::<f64>() / fs_hz).powf(0.25);
-    let peak = aw_sig.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let crest = if aw > 0.0 { peak / aw } else { 0.0 };
-    let mut warnings = Vec::new();
-    if crest > CREST_FACTOR_BASIC_LIMIT {
-        warnings.push(format!(
-            "crest factor {crest:.1} > 9: the basic (r.m.s.) method may underestimate the effect; use MTVV and VDV (ISO 2631-1 6.2.1)"
-        ));
-    }
-    let ratio = if aw > 0.0 { mtvv / aw } else { 0.0 };
-    if ratio > 1.5 {
-        warnings.push(format!("MTVV/a_w = {ratio:.2} > 1.5: additional methods advised (ISO 2631-1 6.3.3)"));
-    }
-    Ok(ComfortReport {
-        weighting,
-        method,
-        aw_m_s2: aw,
-        rms_m_s2: rms,
-        mtvv_m_s2: mtvv,
-        mtvv_exponential_m_s2: mtvv_exp,
-        vdv_m_s175: vdv,
-        crest_factor: crest,
-        mtvv_ratio: ratio,
-        warnings,
-        duration_s: duration,
-    })
+    let method = match time_domain_filter(weighting, fs_hz) {
+        Some(_) => WeightingMethod::TimeDomain,
+        None => WeightingMethod::FrequencyDomain,
+    };
+    evaluate_by(accel_m_s2, fs_hz, weighting, method)
 }
 
-/// Maxima of the linear (Eq. 2, window τ) and exponential (Eq. 3) running r.m.s., from the
-/// first full window on.
-fn running_rms_max(x: &[f64], fs_hz: f64, tau_s: f64) -> (f64, f64) {
-    let w = (tau_s * fs_hz).round().max(1.0) as usize;
-    let dt = 1.0 / fs_hz;
-    let mut sum = 0.0;
-    // Maxima of the mean squares; the root is monotonic, so it is taken once at the end.
-    let (mut lin_max, mut exp_max, mut e) = (0.0f64, 0.0f64, 0.0f64);
-    let decay = (-dt / tau_s).exp();
-    for (i, &v) in x.iter().enumerate() {
-        sum += v * v;
-        if i >= w {
-            sum -= x[i - w] * x[i - w];
+/// [`evaluate`] weighted by `method`; time domain at a rate where the filter misses |W(f)| by
+/// more than 0.5 % is an error naming the rate.
+pub fn evaluate_by(
+    accel_m_s2: &[f64],
+    fs_hz: f64,
+    weighting: Weighting,
+    method: WeightingMethod,
+) -> Result<ComfortReport> {
+    match method {
+        WeightingMethod::TimeDomain => {
+            let mut r = RunningComfort::new(weighting, fs_hz, Some(WeightingFilter::new(weighting, fs_hz)?));
+            accel_m_s2.iter().for_each(|&v| r.push(v));
+            r.finish()
         }
-        // Exact recursion of (1/τ)∫ a²(ξ)·exp((ξ − t)/τ) dξ with a² held over each sample.
-        e = e * decay + v * v * (1.0 - decay);
-        if i + 1 >= w {
-            lin_max = lin_max.max(sum);
-            exp_max = exp_max.max(e);
+        WeightingMethod::FrequencyDomain => {
+            let mut r = RunningComfort::new(weighting, fs_hz, None);
+            // The record is checked before it is transformed (a NaN would spread over all of it).
+            accel_m_s2.iter().for_each(|&v| r.push_weighted(v, 0.0));
+            r.finish()?;
+            let mut r = RunningComfort::new(weighting, fs_hz, None);
+            let weighted = weight_in_frequency_domain(weighting, accel_m_s2, fs_hz)?;
+            accel_m_s2.iter().zip(&weighted).for_each(|(&a, &w)| r.push_weighted(a, w));
+            r.finish()
         }
     }
-    ((lin_max.max(0.0) / w as f64).sqrt(), exp_max.sqrt())
 }
 
 /// Multiplying factors of the vibration total value (ISO 2631-1 7.2.3, 8.2.3).

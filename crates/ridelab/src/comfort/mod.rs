@@ -7,6 +7,7 @@ pub mod exposure;
 pub mod fdp;
 pub mod metrics;
 mod ride_metrics;
+mod running;
 pub mod spine;
 pub mod weighting;
 
@@ -16,15 +17,16 @@ pub use exposure::{
     EU_LIMIT_AW_M_S2, EU_LIMIT_VDV,
 };
 pub use metrics::{
-    analysis_psd, aw_from_psd, band_rms, comfort_reaction, evaluate, vibration_total_value, AxisFactors,
-    BandLevel, ComfortReport,
+    analysis_psd, aw_from_psd, band_rms, comfort_reaction, evaluate, evaluate_by, vibration_total_value,
+    AxisFactors, BandLevel, ComfortReport,
 };
 pub use ride_metrics::{
     CommandMetrics, CushionMetrics, FdpPsdCheck, FloorMetrics, HeadMetrics, RideMetrics, RideMetricsConfig,
     RideMetricsReport, RideSample, RideSpineDose, TravelMetrics,
 };
+pub use running::RunningComfort;
 pub use spine::{Sex, SpineDose, SpinePerson};
 pub use weighting::{
-    nominal_third_octaves, weight_in_frequency_domain, weight_signal, Weighting, WeightingFilter,
-    WeightingMethod,
+    nominal_third_octaves, time_domain_filter, weight_in_frequency_domain, weight_signal, Weighting,
+    WeightingFilter, WeightingMethod,
 };

@@ -5,11 +5,12 @@
 
 use super::exposure::HoursToValues;
 use super::fdp::{Boundary, FdpLimit, PsdConversion, FDP_SOURCE};
-use super::metrics::evaluate;
+use super::metrics::evaluate_by;
+use super::running::RunningComfort;
 use super::spine::{record_dose, Sex, SpineDose};
-use super::weighting::Weighting;
+use super::weighting::{time_domain_filter, Weighting, WeightingMethod};
 use crate::error::Result;
-use crate::signal::{welch_psd, Psd};
+use crate::signal::{Psd, WelchStream};
 use serde::Serialize;
 
 /// What the sink needs to know.
@@ -27,6 +28,9 @@ pub struct RideMetricsConfig {
     pub fdp_psd_conversion: PsdConversion,
     /// Whether to evaluate the cushion by ISO 2631-5 (a record with shocks).
     pub spine_dose: bool,
+    /// How the cushion and floor are weighted: time domain (streaming, the default where the
+    /// filter is within 0.5 % of |Wk| at the rate) or frequency domain (exact; keeps the records).
+    pub weighting_method: WeightingMethod,
 }
 
 /// One sample of a ride.
@@ -61,6 +65,8 @@ pub struct CushionMetrics {
     pub mtvv_m_s2: f64,
     /// Peak over r.m.s. of the weighted signal.
     pub crest_factor: f64,
+    /// How the cushion and the floor were weighted.
+    pub weighting_method: WeightingMethod,
 }
 
 /// The occupant's head, for occupants that have one (ISO 2631-1 weights the seat, not the head:
@@ -162,13 +168,25 @@ pub struct RideMetricsReport {
     pub iso2631_5: Option<RideSpineDose>,
 }
 
-/// The sink: the cushion and floor accelerations are kept (for the weighting and the PSD), the
-/// rest is accumulated.
+/// How the cushion and floor are weighted: as they come (time domain), or from their records at
+/// the end (frequency domain, or time domain at a rate the filter cannot serve).
+#[derive(Debug, Clone)]
+// One per ride; a box would cost a pointer chase on every sample.
+#[allow(clippy::large_enum_variant)]
+enum Weighted {
+    Streaming { cushion: RunningComfort, floor: RunningComfort },
+    Records { cushion: Vec<f64>, floor: Vec<f64>, method: WeightingMethod },
+}
+
+/// The sink: every quantity accumulated as the samples come, in memory independent of the ride's
+/// length (the cushion PSD by a streaming Welch average); only the frequency-domain weighting and
+/// ISO 2631-5 (rides over shocks) keep the cushion's record.
 #[derive(Debug, Clone)]
 pub struct RideMetrics {
     cfg: RideMetricsConfig,
-    cushion: Vec<f64>,
-    floor: Vec<f64>,
+    weighted: Weighted,
+    psd: WelchStream,
+    spine_record: Option<Vec<f64>>,
     head_sq: f64,
     head_peak: f64,
     head_samples: usize,
@@ -181,15 +199,34 @@ pub struct RideMetrics {
     saturated: usize,
     road_sum: f64,
     road_sq: f64,
+    samples: usize,
 }
 
 impl RideMetrics {
-    /// A sink for about `capacity` samples.
-    pub fn new(cfg: RideMetricsConfig, capacity: usize) -> Self {
-        Self {
+    /// A sink for a ride of `samples` samples (which sizes the PSD's segment and any record kept).
+    pub fn new(cfg: RideMetricsConfig, samples: usize) -> Result<Self> {
+        let fs = 1.0 / cfg.dt_s;
+        let filter = match cfg.weighting_method {
+            WeightingMethod::TimeDomain => time_domain_filter(Weighting::Wk, fs),
+            WeightingMethod::FrequencyDomain => None,
+        };
+        let weighted = match filter {
+            Some(f) => Weighted::Streaming {
+                cushion: RunningComfort::new(Weighting::Wk, fs, Some(f.clone())),
+                floor: RunningComfort::new(Weighting::Wk, fs, Some(f)),
+            },
+            None => Weighted::Records {
+                cushion: Vec::with_capacity(samples),
+                floor: Vec::with_capacity(samples),
+                method: WeightingMethod::FrequencyDomain,
+            },
+        };
+        let seg = cfg.psd_segment.min(samples.next_power_of_two() / 2).max(64);
+        Ok(Self {
             cfg,
-            cushion: Vec::with_capacity(capacity),
-            floor: Vec::with_capacity(capacity),
+            weighted,
+            psd: WelchStream::new(fs, seg)?,
+            spine_record: cfg.spine_dose.then(|| Vec::with_capacity(samples)),
             head_sq: 0.0,
             head_peak: 0.0,
             head_samples: 0,
@@ -202,14 +239,28 @@ impl RideMetrics {
             saturated: 0,
             road_sum: 0.0,
             road_sq: 0.0,
-        }
+            samples: 0,
+        })
     }
 
     /// One sample.
     #[inline]
     pub fn push(&mut self, s: &RideSample) {
-        self.cushion.push(s.cushion_m_s2);
-        self.floor.push(s.floor_m_s2);
+        match &mut self.weighted {
+            Weighted::Streaming { cushion, floor } => {
+                cushion.push(s.cushion_m_s2);
+                floor.push(s.floor_m_s2);
+            }
+            Weighted::Records { cushion, floor, .. } => {
+                cushion.push(s.cushion_m_s2);
+                floor.push(s.floor_m_s2);
+            }
+        }
+        self.psd.push(s.cushion_m_s2);
+        if let Some(r) = self.spine_record.as_mut() {
+            r.push(s.cushion_m_s2);
+        }
+        self.samples += 1;
         self.travel_sq += s.travel_m * s.travel_m;
         self.travel_max = self.travel_max.max(s.travel_m.abs());
         let out = s.travel_m.abs() > self.cfg.travel_limit_m;
@@ -231,11 +282,15 @@ impl RideMetrics {
     pub fn finish(self) -> Result<RideMetricsReport> {
         let cfg = &self.cfg;
         let fs = 1.0 / cfg.dt_s;
-        let nf = self.cushion.len().max(1) as f64;
-        let c = evaluate(&self.cushion, fs, Weighting::Wk)?;
-        let fl = evaluate(&self.floor, fs, Weighting::Wk)?;
-        let seg = cfg.psd_segment.min(self.cushion.len().next_power_of_two() / 2).max(64);
-        let psd = welch_psd(&self.cushion, fs, seg)?;
+        let nf = self.samples.max(1) as f64;
+        let (c, fl) = match &self.weighted {
+            Weighted::Streaming { cushion, floor } => (cushion.finish()?, floor.finish()?),
+            Weighted::Records { cushion, floor, method } => (
+                evaluate_by(cushion, fs, Weighting::Wk, *method)?,
+                evaluate_by(floor, fs, Weighting::Wk, *method)?,
+            ),
+        };
+        let psd = self.psd.finish()?;
         let limit = FdpLimit::new(cfg.fdp_exposure_h, Boundary::Fdp)?;
         let (mut max_ratio, mut at) = (0.0, 0.0);
         for (&f, &g) in psd.freq_hz.iter().zip(&psd.density) {
@@ -247,8 +302,8 @@ impl RideMetrics {
             }
         }
         let mean_road = self.road_sum / nf;
-        let iso2631_5 = if cfg.spine_dose {
-            let record = record_dose(&self.cushion, fs)?;
+        let iso2631_5 = if let Some(cushion) = &self.spine_record {
+            let record = record_dose(cushion, fs)?;
             Some(RideSpineDose {
                 dose: SpineDose::of_day(&[(record, 8.0)], Sex::Male, None)?,
                 travel_reached_end_stops: self.hits > 0,
@@ -263,6 +318,7 @@ impl RideMetrics {
                 vdv_m_s175: c.vdv_m_s175,
                 mtvv_m_s2: c.mtvv_m_s2,
                 crest_factor: c.crest_factor,
+                weighting_method: c.method,
             },
             floor: FloorMetrics { rms_m_s2: fl.rms_m_s2, aw_m_s2: fl.aw_m_s2 },
             seat_effective_amplitude_transmissibility: if fl.aw_m_s2 > 0.0 {
@@ -301,5 +357,58 @@ impl RideMetrics {
             hours_to: HoursToValues::new(c.aw_m_s2, c.vdv_m_s175, c.duration_s),
             iso2631_5,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::ControllerKind;
+    use crate::experiments::ride::{self, RideConfig};
+    use crate::system::System;
+
+    #[test]
+    fn a_ride_keeps_no_record_by_default_and_both_weightings_agree_within_the_filter_error() {
+        let cfg = RideMetricsConfig {
+            dt_s: 1e-3,
+            travel_limit_m: 0.05,
+            psd_segment: 8192,
+            fdp_exposure_h: 1.0,
+            fdp_psd_conversion: PsdConversion::ThirdOctave,
+            spine_dose: false,
+            weighting_method: WeightingMethod::TimeDomain,
+        };
+        let m = RideMetrics::new(cfg, 1_000_000).unwrap();
+        assert!(matches!(m.weighted, Weighted::Streaming { .. }) && m.spine_record.is_none());
+        let fd = RideMetrics::new(
+            RideMetricsConfig { weighting_method: WeightingMethod::FrequencyDomain, ..cfg },
+            10,
+        )
+        .unwrap();
+        assert!(matches!(fd.weighted, Weighted::Records { .. }));
+        // The same ride weighted both ways: within the filter's 0.5 % in gain (measured ≈ 0.1 %).
+        let s = System::default();
+        for road in ["asphalt", "paved"] {
+            let run = |w| {
+                let c = RideConfig {
+                    road: road.into(),
+                    duration_s: 60.0,
+                    weighting_method: w,
+                    ..RideConfig::default()
+                };
+                ride::run(&s, &c, ControllerKind::Smc, None).unwrap().summary
+            };
+            let (td, fd) = (run(WeightingMethod::TimeDomain), run(WeightingMethod::FrequencyDomain));
+            assert_eq!(td.cushion.weighting_method, WeightingMethod::TimeDomain);
+            assert_eq!(fd.cushion.weighting_method, WeightingMethod::FrequencyDomain);
+            for (a, b) in [
+                (td.cushion.aw_m_s2, fd.cushion.aw_m_s2),
+                (td.cushion.vdv_m_s175, fd.cushion.vdv_m_s175),
+                (td.floor.aw_m_s2, fd.floor.aw_m_s2),
+            ] {
+                assert!((a / b - 1.0).abs() < 0.005, "{road}: {a} vs {b}");
+            }
+            assert_eq!(td.cushion.rms_m_s2, fd.cushion.rms_m_s2, "unweighted: the same sums");
+        }
     }
 }

@@ -179,7 +179,7 @@ impl std::fmt::Display for Weighting {
 }
 
 /// Largest deviation of the digital weighting from the analog allowed over its band.
-pub const MAX_FILTER_DEVIATION: f64 = 0.01;
+pub const MAX_FILTER_DEVIATION: f64 = 0.005;
 
 /// A weighting as a cascade of biquads (bilinear transform with pre-warping), checked against the
 /// analog response over the weighting's band at construction.
@@ -194,7 +194,7 @@ pub struct WeightingFilter {
 
 impl WeightingFilter {
     /// Builds the filter for sample rate `fs_hz`; an error if the rate is too low for the band
-    /// (the digital response would deviate from |W(f)| by more than 1 % within it).
+    /// (the digital response would deviate from |W(f)| by more than 0.5 % within it).
     pub fn new(weighting: Weighting, fs_hz: f64) -> Result<Self> {
         let sections = Self::design(weighting, fs_hz)?;
         let f = Self { weighting, fs_hz, sections };
@@ -205,7 +205,7 @@ impl WeightingFilter {
         Ok(f)
     }
 
-    /// The filter if it matches |W(f)| within 1 % at this rate, without the search for the rate
+    /// The filter if it matches |W(f)| within 0.5 % at this rate, without the search for the rate
     /// that would (which only the error message needs).
     pub fn try_new(weighting: Weighting, fs_hz: f64) -> Option<Self> {
         let f = Self { weighting, fs_hz, sections: Self::design(weighting, fs_hz).ok()? };
@@ -237,9 +237,11 @@ impl WeightingFilter {
             )
     }
 
-    /// Each section by the bilinear transform, pre-warped at the frequency (searched on a
-    /// log grid between the band's lower end and 0.45·fs) that minimises the section's own largest
-    /// deviation from its analog response over the band.
+    /// Each section by the bilinear transform, pre-warped at its own frequency; the pre-warp
+    /// frequencies (each from a log grid between half the band's lower end and 0.45·fs) are chosen
+    /// together, by coordinate descent, to minimise the whole cascade's largest deviation from |W|
+    /// over the band: the sections' errors then cancel instead of adding up (Wk at 1 kHz: 0.16 %
+    /// against 1.2 % with each section pre-warped for itself).
     fn design(weighting: Weighting, fs_hz: f64) -> Result<Vec<Biquad>> {
         if !(fs_hz.is_finite() && fs_hz > 0.0) {
             return Err(Error::invalid("sample rate (Hz)", "> 0", fs_hz));
@@ -253,40 +255,65 @@ impl WeightingFilter {
             ));
         }
         let t = 1.0 / fs_hz;
-        let probe: Vec<f64> = (0..=60).map(|i| lo * (hi / lo).powf(i as f64 / 60.0)).collect();
-        let mut out = Vec::with_capacity(4);
+        let probe: Vec<f64> = (0..=200).map(|i| lo * (hi / lo).powf(i as f64 / 200.0)).collect();
+        let z: Vec<Complex<f64>> =
+            probe.iter().map(|&f| Complex::from_polar(1.0, 2.0 * PI * f * t)).collect();
+        let target: Vec<f64> = probe.iter().map(|&f| weighting.factor(f)).collect();
+        let (p_lo, p_hi) = (0.5 * lo, 0.45 * fs_hz);
+        let prewarps: Vec<f64> = (0..=160).map(|i| p_lo * (p_hi / p_lo).powf(i as f64 / 160.0)).collect();
+        // Per dynamic section, every candidate's biquad and its |H| on the probe grid; the
+        // constant gains multiply in.
+        let mut gain = 1.0;
+        let mut candidates: Vec<Vec<(Biquad, Vec<f64>)>> = Vec::new();
         for (num, den) in weighting.sections() {
             if den[1] == 0.0 && den[2] == 0.0 && num[1] == 0.0 && num[2] == 0.0 {
-                if num[0] != den[0] {
-                    out.push(Biquad::gain(num[0] / den[0]));
-                }
+                gain *= num[0] / den[0];
                 continue;
             }
-            let analog = |f: f64| {
-                let s = Complex::new(0.0, 2.0 * PI * f);
-                ((Complex::new(num[0], 0.0) + s * num[1] + s * s * num[2])
-                    / (Complex::new(den[0], 0.0) + s * den[1] + s * s * den[2]))
-                    .norm()
-            };
-            let (p_lo, p_hi) = (0.5 * lo, 0.45 * fs_hz);
-            let best = (0..=80)
-                .map(|i| {
-                    let fp = p_lo * (p_hi / p_lo).powf(i as f64 / 80.0);
-                    let wp = 2.0 * PI * fp;
-                    let b = Biquad::bilinear(num, den, wp / (wp * t / 2.0).tan());
-                    let dev = probe
-                        .iter()
-                        .map(|&f| {
-                            (b.response(Complex::from_polar(1.0, 2.0 * PI * f * t)).norm() / analog(f) - 1.0)
-                                .abs()
-                        })
-                        .fold(0.0, f64::max);
-                    (dev, b)
+            candidates.push(
+                prewarps
+                    .iter()
+                    .map(|&fp| {
+                        let wp = 2.0 * PI * fp;
+                        let b = Biquad::bilinear(num, den, wp / (wp * t / 2.0).tan());
+                        let mag = z.iter().map(|&z| b.response(z).norm()).collect();
+                        (b, mag)
+                    })
+                    .collect(),
+            );
+        }
+        let worst = |choice: &[usize]| {
+            (0..probe.len())
+                .map(|k| {
+                    let d: f64 = choice.iter().zip(&candidates).map(|(&c, s)| s[c].1[k]).product();
+                    (gain * d / target[k] - 1.0).abs()
                 })
-                .min_by(|a, b| a.0.total_cmp(&b.0))
-                .map(|(_, b)| b)
-                .ok_or_else(|| Error::Numerical("no pre-warp candidate".into()))?;
-            out.push(best);
+                .fold(0.0, f64::max)
+        };
+        // Start from each section pre-warped near the band's geometric centre; sweep until no
+        // section's choice improves the cascade.
+        let mid = prewarps.iter().position(|&f| f >= (lo * hi).sqrt()).unwrap_or(0);
+        let mut choice = vec![mid; candidates.len()];
+        let mut best = worst(&choice);
+        for _ in 0..8 {
+            let before = best;
+            for i in 0..choice.len() {
+                for c in 0..prewarps.len() {
+                    let mut next = choice.clone();
+                    next[i] = c;
+                    let d = worst(&next);
+                    if d < best {
+                        (best, choice) = (d, next);
+                    }
+                }
+            }
+            if best >= before {
+                break;
+            }
+        }
+        let mut out: Vec<Biquad> = choice.iter().zip(&candidates).map(|(&c, s)| s[c].0).collect();
+        if gain != 1.0 {
+            out.push(Biquad::gain(gain));
         }
         Ok(out)
     }
@@ -314,13 +341,19 @@ impl WeightingFilter {
 
     /// Filters a signal from rest.
     pub fn apply(&self, x: &[f64]) -> Vec<f64> {
-        let mut sections = self.sections.clone();
-        x.iter().map(|&v| sections.iter_mut().fold(v, |acc, b| b.process(acc))).collect()
+        let mut f = self.clone();
+        x.iter().map(|&v| f.process(v)).collect()
+    }
+
+    /// One sample through the filter, which keeps its state (a new filter is at rest).
+    #[inline]
+    pub fn process(&mut self, x: f64) -> f64 {
+        self.sections.iter_mut().fold(x, |acc, b| b.process(acc))
     }
 }
 
 /// How a signal is weighted.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum WeightingMethod {
     /// The recursive digital filter [`WeightingFilter`] (causal, streaming).
@@ -354,13 +387,19 @@ fn remembered<K: PartialEq, V: Clone>(
 /// Filter designs remembered: (weighting, sample rate bits) → the filter if valid.
 type DesignMemo = ((Weighting, u64), Option<WeightingFilter>);
 
-/// Weights a record: with the time-domain filter when it matches |W(f)| within 1 % at this
-/// sample rate, otherwise in the frequency domain. Returns the weighted signal and the method.
-pub fn weight_signal(w: Weighting, x: &[f64], fs_hz: f64) -> Result<(Vec<f64>, WeightingMethod)> {
-    // The filter design (a pre-warp search) is remembered per weighting and sample rate.
+/// The time-domain filter of `w` at `fs_hz` (at rest) if it matches |W(f)| within
+/// [`MAX_FILTER_DEVIATION`] there; the design (a pre-warp search of a few ms) is remembered per
+/// weighting and sample rate.
+pub fn time_domain_filter(w: Weighting, fs_hz: f64) -> Option<WeightingFilter> {
     static DESIGNS: OnceLock<Mutex<Vec<DesignMemo>>> = OnceLock::new();
     let cache = DESIGNS.get_or_init(Default::default);
-    match remembered(cache, (w, fs_hz.to_bits()), 64, || WeightingFilter::try_new(w, fs_hz)) {
+    remembered(cache, (w, fs_hz.to_bits()), 64, || WeightingFilter::try_new(w, fs_hz))
+}
+
+/// Weights a record: with the time-domain filter when it matches |W(f)| within 0.5 % at this
+/// sample rate, otherwise in the frequency domain. Returns the weighted signal and the method.
+pub fn weight_signal(w: Weighting, x: &[f64], fs_hz: f64) -> Result<(Vec<f64>, WeightingMethod)> {
+    match time_domain_filter(w, fs_hz) {
         Some(f) => Ok((f.apply(x), WeightingMethod::TimeDomain)),
         None => Ok((weight_in_frequency_domain(w, x, fs_hz)?, WeightingMethod::FrequencyDomain)),
     }
@@ -576,10 +615,12 @@ mod tests {
     fn too_low_a_sample_rate_is_an_error() {
         let e = WeightingFilter::new(Weighting::Wk, 120.0).unwrap_err().to_string();
         assert!(e.contains("sample rate (Hz) must be"), "{e}");
-        // At 1 kHz the bilinear design misses |Wk| at 80 Hz by more than 1 %: refused, not
-        // silently wrong.
-        let e = WeightingFilter::new(Weighting::Wk, 1000.0).unwrap_err().to_string();
+        // At 500 Hz the bilinear design misses |Wk| near 80 Hz by more than 0.5 %: refused, not
+        // silently wrong; at a ride's 1 kHz the jointly pre-warped cascade is within 0.2 %.
+        let e = WeightingFilter::new(Weighting::Wk, 500.0).unwrap_err().to_string();
         assert!(e.contains("resample to"), "{e}");
+        let f = WeightingFilter::new(Weighting::Wk, 1000.0).unwrap();
+        assert!(f.max_deviation().0 < 0.002, "{:?}", f.max_deviation());
     }
 
     #[test]

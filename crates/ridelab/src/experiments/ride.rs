@@ -7,6 +7,7 @@
 //! decimated histories when asked.
 
 use crate::comfort::fdp::{Boundary, FdpLimit, PsdConversion};
+use crate::comfort::WeightingMethod;
 use crate::comfort::{
     CushionMetrics, FdpPsdCheck, FloorMetrics, HeadMetrics, HoursToValues, RideMetrics, RideMetricsConfig,
     RideMetricsReport, RideSample, RideSpineDose, TravelMetrics,
@@ -17,7 +18,10 @@ use crate::damper::{Damper, LinearDamper};
 use crate::error::{require_non_negative, require_positive, Error, Result};
 use crate::linear;
 use crate::occupant::Occupant;
-use crate::road::{gaussian, MeasuredProfile, RearInput, RoadConfig, RoadInput, RoadSignal, RoadSpec};
+use crate::road::{
+    gaussian, GaussianStream, MeasuredProfile, RearInput, RoadConfig, RoadInput, RoadProfile, RoadSignal,
+    RoadSpec,
+};
 use crate::seat::Seat;
 use crate::signal::Psd;
 use crate::signals::Signal;
@@ -51,6 +55,10 @@ pub struct RideConfig {
     pub fdp_exposure_h: f64,
     /// `third-octave` (G = a²/(0.2316 f), default) or `plain` (G = a²).
     pub fdp_psd_conversion: PsdConversion,
+    /// How a_w, MTVV and VDV weight the cushion and floor: `time-domain` (the Wk filter as the
+    /// ride runs, within 0.5 % of |Wk| up to 80 Hz at 1 kHz; default) or `frequency-domain`
+    /// (exact magnitude and phase from the whole record, which is then kept).
+    pub weighting_method: WeightingMethod,
 }
 
 impl Default for RideConfig {
@@ -66,6 +74,7 @@ impl Default for RideConfig {
             psd_segment: 8192,
             fdp_exposure_h: 1.0,
             fdp_psd_conversion: PsdConversion::ThirdOctave,
+            weighting_method: WeightingMethod::TimeDomain,
         }
     }
 }
@@ -248,6 +257,7 @@ pub fn metrics_config(cfg: &RideConfig, dt_s: f64) -> RideMetricsConfig {
         fdp_exposure_h: cfg.fdp_exposure_h,
         fdp_psd_conversion: cfg.fdp_psd_conversion,
         spine_dose: cfg.road.parse::<RoadSpec>().is_ok_and(|r| r.is_shock()),
+        weighting_method: cfg.weighting_method,
     }
 }
 
@@ -306,6 +316,37 @@ pub fn road_signal(
     Ok((spec, sig))
 }
 
+/// The state of a seat with occupant `O` on the truck on a sampled road.
+type TruckSeatState<'a, O> = MountedStateOf<TruckOnRoad<&'a RoadSignal>, O>;
+
+/// The road of one ride: the paper's Gaussian roads generated as the ride runs (memory of the
+/// wheelbase's delay, whatever the ride's length), any other sampled whole. Several rides on one
+/// `RideRoad` see the same road.
+#[derive(Debug, Clone)]
+pub enum RideRoad {
+    /// Generated as the ride runs.
+    Streamed(GaussianStream),
+    /// Sampled whole.
+    Sampled(RoadSignal),
+}
+
+/// The road of `cfg` for the system's truck, streamed where it can be (`profile` for `file:`).
+pub fn ride_road(
+    system: &System,
+    cfg: &RideConfig,
+    profile: Option<&MeasuredProfile>,
+) -> Result<(RoadSpec, RideRoad)> {
+    let (spec, v) = cfg.road_and_speed(&system.roads)?;
+    let wheelbase = system.truck.config.a_m + system.truck.config.b_m;
+    let total = cfg.warmup_s + cfg.duration_s;
+    crate::budget::steps("ride.warmup_s + ride.duration_s", total, "sim.dt_s", system.dt_s)?;
+    if let Some(g) = spec.stream(&system.roads, v, wheelbase, total, system.dt_s, cfg.seed)? {
+        return Ok((spec, RideRoad::Streamed(g)));
+    }
+    let (spec, sig) = road_signal(system, cfg, profile)?;
+    Ok((spec, RideRoad::Sampled(sig)))
+}
+
 /// Runs a ride of the built-in controller `kind` on the road of `cfg` (`profile` for `file:`
 /// roads).
 pub fn run(
@@ -314,8 +355,27 @@ pub fn run(
     kind: ControllerKind,
     profile: Option<&MeasuredProfile>,
 ) -> Result<RideResult> {
-    let (spec, road) = road_signal(system, cfg, profile)?;
-    run_on(system, cfg, kind, &spec, &road)
+    let (spec, road) = ride_road(system, cfg, profile)?;
+    run_on_road(system, cfg, kind, &spec, &road)
+}
+
+/// Runs a ride of the built-in controller `kind` on a road made by [`ride_road`].
+pub fn run_on_road(
+    system: &System,
+    cfg: &RideConfig,
+    kind: ControllerKind,
+    spec: &RoadSpec,
+    road: &RideRoad,
+) -> Result<RideResult> {
+    let controller = system.controller(kind)?;
+    match road {
+        RideRoad::Streamed(g) => {
+            crate::with_seat!(system, |seat| run_seat(seat, system, cfg, controller, spec, g.start()))
+        }
+        RideRoad::Sampled(r) => {
+            crate::with_seat!(system, |seat| run_seat(seat, system, cfg, controller, spec, r))
+        }
+    }
 }
 
 /// Runs a ride of the built-in controller `kind` on an already sampled road (so that several
@@ -338,19 +398,26 @@ pub fn run_with<C: Controller>(
     controller: C,
     profile: Option<&MeasuredProfile>,
 ) -> Result<RideResult> {
-    let (spec, road) = road_signal(system, cfg, profile)?;
-    crate::with_seat!(system, |seat| run_seat(seat, system, cfg, controller, &spec, &road))
+    let (spec, road) = ride_road(system, cfg, profile)?;
+    match road {
+        RideRoad::Streamed(g) => {
+            crate::with_seat!(system, |seat| run_seat(seat, system, cfg, controller, &spec, g.start()))
+        }
+        RideRoad::Sampled(r) => {
+            crate::with_seat!(system, |seat| run_seat(seat, system, cfg, controller, &spec, &r))
+        }
+    }
 }
 
 /// The ride of any seat under any controller on the system's truck: the seat block on the truck,
 /// every step's outputs into the comfort sink.
-pub fn run_seat<D: Damper, O: Occupant, C: Controller>(
+pub fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile>(
     seat: Seat<D, O>,
     system: &System,
     cfg: &RideConfig,
     controller: C,
     spec: &RoadSpec,
-    road: &RoadSignal,
+    road: R,
 ) -> Result<RideResult> {
     let dt = system.dt_s;
     let (_, speed) = cfg.road_and_speed(&system.roads)?;
@@ -359,7 +426,7 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller>(
     let mut block = SeatBlock::new(seat, base, controller, dt, system.control.sample_rate_hz)?;
     let warm = (cfg.warmup_s / dt).round() as usize;
     let n = (cfg.duration_s / dt).round() as usize;
-    let mut metrics = RideMetrics::new(metrics_config(cfg, dt), n);
+    let mut metrics = RideMetrics::new(metrics_config(cfg, dt), n)?;
     let mut hist = (cfg.history_decimation > 0)
         .then(|| RideHistory { command_signal: command.name, ..Default::default() });
     for i in 0..warm + n {
@@ -416,7 +483,7 @@ pub fn passive_cushion_rms_prediction(system: &System, cfg: &RideConfig) -> Resu
 /// The prediction of [`passive_cushion_rms_prediction`] on the linear `plant`.
 fn predict_cushion_rms<O: Occupant + Clone>(
     system: &System,
-    plant: &SeatOn<TruckOnRoad<'_>, LinearDamper, O>,
+    plant: &SeatOn<TruckOnRoad<&RoadSignal>, LinearDamper, O>,
     g: crate::road::GaussianRoad,
     v: f64,
 ) -> Result<f64> {
@@ -427,7 +494,7 @@ fn predict_cushion_rms<O: Occupant + Clone>(
     // of each unit state, and its feed-through from the derivative of each unit road input.
     let n = a.nrows();
     let cushion = |s: &[f64], ds: &[f64]| {
-        let (s, ds): (MountedStateOf<TruckOnRoad, O>, MountedStateOf<TruckOnRoad, O>) =
+        let (s, ds): (TruckSeatState<'_, O>, TruckSeatState<'_, O>) =
             (StateVector::read_from(s), StateVector::read_from(ds));
         plant.seat.cushion_accel(&s.seat, &ds.seat)
     };

@@ -8,13 +8,17 @@
 //! - Deterministic inputs: sine, step, half-sine bump, haversine bump, pothole, and a measured
 //!   profile of distance and elevation.
 //!
-//! Every road is sampled once on the integration grid into a [`RoadSignal`]; the rear tyre sees
-//! the front profile delayed by the wheelbase over the speed, or an independent profile.
+//! Every road is sampled once on the integration grid into a [`RoadSignal`], or, for the Gaussian
+//! roads of a single ride, generated as the ride runs ([`StreamingRoad`], the same numbers); the
+//! rear tyre sees the front profile delayed by the wheelbase over the speed, or an independent
+//! profile.
 
 pub mod gaussian;
 pub mod iso8608;
 mod signal;
 mod spec;
+mod streaming;
 
-pub use signal::{RoadInput, RoadSignal};
+pub use signal::{RoadInput, RoadProfile, RoadSignal};
 pub use spec::{GaussianRoad, MeasuredProfile, RearInput, RoadConfig, RoadSpec};
+pub use streaming::{GaussianStream, StreamingRoad};

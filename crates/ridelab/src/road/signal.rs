@@ -9,6 +9,20 @@ pub struct RoadInput {
     pub rear_m: f64,
 }
 
+/// The road under the tyres at any time: a sampled [`RoadSignal`] or one generated as it is read
+/// ([`StreamingRoad`](super::StreamingRoad)). Times are read forward, as a time step does.
+pub trait RoadProfile {
+    /// The front and rear inputs at time `t`, s.
+    fn at(&self, t: f64) -> RoadInput;
+}
+
+impl RoadProfile for &RoadSignal {
+    #[inline(always)]
+    fn at(&self, t: f64) -> RoadInput {
+        RoadSignal::at(self, t)
+    }
+}
+
 /// A road sampled on a uniform time grid starting at `t0_s`, linearly interpolated between
 /// samples (so RK4's half steps see a continuous input).
 #[derive(Debug, Clone, PartialEq)]

@@ -1,7 +1,7 @@
 //! Road specifications (`asphalt`, `paved`, `iso8608:C`, `bump:H:L`, `file:PATH`, …), their
 //! scenario section and their sampling into a [`RoadSignal`].
 
-use super::{gaussian, iso8608, RoadSignal};
+use super::{gaussian, iso8608, GaussianStream, RoadSignal};
 use crate::error::{require_finite, require_non_negative, require_positive, Error, Result};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -329,6 +329,32 @@ impl RoadSpec {
             }
             _ => 0.0,
         }
+    }
+
+    /// The road generated as a ride runs, for the Gaussian presets (`None` for the others, which
+    /// are sampled whole): the numbers of [`Self::sample`] with the same arguments.
+    pub fn stream(
+        &self,
+        cfg: &RoadConfig,
+        speed_m_s: f64,
+        wheelbase_m: f64,
+        duration_s: f64,
+        dt_s: f64,
+        seed: u64,
+    ) -> Result<Option<GaussianStream>> {
+        let Some(g) = self.gaussian(cfg) else { return Ok(None) };
+        require_positive("ride.speed_m_s", speed_m_s)?;
+        require_positive("ride.duration_s", duration_s)?;
+        require_finite("wheelbase", wheelbase_m)?;
+        Ok(Some(GaussianStream {
+            roughness_1_m: g.roughness_1_m,
+            variance_m2: g.variance_m2,
+            speed_m_s,
+            dt_s,
+            seed,
+            delay_s: wheelbase_m / speed_m_s,
+            independent_rear: cfg.rear == RearInput::Independent,
+        }))
     }
 
     /// Samples the road for a vehicle at `speed_m_s` with wheelbase `wheelbase_m`, from t = 0 to

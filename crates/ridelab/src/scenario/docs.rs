@@ -151,6 +151,7 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("ride.psd_segment", "samples; Welch segment of the cushion PSD"),
     ("ride.fdp_exposure_h", "h; exposure of the FDP boundary over the PSD (paper Fig. 11: 1)"),
     ("ride.fdp_psd_conversion", "\"third-octave\" (G = a²/(0.2316 f)) or \"plain\" (G = a²)"),
+    ("ride.weighting_method", "\"time-domain\" (Wk filter as the ride runs, within 0.5 % of |Wk| to 80 Hz; default) or \"frequency-domain\" (exact, keeps the record)"),
     ("sim.dt_s", "s; fixed RK4 step, checked against the fastest mode"),
 ];
 

@@ -7,4 +7,4 @@ mod welch;
 
 pub use fft::{forward_fft, inverse_fft};
 pub use sine_fit::{fit_sine, SineFit};
-pub use welch::{welch_psd, Psd};
+pub use welch::{welch_psd, Psd, WelchStream};

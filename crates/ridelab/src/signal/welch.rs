@@ -33,58 +33,118 @@ impl Psd {
 /// 50 % overlap, mean removed per segment). The one-sided density is scaled so that its integral
 /// is the mean square of the (de-meaned) signal.
 pub fn welch_psd(x: &[f64], fs_hz: f64, segment_len: usize) -> Result<Psd> {
-    if segment_len < 8 {
-        return Err(Error::invalid("psd segment length", ">= 8 samples", segment_len));
+    let mut w = WelchStream::new(fs_hz, segment_len)?;
+    x.iter().for_each(|&v| w.push(v));
+    w.finish()
+}
+
+/// [`welch_psd`] one sample at a time: one segment is kept, each full segment is transformed and
+/// added to the average as it completes (the same numbers as the whole record, in O(segment)
+/// memory).
+#[derive(Clone)]
+pub struct WelchStream {
+    fs_hz: f64,
+    window: Vec<f64>,
+    fft: std::sync::Arc<dyn realfft::RealToComplex<f64>>,
+    input: Vec<f64>,
+    spectrum: Vec<realfft::num_complex::Complex<f64>>,
+    scratch: Vec<realfft::num_complex::Complex<f64>>,
+    acc: Vec<f64>,
+    segments: usize,
+    pending: Vec<f64>,
+    samples: usize,
+}
+
+impl std::fmt::Debug for WelchStream {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("WelchStream")
+            .field("fs_hz", &self.fs_hz)
+            .field("segment_len", &self.window.len())
+            .field("segments", &self.segments)
+            .finish()
     }
-    if x.len() < segment_len {
-        return Err(Error::invalid(
-            "psd segment length",
-            format!("<= the signal's length ({} samples)", x.len()),
-            segment_len,
-        ));
+}
+
+impl WelchStream {
+    /// An empty average of segments of `segment_len` samples at `fs_hz`.
+    pub fn new(fs_hz: f64, segment_len: usize) -> Result<Self> {
+        if segment_len < 8 {
+            return Err(Error::invalid("psd segment length", ">= 8 samples", segment_len));
+        }
+        if !(fs_hz.is_finite() && fs_hz > 0.0) {
+            return Err(Error::invalid("sample rate (Hz)", "> 0", fs_hz));
+        }
+        let n = segment_len;
+        let window: Vec<f64> =
+            (0..n).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()).collect();
+        let fft = super::forward_fft(n);
+        Ok(Self {
+            fs_hz,
+            window,
+            input: fft.make_input_vec(),
+            spectrum: fft.make_output_vec(),
+            scratch: fft.make_scratch_vec(),
+            fft,
+            acc: vec![0.0; n / 2 + 1],
+            segments: 0,
+            pending: Vec::with_capacity(n),
+            samples: 0,
+        })
     }
-    if !(fs_hz.is_finite() && fs_hz > 0.0) {
-        return Err(Error::invalid("sample rate (Hz)", "> 0", fs_hz));
+
+    /// One sample.
+    #[inline]
+    pub fn push(&mut self, v: f64) {
+        self.pending.push(v);
+        self.samples += 1;
+        if self.pending.len() == self.window.len() {
+            self.add_segment();
+        }
     }
-    let n = segment_len;
-    let window: Vec<f64> =
-        (0..n).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()).collect();
-    let u: f64 = window.iter().map(|w| w * w).sum();
-    let fft = super::forward_fft(n);
-    let mut input = fft.make_input_vec();
-    let mut spectrum = fft.make_output_vec();
-    let mut scratch = fft.make_scratch_vec();
-    let mut acc = vec![0.0; n / 2 + 1];
-    let hop = n / 2;
-    let mut segments = 0usize;
-    let mut start = 0;
-    while start + n <= x.len() {
-        let seg = &x[start..start + n];
+
+    fn add_segment(&mut self) {
+        let n = self.window.len();
+        let seg = &self.pending[..n];
         let mean = seg.iter().sum::<f64>() / n as f64;
-        for ((dst, &v), &w) in input.iter_mut().zip(seg).zip(&window) {
+        for ((dst, &v), &w) in self.input.iter_mut().zip(seg).zip(&self.window) {
             *dst = (v - mean) * w;
         }
-        fft.process_with_scratch(&mut input, &mut spectrum, &mut scratch)
-            .map_err(|e| Error::Numerical(format!("FFT: {e}")))?;
-        for (a, c) in acc.iter_mut().zip(&spectrum) {
-            *a += c.norm_sqr();
+        // The lengths are the plan's own: the transform cannot fail.
+        if self.fft.process_with_scratch(&mut self.input, &mut self.spectrum, &mut self.scratch).is_ok() {
+            for (a, c) in self.acc.iter_mut().zip(&self.spectrum) {
+                *a += c.norm_sqr();
+            }
+            self.segments += 1;
         }
-        segments += 1;
-        start += hop;
+        self.pending.drain(..n / 2);
     }
-    let scale = 1.0 / (fs_hz * u * segments as f64);
-    let last = n / 2;
-    let density = acc
-        .iter()
-        .enumerate()
-        .map(|(k, &p)| {
-            // One-sided: double every bin but DC and (for even n) Nyquist.
-            let one_sided = if k == 0 || (n.is_multiple_of(2) && k == last) { 1.0 } else { 2.0 };
-            p * scale * one_sided
-        })
-        .collect();
-    let freq_hz = (0..=last).map(|k| k as f64 * fs_hz / n as f64).collect();
-    Ok(Psd { freq_hz, density })
+
+    /// The average over the full segments pushed.
+    pub fn finish(self) -> Result<Psd> {
+        let n = self.window.len();
+        if self.segments == 0 {
+            return Err(Error::invalid(
+                "psd segment length",
+                format!("<= the signal's length ({} samples)", self.samples),
+                n,
+            ));
+        }
+        let u: f64 = self.window.iter().map(|w| w * w).sum();
+        let scale = 1.0 / (self.fs_hz * u * self.segments as f64);
+        let last = n / 2;
+        let density = self
+            .acc
+            .iter()
+            .enumerate()
+            .map(|(k, &p)| {
+                // One-sided: double every bin but DC and (for even n) Nyquist.
+                let one_sided = if k == 0 || (n.is_multiple_of(2) && k == last) { 1.0 } else { 2.0 };
+                p * scale * one_sided
+            })
+            .collect();
+        let freq_hz = (0..=last).map(|k| k as f64 * self.fs_hz / n as f64).collect();
+        Ok(Psd { freq_hz, density })
+    }
 }
 
 #[cfg(test)]

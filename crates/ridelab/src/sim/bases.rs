@@ -3,7 +3,7 @@
 
 use super::plant::Base;
 use super::platform::{PlatformInput, PlatformMotion};
-use crate::road::{RoadInput, RoadSignal};
+use crate::road::{RoadInput, RoadProfile};
 use crate::state::NoState;
 use crate::truck::{Truck, TruckState};
 
@@ -41,14 +41,14 @@ impl<F: PlatformInput> Base for Prescribed<F> {
 
 /// The truck driven by a sampled road: the seat stands on its cabin floor point q0 = z9 − e·z11.
 #[derive(Debug, Clone, Copy)]
-pub struct TruckOnRoad<'a> {
+pub struct TruckOnRoad<R> {
     /// The truck.
     pub truck: Truck,
-    /// The road under its tyres.
-    pub road: &'a RoadSignal,
+    /// The road under its tyres (`&RoadSignal`, or a [`StreamingRoad`](crate::road::StreamingRoad)).
+    pub road: R,
 }
 
-impl Base for TruckOnRoad<'_> {
+impl<R: RoadProfile> Base for TruckOnRoad<R> {
     type State = TruckState;
     type Input = RoadInput;
 

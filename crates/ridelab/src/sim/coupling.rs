@@ -152,7 +152,7 @@ mod tests {
             let mut d = sys.damper.initial_state();
             sys.damper.hold(&mut d, 3.0);
             let flat: Vec<f64> = (0..16).map(|i| ((i * 37 % 11) as f64 - 5.0) * 0.013).collect();
-            let s: MountedStateOf<TruckOnRoad, RigidOccupant> = StateVector::read_from(&flat);
+            let s: MountedStateOf<TruckOnRoad<&RoadSignal>, RigidOccupant> = StateVector::read_from(&flat);
             let road = RoadInput { front_m: 0.012, rear_m: -0.007 };
             let ds = plant.derivative(&road, &s, &d);
             // By parts: the floor point, the linear seat (k_e, c_e in k1, c1) with the field's
