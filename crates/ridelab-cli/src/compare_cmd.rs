@@ -6,8 +6,7 @@ use anyhow::Result;
 use ridelab::control::ControllerKind;
 use ridelab::experiments::compare::CompareGrid;
 use ridelab::scenario::Scenario;
-use ridelab::sweep::{Shard, SweepAxis, SweepPlan, SweepRow};
-use std::fmt::Write;
+use ridelab::sweep::{Shard, SweepAxis, SweepPlan};
 use std::path::PathBuf;
 
 /// Compare controllers over a grid of roads, speeds, driver masses and seeds, in parallel.
@@ -124,49 +123,4 @@ fn describe(plan: &SweepPlan, scenario: &Scenario) -> Result<serde_json::Value> 
 pub fn run(args: Args) -> Result<()> {
     let scenario = args.scenario.load()?;
     args.grid.run(GridCommand::Compare, &scenario, Vec::new(), &args.output)
-}
-
-/// The rows sorted by road, then a_w, as a table.
-pub fn table(rows: &[SweepRow]) -> String {
-    let mut sorted: Vec<&ridelab::experiments::compare::CompareRow> = rows.iter().map(|r| &r.row).collect();
-    sorted.sort_by(|a, b| a.road.cmp(&b.road).then(a.aw_m_s2.total_cmp(&b.aw_m_s2)));
-    let mut o = String::new();
-    let _ = writeln!(
-        o,
-        "{:>14} {:>12} {:>7} {:>7} {:>5} {:>9} {:>8} {:>9} {:>8} {:>10} {:>5} {:>7}",
-        "controller",
-        "road",
-        "V m/s",
-        "m2 kg",
-        "seed",
-        "a_w",
-        "a_w/pas",
-        "VDV",
-        "VDV/pas",
-        "travel m",
-        "hits",
-        "command"
-    );
-    for r in sorted {
-        let _ = writeln!(
-            o,
-            "{:>14} {:>12} {:>7.1} {:>7.1} {:>5} {:>9.4} {:>8.3} {:>9.4} {:>8.3} {:>10.5} {:>5} {:>7.3}",
-            r.controller.to_string(),
-            r.road,
-            r.speed_m_s,
-            r.driver_mass_kg,
-            r.seed,
-            r.aw_m_s2,
-            r.aw_rel_passive,
-            r.vdv_m_s175,
-            r.vdv_rel_passive,
-            r.travel_rms_m,
-            r.end_stop_hits,
-            r.command_mean.value
-        );
-    }
-    let command = rows.first().map_or("field_mean_kv_mm".to_string(), |r| r.row.command_mean.key());
-    let _ =
-        writeln!(o, "units: a_w and r.m.s. m/s², VDV m/s^1.75; command: {command}; sorted by road, then a_w");
-    o
 }

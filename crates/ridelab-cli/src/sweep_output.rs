@@ -116,7 +116,7 @@ impl GridResult {
         }
         let out = Out { rows: &self.rows, summary: &summary };
         output.finish(&out, || match self.command {
-            GridCommand::Compare => crate::compare_cmd::table(&self.rows) + &summary_table(&summary),
+            GridCommand::Compare => rows_table(&self.rows) + &summary_table(&summary),
             GridCommand::Sweep => summary_table(&summary),
         })
     }
@@ -324,6 +324,51 @@ fn summary_csv(keys: &[String], summary: &[SweepSummary]) -> String {
         let _ = writeln!(text, "{}", s.end_stop_hits);
     }
     text
+}
+
+/// The rows sorted by road, then a_w, as a table.
+fn rows_table(rows: &[SweepRow]) -> String {
+    let mut sorted: Vec<&CompareRow> = rows.iter().map(|r| &r.row).collect();
+    sorted.sort_by(|a, b| a.road.cmp(&b.road).then(a.aw_m_s2.total_cmp(&b.aw_m_s2)));
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "{:>14} {:>12} {:>7} {:>7} {:>5} {:>9} {:>8} {:>9} {:>8} {:>10} {:>5} {:>7}",
+        "controller",
+        "road",
+        "V m/s",
+        "m2 kg",
+        "seed",
+        "a_w",
+        "a_w/pas",
+        "VDV",
+        "VDV/pas",
+        "travel m",
+        "hits",
+        "command"
+    );
+    for r in sorted {
+        let _ = writeln!(
+            o,
+            "{:>14} {:>12} {:>7.1} {:>7.1} {:>5} {:>9.4} {:>8.3} {:>9.4} {:>8.3} {:>10.5} {:>5} {:>7.3}",
+            r.controller.to_string(),
+            r.road,
+            r.speed_m_s,
+            r.driver_mass_kg,
+            r.seed,
+            r.aw_m_s2,
+            r.aw_rel_passive,
+            r.vdv_m_s175,
+            r.vdv_rel_passive,
+            r.travel_rms_m,
+            r.end_stop_hits,
+            r.command_mean.value
+        );
+    }
+    let command = rows.first().map_or("field_mean_kv_mm".to_string(), |r| r.row.command_mean.key());
+    let _ =
+        writeln!(o, "units: a_w and r.m.s. m/s², VDV m/s^1.75; command: {command}; sorted by road, then a_w");
+    o
 }
 
 fn summary_table(summary: &[SweepSummary]) -> String {

@@ -6,8 +6,8 @@ use super::exposure::{EuExposure, PartialExposure};
 use super::fdp::{Boundary, FdpLimit, FDP_SOURCE};
 use super::metrics::{
     analysis_psd, band_rms, comfort_reaction, evaluate, vibration_total_value, AxisFactors, BandLevel,
-    ComfortReport,
 };
+use super::running::ComfortReport;
 use super::weighting::Weighting;
 use crate::error::{Error, Result};
 use serde::Serialize;

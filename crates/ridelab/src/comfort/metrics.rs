@@ -1,7 +1,7 @@
 //! The evaluation quantities of ISO 2631-1:1997 (clauses 6 and 8, Annexes B and C) and of
 //! EU Directive 2002/44/EC.
 
-use super::running::RunningComfort;
+use super::running::{ComfortReport, RunningComfort};
 use super::weighting::{
     nominal_third_octaves, time_domain_filter, weight_in_frequency_domain, Weighting, WeightingFilter,
     WeightingMethod,
@@ -9,40 +9,6 @@ use super::weighting::{
 use crate::error::Result;
 use crate::signal::{welch_psd, Psd};
 use serde::Serialize;
-
-/// The basic evaluation method of ISO 2631-1 clause 6.2.1 is adequate up to this crest factor.
-pub const CREST_FACTOR_BASIC_LIMIT: f64 = 9.0;
-
-/// The evaluation of one weighted acceleration signal.
-#[derive(Debug, Clone, Serialize)]
-pub struct ComfortReport {
-    /// The weighting applied.
-    pub weighting: Weighting,
-    /// How the signal was weighted: the recursive filter where it matches |W(f)| within 0.5 % at
-    /// the sample rate, otherwise exactly in the frequency domain.
-    pub method: WeightingMethod,
-    /// Weighted r.m.s. a_w (Eq. 1), m/s².
-    pub aw_m_s2: f64,
-    /// Unweighted r.m.s., m/s².
-    pub rms_m_s2: f64,
-    /// Maximum transient vibration value, linear running r.m.s. with τ = 1 s (Eqs. 2, 4), m/s².
-    pub mtvv_m_s2: f64,
-    /// The same with the exponential running r.m.s. (Eq. 3), m/s².
-    pub mtvv_exponential_m_s2: f64,
-    /// Fourth-power vibration dose value (Eq. 5), m/s^1.75.
-    pub vdv_m_s175: f64,
-    /// Peak / r.m.s. of the weighted signal.
-    pub crest_factor: f64,
-    /// MTVV/a_w (ISO 2631-1 6.3.3: additional methods advised above 1.5).
-    pub mtvv_ratio: f64,
-    /// Warnings about the validity of the basic method.
-    pub warnings: Vec<String>,
-    /// Duration of the signal, s.
-    pub duration_s: f64,
-}
-
-/// The largest acceleration evaluated, m/s² (10⁵ g).
-pub const MAX_ACCEL_M_S2: f64 = 1e6;
 
 /// Evaluates a weighted acceleration `accel_m_s2` sampled at `fs_hz` with `weighting`: in the
 /// time domain where the filter matches |W(f)| within 0.5 % at this rate, otherwise exactly in
@@ -180,6 +146,7 @@ pub fn analysis_psd(x: &[f64], fs_hz: f64, max_segment: usize) -> Result<Psd> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::running::CREST_FACTOR_BASIC_LIMIT;
     use super::*;
     use rand::SeedableRng;
     use rand_distr::{Distribution, Normal};

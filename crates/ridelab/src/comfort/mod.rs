@@ -18,13 +18,13 @@ pub use exposure::{
 };
 pub use metrics::{
     analysis_psd, aw_from_psd, band_rms, comfort_reaction, evaluate, evaluate_by, vibration_total_value,
-    AxisFactors, BandLevel, ComfortReport,
+    AxisFactors, BandLevel,
 };
 pub use ride_metrics::{
     CommandMetrics, CushionMetrics, FdpPsdCheck, FloorMetrics, HeadMetrics, RideMetrics, RideMetricsConfig,
     RideMetricsReport, RideSample, RideSpineDose, TravelMetrics,
 };
-pub use running::RunningComfort;
+pub use running::{ComfortReport, RunningComfort, CREST_FACTOR_BASIC_LIMIT, MAX_ACCEL_M_S2};
 pub use spine::{Sex, SpineDose, SpinePerson};
 pub use weighting::{
     nominal_third_octaves, time_domain_filter, weight_in_frequency_domain, weight_signal, Weighting,

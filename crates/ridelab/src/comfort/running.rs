@@ -3,9 +3,43 @@
 //! Eqs. 2–4, τ = 1 s), the VDV (Eq. 5) and the crest factor, in O(τ·fs) memory whatever the
 //! length of the record.
 
-use super::metrics::{ComfortReport, CREST_FACTOR_BASIC_LIMIT, MAX_ACCEL_M_S2};
 use super::weighting::{Weighting, WeightingFilter, WeightingMethod};
 use crate::error::{Error, Result};
+use serde::Serialize;
+
+/// The basic evaluation method of ISO 2631-1 clause 6.2.1 is adequate up to this crest factor.
+pub const CREST_FACTOR_BASIC_LIMIT: f64 = 9.0;
+
+/// The evaluation of one weighted acceleration signal.
+#[derive(Debug, Clone, Serialize)]
+pub struct ComfortReport {
+    /// The weighting applied.
+    pub weighting: Weighting,
+    /// How the signal was weighted: the recursive filter where it matches |W(f)| within 0.5 % at
+    /// the sample rate, otherwise exactly in the frequency domain.
+    pub method: WeightingMethod,
+    /// Weighted r.m.s. a_w (Eq. 1), m/s².
+    pub aw_m_s2: f64,
+    /// Unweighted r.m.s., m/s².
+    pub rms_m_s2: f64,
+    /// Maximum transient vibration value, linear running r.m.s. with τ = 1 s (Eqs. 2, 4), m/s².
+    pub mtvv_m_s2: f64,
+    /// The same with the exponential running r.m.s. (Eq. 3), m/s².
+    pub mtvv_exponential_m_s2: f64,
+    /// Fourth-power vibration dose value (Eq. 5), m/s^1.75.
+    pub vdv_m_s175: f64,
+    /// Peak / r.m.s. of the weighted signal.
+    pub crest_factor: f64,
+    /// MTVV/a_w (ISO 2631-1 6.3.3: additional methods advised above 1.5).
+    pub mtvv_ratio: f64,
+    /// Warnings about the validity of the basic method.
+    pub warnings: Vec<String>,
+    /// Duration of the signal, s.
+    pub duration_s: f64,
+}
+
+/// The largest acceleration evaluated, m/s² (10⁵ g).
+pub const MAX_ACCEL_M_S2: f64 = 1e6;
 
 /// The running r.m.s.'s integration time, s (ISO 2631-1 6.3.1: τ = 1 s for the MTVV).
 const TAU_S: f64 = 1.0;

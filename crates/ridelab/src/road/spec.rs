@@ -343,9 +343,7 @@ impl RoadSpec {
         seed: u64,
     ) -> Result<Option<GaussianStream>> {
         let Some(g) = self.gaussian(cfg) else { return Ok(None) };
-        require_positive("ride.speed_m_s", speed_m_s)?;
-        require_positive("ride.duration_s", duration_s)?;
-        require_finite("wheelbase", wheelbase_m)?;
+        check_ride(speed_m_s, wheelbase_m, duration_s)?;
         Ok(Some(GaussianStream {
             roughness_1_m: g.roughness_1_m,
             variance_m2: g.variance_m2,
@@ -371,9 +369,7 @@ impl RoadSpec {
         seed: u64,
         profile: Option<&MeasuredProfile>,
     ) -> Result<RoadSignal> {
-        require_positive("ride.speed_m_s", speed_m_s)?;
-        require_positive("ride.duration_s", duration_s)?;
-        require_finite("wheelbase", wheelbase_m)?;
+        check_ride(speed_m_s, wheelbase_m, duration_s)?;
         let delay = wheelbase_m / speed_m_s;
         let independent = cfg.rear == RearInput::Independent;
         let t0 = if independent { 0.0 } else { -delay };
@@ -421,6 +417,13 @@ impl RoadSpec {
         };
         Ok(RoadSignal::new(t0, dt_s, front, rear, delay))
     }
+}
+
+/// The ride a road is made for: a positive speed and duration, a finite wheelbase.
+fn check_ride(speed_m_s: f64, wheelbase_m: f64, duration_s: f64) -> Result<()> {
+    require_positive("ride.speed_m_s", speed_m_s)?;
+    require_positive("ride.duration_s", duration_s)?;
+    require_finite("wheelbase", wheelbase_m)
 }
 
 #[cfg(test)]
