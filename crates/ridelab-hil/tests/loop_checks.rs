@@ -274,11 +274,18 @@ fn strangers_cannot_stop_or_steer_a_session() {
     assert_eq!(stats.sessions, 1);
     let mut local = sim_rig(&s, SimRigConfig::ideal());
     let (lrep, _) = run_loop(&s, ControllerKind::Smc, &mut local, &afap());
-    assert_eq!(
-        rep.ride.unwrap().cushion.aw_m_s2,
-        lrep.ride.unwrap().cushion.aw_m_s2,
-        "the run was not steered"
+    // Not steered: the run is the local one. The flood can make the kernel drop a reply too; that
+    // sample is held (and counted in `lost`), which moves a_w in the 13th digit, not more.
+    let (a, b) = (rep.ride.as_ref().unwrap(), lrep.ride.as_ref().unwrap());
+    let what = format!(
+        "the run was not steered: {:?}, a_w {} vs {}",
+        rep.faults, a.cushion.aw_m_s2, b.cushion.aw_m_s2
     );
+    if rep.faults.lost == 0 {
+        assert_eq!(a.cushion.aw_m_s2, b.cushion.aw_m_s2, "{what}");
+    } else {
+        assert!(rep.faults.lost <= 3 && (a.cushion.aw_m_s2 / b.cushion.aw_m_s2 - 1.0).abs() < 1e-9, "{what}");
+    }
 }
 
 #[test]

@@ -621,6 +621,12 @@ mod tests {
         assert!(e.contains("resample to"), "{e}");
         let f = WeightingFilter::new(Weighting::Wk, 1000.0).unwrap();
         assert!(f.max_deviation().0 < 0.002, "{:?}", f.max_deviation());
+        // Between the design's own probe frequencies too: a grid ten times as fine.
+        let worst = (0..=2000)
+            .map(|i| 0.5 * 160f64.powf(i as f64 / 2000.0))
+            .map(|fr| (f.digital_factor(fr) / Weighting::Wk.factor(fr) - 1.0).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 0.002, "{worst}");
     }
 
     #[test]

@@ -302,16 +302,23 @@ pub fn summarize(
     }
 }
 
+/// The road of `cfg`, its speed, the truck's wheelbase and the ride's whole time (run-in
+/// included), within the step budget.
+fn road_plan(system: &System, cfg: &RideConfig) -> Result<(RoadSpec, f64, f64, f64)> {
+    let (spec, v) = cfg.road_and_speed(&system.roads)?;
+    let wheelbase = system.truck.config.a_m + system.truck.config.b_m;
+    let total = cfg.warmup_s + cfg.duration_s;
+    crate::budget::steps("ride.warmup_s + ride.duration_s", total, "sim.dt_s", system.dt_s)?;
+    Ok((spec, v, wheelbase, total))
+}
+
 /// Samples the road of `cfg` for the system's truck (`profile` for `file:` roads).
 pub fn road_signal(
     system: &System,
     cfg: &RideConfig,
     profile: Option<&MeasuredProfile>,
 ) -> Result<(RoadSpec, RoadSignal)> {
-    let (spec, v) = cfg.road_and_speed(&system.roads)?;
-    let wheelbase = system.truck.config.a_m + system.truck.config.b_m;
-    let total = cfg.warmup_s + cfg.duration_s;
-    crate::budget::steps("ride.warmup_s + ride.duration_s", total, "sim.dt_s", system.dt_s)?;
+    let (spec, v, wheelbase, total) = road_plan(system, cfg)?;
     let sig = spec.sample(&system.roads, v, wheelbase, total, system.dt_s, cfg.seed, profile)?;
     Ok((spec, sig))
 }
@@ -336,15 +343,13 @@ pub fn ride_road(
     cfg: &RideConfig,
     profile: Option<&MeasuredProfile>,
 ) -> Result<(RoadSpec, RideRoad)> {
-    let (spec, v) = cfg.road_and_speed(&system.roads)?;
-    let wheelbase = system.truck.config.a_m + system.truck.config.b_m;
-    let total = cfg.warmup_s + cfg.duration_s;
-    crate::budget::steps("ride.warmup_s + ride.duration_s", total, "sim.dt_s", system.dt_s)?;
-    if let Some(g) = spec.stream(&system.roads, v, wheelbase, total, system.dt_s, cfg.seed)? {
-        return Ok((spec, RideRoad::Streamed(g)));
-    }
-    let (spec, sig) = road_signal(system, cfg, profile)?;
-    Ok((spec, RideRoad::Sampled(sig)))
+    let (spec, v, wheelbase, total) = road_plan(system, cfg)?;
+    let (roads, dt) = (&system.roads, system.dt_s);
+    let road = match spec.stream(roads, v, wheelbase, total, dt, cfg.seed)? {
+        Some(g) => RideRoad::Streamed(g),
+        None => RideRoad::Sampled(spec.sample(roads, v, wheelbase, total, dt, cfg.seed, profile)?),
+    };
+    Ok((spec, road))
 }
 
 /// Runs a ride of the built-in controller `kind` on the road of `cfg` (`profile` for `file:`
@@ -356,18 +361,17 @@ pub fn run(
     profile: Option<&MeasuredProfile>,
 ) -> Result<RideResult> {
     let (spec, road) = ride_road(system, cfg, profile)?;
-    run_on_road(system, cfg, kind, &spec, &road)
+    run_on_road(system, cfg, system.controller(kind)?, &spec, &road)
 }
 
-/// Runs a ride of the built-in controller `kind` on a road made by [`ride_road`].
-pub fn run_on_road(
+/// Runs a ride of any controller on a road made by [`ride_road`].
+pub fn run_on_road<C: Controller>(
     system: &System,
     cfg: &RideConfig,
-    kind: ControllerKind,
+    controller: C,
     spec: &RoadSpec,
     road: &RideRoad,
 ) -> Result<RideResult> {
-    let controller = system.controller(kind)?;
     match road {
         RideRoad::Streamed(g) => {
             crate::with_seat!(system, |seat| run_seat(seat, system, cfg, controller, spec, g.start()))
@@ -399,14 +403,7 @@ pub fn run_with<C: Controller>(
     profile: Option<&MeasuredProfile>,
 ) -> Result<RideResult> {
     let (spec, road) = ride_road(system, cfg, profile)?;
-    match road {
-        RideRoad::Streamed(g) => {
-            crate::with_seat!(system, |seat| run_seat(seat, system, cfg, controller, &spec, g.start()))
-        }
-        RideRoad::Sampled(r) => {
-            crate::with_seat!(system, |seat| run_seat(seat, system, cfg, controller, &spec, &r))
-        }
-    }
+    run_on_road(system, cfg, controller, &spec, &road)
 }
 
 /// The ride of any seat under any controller on the system's truck: the seat block on the truck,
