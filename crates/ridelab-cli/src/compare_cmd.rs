@@ -92,10 +92,10 @@ impl GridArgs {
         crate::common::built(scenario)?;
         let plan = SweepPlan { axes, grid };
         let shard = self.shard.unwrap_or_default();
-        plan.validate(scenario, shard)?;
+        let prepared = plan.prepare(scenario, shard)?;
         let described = describe(&plan, scenario)?;
-        let bar = progress_bar(plan.rides(shard) as u64, "rides");
-        let rows = plan.run(scenario, shard, self.threads, &|| bar.inc(1))?;
+        let bar = progress_bar(prepared.rides() as u64, "rides");
+        let rows = prepared.run(self.threads, &|| bar.inc(1))?;
         bar.finish_and_clear();
         let manifest = manifest(command, shard, plan.cells(), &described);
         let result = GridResult { command, keys: plan.keys(), rows, plan: described };

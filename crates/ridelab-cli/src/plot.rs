@@ -59,6 +59,22 @@ fn tick(v: f64) -> String {
     }
 }
 
+/// A tick label of a linear axis spanning `span`: as [`tick`], with more decimals where the axis
+/// spans little of its values' size (ticks between 1.1100 and 1.1112 must not all read 1.11).
+fn tick_on(v: f64, span: f64) -> String {
+    if !(span > 0.0 && span.is_finite() && v.is_finite() && (1e-3..1e5).contains(&v.abs())) {
+        return tick(v);
+    }
+    let step_decimals = -(span / 10.0).log10().floor() as i32;
+    let digits = step_decimals.max(3 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
+    let s = format!("{v:.digits$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 /// Above this many points a line is drawn 1 px wide (more points than the plot has pixels across).
 const DENSE_POINTS: usize = 1500;
 
@@ -258,6 +274,7 @@ impl Figure {
         let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
         root.fill(&WHITE).map_err(err)?;
         let (xr, yr) = self.ranges();
+        let (x_span, y_span) = (xr.end - xr.start, yr.end - yr.start);
         let (w, _) = root.dim_in_pixel();
         let (plot, side) = root.split_horizontally(w as i32 - LEGEND_W);
         let mut chart = ChartBuilder::on(&plot)
@@ -267,12 +284,13 @@ impl Figure {
             .y_label_area_size(72)
             .build_cartesian_2d(xr, yr)
             .map_err(err)?;
-        let fx = |v: &f64| tick(*v);
+        let fx = |v: &f64| tick_on(*v, x_span);
+        let fy = |v: &f64| tick_on(*v, y_span);
         let mut mesh = chart.configure_mesh();
         mesh.x_desc(&self.x_label)
             .y_desc(&self.y_label)
             .x_label_formatter(&fx)
-            .y_label_formatter(&fx)
+            .y_label_formatter(&fy)
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16));
         // Log axes get 1-2-5 ticks drawn below, not plotters' ticks at fractions of a decade.
@@ -416,7 +434,16 @@ impl BarChart {
 
 #[cfg(test)]
 mod tests {
-    use super::log_ticks;
+    use super::{log_ticks, tick, tick_on};
+
+    #[test]
+    fn ticks_of_a_narrow_axis_keep_the_digits_that_tell_them_apart() {
+        let labels: Vec<String> =
+            [1.1100, 1.1102, 1.1104, 1.1106].iter().map(|&v| tick_on(v, 0.0012)).collect();
+        assert_eq!(labels, ["1.11", "1.1102", "1.1104", "1.1106"]);
+        assert_eq!(tick_on(12.5, 40.0), tick(12.5));
+        assert_eq!(tick_on(0.25, 1.0), "0.25");
+    }
 
     #[test]
     fn log_ticks_are_one_two_five_per_decade() {

@@ -8,6 +8,6 @@ mod shard;
 mod summary;
 
 pub use axis::SweepAxis;
-pub use plan::{SetValues, SweepPlan, SweepRow};
+pub use plan::{PreparedSweep, SetValues, SweepPlan, SweepRow};
 pub use shard::Shard;
 pub use summary::{summarize, Grouping, Spread, SweepSummary};

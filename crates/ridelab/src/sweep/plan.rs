@@ -69,11 +69,6 @@ impl SweepPlan {
         self.combos() * self.grid.cell_count()
     }
 
-    /// Number of rides of `shard`.
-    pub fn rides(&self, shard: Shard) -> usize {
-        shard.range(self.cells()).len() * self.grid.rides_per_cell()
-    }
-
     /// The axes' values of combination `i`, the last axis fastest.
     fn combo(&self, mut i: usize) -> Vec<f64> {
         let mut out = vec![0.0; self.axes.len()];
@@ -98,6 +93,12 @@ impl SweepPlan {
     /// Checks every axis, the size of the whole sweep and every combination's scenario against
     /// the grid, so that an error comes before the first ride, naming the key and the value.
     pub fn validate(&self, scenario: &Scenario, shard: Shard) -> Result<()> {
+        self.prepare(scenario, shard).map(|_| ())
+    }
+
+    /// [`Self::validate`], keeping the built systems of `shard`'s combinations for
+    /// [`PreparedSweep::run`].
+    pub fn prepare(&self, scenario: &Scenario, shard: Shard) -> Result<PreparedSweep<'_>> {
         for (i, a) in self.axes.iter().enumerate() {
             a.validate(scenario)?;
             if self.axes[..i].iter().any(|b| b.key == a.key) {
@@ -116,11 +117,19 @@ impl SweepPlan {
                 format!("{rides} rides"),
             ));
         }
+        shard.check(self.cells())?;
+        let range = shard.range(self.cells());
+        let per_combo = self.grid.cell_count();
+        let mine = range.start / per_combo..range.end.div_ceil(per_combo);
+        let mut points = Vec::with_capacity(mine.len());
         for i in 0..self.combos() {
             let (system, ride) = self.point(scenario, i)?;
             self.grid.validate(&system, &ride)?;
+            if mine.contains(&i) {
+                points.push((system, ride));
+            }
         }
-        shard.check(self.cells())
+        Ok(PreparedSweep { plan: self, range, first: mine.start, points })
     }
 
     /// Runs `shard` of the sweep on `threads` threads (0 = all cores), calling `progress` after
@@ -132,29 +141,45 @@ impl SweepPlan {
         threads: usize,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Vec<SweepRow>> {
-        self.validate(scenario, shard)?;
+        self.prepare(scenario, shard)?.run(threads, progress)
+    }
+}
+
+/// A checked sweep with the systems of its shard built.
+pub struct PreparedSweep<'a> {
+    plan: &'a SweepPlan,
+    range: std::ops::Range<usize>,
+    first: usize,
+    points: Vec<(System, RideConfig)>,
+}
+
+impl PreparedSweep<'_> {
+    /// Number of rides it will run.
+    pub fn rides(&self) -> usize {
+        self.range.len() * self.plan.grid.rides_per_cell()
+    }
+
+    /// Runs it on `threads` threads (0 = all cores), calling `progress` after each ride; rows in
+    /// plan order whatever the thread count.
+    pub fn run(&self, threads: usize, progress: &(dyn Fn() + Sync)) -> Result<Vec<SweepRow>> {
+        let plan = self.plan;
         let pool = compare::thread_pool(threads)?;
-        let range = shard.range(self.cells());
-        let per_combo = self.grid.cell_count();
-        let first = range.start / per_combo;
-        let points = (first..range.end.div_ceil(per_combo))
-            .map(|i| self.point(scenario, i))
-            .collect::<Result<Vec<_>>>()?;
-        let cells = self.grid.cells();
+        let per_combo = plan.grid.cell_count();
+        let cells = plan.grid.cells();
         let per_cell: Vec<Result<Vec<CompareRow>>> = pool.install(|| {
-            range
+            self.range
                 .clone()
                 .into_par_iter()
                 .map(|g| {
-                    let (system, ride) = &points[g / per_combo - first];
-                    compare::run_cell(system, ride, &self.grid, &cells[g % per_combo], progress)
+                    let (system, ride) = &self.points[g / per_combo - self.first];
+                    compare::run_cell(system, ride, &plan.grid, &cells[g % per_combo], progress)
                 })
                 .collect()
         });
-        let keys = self.keys();
-        let mut rows = Vec::with_capacity(range.len() * self.grid.controllers.len());
-        for (g, cell) in range.zip(per_cell) {
-            let values = self.combo(g / per_combo);
+        let keys = plan.keys();
+        let mut rows = Vec::with_capacity(self.rides());
+        for (g, cell) in self.range.clone().zip(per_cell) {
+            let values = plan.combo(g / per_combo);
             rows.extend(
                 cell?.into_iter().map(|row| SweepRow {
                     set: SetValues { keys: keys.clone(), values: values.clone() },
@@ -227,7 +252,7 @@ mod tests {
             joined.extend(p.run(&s, Shard { index, count: 5 }, 0, &|| {}).unwrap());
         }
         assert_eq!(serde_json::to_string(&joined).unwrap(), whole);
-        assert_eq!(p.rides(Shard { index: 1, count: 5 }), 2 * 3);
+        assert_eq!(p.prepare(&s, Shard { index: 1, count: 5 }).unwrap().rides(), 2 * 3);
     }
 
     #[test]
