@@ -198,7 +198,7 @@ fn unique<T: PartialEq>(it: impl Iterator<Item = T>) -> Vec<T> {
 }
 
 /// The command column's name: `field_mean_kv_mm` (ER) or `coil_voltage_mean_v` (MR).
-fn command_column(rows: &[SweepRow]) -> String {
+pub(crate) fn command_column(rows: &[SweepRow]) -> String {
     rows.first().map_or("field_mean_kv_mm".to_string(), |r| r.row.command_mean.key())
 }
 
@@ -365,7 +365,7 @@ fn rows_table(rows: &[SweepRow]) -> String {
             r.command_mean.value
         );
     }
-    let command = rows.first().map_or("field_mean_kv_mm".to_string(), |r| r.row.command_mean.key());
+    let command = command_column(rows);
     let _ =
         writeln!(o, "units: a_w and r.m.s. m/s², VDV m/s^1.75; command: {command}; sorted by road, then a_w");
     o
@@ -492,13 +492,7 @@ pub fn read_shards(dirs: &[PathBuf]) -> Result<GridResult> {
 /// A file of a shard, read up to 2 GiB (a million rows are ≈ 200 MB).
 fn read_limited(path: &Path) -> Result<String> {
     use std::io::Read;
-    const MAX: u64 = 2 << 30;
     let mut text = String::new();
-    std::fs::File::open(path)
-        .and_then(|f| f.take(MAX + 1).read_to_string(&mut text))
-        .with_context(|| format!("cannot read {}", path.display()))?;
-    if text.len() as u64 > MAX {
-        bail!("{}: larger than {MAX} bytes", path.display());
-    }
+    crate::table_input::open_capped(path, 2 << 30, "shard file")?.read_to_string(&mut text)?;
     Ok(text)
 }

@@ -128,7 +128,7 @@ impl Table {
 /// An input file that reads at most `cap` bytes: reading past it is an error naming the file and
 /// the cap (a runaway input such as /dev/zero, or a file far beyond any scenario or measurement,
 /// stops there instead of filling memory).
-fn open_capped(path: &Path, cap: u64, what: &str) -> Result<impl Read> {
+pub fn open_capped(path: &Path, cap: u64, what: &str) -> Result<impl Read> {
     let f = std::fs::File::open(path).with_context(|| format!("cannot read {what} {}", path.display()))?;
     Ok(Capped { inner: f.take(cap + 1), read: 0, cap, name: format!("{what} {}", path.display()) })
 }
