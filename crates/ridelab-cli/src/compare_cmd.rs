@@ -4,6 +4,7 @@ use crate::common::{list, number, progress_bar, OutputArgs, ScenarioArgs, Weight
 use crate::sweep_output::{manifest, GridCommand, GridResult};
 use anyhow::Result;
 use ridelab::control::ControllerKind;
+use ridelab::experiments::batched::Kernel;
 use ridelab::experiments::compare::CompareGrid;
 use ridelab::scenario::Scenario;
 use ridelab::sweep::{Shard, SweepAxis, SweepPlan};
@@ -61,6 +62,17 @@ pub struct GridArgs {
     /// Also write the rows as a Parquet file (units in each field's metadata).
     #[arg(long, value_name = "FILE", value_parser = crate::common::writable_file)]
     parquet: Option<PathBuf>,
+    /// `auto`: the paper's seat (ER damper, rigid driver, time-domain weighting) on the batched
+    /// SIMD kernel, 8 rides at once, on the widest instructions of this CPU (`avx512`, `avx2`, or
+    /// the build's baseline, `portable`: each can be asked for), other cells one ride at a time;
+    /// `scalar`: every ride one at a time. The rows are the same bytes on every path; which ran
+    /// is said on stderr.
+    #[arg(long, default_value = "auto", value_parser = kernel)]
+    kernel: Kernel,
+}
+
+fn kernel(s: &str) -> Result<Kernel, String> {
+    s.parse::<Kernel>().map_err(|e| e.to_string())
 }
 
 fn shard(s: &str) -> Result<Shard, String> {
@@ -92,7 +104,8 @@ impl GridArgs {
         crate::common::built(scenario)?;
         let plan = SweepPlan { axes, grid };
         let shard = self.shard.unwrap_or_default();
-        let prepared = plan.prepare(scenario, shard)?;
+        let prepared = plan.prepare(scenario, shard)?.with_kernel(self.kernel)?;
+        eprintln!("{}", prepared.kernel_use());
         let described = describe(&plan, scenario)?;
         let bar = progress_bar(prepared.rides() as u64, "rides");
         let rows = prepared.run(self.threads, &|| bar.inc(1))?;

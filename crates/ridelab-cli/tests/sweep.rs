@@ -229,3 +229,40 @@ fn bad_axes_and_shards_are_refused_before_any_ride_naming_the_key() {
     let dir = temp_dir("sweep-bad");
     refused(&["sweep", "--parquet", dir.to_str().unwrap()], "is a directory");
 }
+
+/// The batched kernel against the scalar path as a user would check it: `--kernel scalar` gives
+/// the same bytes, and stderr says which path ran; a damper the kernel does not cover runs
+/// scalar and says so.
+#[test]
+fn the_batched_kernel_and_the_scalar_path_write_the_same_bytes_and_say_which_ran() {
+    let dir = temp_dir("kernel");
+    let run = |kernel: &str, extra: &[&str]| {
+        let out_dir = dir.join(format!("{kernel}{}", extra.len()));
+        let mut args: Vec<String> = ["sweep"].iter().chain(&GRID).map(|x| x.to_string()).collect();
+        args.extend([
+            "--kernel".into(),
+            kernel.into(),
+            "--out".into(),
+            out_dir.to_str().unwrap().into(),
+            "--json".into(),
+        ]);
+        args.extend(extra.iter().map(|x| x.to_string()));
+        let out = run_ok(&args.iter().map(String::as_str).collect::<Vec<_>>());
+        (out, out_dir)
+    };
+    let (auto, a) = run("auto", &[]);
+    let (scalar, b) = run("scalar", &[]);
+    assert_eq!(auto.stdout, scalar.stdout);
+    same_files(&a, &b, &["sweep.csv", "sweep_summary.csv", "summary.json"]);
+    let said = String::from_utf8_lossy(&auto.stderr);
+    assert!(said.contains("batched kernel (") && said.contains("for all 72 rides"), "{said}");
+    assert!(String::from_utf8_lossy(&scalar.stderr).contains("scalar kernel for all 72 rides"));
+    let config = dir.join("mr.toml");
+    std::fs::write(&config, "[damper]\nmodel = \"mr-spencer\"\n").unwrap();
+    let (mr, _) = run("auto", &["--config", config.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&mr.stderr).contains("scalar kernel for all 72 rides"));
+    refused(
+        &["compare", "--kernel", "gpu"],
+        "kernel must be one of auto, avx512, avx2, portable, scalar, got \"gpu\"",
+    );
+}

@@ -8,6 +8,7 @@
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use ridelab::control::ControllerKind;
+use ridelab::experiments::batched::Kernel;
 use ridelab::experiments::compare;
 use ridelab::experiments::ride::{self, RideConfig};
 use ridelab::signal::welch_psd;
@@ -114,10 +115,14 @@ fn compare_throughput(c: &mut Criterion) {
     let mut g = c.benchmark_group("compare");
     g.sample_size(10);
     g.throughput(Throughput::Elements(grid.rides() as u64));
-    for threads in [1, 2] {
-        g.bench_function(format!("24 rides of 20 s, {threads} thread(s)"), |b| {
-            b.iter(|| black_box(compare::run(&s, &base, &grid, threads, &|| {}).unwrap().len()))
-        });
+    for kernel in [Kernel::Auto, Kernel::Scalar] {
+        for threads in [1, 2] {
+            g.bench_function(format!("24 rides of 20 s, {threads} thread(s), kernel {kernel}"), |b| {
+                b.iter(|| {
+                    black_box(compare::run_with(&s, &base, &grid, threads, kernel, &|| {}).unwrap().len())
+                })
+            });
+        }
     }
     g.finish();
     scaling(&s, &base, &grid);

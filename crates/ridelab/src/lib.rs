@@ -26,6 +26,7 @@ pub mod error;
 pub mod experiments;
 pub mod fluid;
 pub mod identify;
+pub mod lanes;
 pub mod linear;
 mod names;
 pub mod occupant;

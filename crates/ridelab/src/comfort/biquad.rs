@@ -1,5 +1,6 @@
 //! A second-order digital section (transposed direct form II).
 
+use crate::lanes::Real;
 use nalgebra::Complex;
 
 /// y = (b0 + b1·z⁻¹ + b2·z⁻²)/(1 + a1·z⁻¹ + a2·z⁻²)·x.
@@ -29,9 +30,20 @@ impl Biquad {
     /// One sample.
     #[inline(always)]
     pub fn process(&mut self, x: f64) -> f64 {
-        let y = self.b[0] * x + self.s[0];
-        self.s[0] = self.b[1] * x - self.a[0] * y + self.s[1];
-        self.s[1] = self.b[2] * x - self.a[1] * y;
+        let mut s = self.s;
+        let y = self.step(&mut s, x);
+        self.s = s;
+        y
+    }
+
+    /// One sample of this section's coefficients on the state `s` kept elsewhere (a lane of
+    /// rides' states in the batched kernel; the same operations as [`process`](Self::process)).
+    #[inline(always)]
+    pub fn step<T: Real>(&self, s: &mut [T; 2], x: T) -> T {
+        let p = T::splat;
+        let y = p(self.b[0]) * x + s[0];
+        s[0] = p(self.b[1]) * x - p(self.a[0]) * y + s[1];
+        s[1] = p(self.b[2]) * x - p(self.a[1]) * y;
         y
     }
 

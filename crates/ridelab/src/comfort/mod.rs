@@ -5,6 +5,7 @@ pub mod assess;
 mod biquad;
 pub mod exposure;
 pub mod fdp;
+mod lane_metrics;
 pub mod metrics;
 mod ride_metrics;
 mod running;
@@ -16,6 +17,7 @@ pub use exposure::{
     daily_exposure_a8, EuExposure, HoursToValues, PartialExposure, Zone, EU_ACTION_AW_M_S2, EU_ACTION_VDV,
     EU_LIMIT_AW_M_S2, EU_LIMIT_VDV,
 };
+pub use lane_metrics::{LaneMetrics, LaneSample, RideScore};
 pub use metrics::{
     analysis_psd, aw_from_psd, band_rms, comfort_reaction, evaluate, evaluate_by, vibration_total_value,
     AxisFactors, BandLevel,

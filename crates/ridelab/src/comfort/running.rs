@@ -132,23 +132,7 @@ impl RunningComfort {
     /// The report over the samples pushed: an error for a peak beyond any accelerometer or a
     /// record shorter than τ.
     pub fn finish(&self) -> Result<ComfortReport> {
-        if self.raw_peak > MAX_ACCEL_M_S2 {
-            // Beyond any accelerometer (and the fourth powers of the VDV would overflow): a unit
-            // or scaling error in the data, not a ride to rate.
-            return Err(Error::invalid(
-                "acceleration samples",
-                format!("finite and at most {MAX_ACCEL_M_S2:e} m/s² in magnitude (check the unit)"),
-                format!("a peak of {:e} m/s²", self.raw_peak),
-            ));
-        }
-        let duration = self.n as f64 / self.fs_hz;
-        if duration < TAU_S {
-            return Err(Error::invalid(
-                "signal duration (s)",
-                ">= 1 s (the running r.m.s. has τ = 1 s)",
-                duration,
-            ));
-        }
+        let duration = check_record(self.raw_peak, self.n, self.fs_hz)?;
         let n = self.n as f64;
         let aw = (self.sq / n).sqrt();
         let mtvv = (self.lin_max.max(0.0) / self.window.len() as f64).sqrt();
@@ -183,6 +167,30 @@ impl RunningComfort {
             duration_s: duration,
         })
     }
+}
+
+/// Whether a record of `samples` at `fs_hz` with the peak |a| `raw_peak` (m/s², infinite for a
+/// non-finite sample) can be rated; its duration, s. An error for a peak beyond any
+/// accelerometer or a record shorter than τ.
+pub(crate) fn check_record(raw_peak: f64, samples: usize, fs_hz: f64) -> Result<f64> {
+    if raw_peak > MAX_ACCEL_M_S2 {
+        // Beyond any accelerometer (and the fourth powers of the VDV would overflow): a unit
+        // or scaling error in the data, not a ride to rate.
+        return Err(Error::invalid(
+            "acceleration samples",
+            format!("finite and at most {MAX_ACCEL_M_S2:e} m/s² in magnitude (check the unit)"),
+            format!("a peak of {raw_peak:e} m/s²"),
+        ));
+    }
+    let duration = samples as f64 / fs_hz;
+    if duration < TAU_S {
+        return Err(Error::invalid(
+            "signal duration (s)",
+            ">= 1 s (the running r.m.s. has τ = 1 s)",
+            duration,
+        ));
+    }
+    Ok(duration)
 }
 
 #[cfg(test)]

@@ -350,6 +350,11 @@ impl WeightingFilter {
     pub fn process(&mut self, x: f64) -> f64 {
         self.sections.iter_mut().fold(x, |acc, b| b.process(acc))
     }
+
+    /// The second-order sections, in the order a sample goes through them.
+    pub fn sections(&self) -> &[Biquad] {
+        &self.sections
+    }
 }
 
 /// How a signal is weighted.

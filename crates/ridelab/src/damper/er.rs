@@ -60,6 +60,15 @@ pub struct ErState {
     er_force_n: f64,
 }
 
+impl ErState {
+    /// F_ER of the applied field at the fluid's temperature, N (the magnitude of Eq. 8's
+    /// controllable force).
+    #[inline(always)]
+    pub fn er_force_n(&self) -> f64 {
+        self.er_force_n
+    }
+}
+
 impl ErDamper {
     /// Builds the damper; k_e and c_e follow `config.parameter_mode`. No field lag, no heating.
     pub fn new(config: &DamperConfig, fluid: &BinghamFluid) -> Self {

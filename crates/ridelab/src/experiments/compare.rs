@@ -2,10 +2,13 @@
 //! roads, speeds, driver masses and seeds, run in parallel, each cell reduced to its metrics at
 //! once (no histories kept) and set against passive on the same road, speed, mass and seed.
 
+use super::batched::{self, Job, Kernel, KernelPath};
 use super::by_command::ByCommand;
 use super::ride::{self, RideConfig};
+use crate::comfort::RideScore;
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
+use crate::signals::Signal;
 use crate::system::System;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -66,10 +69,10 @@ pub struct CompareRow {
 /// A cell's inputs: the rides of every controller on one road, speed, driver mass and seed.
 #[derive(Debug, Clone)]
 pub(crate) struct Cell {
-    road: String,
-    speed: f64,
-    mass: f64,
-    seed: u64,
+    pub road: String,
+    pub speed: f64,
+    pub mass: f64,
+    pub seed: u64,
 }
 
 impl CompareGrid {
@@ -130,7 +133,8 @@ impl CompareGrid {
         out
     }
 
-    fn ride_for(&self, base: &RideConfig, c: &Cell) -> RideConfig {
+    /// The ride settings of cell `c`.
+    pub(crate) fn ride_for(&self, base: &RideConfig, c: &Cell) -> RideConfig {
         RideConfig {
             road: c.road.clone(),
             speed_m_s: c.speed,
@@ -155,6 +159,15 @@ impl CompareGrid {
     pub fn rides(&self) -> usize {
         self.cell_count() * self.rides_per_cell()
     }
+
+    /// The controllers a cell runs, passive added last when the grid leaves it out (the relative
+    /// values need it), and where passive is among them.
+    pub(crate) fn kinds(&self) -> (Vec<ControllerKind>, usize) {
+        let n = self.controllers.len();
+        let passive_at = self.controllers.iter().position(|&k| k == ControllerKind::Passive).unwrap_or(n);
+        let extra = (passive_at == n).then_some(ControllerKind::Passive);
+        (self.controllers.iter().copied().chain(extra).collect(), passive_at)
+    }
 }
 
 /// Runs the grid on `threads` threads (0 = all cores), calling `progress` after each ride.
@@ -166,16 +179,59 @@ pub fn run(
     threads: usize,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<CompareRow>> {
+    run_with(system, base, grid, threads, Kernel::Auto, progress)
+}
+
+/// [`run`] on the path `kernel` allows.
+pub fn run_with(
+    system: &System,
+    base: &RideConfig,
+    grid: &CompareGrid,
+    threads: usize,
+    kernel: Kernel,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<CompareRow>> {
     grid.validate(system, base)?;
     let pool = thread_pool(threads)?;
     let cells = grid.cells();
-    let per_cell: Vec<Result<Vec<CompareRow>>> =
-        pool.install(|| cells.par_iter().map(|c| run_cell(system, base, grid, c, progress)).collect());
+    let jobs: Vec<Job<'_>> = cells.iter().map(|cell| Job { system, base, cell }).collect();
     let mut rows = Vec::new();
-    for r in per_cell {
+    let path = kernel.path()?;
+    for r in pool.install(|| run_jobs(&jobs, grid, path, progress)) {
         rows.extend(r?);
     }
     Ok(rows)
+}
+
+/// The rows of each job's cell, in job order, on the current thread pool: batches of covered
+/// cells on the batched kernel at `path` (`None`: every cell scalar), the others one by one.
+pub(crate) fn run_jobs(
+    jobs: &[Job<'_>],
+    grid: &CompareGrid,
+    path: Option<KernelPath>,
+    progress: &(dyn Fn() + Sync),
+) -> Vec<Result<Vec<CompareRow>>> {
+    let (kinds, _) = grid.kinds();
+    let per_unit: Vec<Vec<Result<Vec<CompareRow>>>> = batched::units(jobs, grid, path)
+        .into_par_iter()
+        .map(|(batch, range)| {
+            let mine = &jobs[range];
+            let scored =
+                path.filter(|_| batch).and_then(|p| batched::run_batch(mine, grid, &kinds, p, progress));
+            match scored {
+                Some(cells) => cells
+                    .into_iter()
+                    .zip(mine)
+                    .map(|(s, job)| {
+                        let command = job.system.seat_damper().command_signal();
+                        s.map(|s| rows_of(grid, job.cell, &s, command))
+                    })
+                    .collect(),
+                None => mine.iter().map(|j| run_cell(j.system, j.base, grid, j.cell, progress)).collect(),
+            }
+        })
+        .collect();
+    per_unit.into_iter().flatten().collect()
 }
 
 /// A pool of `threads` workers (0 = all cores), within the budget.
@@ -187,7 +243,8 @@ pub(crate) fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
         .map_err(|e| Error::Numerical(format!("thread pool: {e}")))
 }
 
-/// The rows of one cell: each controller's ride and passive's as the reference.
+/// The rows of one cell on the scalar path: each controller's ride and passive's as the
+/// reference.
 pub(crate) fn run_cell(
     system: &System,
     base: &RideConfig,
@@ -201,15 +258,8 @@ pub(crate) fn run_cell(
     sys.seat.driver_mass_kg = c.mass;
     let (spec, road) = ride::road_signal(&sys, &cfg, None)?;
     // The cell's rides run in parallel too, so that the two cores stay busy to the end of a grid
-    // with few cells; passive is added when the grid leaves it out (the relative values need it).
-    let n = grid.controllers.len();
-    let passive_at = grid.controllers.iter().position(|&k| k == ControllerKind::Passive).unwrap_or(n);
-    let kinds: Vec<ControllerKind> = grid
-        .controllers
-        .iter()
-        .copied()
-        .chain((passive_at == n).then_some(ControllerKind::Passive))
-        .collect();
+    // with few cells.
+    let (kinds, _) = grid.kinds();
     let summaries: Vec<Result<ride::RideSummary>> = kinds
         .par_iter()
         .map(|&k| {
@@ -219,29 +269,55 @@ pub(crate) fn run_cell(
         })
         .collect();
     let summaries = summaries.into_iter().collect::<Result<Vec<_>>>()?;
-    let passive = &summaries[passive_at];
-    let mut rows = Vec::with_capacity(n);
-    for (&k, r) in grid.controllers.iter().zip(&summaries) {
-        let rel = |a: f64, b: f64| if b > 0.0 { a / b } else { f64::NAN };
-        rows.push(CompareRow {
+    let command = summaries.first().map_or(sys.seat_damper().command_signal(), |r| r.command.signal);
+    let scores: Vec<(RideScore, f64)> = summaries
+        .iter()
+        .map(|r| {
+            let score = RideScore {
+                aw_m_s2: r.cushion.aw_m_s2,
+                vdv_m_s175: r.cushion.vdv_m_s175,
+                rms_m_s2: r.cushion.rms_m_s2,
+                travel_rms_m: r.travel.rms_m,
+                end_stop_hits: r.travel.end_stop_hits,
+                command_mean: r.command.mean,
+            };
+            (score, r.road.speed_m_s)
+        })
+        .collect();
+    Ok(rows_of(grid, c, &scores, command))
+}
+
+/// A cell's rows from its rides' scores and speeds (m/s), in the order of [`CompareGrid::kinds`].
+pub(crate) fn rows_of(
+    grid: &CompareGrid,
+    c: &Cell,
+    scores: &[(RideScore, f64)],
+    command: &'static Signal,
+) -> Vec<CompareRow> {
+    let (_, passive_at) = grid.kinds();
+    let passive = &scores[passive_at].0;
+    let rel = |a: f64, b: f64| if b > 0.0 { a / b } else { f64::NAN };
+    grid.controllers
+        .iter()
+        .zip(scores)
+        .map(|(&k, (r, speed_m_s))| CompareRow {
             controller: k,
             road: c.road.clone(),
-            speed_m_s: r.road.speed_m_s,
+            speed_m_s: *speed_m_s,
             driver_mass_kg: c.mass,
             seed: c.seed,
-            aw_m_s2: r.cushion.aw_m_s2,
-            vdv_m_s175: r.cushion.vdv_m_s175,
-            rms_m_s2: r.cushion.rms_m_s2,
-            travel_rms_m: r.travel.rms_m,
-            end_stop_hits: r.travel.end_stop_hits,
-            command_mean: ByCommand::new(r.command.signal, "mean", r.command.mean),
-            aw_rel_passive: rel(r.cushion.aw_m_s2, passive.cushion.aw_m_s2),
-            vdv_rel_passive: rel(r.cushion.vdv_m_s175, passive.cushion.vdv_m_s175),
-            rms_rel_passive: rel(r.cushion.rms_m_s2, passive.cushion.rms_m_s2),
-            travel_rel_passive: rel(r.travel.rms_m, passive.travel.rms_m),
-        });
-    }
-    Ok(rows)
+            aw_m_s2: r.aw_m_s2,
+            vdv_m_s175: r.vdv_m_s175,
+            rms_m_s2: r.rms_m_s2,
+            travel_rms_m: r.travel_rms_m,
+            end_stop_hits: r.end_stop_hits,
+            command_mean: ByCommand::new(command, "mean", r.command_mean),
+            aw_rel_passive: rel(r.aw_m_s2, passive.aw_m_s2),
+            vdv_rel_passive: rel(r.vdv_m_s175, passive.vdv_m_s175),
+            rms_rel_passive: rel(r.rms_m_s2, passive.rms_m_s2),
+            travel_rel_passive: rel(r.travel_rms_m, passive.travel_rms_m),
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 //! [`System`](crate::system::System), or a seat, a damper) and its own settings, and returns a
 //! typed result that the command-line tool writes.
 
+pub mod batched;
 pub mod by_command;
 pub mod compare;
 pub mod damper_test;

@@ -455,12 +455,17 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile>(
         }
     }
     if !block.lp.is_finite() {
-        return Err(Error::Numerical("the ride diverged (non-finite state)".into()));
+        return Err(diverged());
     }
     let report = metrics.finish()?;
     let summary =
         summarize(block.lp.controller.name(), mass, cfg, &system.roads, spec, speed, command, &report);
     Ok(RideResult { summary, cushion_psd: report.cushion_psd, history: hist })
+}
+
+/// The error of a ride whose state went non-finite.
+pub(crate) fn diverged() -> Error {
+    Error::Numerical("the ride diverged (non-finite state)".into())
 }
 
 /// The passive (field-off, linear) seat's cushion-acceleration r.m.s. predicted in the frequency

@@ -6,6 +6,7 @@
 //! never allocates.
 
 mod bases;
+mod batch;
 mod closed_loop;
 mod coupling;
 mod plant;
@@ -15,9 +16,10 @@ mod stability;
 
 pub use crate::state::{to_vec, NoState, StateVector};
 pub use bases::{Prescribed, TruckOnRoad};
+pub use batch::{BatchedRides, LaneOutputs, LaneState, RoadLanes};
 pub use closed_loop::{ClosedLoop, DamperStateOf, StepStart};
 pub use coupling::{MountedState, MountedStateOf, SeatOn};
 pub use plant::{Base, Plant};
 pub use platform::{Held, PlatformInput, PlatformMotion, SampledPlatform, SinePlatform, Trajectory};
-pub use rk4::{rk4_step, rk4_step_with_inputs, rk4_step_with_slope};
+pub use rk4::{rk4_step, rk4_step_of, rk4_step_with_inputs, rk4_step_with_slope, Slope, Stages};
 pub use stability::{check_step, max_stable_step, rk4_amplification};

@@ -3,6 +3,40 @@
 
 use crate::state::StateVector;
 
+/// What RK4 needs of a state: a zero and `x + h·k`. Every [`StateVector`] is one; so is a batch
+/// of rides' states in lanes.
+pub trait Stages: Copy {
+    /// The zero state.
+    fn zero() -> Self;
+    /// `self + h·k`, each entry as `x + k·h`.
+    fn add_scaled(&self, k: &Self, h: f64) -> Self;
+}
+
+/// ẋ = f(u, x) for RK4: any closure, or a model type whose `slope` is always inlined (so that
+/// it is compiled with the instructions of the step that calls it).
+pub trait Slope<U, S> {
+    /// ẋ under input `u` at state `x`.
+    fn slope(&mut self, u: &U, x: &S) -> S;
+}
+
+impl<U, S, F: FnMut(&U, &S) -> S> Slope<U, S> for F {
+    #[inline(always)]
+    fn slope(&mut self, u: &U, x: &S) -> S {
+        self(u, x)
+    }
+}
+
+impl<S: StateVector> Stages for S {
+    #[inline(always)]
+    fn zero() -> Self {
+        StateVector::zero()
+    }
+    #[inline(always)]
+    fn add_scaled(&self, k: &Self, h: f64) -> Self {
+        StateVector::add_scaled(self, k, h)
+    }
+}
+
 /// One classic RK4 step of ẋ = f(t, x) from `x` at `t` over `dt`.
 #[inline(always)]
 pub fn rk4_step<S: StateVector, F>(x: &S, t: f64, dt: f64, f: F) -> S
@@ -26,17 +60,23 @@ where
 /// step's start, middle and end (`inputs`): the two middle stages share one evaluation of it.
 /// Returns the new state and the slope at the start (k1).
 #[inline(always)]
-pub fn rk4_step_with_inputs<S: StateVector, U, F>(x: &S, dt: f64, inputs: [U; 3], mut f: F) -> (S, S)
+pub fn rk4_step_with_inputs<S: Stages, U, F>(x: &S, dt: f64, inputs: [U; 3], f: F) -> (S, S)
 where
     F: FnMut(&U, &S) -> S,
 {
+    rk4_step_of(x, dt, inputs, f)
+}
+
+/// [`rk4_step_with_inputs`] of a model's [`Slope`].
+#[inline(always)]
+pub fn rk4_step_of<S: Stages, U, F: Slope<U, S>>(x: &S, dt: f64, inputs: [U; 3], mut f: F) -> (S, S) {
     // The four stages in one loop: one call site of `f`, which the compiler then inlines.
     const NODE: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
     const INPUT: [usize; 4] = [0, 1, 1, 2];
     const WEIGHT: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
     let (mut sum, mut k, mut k1) = (*x, S::zero(), S::zero());
     for stage in 0..4 {
-        k = f(&inputs[INPUT[stage]], &x.add_scaled(&k, NODE[stage] * dt));
+        k = f.slope(&inputs[INPUT[stage]], &x.add_scaled(&k, NODE[stage] * dt));
         sum = sum.add_scaled(&k, WEIGHT[stage] * dt);
         if stage == 0 {
             k1 = k;

@@ -4,11 +4,11 @@
 use super::axis::SweepAxis;
 use super::shard::Shard;
 use crate::error::{Error, Result};
-use crate::experiments::compare::{self, CompareGrid, CompareRow};
+use crate::experiments::batched::{self, Job, Kernel, KernelPath, KernelUse};
+use crate::experiments::compare::{self, Cell, CompareGrid, CompareRow};
 use crate::experiments::ride::RideConfig;
 use crate::scenario::Scenario;
 use crate::system::System;
-use rayon::prelude::*;
 use serde::Serialize;
 use std::sync::Arc;
 
@@ -129,7 +129,14 @@ impl SweepPlan {
                 points.push((system, ride));
             }
         }
-        Ok(PreparedSweep { plan: self, range, first: mine.start, points })
+        Ok(PreparedSweep {
+            plan: self,
+            range,
+            first: mine.start,
+            points,
+            cells: self.grid.cells(),
+            path: Some(KernelPath::detect()),
+        })
     }
 
     /// Runs `shard` of the sweep on `threads` threads (0 = all cores), calling `progress` after
@@ -151,6 +158,8 @@ pub struct PreparedSweep<'a> {
     range: std::ops::Range<usize>,
     first: usize,
     points: Vec<(System, RideConfig)>,
+    cells: Vec<Cell>,
+    path: Option<KernelPath>,
 }
 
 impl PreparedSweep<'_> {
@@ -159,23 +168,37 @@ impl PreparedSweep<'_> {
         self.range.len() * self.plan.grid.rides_per_cell()
     }
 
+    /// The same sweep on the path `kernel` allows (the batched kernel by default); an error for
+    /// instructions this CPU does not have.
+    pub fn with_kernel(self, kernel: Kernel) -> Result<Self> {
+        Ok(Self { path: kernel.path()?, ..self })
+    }
+
+    /// The shard's cells with their systems, in plan order.
+    fn jobs(&self) -> Vec<Job<'_>> {
+        let per_combo = self.plan.grid.cell_count();
+        self.range
+            .clone()
+            .map(|g| {
+                let (system, base) = &self.points[g / per_combo - self.first];
+                Job { system, base, cell: &self.cells[g % per_combo] }
+            })
+            .collect()
+    }
+
+    /// Which path its rides will take.
+    pub fn kernel_use(&self) -> KernelUse {
+        batched::kernel_use(&self.jobs(), &self.plan.grid, self.path)
+    }
+
     /// Runs it on `threads` threads (0 = all cores), calling `progress` after each ride; rows in
-    /// plan order whatever the thread count.
+    /// plan order whatever the thread count (and the same bytes on either kernel).
     pub fn run(&self, threads: usize, progress: &(dyn Fn() + Sync)) -> Result<Vec<SweepRow>> {
         let plan = self.plan;
         let pool = compare::thread_pool(threads)?;
         let per_combo = plan.grid.cell_count();
-        let cells = plan.grid.cells();
-        let per_cell: Vec<Result<Vec<CompareRow>>> = pool.install(|| {
-            self.range
-                .clone()
-                .into_par_iter()
-                .map(|g| {
-                    let (system, ride) = &self.points[g / per_combo - self.first];
-                    compare::run_cell(system, ride, &plan.grid, &cells[g % per_combo], progress)
-                })
-                .collect()
-        });
+        let jobs = self.jobs();
+        let per_cell = pool.install(|| compare::run_jobs(&jobs, &plan.grid, self.path, progress));
         let keys = plan.keys();
         let mut rows = Vec::with_capacity(self.rides());
         for (g, cell) in self.range.clone().zip(per_cell) {
@@ -191,7 +214,6 @@ impl PreparedSweep<'_> {
     }
 }
 
-/// An error of one combination, naming its values.
 fn at_point(set: &[(&str, f64)], e: Error) -> Error {
     if set.is_empty() {
         return e;

@@ -1,6 +1,7 @@
 //! The truck's scenario section (Table 1) and the forces of Eq. 22.
 
 use crate::error::{require_non_negative, require_positive, Result};
+use crate::lanes::Real;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
@@ -114,13 +115,13 @@ impl Default for TruckConfig {
 
 /// Forces of Eq. 22, N.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Forces {
-    f1: f64,
-    f2: f64,
-    f3: f64,
-    f4: f64,
-    f5: f64,
-    f6: f64,
+struct Forces<T> {
+    f1: T,
+    f2: T,
+    f3: T,
+    f4: T,
+    f5: T,
+    f6: T,
 }
 
 /// The cabin floor under the seat: q0 = z9 − e·z11 and its rates.
@@ -174,17 +175,19 @@ impl TruckConfig {
     }
 
     #[inline(always)]
-    fn forces(&self, z: &[f64], qr1: f64, qr2: f64) -> Forces {
-        let (a, b, a1, b1, c, d) = (self.a_m, self.b_m, self.a1_m, self.b1_m, self.c_m, self.d_m);
+    fn forces<T: Real>(&self, z: &[T], qr1: T, qr2: T) -> Forces<T> {
+        let p = T::splat;
+        let (a, b, a1, b1, c, d) =
+            (p(self.a_m), p(self.b_m), p(self.a1_m), p(self.b1_m), p(self.c_m), p(self.d_m));
         Forces {
-            f1: self.kt1_n_m * (qr1 - z[0]),
-            f2: self.kp1_n_m * (z[0] - (z[4] + a * z[6])) + self.cp1_ns_m * (z[1] - (z[5] + a * z[7])),
-            f3: self.kt2_n_m * (qr2 - z[2]),
-            f4: self.kp2_n_m * (z[2] - (z[4] - b * z[6])) + self.cp2_ns_m * (z[3] - (z[5] - b * z[7])),
-            f5: self.kc1_n_m * ((z[4] + a1 * z[6]) - (z[8] + c * z[10]))
-                + self.cc1_ns_m * ((z[5] + a1 * z[7]) - (z[9] + c * z[11])),
-            f6: self.kc2_n_m * ((z[4] + b1 * z[6]) - (z[8] - d * z[10]))
-                + self.cc2_ns_m * ((z[5] + b1 * z[7]) - (z[9] - d * z[11])),
+            f1: p(self.kt1_n_m) * (qr1 - z[0]),
+            f2: p(self.kp1_n_m) * (z[0] - (z[4] + a * z[6])) + p(self.cp1_ns_m) * (z[1] - (z[5] + a * z[7])),
+            f3: p(self.kt2_n_m) * (qr2 - z[2]),
+            f4: p(self.kp2_n_m) * (z[2] - (z[4] - b * z[6])) + p(self.cp2_ns_m) * (z[3] - (z[5] - b * z[7])),
+            f5: p(self.kc1_n_m) * ((z[4] + a1 * z[6]) - (z[8] + c * z[10]))
+                + p(self.cc1_ns_m) * ((z[5] + a1 * z[7]) - (z[9] + c * z[11])),
+            f6: p(self.kc2_n_m) * ((z[4] + b1 * z[6]) - (z[8] - d * z[10]))
+                + p(self.cc2_ns_m) * ((z[5] + b1 * z[7]) - (z[9] - d * z[11])),
         }
     }
 
@@ -192,15 +195,16 @@ impl TruckConfig {
     /// of Eqs. 21–22, for the truck states `z` (the first 12 entries are used), road inputs `qr1`,
     /// `qr2` (m) and the seat's force on the cabin floor `seat_force_n` (two-way coupling only).
     #[inline(always)]
-    pub fn generalized_forces(&self, z: &[f64], qr1: f64, qr2: f64, seat_force_n: f64) -> [f64; 6] {
+    pub fn generalized_forces<T: Real>(&self, z: &[T], qr1: T, qr2: T, seat_force_n: T) -> [T; 6] {
+        let p = T::splat;
         let f = self.forces(z, qr1, qr2);
-        let (mut body_f, mut body_m) = (f.f2 + f.f4, self.a_m * f.f2 - self.b_m * f.f4);
-        let (mut cab_f, mut cab_m) = (f.f5 + f.f6, self.c_m * f.f5 - self.d_m * f.f6);
+        let (mut body_f, mut body_m) = (f.f2 + f.f4, p(self.a_m) * f.f2 - p(self.b_m) * f.f4);
+        let (mut cab_f, mut cab_m) = (f.f5 + f.f6, p(self.c_m) * f.f5 - p(self.d_m) * f.f6);
         if self.coupling == Coupling::TwoWay {
-            body_f -= f.f5 + f.f6;
-            body_m -= self.a1_m * f.f5 + self.b1_m * f.f6;
-            cab_f += seat_force_n;
-            cab_m -= self.e_m * seat_force_n;
+            body_f = body_f - (f.f5 + f.f6);
+            body_m = body_m - (p(self.a1_m) * f.f5 + p(self.b1_m) * f.f6);
+            cab_f = cab_f + seat_force_n;
+            cab_m = cab_m - p(self.e_m) * seat_force_n;
         }
         [f.f1 - f.f2, f.f3 - f.f4, body_f, body_m, cab_f, cab_m]
     }
@@ -208,8 +212,9 @@ impl TruckConfig {
     /// The cabin floor point under the seat, q0 = z9 − e·z11 (q_cc − e·θ), and its rate q̇0, from
     /// the truck's states `z` (the first 12 entries are used; m, m/s). Given ż it gives q̇0, q̈0.
     #[inline(always)]
-    pub fn floor_point(&self, z: &[f64]) -> (f64, f64) {
-        (z[8] - self.e_m * z[10], z[9] - self.e_m * z[11])
+    pub fn floor_point<T: Real>(&self, z: &[T]) -> (T, T) {
+        let e = T::splat(self.e_m);
+        (z[8] - e * z[10], z[9] - e * z[11])
     }
 
     /// The cabin floor point under the seat, from the state and its derivative.

@@ -41,6 +41,13 @@ impl Truck {
         ])
     }
 
+    /// 1/m and 1/J of the six degrees of freedom (1/kg, 1/(kg·m²)), in the order of
+    /// [`TruckConfig::generalized_forces`].
+    #[inline(always)]
+    pub fn inverse_masses(&self) -> &[f64; 6] {
+        &self.inverse
+    }
+
     /// The cabin floor point under the seat, q0 = z9 − e·z11, and its rate q̇0 (m, m/s); given
     /// ż, q̇0 and q̈0.
     #[inline(always)]

@@ -1,0 +1,515 @@
+//! The grid's cells on the batched kernel ([`BatchedRides`]): up to [`LANES`] cells that share
+//! a truck, a step, a controller rate and a ride length are stepped together, one batch per
+//! controller, their roads generated chunk by chunk and shared by the cell's controllers. Cells
+//! the kernel does not cover (another damper or occupant, a thermal model, the frequency-domain
+//! weighting, a shock road whose ISO 2631-5 dose needs the record) run on the scalar path. A
+//! ride's row is the scalar ride's, bit for bit, on any path and in any batch.
+
+use super::compare::{Cell, CompareGrid};
+use super::ride::{self, RideConfig, RideRoad};
+use crate::comfort::{time_domain_filter, LaneMetrics, LaneSample, RideScore, Weighting, WeightingMethod};
+use crate::control::ControllerKind;
+use crate::error::Result;
+use crate::lanes::Lanes;
+use crate::road::{RoadProfile, RoadSpec, StreamingRoad};
+use crate::sim::{BatchedRides, RoadLanes};
+use crate::system::System;
+use crate::truck::Truck;
+use serde::Serialize;
+
+/// Rides stepped at once (eight f64 lanes: one AVX-512 register, two AVX2 registers).
+pub const LANES: usize = 8;
+
+/// Steps of road generated at a time for a batch (its memory: 3 × 2 × 8 × 8 B a step).
+const CHUNK_STEPS: usize = 1024;
+
+/// Which path a grid's rides may take.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Kernel {
+    /// The batched kernel where it covers the cell, at the widest instructions this CPU has.
+    #[default]
+    Auto,
+    /// The batched kernel on AVX-512F (an error where the CPU has none).
+    Avx512,
+    /// The batched kernel on AVX2 (an error where the CPU has none).
+    Avx2,
+    /// The batched kernel on the build's baseline instructions.
+    Portable,
+    /// One ride at a time (the reference the batched kernel is tested against).
+    Scalar,
+}
+
+impl Kernel {
+    /// Every choice.
+    pub const ALL: [Kernel; 5] =
+        [Kernel::Auto, Kernel::Avx512, Kernel::Avx2, Kernel::Portable, Kernel::Scalar];
+
+    /// The name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kernel::Auto => "auto",
+            Kernel::Avx512 => "avx512",
+            Kernel::Avx2 => "avx2",
+            Kernel::Portable => "portable",
+            Kernel::Scalar => "scalar",
+        }
+    }
+
+    /// The batched kernel's instructions (`None` for the scalar path); an error for
+    /// instructions this CPU does not have.
+    pub fn path(self) -> Result<Option<KernelPath>> {
+        let want = match self {
+            Kernel::Auto => return Ok(Some(KernelPath::detect())),
+            Kernel::Scalar => return Ok(None),
+            Kernel::Avx512 => KernelPath::Avx512,
+            Kernel::Avx2 => KernelPath::Avx2,
+            Kernel::Portable => KernelPath::Portable,
+        };
+        if KernelPath::available().contains(&want) {
+            Ok(Some(want))
+        } else {
+            Err(crate::error::Error::invalid(
+                "kernel",
+                format!(
+                    "one this CPU runs ({})",
+                    KernelPath::available().iter().map(|p| p.name()).collect::<Vec<_>>().join(", ")
+                ),
+                self.name(),
+            ))
+        }
+    }
+}
+
+crate::names::named_choice!(Kernel, "kernel");
+
+/// The instructions the batched kernel runs on, chosen at run time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum KernelPath {
+    /// x86-64 AVX-512F: a batch's lane vector is one register.
+    Avx512,
+    /// x86-64 AVX2: two registers.
+    Avx2,
+    /// What the compiler makes of the lanes for the build's baseline (SSE2 on x86-64).
+    Portable,
+}
+
+impl KernelPath {
+    /// The widest path this CPU runs.
+    pub fn detect() -> Self {
+        *Self::available().last().unwrap_or(&KernelPath::Portable)
+    }
+
+    /// Every path this CPU runs, narrowest first.
+    pub fn available() -> Vec<Self> {
+        let mut out = vec![KernelPath::Portable];
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") {
+                out.push(KernelPath::Avx2);
+            }
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                out.push(KernelPath::Avx512);
+            }
+        }
+        out
+    }
+
+    /// Its name in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            KernelPath::Avx512 => "avx512",
+            KernelPath::Avx2 => "avx2",
+            KernelPath::Portable => "portable",
+        }
+    }
+
+    /// One chunk of steps of a batch into its sink.
+    fn run_chunk(self, rides: &mut BatchedRides<LANES>, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_>) {
+        match self {
+            // SAFETY: `detect` chose these paths only where the CPU has the features.
+            #[cfg(target_arch = "x86_64")]
+            KernelPath::Avx512 => unsafe { chunk_avx512(rides, sink, chunk) },
+            #[cfg(target_arch = "x86_64")]
+            KernelPath::Avx2 => unsafe { chunk_avx2(rides, sink, chunk) },
+            _ => chunk_steps(rides, sink, chunk),
+        }
+    }
+}
+
+/// Which path a grid's rides took: the batched kernel's instructions and the rides on each path.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct KernelUse {
+    /// The batched kernel's instructions (`None`: every ride scalar).
+    pub path: Option<KernelPath>,
+    /// Rides on the batched kernel.
+    pub batched_rides: usize,
+    /// Rides on the scalar path.
+    pub scalar_rides: usize,
+}
+
+impl std::fmt::Display for KernelUse {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let path = self.path.map_or("scalar", KernelPath::name);
+        match (self.batched_rides, self.scalar_rides) {
+            (0, s) => write!(f, "scalar kernel for all {s} rides"),
+            (b, 0) => write!(f, "batched kernel ({path}, {LANES} lanes) for all {b} rides"),
+            (b, s) => write!(
+                f,
+                "batched kernel ({path}, {LANES} lanes) for {b} rides, scalar for {s} (not covered: another damper, occupant, weighting or a shock road)"
+            ),
+        }
+    }
+}
+
+/// A cell of a grid with its system and ride settings.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Job<'a> {
+    pub system: &'a System,
+    pub base: &'a RideConfig,
+    pub cell: &'a Cell,
+}
+
+/// What cells must share to be stepped together.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct BatchKey {
+    truck: Truck,
+    dt_s: f64,
+    sample_rate_hz: f64,
+    warm: usize,
+    steps: usize,
+}
+
+/// The key of a cell the batched kernel covers, `None` for the scalar path.
+fn batch_key(job: &Job<'_>, grid: &CompareGrid) -> Option<BatchKey> {
+    let (s, cfg) = (job.system, grid.ride_for(job.base, job.cell));
+    let shock = cfg.road.parse::<RoadSpec>().map_or(true, |r| r.is_shock());
+    let (warm, steps) =
+        ((cfg.warmup_s / s.dt_s).round() as usize, (cfg.duration_s / s.dt_s).round() as usize);
+    let covered = s.is_paper_seat()
+        && s.damper.thermal.is_none()
+        && cfg.weighting_method == WeightingMethod::TimeDomain
+        && !shock
+        // The scalar sink's PSD needs a segment of 64 samples; shorter rides take its error.
+        && steps >= 64
+        && time_domain_filter(Weighting::Wk, 1.0 / s.dt_s).is_some();
+    covered.then_some(BatchKey {
+        truck: s.truck,
+        dt_s: s.dt_s,
+        sample_rate_hz: s.control.sample_rate_hz,
+        warm,
+        steps,
+    })
+}
+
+/// The jobs in runs: a batch of up to [`LANES`] consecutive covered cells with one key, or one
+/// cell on the scalar path.
+pub(crate) fn units(
+    jobs: &[Job<'_>],
+    grid: &CompareGrid,
+    path: Option<KernelPath>,
+) -> Vec<(bool, std::ops::Range<usize>)> {
+    let mut out: Vec<(bool, std::ops::Range<usize>)> = Vec::new();
+    let mut last: Option<BatchKey> = None;
+    for (i, job) in jobs.iter().enumerate() {
+        let key = path.and_then(|_| batch_key(job, grid));
+        match (out.last_mut(), key) {
+            (Some((true, r)), Some(k)) if last == Some(k) && r.len() < LANES => r.end = i + 1,
+            (_, Some(_)) => out.push((true, i..i + 1)),
+            (_, None) => out.push((false, i..i + 1)),
+        }
+        last = key;
+    }
+    out
+}
+
+/// The rides of a grid on each path.
+pub(crate) fn kernel_use(jobs: &[Job<'_>], grid: &CompareGrid, path: Option<KernelPath>) -> KernelUse {
+    let batched: usize = units(jobs, grid, path).iter().filter(|u| u.0).map(|u| u.1.len()).sum();
+    let per_cell = grid.rides_per_cell();
+    KernelUse {
+        path: path.filter(|_| batched > 0),
+        batched_rides: batched * per_cell,
+        scalar_rides: (jobs.len() - batched) * per_cell,
+    }
+}
+
+/// A cell's scores in the order of its controllers, each with the ride's speed, m/s.
+pub(crate) type CellScores = Vec<(RideScore, f64)>;
+
+/// A cell made ready: its system with the cell's driver, its ride, road and speed.
+struct Ready {
+    system: System,
+    cfg: RideConfig,
+    road: RideRoad,
+    speed_m_s: f64,
+}
+
+/// The road of one lane as it is read.
+enum LaneRoad<'a> {
+    Streamed(Box<StreamingRoad>),
+    Sampled(&'a crate::road::RoadSignal),
+}
+
+impl LaneRoad<'_> {
+    #[inline(always)]
+    fn at(&self, t: f64) -> crate::road::RoadInput {
+        match self {
+            LaneRoad::Streamed(r) => r.at(t),
+            LaneRoad::Sampled(r) => r.at(t),
+        }
+    }
+}
+
+/// A chunk of steps: the road at each step's start, middle and end, the first step's index and
+/// the run-in's length in steps.
+#[derive(Clone, Copy)]
+struct Chunk<'a> {
+    road: &'a [[RoadLanes<LANES>; 3]],
+    first: usize,
+    warm: usize,
+}
+
+#[inline(always)]
+fn chunk_steps(rides: &mut BatchedRides<LANES>, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_>) {
+    for (s, road) in chunk.road.iter().enumerate() {
+        let o = rides.step(road);
+        if chunk.first + s >= chunk.warm {
+            sink.push(&LaneSample {
+                cushion_m_s2: o.cushion_accel_m_s2,
+                floor_m_s2: o.floor_accel_m_s2,
+                travel_m: o.travel_m,
+                command: o.command,
+            });
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn chunk_avx2(rides: &mut BatchedRides<LANES>, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_>) {
+    chunk_steps(rides, sink, chunk)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn chunk_avx512(rides: &mut BatchedRides<LANES>, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_>) {
+    chunk_steps(rides, sink, chunk)
+}
+
+/// The scores of a batch of covered cells (one key), per cell in `kinds` order with the ride's
+/// speed (m/s); `None` when a cell's road or a controller cannot be made, for the scalar path to
+/// report as it does.
+pub(crate) fn run_batch(
+    jobs: &[Job<'_>],
+    grid: &CompareGrid,
+    kinds: &[ControllerKind],
+    path: KernelPath,
+    progress: &(dyn Fn() + Sync),
+) -> Option<Vec<Result<CellScores>>> {
+    let mut ready = Vec::with_capacity(jobs.len());
+    for job in jobs {
+        let cfg = grid.ride_for(job.base, job.cell);
+        let mut system = job.system.clone();
+        system.seat.driver_mass_kg = job.cell.mass;
+        let (_, road) = ride::ride_road(&system, &cfg, None).ok()?;
+        let (_, speed_m_s) = cfg.road_and_speed(&system.roads).ok()?;
+        ready.push(Ready { system, cfg, road, speed_m_s });
+    }
+    let scores = step_batch(&ready, kinds, path, progress)?;
+    Some(
+        scores
+            .into_iter()
+            .zip(&ready)
+            .map(|(s, r)| s.map(|s| s.into_iter().map(|score| (score, r.speed_m_s)).collect()))
+            .collect(),
+    )
+}
+
+/// Steps the ready cells (1..=LANES) under each controller; per cell, the scores in `kinds`
+/// order or the first error.
+fn step_batch(
+    cells: &[Ready],
+    kinds: &[ControllerKind],
+    path: KernelPath,
+    progress: &(dyn Fn() + Sync),
+) -> Option<Vec<Result<Vec<RideScore>>>> {
+    let m = cells.len();
+    let lane = |i: usize| &cells[i.min(m - 1)];
+    let first = &cells[0].system;
+    let dt = first.dt_s;
+    let (warm, steps) =
+        ((cells[0].cfg.warmup_s / dt).round() as usize, (cells[0].cfg.duration_s / dt).round() as usize);
+    let filter = time_domain_filter(Weighting::Wk, 1.0 / dt)?;
+    let limits = Lanes::from_fn(|i| lane(i).cfg.travel_limit_m);
+    let mut batches = Vec::with_capacity(kinds.len());
+    for &kind in kinds {
+        let controllers: Vec<_> =
+            (0..LANES).map(|i| lane(i).system.controller(kind)).collect::<Result<_>>().ok()?;
+        let controllers: [_; LANES] = std::array::from_fn(|i| controllers[i]);
+        let seats = std::array::from_fn(|i| lane(i).system.er_seat());
+        let rides =
+            BatchedRides::new(first.truck, seats, controllers, dt, first.control.sample_rate_hz).ok()?;
+        batches.push((rides, LaneMetrics::new(&filter, limits)));
+    }
+    let roads: Vec<LaneRoad<'_>> = cells
+        .iter()
+        .map(|c| match &c.road {
+            RideRoad::Streamed(g) => LaneRoad::Streamed(Box::new(g.start())),
+            RideRoad::Sampled(r) => LaneRoad::Sampled(r),
+        })
+        .collect();
+    let total = warm + steps;
+    let mut buf = vec![[RoadLanes::<LANES>::default(); 3]; CHUNK_STEPS.min(total)];
+    for first_step in (0..total).step_by(CHUNK_STEPS) {
+        let len = CHUNK_STEPS.min(total - first_step);
+        fill_roads(&roads, &mut buf[..len], first_step, dt);
+        for (rides, sink) in batches.iter_mut() {
+            path.run_chunk(rides, sink, Chunk { road: &buf[..len], first: first_step, warm });
+        }
+    }
+    let mut per_cell: Vec<Result<Vec<RideScore>>> =
+        (0..m).map(|_| Ok(Vec::with_capacity(kinds.len()))).collect();
+    for (rides, sink) in &batches {
+        for (j, cell) in per_cell.iter_mut().enumerate() {
+            let score = if rides.is_finite(j) { sink.finish(j) } else { Err(ride::diverged()) };
+            if let Ok(scores) = cell {
+                match score {
+                    Ok(s) => scores.push(s),
+                    Err(e) => *cell = Err(e),
+                }
+            }
+            progress();
+        }
+    }
+    Some(per_cell)
+}
+
+/// The road of each lane at the start, middle and end of every step of a chunk (the times the
+/// scalar loop asks for); lanes past the cells repeat the last cell's road.
+fn fill_roads(roads: &[LaneRoad<'_>], buf: &mut [[RoadLanes<LANES>; 3]], first_step: usize, dt: f64) {
+    for (s, slot) in buf.iter_mut().enumerate() {
+        let t = (first_step + s) as f64 * dt;
+        let times = [t, t + 0.5 * dt, t + dt];
+        for (k, &tk) in times.iter().enumerate() {
+            for (j, road) in roads.iter().enumerate() {
+                let u = road.at(tk);
+                slot[k].front_m.0[j] = u.front_m;
+                slot[k].rear_m.0[j] = u.rear_m;
+            }
+            let last = roads.len() - 1;
+            for j in roads.len()..LANES {
+                slot[k].front_m.0[j] = slot[k].front_m.0[last];
+                slot[k].rear_m.0[j] = slot[k].rear_m.0[last];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiments::compare::{self, CompareRow};
+    use crate::scenario::Scenario;
+
+    fn grid(controllers: Vec<ControllerKind>, seeds: u64) -> CompareGrid {
+        CompareGrid {
+            controllers,
+            roads: vec!["asphalt".into(), "paved".into(), "iso8608:C".into()],
+            speeds_m_s: vec![7.0, 20.0],
+            driver_masses_kg: vec![50.0, 65.0],
+            seeds,
+            duration_s: 3.0,
+        }
+    }
+
+    /// The rows of every cell: on the scalar path, or in batches on `path`.
+    fn rows(
+        system: &System,
+        base: &RideConfig,
+        grid: &CompareGrid,
+        path: Option<KernelPath>,
+    ) -> Vec<CompareRow> {
+        let cells = grid.cells();
+        let jobs: Vec<Job<'_>> = cells.iter().map(|cell| Job { system, base, cell }).collect();
+        let (kinds, _) = grid.kinds();
+        let mut out = Vec::new();
+        for (batch, range) in units(&jobs, grid, path) {
+            let mine = &jobs[range];
+            assert_eq!(batch, path.is_some());
+            match path {
+                Some(p) => {
+                    for (s, job) in run_batch(mine, grid, &kinds, p, &|| {}).unwrap().into_iter().zip(mine) {
+                        let command = job.system.seat_damper().command_signal();
+                        out.extend(compare::rows_of(grid, job.cell, &s.unwrap(), command));
+                    }
+                }
+                None => {
+                    for j in mine {
+                        out.extend(compare::run_cell(j.system, j.base, grid, j.cell, &|| {}).unwrap());
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    fn assert_same(scalar: &[CompareRow], batched: &[CompareRow], what: &str) {
+        assert_eq!(scalar.len(), batched.len());
+        for (a, b) in scalar.iter().zip(batched) {
+            let (a, b) = (serde_json::to_string(a).unwrap(), serde_json::to_string(b).unwrap());
+            assert_eq!(a, b, "{what}");
+        }
+    }
+
+    /// The kernel against the scalar ride, which it shares no stepping code with but the control
+    /// law and the semi-active stage: every built-in controller, Gaussian roads streamed and an
+    /// ISO 8608 road sampled, two speeds and masses, partial batches (24 cells in batches of
+    /// 8, then 3 cells), on every instruction path: the same bytes (tighter than the 1e-12 asked).
+    #[test]
+    fn batched_rides_are_the_scalar_rides_bit_for_bit() {
+        let (system, base) = (System::default(), RideConfig::default());
+        for seeds in [2, 1] {
+            let g = grid(ControllerKind::ALL.to_vec(), seeds);
+            let scalar = rows(&system, &base, &g, None);
+            for p in KernelPath::available() {
+                assert_same(&scalar, &rows(&system, &base, &g, Some(p)), p.name());
+            }
+        }
+    }
+
+    /// The options the kernel covers beyond the paper's defaults: the two-way coupled truck, the
+    /// field's lag, a controller sampling every 4th step, the designed sliding surface.
+    #[test]
+    fn coupling_field_lag_and_slow_sampling_match_the_scalar_rides() {
+        let toml = "[truck]\ncoupling = \"two-way\"\n[control]\nfield_lag_s = 0.004\nsample_rate_hz = 250.0\n[control.smc]\nsurface = \"designed\"\n";
+        let system = Scenario::from_toml_str(toml, "t").unwrap().system().unwrap();
+        let g = CompareGrid { seeds: 1, speeds_m_s: vec![10.0], ..grid(ControllerKind::ALL.to_vec(), 1) };
+        let base = RideConfig::default();
+        let scalar = rows(&system, &base, &g, None);
+        assert_same(&scalar, &rows(&system, &base, &g, Some(KernelPath::detect())), "two-way, lag, 250 Hz");
+    }
+
+    #[test]
+    fn what_the_kernel_does_not_cover_runs_scalar_and_is_counted() {
+        let mr =
+            Scenario::from_toml_str("[damper]\nmodel = \"mr-spencer\"\n", "t").unwrap().system().unwrap();
+        let base = RideConfig::default();
+        let g = grid(vec![ControllerKind::Skyhook], 1);
+        let cells = g.cells();
+        let jobs: Vec<Job<'_>> = cells.iter().map(|cell| Job { system: &mr, base: &base, cell }).collect();
+        let used = kernel_use(&jobs, &g, Kernel::Auto.path().unwrap());
+        assert_eq!((used.batched_rides, used.scalar_rides), (0, 24));
+        let paper = System::default();
+        let jobs: Vec<Job<'_>> = cells.iter().map(|cell| Job { system: &paper, base: &base, cell }).collect();
+        let used = kernel_use(&jobs, &g, Kernel::Auto.path().unwrap());
+        assert_eq!((used.batched_rides, used.scalar_rides), (24, 0));
+        assert_eq!(kernel_use(&jobs, &g, None).batched_rides, 0);
+        assert_eq!(Kernel::Portable.path().unwrap(), Some(KernelPath::Portable));
+        let fd = RideConfig { weighting_method: WeightingMethod::FrequencyDomain, ..RideConfig::default() };
+        let jobs: Vec<Job<'_>> = cells.iter().map(|cell| Job { system: &paper, base: &fd, cell }).collect();
+        assert_eq!(kernel_use(&jobs, &g, Kernel::Auto.path().unwrap()).batched_rides, 0);
+        assert!(used.to_string().starts_with("batched kernel ("), "{used}");
+    }
+}
