@@ -45,7 +45,7 @@ pub fn write(
     for (i, k) in keys.iter().enumerate() {
         columns.push((k.clone(), f64s(&|r| r.set.values[i])));
     }
-    let command = crate::sweep_output::command_column(rows);
+    let command = SweepRow::command_column(rows);
     columns.push((
         "controller".into(),
         Arc::new(StringArray::from_iter_values(rows.iter().map(|r| r.row.controller.to_string()))),

@@ -197,15 +197,10 @@ fn unique<T: PartialEq>(it: impl Iterator<Item = T>) -> Vec<T> {
     out
 }
 
-/// The command column's name: `field_mean_kv_mm` (ER) or `coil_voltage_mean_v` (MR).
-pub(crate) fn command_column(rows: &[SweepRow]) -> String {
-    rows.first().map_or("field_mean_kv_mm".to_string(), |r| r.row.command_mean.key())
-}
-
 /// The rows as CSV: the swept keys, then [`ROW_COLUMNS`]; numbers as Rust prints them (the
 /// shortest text that reads back to the same value).
 pub fn rows_csv(keys: &[String], rows: &[SweepRow]) -> String {
-    let command = command_column(rows);
+    let command = SweepRow::command_column(rows);
     let names: Vec<&str> = keys.iter().map(String::as_str).chain(ROW_COLUMNS).collect();
     let mut text = names.join(",").replace("command_mean", &command);
     text.push('\n');
@@ -365,7 +360,7 @@ fn rows_table(rows: &[SweepRow]) -> String {
             r.command_mean.value
         );
     }
-    let command = command_column(rows);
+    let command = SweepRow::command_column(rows);
     let _ =
         writeln!(o, "units: a_w and r.m.s. m/s², VDV m/s^1.75; command: {command}; sorted by road, then a_w");
     o

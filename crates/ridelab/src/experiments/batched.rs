@@ -5,7 +5,7 @@
 //! weighting, a shock road whose ISO 2631-5 dose needs the record) run on the scalar path. A
 //! ride's row is the scalar ride's, bit for bit, on any path and in any batch.
 
-use super::compare::{Cell, CompareGrid};
+use super::grid::{Cell, CompareGrid};
 use super::ride::{self, RideConfig, RideRoad};
 use crate::comfort::{time_domain_filter, LaneMetrics, LaneSample, RideScore, Weighting, WeightingMethod};
 use crate::control::ControllerKind;

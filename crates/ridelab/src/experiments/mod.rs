@@ -7,6 +7,7 @@ pub mod by_command;
 pub mod compare;
 pub mod damper_test;
 pub mod durability;
+pub mod grid;
 pub mod modes;
 pub mod occupant;
 pub mod reproduce;

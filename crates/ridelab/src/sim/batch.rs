@@ -205,25 +205,12 @@ impl<const N: usize> Slope<RoadLanes<N>, LaneState<N>> for PlantLanes<'_, N> {
         let er = Lanes::from_fn(|i| opposing(self.er_force_n.0[i], v.0[i]));
         let suspension = p.spring_n_m * x + (p.ke_n_m * x + p.ce_ns_m * v + er);
         let cushion = p.cushion_n_m * (s[14] - s[12]) + p.cushion_ns_m * (s[15] - s[13]);
-        let g = truck.config.generalized_forces(&s[..12], road.front_m, road.rear_m, suspension);
-        let inv = truck.inverse_masses().map(Lanes::splat);
-        LaneState([
-            s[1],
-            g[0] * inv[0],
-            s[3],
-            g[1] * inv[1],
-            s[5],
-            g[2] * inv[2],
-            s[7],
-            g[3] * inv[3],
-            s[9],
-            g[4] * inv[4],
-            s[11],
-            g[5] * inv[5],
-            s[13],
-            (cushion - suspension) * p.inverse_frame_mass,
-            s[15],
-            -cushion * p.inverse_driver_mass,
-        ])
+        let z = truck.slope(&s[..12], road.front_m, road.rear_m, suspension);
+        let seat =
+            [s[13], (cushion - suspension) * p.inverse_frame_mass, s[15], -cushion * p.inverse_driver_mass];
+        let mut d = [Lanes::ZERO; 16];
+        d[..12].copy_from_slice(&z);
+        d[12..].copy_from_slice(&seat);
+        LaneState(d)
     }
 }

@@ -5,7 +5,9 @@ use super::axis::SweepAxis;
 use super::shard::Shard;
 use crate::error::{Error, Result};
 use crate::experiments::batched::{self, Job, Kernel, KernelPath, KernelUse};
-use crate::experiments::compare::{self, Cell, CompareGrid, CompareRow};
+use crate::experiments::by_command::ByCommand;
+use crate::experiments::compare::{self, CompareGrid, CompareRow};
+use crate::experiments::grid::Cell;
 use crate::experiments::ride::RideConfig;
 use crate::scenario::Scenario;
 use crate::system::System;
@@ -51,6 +53,15 @@ pub struct SweepRow {
     /// The ride's metrics and their ratios to passive.
     #[serde(flatten)]
     pub row: CompareRow,
+}
+
+impl SweepRow {
+    /// The name of the rows' command column: `field_mean_kv_mm` (ER) or `coil_voltage_mean_v` (MR),
+    /// the ER damper's for no rows.
+    pub fn command_column(rows: &[SweepRow]) -> String {
+        let er = || ByCommand::new(&crate::signals::FIELD_KV_MM, "mean", 0.0).key();
+        rows.first().map_or_else(er, |r| r.row.command_mean.key())
+    }
 }
 
 impl SweepPlan {

@@ -1,6 +1,7 @@
 //! The truck as simulated: Eqs. 21–22 with the inverse masses and inertias cached.
 
 use super::config::{TruckConfig, TruckState};
+use crate::lanes::Real;
 
 /// The truck of a [`TruckConfig`], ready to integrate.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,9 +24,16 @@ impl Truck {
     /// seat's force on the cabin floor `seat_force_n` (N; felt only with two-way coupling).
     #[inline(always)]
     pub fn derivative(&self, z: &TruckState, qr1: f64, qr2: f64, seat_force_n: f64) -> TruckState {
-        let inv = &self.inverse;
-        let g = self.config.generalized_forces(z.as_slice(), qr1, qr2, seat_force_n);
-        TruckState::from([
+        TruckState::from(self.slope(z.as_slice(), qr1, qr2, seat_force_n))
+    }
+
+    /// [`derivative`](Self::derivative) over any [`Real`] (one ride's `f64`, or lanes of rides):
+    /// ż of the twelve states `z` (the first 12 entries are used).
+    #[inline(always)]
+    pub fn slope<T: Real>(&self, z: &[T], qr1: T, qr2: T, seat_force_n: T) -> [T; 12] {
+        let inv = self.inverse.map(T::splat);
+        let g = self.config.generalized_forces(z, qr1, qr2, seat_force_n);
+        [
             z[1],
             g[0] * inv[0],
             z[3],
@@ -38,14 +46,7 @@ impl Truck {
             g[4] * inv[4],
             z[11],
             g[5] * inv[5],
-        ])
-    }
-
-    /// 1/m and 1/J of the six degrees of freedom (1/kg, 1/(kg·m²)), in the order of
-    /// [`TruckConfig::generalized_forces`].
-    #[inline(always)]
-    pub fn inverse_masses(&self) -> &[f64; 6] {
-        &self.inverse
+        ]
     }
 
     /// The cabin floor point under the seat, q0 = z9 − e·z11, and its rate q̇0 (m, m/s); given
