@@ -52,30 +52,6 @@ impl<const N: usize> Lanes<N> {
     pub fn zip(self, other: Self, mut f: impl FnMut(f64, f64) -> f64) -> Self {
         Self::from_fn(|i| f(self.0[i], other.0[i]))
     }
-
-    /// |x| in each lane.
-    #[inline(always)]
-    pub fn abs(self) -> Self {
-        self.map(f64::abs)
-    }
-
-    /// √x in each lane (IEEE, exact rounding as `f64::sqrt`).
-    #[inline(always)]
-    pub fn sqrt(self) -> Self {
-        self.map(f64::sqrt)
-    }
-
-    /// `f64::max` in each lane.
-    #[inline(always)]
-    pub fn max(self, other: Self) -> Self {
-        self.zip(other, f64::max)
-    }
-
-    /// `f64::min` in each lane.
-    #[inline(always)]
-    pub fn min(self, other: Self) -> Self {
-        self.zip(other, f64::min)
-    }
 }
 
 impl<const N: usize> Real for Lanes<N> {
@@ -132,9 +108,9 @@ mod tests {
             let want = a.0[i] * b.0[i] + a.0[i] - b.0[i];
             assert!(c.0[i].to_bits() == want.to_bits() || (c.0[i].is_nan() && want.is_nan()));
         }
-        assert_eq!((-a).abs().0[0], 1.5);
-        assert_eq!(Lanes::<4>::splat(2.0).sqrt().0[3], 2f64.sqrt());
-        assert_eq!(a.max(b).0[1], 4.0);
-        assert_eq!(a.min(b).0[3], 1.0, "f64::min ignores a NaN");
+        assert_eq!((-a).map(f64::abs).0[0], 1.5);
+        assert_eq!(Lanes::<4>::splat(2.0).map(f64::sqrt).0[3], 2f64.sqrt());
+        assert_eq!(a.zip(b, f64::max).0[1], 4.0);
+        assert_eq!(a.zip(b, f64::min).0[3], 1.0, "f64::min ignores a NaN");
     }
 }

@@ -6,12 +6,12 @@
 //! ride's row is the scalar ride's, bit for bit, on any path and in any batch.
 
 use super::grid::{Cell, CompareGrid};
-use super::ride::{self, RideConfig, RideRoad};
+use super::ride::{self, RideConfig, RideRoad, StartedRoad};
 use crate::comfort::{time_domain_filter, LaneMetrics, LaneSample, RideScore, Weighting, WeightingMethod};
 use crate::control::ControllerKind;
 use crate::error::Result;
 use crate::lanes::Lanes;
-use crate::road::{RoadProfile, RoadSpec, StreamingRoad};
+use crate::road::{RoadProfile, RoadSpec};
 use crate::sim::{BatchedRides, RoadLanes};
 use crate::system::System;
 use crate::truck::Truck;
@@ -185,8 +185,7 @@ struct BatchKey {
 fn batch_key(job: &Job<'_>, grid: &CompareGrid) -> Option<BatchKey> {
     let (s, cfg) = (job.system, grid.ride_for(job.base, job.cell));
     let shock = cfg.road.parse::<RoadSpec>().map_or(true, |r| r.is_shock());
-    let (warm, steps) =
-        ((cfg.warmup_s / s.dt_s).round() as usize, (cfg.duration_s / s.dt_s).round() as usize);
+    let (warm, steps) = cfg.steps(s.dt_s);
     let covered = s.is_paper_seat()
         && s.damper.thermal.is_none()
         && cfg.weighting_method == WeightingMethod::TimeDomain
@@ -203,21 +202,26 @@ fn batch_key(job: &Job<'_>, grid: &CompareGrid) -> Option<BatchKey> {
     })
 }
 
-/// The jobs in runs: a batch of up to [`LANES`] consecutive covered cells with one key, or one
-/// cell on the scalar path.
-pub(crate) fn units(
-    jobs: &[Job<'_>],
-    grid: &CompareGrid,
-    path: Option<KernelPath>,
-) -> Vec<(bool, std::ops::Range<usize>)> {
-    let mut out: Vec<(bool, std::ops::Range<usize>)> = Vec::new();
+/// A run of jobs: up to [`LANES`] consecutive covered cells with one key on the batched kernel,
+/// or one cell on the scalar path.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Unit {
+    /// These jobs in one batch.
+    Batch(std::ops::Range<usize>),
+    /// This job alone, scalar.
+    Scalar(usize),
+}
+
+/// The jobs in runs, in order (`path` `None`: every job scalar).
+pub(crate) fn units(jobs: &[Job<'_>], grid: &CompareGrid, path: Option<KernelPath>) -> Vec<Unit> {
+    let mut out: Vec<Unit> = Vec::new();
     let mut last: Option<BatchKey> = None;
     for (i, job) in jobs.iter().enumerate() {
         let key = path.and_then(|_| batch_key(job, grid));
         match (out.last_mut(), key) {
-            (Some((true, r)), Some(k)) if last == Some(k) && r.len() < LANES => r.end = i + 1,
-            (_, Some(_)) => out.push((true, i..i + 1)),
-            (_, None) => out.push((false, i..i + 1)),
+            (Some(Unit::Batch(r)), Some(k)) if last == Some(k) && r.len() < LANES => r.end = i + 1,
+            (_, Some(_)) => out.push(Unit::Batch(i..i + 1)),
+            (_, None) => out.push(Unit::Scalar(i)),
         }
         last = key;
     }
@@ -226,7 +230,8 @@ pub(crate) fn units(
 
 /// The rides of a grid on each path.
 pub(crate) fn kernel_use(jobs: &[Job<'_>], grid: &CompareGrid, path: Option<KernelPath>) -> KernelUse {
-    let batched: usize = units(jobs, grid, path).iter().filter(|u| u.0).map(|u| u.1.len()).sum();
+    let batched: usize =
+        units(jobs, grid, path).iter().map(|u| if let Unit::Batch(r) = u { r.len() } else { 0 }).sum();
     let per_cell = grid.rides_per_cell();
     KernelUse {
         path: path.filter(|_| batched > 0),
@@ -244,22 +249,6 @@ struct Ready {
     cfg: RideConfig,
     road: RideRoad,
     speed_m_s: f64,
-}
-
-/// The road of one lane as it is read.
-enum LaneRoad<'a> {
-    Streamed(Box<StreamingRoad>),
-    Sampled(&'a crate::road::RoadSignal),
-}
-
-impl LaneRoad<'_> {
-    #[inline(always)]
-    fn at(&self, t: f64) -> crate::road::RoadInput {
-        match self {
-            LaneRoad::Streamed(r) => r.at(t),
-            LaneRoad::Sampled(r) => r.at(t),
-        }
-    }
 }
 
 /// A chunk of steps: the road at each step's start, middle and end, the first step's index and
@@ -310,9 +299,7 @@ pub(crate) fn run_batch(
 ) -> Option<Vec<Result<CellScores>>> {
     let mut ready = Vec::with_capacity(jobs.len());
     for job in jobs {
-        let cfg = grid.ride_for(job.base, job.cell);
-        let mut system = job.system.clone();
-        system.seat.driver_mass_kg = job.cell.mass;
+        let (system, cfg) = grid.cell_ride(job.system, job.base, job.cell);
         let (_, road) = ride::ride_road(&system, &cfg, None).ok()?;
         let (_, speed_m_s) = cfg.road_and_speed(&system.roads).ok()?;
         ready.push(Ready { system, cfg, road, speed_m_s });
@@ -339,8 +326,7 @@ fn step_batch(
     let lane = |i: usize| &cells[i.min(m - 1)];
     let first = &cells[0].system;
     let dt = first.dt_s;
-    let (warm, steps) =
-        ((cells[0].cfg.warmup_s / dt).round() as usize, (cells[0].cfg.duration_s / dt).round() as usize);
+    let (warm, steps) = cells[0].cfg.steps(dt);
     let filter = time_domain_filter(Weighting::Wk, 1.0 / dt)?;
     let limits = Lanes::from_fn(|i| lane(i).cfg.travel_limit_m);
     let mut batches = Vec::with_capacity(kinds.len());
@@ -353,13 +339,7 @@ fn step_batch(
             BatchedRides::new(first.truck, seats, controllers, dt, first.control.sample_rate_hz).ok()?;
         batches.push((rides, LaneMetrics::new(&filter, limits)));
     }
-    let roads: Vec<LaneRoad<'_>> = cells
-        .iter()
-        .map(|c| match &c.road {
-            RideRoad::Streamed(g) => LaneRoad::Streamed(Box::new(g.start())),
-            RideRoad::Sampled(r) => LaneRoad::Sampled(r),
-        })
-        .collect();
+    let roads: Vec<StartedRoad<'_>> = cells.iter().map(|c| c.road.start()).collect();
     let total = warm + steps;
     let mut buf = vec![[RoadLanes::<LANES>::default(); 3]; CHUNK_STEPS.min(total)];
     for first_step in (0..total).step_by(CHUNK_STEPS) {
@@ -388,7 +368,7 @@ fn step_batch(
 
 /// The road of each lane at the start, middle and end of every step of a chunk (the times the
 /// scalar loop asks for); lanes past the cells repeat the last cell's road.
-fn fill_roads(roads: &[LaneRoad<'_>], buf: &mut [[RoadLanes<LANES>; 3]], first_step: usize, dt: f64) {
+fn fill_roads(roads: &[StartedRoad<'_>], buf: &mut [[RoadLanes<LANES>; 3]], first_step: usize, dt: f64) {
     for (s, slot) in buf.iter_mut().enumerate() {
         let t = (first_step + s) as f64 * dt;
         let times = [t, t + 0.5 * dt, t + dt];
@@ -424,7 +404,7 @@ mod tests {
         }
     }
 
-    /// The rows of every cell: on the scalar path, or in batches on `path`.
+    /// The rows of every cell: on the scalar path, or all in batches on `path`.
     fn rows(
         system: &System,
         base: &RideConfig,
@@ -433,26 +413,10 @@ mod tests {
     ) -> Vec<CompareRow> {
         let cells = grid.cells();
         let jobs: Vec<Job<'_>> = cells.iter().map(|cell| Job { system, base, cell }).collect();
-        let (kinds, _) = grid.kinds();
-        let mut out = Vec::new();
-        for (batch, range) in units(&jobs, grid, path) {
-            let mine = &jobs[range];
-            assert_eq!(batch, path.is_some());
-            match path {
-                Some(p) => {
-                    for (s, job) in run_batch(mine, grid, &kinds, p, &|| {}).unwrap().into_iter().zip(mine) {
-                        let command = job.system.seat_damper().command_signal();
-                        out.extend(compare::rows_of(grid, job.cell, &s.unwrap(), command));
-                    }
-                }
-                None => {
-                    for j in mine {
-                        out.extend(compare::run_cell(j.system, j.base, grid, j.cell, &|| {}).unwrap());
-                    }
-                }
-            }
-        }
-        out
+        let used = kernel_use(&jobs, grid, path);
+        assert_eq!(used.batched_rides == 0, path.is_none(), "{used}");
+        assert_eq!(used.scalar_rides == 0, path.is_some(), "{used}");
+        compare::run_jobs(&jobs, grid, path, &|| {}).into_iter().flat_map(Result::unwrap).collect()
     }
 
     fn assert_same(scalar: &[CompareRow], batched: &[CompareRow], what: &str) {

@@ -2,7 +2,7 @@
 //! roads, speeds, driver masses and seeds, run in parallel, each cell reduced to its metrics at
 //! once (no histories kept) and set against passive on the same road, speed, mass and seed.
 
-use super::batched::{self, Job, Kernel, KernelPath};
+use super::batched::{self, Job, Kernel, KernelPath, Unit};
 use super::by_command::ByCommand;
 use super::grid::Cell;
 pub use super::grid::CompareGrid;
@@ -95,10 +95,12 @@ pub(crate) fn run_jobs(
     let (kinds, _) = grid.kinds();
     let per_unit: Vec<Vec<Result<Vec<CompareRow>>>> = batched::units(jobs, grid, path)
         .into_par_iter()
-        .map(|(batch, range)| {
-            let mine = &jobs[range];
-            let scored =
-                path.filter(|_| batch).and_then(|p| batched::run_batch(mine, grid, &kinds, p, progress));
+        .map(|unit| {
+            let (mine, batch) = match unit {
+                Unit::Batch(r) => (&jobs[r], path),
+                Unit::Scalar(i) => (&jobs[i..i + 1], None),
+            };
+            let scored = batch.and_then(|p| batched::run_batch(mine, grid, &kinds, p, progress));
             match scored {
                 Some(cells) => cells
                     .into_iter()
@@ -126,17 +128,14 @@ pub(crate) fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
 
 /// The rows of one cell on the scalar path: each controller's ride and passive's as the
 /// reference.
-pub(crate) fn run_cell(
+fn run_cell(
     system: &System,
     base: &RideConfig,
     grid: &CompareGrid,
     c: &Cell,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<CompareRow>> {
-    let cfg = grid.ride_for(base, c);
-    // The masses were checked with the grid.
-    let mut sys = system.clone();
-    sys.seat.driver_mass_kg = c.mass;
+    let (sys, cfg) = grid.cell_ride(system, base, c);
     let (spec, road) = ride::road_signal(&sys, &cfg, None)?;
     // The cell's rides run in parallel too, so that the two cores stay busy to the end of a grid
     // with few cells.
@@ -169,7 +168,7 @@ pub(crate) fn run_cell(
 }
 
 /// A cell's rows from its rides' scores and speeds (m/s), in the order of [`CompareGrid::kinds`].
-pub(crate) fn rows_of(
+fn rows_of(
     grid: &CompareGrid,
     c: &Cell,
     scores: &[(RideScore, f64)],

@@ -102,6 +102,14 @@ impl CompareGrid {
         }
     }
 
+    /// The system (with the cell's driver) and the ride settings of cell `c`. The masses were
+    /// checked with the grid.
+    pub(crate) fn cell_ride(&self, system: &System, base: &RideConfig, c: &Cell) -> (System, RideConfig) {
+        let mut system = system.clone();
+        system.seat.driver_mass_kg = c.mass;
+        (system, self.ride_for(base, c))
+    }
+
     /// Number of cells (road × speed × mass × seed).
     pub fn cell_count(&self) -> usize {
         self.roads.len() * self.speeds_m_s.len() * self.driver_masses_kg.len() * self.seeds as usize

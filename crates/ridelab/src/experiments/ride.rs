@@ -20,7 +20,7 @@ use crate::linear;
 use crate::occupant::Occupant;
 use crate::road::{
     gaussian, GaussianStream, MeasuredProfile, RearInput, RoadConfig, RoadInput, RoadProfile, RoadSignal,
-    RoadSpec,
+    RoadSpec, StreamingRoad,
 };
 use crate::seat::Seat;
 use crate::signal::Psd;
@@ -105,6 +105,11 @@ impl RideConfig {
         FdpLimit::new(self.fdp_exposure_h, Boundary::Fdp)
             .map(|_| ())
             .map_err(|e| Error::Parse(format!("{p}.fdp_exposure_h: {e}")))
+    }
+
+    /// The run-in's and the evaluated time's numbers of steps at `dt_s`.
+    pub fn steps(&self, dt_s: f64) -> (usize, usize) {
+        ((self.warmup_s / dt_s).round() as usize, (self.duration_s / dt_s).round() as usize)
     }
 
     /// The road and the speed to drive it at.
@@ -337,6 +342,35 @@ pub enum RideRoad {
     Sampled(RoadSignal),
 }
 
+impl RideRoad {
+    /// The road as one ride reads it, from its start (a streamed road generates afresh).
+    pub fn start(&self) -> StartedRoad<'_> {
+        match self {
+            RideRoad::Streamed(g) => StartedRoad::Streamed(Box::new(g.start())),
+            RideRoad::Sampled(r) => StartedRoad::Sampled(r),
+        }
+    }
+}
+
+/// A [`RideRoad`] being read by one ride.
+#[derive(Debug)]
+pub enum StartedRoad<'a> {
+    /// Generated as it is read.
+    Streamed(Box<StreamingRoad>),
+    /// Sampled whole.
+    Sampled(&'a RoadSignal),
+}
+
+impl RoadProfile for StartedRoad<'_> {
+    #[inline(always)]
+    fn at(&self, t: f64) -> RoadInput {
+        match self {
+            StartedRoad::Streamed(r) => r.at(t),
+            StartedRoad::Sampled(r) => r.at(t),
+        }
+    }
+}
+
 /// The road of `cfg` for the system's truck, streamed where it can be (`profile` for `file:`).
 pub fn ride_road(
     system: &System,
@@ -421,8 +455,7 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile>(
     let (mass, command) = (seat.occupant.mass_kg(), seat.damper.command_signal());
     let base = TruckOnRoad { truck: system.truck, road };
     let mut block = SeatBlock::new(seat, base, controller, dt, system.control.sample_rate_hz)?;
-    let warm = (cfg.warmup_s / dt).round() as usize;
-    let n = (cfg.duration_s / dt).round() as usize;
+    let (warm, n) = cfg.steps(dt);
     let mut metrics = RideMetrics::new(metrics_config(cfg, dt), n)?;
     let mut hist = (cfg.history_decimation > 0)
         .then(|| RideHistory { command_signal: command.name, ..Default::default() });

@@ -11,7 +11,7 @@
 use super::rk4::{rk4_step_of, Slope, Stages};
 use crate::control::{actuate, AnyController, Controller, Observation, Sampler};
 use crate::damper::{opposing, Damper, ErDamper, ErState};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::lanes::{Lanes, Real};
 use crate::occupant::{Occupant, RigidOccupant};
 use crate::seat::{PaperState, Seat};
@@ -99,7 +99,8 @@ pub struct BatchedRides<const N: usize> {
 
 impl<const N: usize> BatchedRides<N> {
     /// The rides at rest: integration step `dt_s`, the controllers sampled at `sample_rate_hz`
-    /// (a whole number of steps). The dampers must have no thermal model (a ride has none).
+    /// (a whole number of steps). An error for a damper with a thermal model (whose c_e and F_ER
+    /// change as it warms: the kernel holds c_e per ride; a ride has no thermal model).
     pub fn new(
         truck: Truck,
         seats: [Seat<ErDamper, RigidOccupant>; N],
@@ -108,6 +109,13 @@ impl<const N: usize> BatchedRides<N> {
         sample_rate_hz: f64,
     ) -> Result<Self> {
         let sampler = Sampler::new(dt_s, sample_rate_hz)?;
+        if seats.iter().any(|s| s.damper.thermal.is_some()) {
+            return Err(Error::invalid(
+                "batched rides' dampers",
+                "without a thermal model (run it on the scalar ClosedLoop)",
+                "a damper with one",
+            ));
+        }
         let dampers = seats.map(|s| s.damper.initial_state());
         let lane = |f: &dyn Fn(usize) -> f64| Lanes::from_fn(f);
         let coefficients = SeatLanes {
@@ -123,7 +131,7 @@ impl<const N: usize> BatchedRides<N> {
             truck,
             lagged: seats.iter().any(|s| s.damper.field_lag_s > 0.0),
             er_force_n: Lanes::from_fn(|i| dampers[i].er_force_n()),
-            applied: Lanes::from_fn(|i| dampers[i].field_kv_mm),
+            applied: Lanes::from_fn(|i| seats[i].damper.applied_command(&dampers[i])),
             seats,
             controllers,
             dampers,
@@ -135,14 +143,16 @@ impl<const N: usize> BatchedRides<N> {
         })
     }
 
-    /// The rides' states now.
-    pub fn state(&self) -> &LaneState<N> {
-        &self.state
-    }
-
     /// Whether every state of ride `lane` is finite.
     pub fn is_finite(&self, lane: usize) -> bool {
         self.state.0.iter().all(|s| s.0[lane].is_finite())
+    }
+
+    /// Ride `i`'s F_ER and command in effect into the lanes, after its damper changed.
+    #[inline(always)]
+    fn held(&mut self, i: usize) {
+        self.er_force_n.0[i] = self.dampers[i].er_force_n();
+        self.applied.0[i] = self.seats[i].damper.applied_command(&self.dampers[i]);
     }
 
     /// One integration step of every ride with the road at the step's start, middle and end (as
@@ -154,21 +164,19 @@ impl<const N: usize> BatchedRides<N> {
         let t = self.steps as f64 * dt;
         let (q0, v0) = self.truck.config.floor_point(&self.state.0[..12]);
         if self.sampler.due() {
-            let s = &self.state.0;
             for i in 0..N {
+                let s = &self.state.0;
                 let x = PaperState::new(s[12].0[i], s[14].0[i], s[13].0[i], s[15].0[i]);
                 let obs = Observation { t_s: t, x, q0: q0.0[i], v0: v0.0[i] };
                 let demand = self.controllers[i].demand(&obs);
                 actuate(&self.seats[i].damper, &mut self.dampers[i], obs.stroke(), demand);
-                self.er_force_n.0[i] = self.dampers[i].er_force_n();
-                self.applied.0[i] = self.dampers[i].field_kv_mm;
+                self.held(i);
             }
         }
         if self.lagged {
             for i in 0..N {
                 self.seats[i].damper.begin_step(&mut self.dampers[i], dt);
-                self.er_force_n.0[i] = self.dampers[i].er_force_n();
-                self.applied.0[i] = self.dampers[i].field_kv_mm;
+                self.held(i);
             }
         }
         let truck = &self.truck;
