@@ -342,12 +342,14 @@ fn step_batch(
     let roads: Vec<StartedRoad<'_>> = cells.iter().map(|c| c.road.start()).collect();
     let total = warm + steps;
     let mut buf = vec![[RoadLanes::<LANES>::default(); 3]; CHUNK_STEPS.min(total)];
+    let mut reported = RidesDone::new(m * kinds.len(), total);
     for first_step in (0..total).step_by(CHUNK_STEPS) {
         let len = CHUNK_STEPS.min(total - first_step);
         fill_roads(&roads, &mut buf[..len], first_step, dt);
         for (rides, sink) in batches.iter_mut() {
             path.run_chunk(rides, sink, Chunk { road: &buf[..len], first: first_step, warm });
         }
+        reported.advance(first_step + len, progress);
     }
     let mut per_cell: Vec<Result<Vec<RideScore>>> =
         (0..m).map(|_| Ok(Vec::with_capacity(kinds.len()))).collect();
@@ -360,10 +362,34 @@ fn step_batch(
                     Err(e) => *cell = Err(e),
                 }
             }
-            progress();
         }
     }
     Some(per_cell)
+}
+
+/// The batch's rides reported done in proportion to its steps, so that a progress bar moves
+/// (and a caller that cancels from its progress callback stops) within about one ride's work,
+/// as on the scalar path, instead of once at the end of all of them.
+struct RidesDone {
+    rides: usize,
+    steps: usize,
+    told: usize,
+}
+
+impl RidesDone {
+    fn new(rides: usize, steps: usize) -> Self {
+        Self { rides, steps, told: 0 }
+    }
+
+    /// After `done` of the steps: one `progress` call per ride now counted done (all of them
+    /// once `done == steps`).
+    fn advance(&mut self, done: usize, progress: &(dyn Fn() + Sync)) {
+        let due = self.rides * done / self.steps;
+        for _ in self.told..due {
+            progress();
+        }
+        self.told = self.told.max(due);
+    }
 }
 
 /// The road of each lane at the start, middle and end of every step of a chunk (the times the
@@ -453,6 +479,32 @@ mod tests {
         let base = RideConfig::default();
         let scalar = rows(&system, &base, &g, None);
         assert_same(&scalar, &rows(&system, &base, &g, Some(KernelPath::detect())), "two-way, lag, 250 Hz");
+    }
+
+    /// A batch reports its rides as its steps go, one call per ride in all: 56 rides over 10
+    /// chunks are told 5 or 6 at a time, not 56 at the end; a whole run calls once per ride.
+    #[test]
+    fn a_batch_reports_its_rides_as_it_steps() {
+        let calls = std::sync::atomic::AtomicUsize::new(0);
+        let count = || {
+            calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        };
+        let mut told = Vec::new();
+        let mut done = RidesDone::new(56, 10 * CHUNK_STEPS);
+        for chunk in 1..=10 {
+            done.advance(chunk * CHUNK_STEPS, &count);
+            told.push(calls.load(std::sync::atomic::Ordering::Relaxed));
+        }
+        assert_eq!(told, [5, 11, 16, 22, 28, 33, 39, 44, 50, 56]);
+        let (system, base) = (System::default(), RideConfig::default());
+        let g = grid(vec![ControllerKind::Skyhook, ControllerKind::Smc], 1);
+        let cells = g.cells();
+        let jobs: Vec<Job<'_>> =
+            cells.iter().map(|cell| Job { system: &system, base: &base, cell }).collect();
+        calls.store(0, std::sync::atomic::Ordering::Relaxed);
+        compare::run_jobs(&jobs, &g, Some(KernelPath::detect()), &count);
+        let rides = kernel_use(&jobs, &g, Some(KernelPath::detect())).batched_rides;
+        assert_eq!(calls.load(std::sync::atomic::Ordering::Relaxed), rides);
     }
 
     #[test]
