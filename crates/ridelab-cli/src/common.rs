@@ -170,9 +170,10 @@ pub fn writable_file(s: &str) -> std::result::Result<PathBuf, String> {
 /// A file being written: a new temporary file beside `path` (created exclusively under a random
 /// name, so a link planted in the directory is never followed), renamed over `path` by [`commit`]
 /// (a rename replaces a link there, it does not write through it). Dropped uncommitted, it is
-/// deleted: no half-written file is left that looks complete.
+/// deleted: no half-written file is left that looks complete. Its directory is created if absent.
 pub fn pending_file(path: &Path) -> Result<tempfile::NamedTempFile> {
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let prefix = format!(".{name}.");
     let mut b = tempfile::Builder::new();

@@ -70,9 +70,6 @@ pub fn run(args: Args) -> Result<()> {
         &format!("binaries/{dir}/{MODEL_IDENTIFIER}.{ext}"),
         &scenario.to_commented_toml(),
     )?;
-    if let Some(parent) = args.file.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).with_context(|| format!("cannot create {}", parent.display()))?;
-    }
     write_file(&args.file, &bytes)?;
     let names = |c: Causality| VARS.iter().filter(|v| v.causality == c).map(|v| v.name).collect::<Vec<_>>();
     let summary = serde_json::json!({

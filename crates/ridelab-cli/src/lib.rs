@@ -19,6 +19,7 @@ mod identify_cmd;
 mod merge_cmd;
 mod modes_cmd;
 mod occupant_cmd;
+mod optimize_cmd;
 mod parquet_out;
 mod plot;
 mod reproduce_cmd;
@@ -71,6 +72,8 @@ enum Command {
     Compare(compare_cmd::Args),
     /// Sweep any scenario keys (--set KEY=A,B,C or LO:HI:N) over the compare grid; CSV, Parquet, shards.
     Sweep(sweep_cmd::Args),
+    /// Search damper and controller parameters (--vary KEY=LO:HI) for the lowest a_w; Pareto front.
+    Optimize(optimize_cmd::Args),
     /// Join the --out directories of `sweep --shard I/N` into the files of one run.
     Merge(merge_cmd::Args),
     /// Print the complete default scenario as commented TOML (units and sources on every key).
@@ -127,6 +130,7 @@ fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Compare(a) => compare_cmd::run(a),
         Command::Sweep(a) => sweep_cmd::run(a),
         Command::Merge(a) => merge_cmd::run(a),
+        Command::Optimize(a) => optimize_cmd::run(a),
         Command::Config(a) => config_cmd::run(a),
         Command::Modes(a) => modes_cmd::run(a),
         Command::Occupant(a) => occupant_cmd::run(a),

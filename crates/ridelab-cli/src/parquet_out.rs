@@ -79,9 +79,6 @@ pub fn write(
             .with_metadata(HashMap::from([("ridelab.plan".to_string(), serde_json::to_string(plan)?)])),
     );
     let batch = RecordBatch::try_new(schema.clone(), columns.into_iter().map(|(_, a)| a).collect())?;
-    if let Some(dir) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)?;
-    }
     let tmp = crate::common::pending_file(path)?;
     let mut w = parquet::arrow::ArrowWriter::try_new(tmp.reopen()?, schema, None)?;
     w.write(&batch)?;

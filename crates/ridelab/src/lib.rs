@@ -30,6 +30,7 @@ pub mod lanes;
 pub mod linear;
 mod names;
 pub mod occupant;
+pub mod optimize;
 pub mod road;
 pub mod scenario;
 pub mod seat;

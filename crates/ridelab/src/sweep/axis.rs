@@ -58,7 +58,12 @@ impl SweepAxis {
     /// Checks the key against the scenario (a numeric key the grid does not set itself) and every
     /// value by setting it alone, so that the error names the key and the value.
     pub fn validate(&self, scenario: &Scenario) -> Result<()> {
-        let field = format!("--set {}", self.key);
+        self.validate_as("--set", scenario)
+    }
+
+    /// [`Self::validate`] with errors naming the key as the option `flag` that gave it.
+    pub(crate) fn validate_as(&self, flag: &str, scenario: &Scenario) -> Result<()> {
+        let field = format!("{flag} {}", self.key);
         if let Some((_, flag)) = GRID_KEYS.iter().find(|(k, _)| *k == self.key) {
             return Err(Error::invalid(
                 &field,

@@ -1,0 +1,14 @@
+//! Designs of the seat searched for: decision variables (any numeric scenario keys within
+//! bounds), a candidate's score over a compare grid with common random numbers (the same roads
+//! and seeds for every candidate) on the batched kernel, a particle swarm (argmin) over them, and
+//! the Pareto front of a_w against suspension travel among everything evaluated.
+
+mod evaluate;
+mod pareto;
+mod search;
+mod vary;
+
+pub use evaluate::{DesignProblem, Evaluation, Origin};
+pub use pareto::front;
+pub use search::{optimize, Outcome, SearchSettings};
+pub use vary::DesignVar;

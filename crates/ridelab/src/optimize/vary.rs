@@ -1,0 +1,83 @@
+//! One decision variable of a design search: a numeric scenario key and its bounds.
+
+use crate::error::{Error, Result};
+use crate::scenario::Scenario;
+use crate::sweep::SweepAxis;
+
+/// A scenario key varied between two bounds (in the key's unit).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignVar {
+    /// The dotted key, as in `ridelab config` (`damper.ce_ns_m`).
+    pub key: String,
+    /// Lower bound.
+    pub lo: f64,
+    /// Upper bound (> `lo`).
+    pub hi: f64,
+}
+
+impl DesignVar {
+    /// Parses `KEY=LO:HI`.
+    pub fn parse(spec: &str) -> Result<Self> {
+        let wrong = || Error::invalid("--vary", "KEY=LO:HI with LO < HI", format!("\"{spec}\""));
+        let (key, bounds) = spec.split_once('=').ok_or_else(wrong)?;
+        let (lo, hi) = bounds.split_once(':').ok_or_else(wrong)?;
+        let bound = |x: &str| x.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+        match (bound(lo), bound(hi)) {
+            (Some(lo), Some(hi)) if lo < hi => Ok(Self { key: key.trim().to_string(), lo, hi }),
+            _ => Err(wrong()),
+        }
+    }
+
+    /// The key's value at `u` in [0, 1] of its range.
+    pub fn at(&self, u: f64) -> f64 {
+        if u >= 1.0 {
+            self.hi
+        } else {
+            self.lo + (self.hi - self.lo) * u
+        }
+    }
+
+    /// Where `value` lies in the range, `None` outside it.
+    pub fn position(&self, value: f64) -> Option<f64> {
+        (self.lo..=self.hi).contains(&value).then(|| (value - self.lo) / (self.hi - self.lo))
+    }
+
+    /// Checks the key as a sweep axis does (a numeric key the grid does not set itself, both
+    /// bounds valid alone) and that it takes values between whole numbers, which a search asks for.
+    pub fn validate(&self, scenario: &Scenario) -> Result<()> {
+        let inner = self.at(0.377);
+        SweepAxis { key: self.key.clone(), values: vec![self.lo, self.hi] }
+            .validate_as("--vary", scenario)?;
+        let mut s = scenario.clone();
+        s.set_f64(&self.key, inner).map_err(|e| {
+            Error::invalid(format!("--vary {}", self.key), "a key with real values (not a whole number)", e)
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bounds_parse_map_and_validate_naming_the_key() {
+        let v = DesignVar::parse("damper.ce_ns_m=100:1600").unwrap();
+        assert_eq!((v.key.as_str(), v.lo, v.hi), ("damper.ce_ns_m", 100.0, 1600.0));
+        assert_eq!((v.at(0.0), v.at(0.5), v.at(1.0)), (100.0, 850.0, 1600.0));
+        assert_eq!(v.position(475.0), Some(0.25));
+        assert_eq!(v.position(99.0), None);
+        v.validate(&Scenario::default()).unwrap();
+        for bad in ["damper.ce_ns_m", "damper.ce_ns_m=5:1", "damper.ce_ns_m=1:x", "k=1:inf"] {
+            let e = DesignVar::parse(bad).unwrap_err().to_string();
+            assert!(e.contains("--vary") && e.contains(bad), "{e}");
+        }
+        let e = DesignVar::parse("damper.nope=1:2").unwrap().validate(&Scenario::default()).unwrap_err();
+        assert!(e.to_string().contains("damper.nope"), "{e}");
+        let e = DesignVar::parse("damper.ce_ns_m=-5:10").unwrap().validate(&Scenario::default()).unwrap_err();
+        assert!(e.to_string().contains("damper.ce_ns_m"), "{e}");
+        let e = DesignVar::parse("seat.driver_mass_kg=40:90").unwrap().validate(&Scenario::default());
+        assert!(e.unwrap_err().to_string().contains("--driver-masses"));
+        let e = DesignVar::parse("transmissibility.points=10:50").unwrap().validate(&Scenario::default());
+        assert!(e.unwrap_err().to_string().contains("real values"));
+    }
+}
