@@ -118,7 +118,7 @@ pub fn run(args: Args) -> Result<()> {
             DesignProblem::new(&scenario, args.vary.clone(), k, &grid, args.max_travel_rms_m, args.kernel)
         })
         .collect::<ridelab::Result<Vec<_>>>()?;
-    let rides: usize = problems.iter().map(|p| settings.designs() * p.rides_per_design()).sum();
+    let rides: usize = problems.iter().map(|p| settings.rides(p)).sum();
     let bar = progress_bar(rides as u64, "rides");
     let mut searched = Vec::with_capacity(problems.len());
     for problem in problems {
@@ -135,8 +135,11 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(dir) = args.output.dir()? {
         write(dir, &searched)?;
     }
-    let summary = summary(&searched, &grid, settings, best, args.emit_toml.as_deref());
-    args.output.finish(&summary, || table(&searched))
+    let mode = serde_json::to_value(scenario.damper.parameter_mode)?;
+    let summary = summary(&searched, &grid, settings, best, args.emit_toml.as_deref(), &mode);
+    args.output.finish(&summary, || {
+        format!("c_e of the ER damper: {} mode\n{}", mode.as_str().unwrap_or_default(), table(&searched))
+    })
 }
 
 /// The controller and design with the lowest feasible a_w over every search.
@@ -218,6 +221,7 @@ fn write(dir: &Path, searched: &[Searched]) -> Result<()> {
             problem: s.problem.clone(),
             outcome: Outcome {
                 evaluations: s.outcome.front.iter().map(|&i| s.outcome.evaluations[i].clone()).collect(),
+                passive_scenario: s.outcome.passive_scenario.clone(),
                 best: None,
                 front: Vec::new(),
             },
@@ -244,6 +248,10 @@ fn write(dir: &Path, searched: &[Searched]) -> Result<()> {
                 vec![at(&s.outcome.evaluations[0])],
             ));
     }
+    if let Some(s) = searched.first() {
+        let p = &s.outcome.passive_scenario;
+        fig = fig.with(Series::markers("passive, the scenario's design", vec![at(p)]));
+    }
     fig.save(dir, "optimize_front")
 }
 
@@ -253,6 +261,7 @@ fn summary(
     settings: SearchSettings,
     best: Option<(&Searched, &Evaluation)>,
     emitted: Option<&Path>,
+    mode: &serde_json::Value,
 ) -> serde_json::Value {
     let vars: Vec<serde_json::Value> = searched.first().map_or_else(Vec::new, |s| {
         s.problem.vars().iter().map(|v| json!({ "key": v.key, "lo": v.lo, "hi": v.hi })).collect()
@@ -264,6 +273,7 @@ fn summary(
             json!({
                 "controller": s.problem.controller(),
                 "scenario_design": o.evaluations[0],
+                "passive_scenario_design": o.passive_scenario,
                 "best": o.best.map(|b| &o.evaluations[b]),
                 "front": o.front.iter().map(|&i| &o.evaluations[i]).collect::<Vec<_>>(),
                 "evaluations": o.evaluations.len(),
@@ -271,6 +281,7 @@ fn summary(
         })
         .collect();
     json!({
+        "damper_parameter_mode": mode,
         "vars": vars,
         "grid": {
             "roads": grid.roads,
@@ -292,9 +303,17 @@ fn table(searched: &[Searched]) -> String {
         let given = &s.outcome.evaluations[0];
         let _ = writeln!(o, "{}: {} designs", s.problem.controller(), s.outcome.evaluations.len());
         let _ = writeln!(o, "  scenario's design: {}", line(given));
+        let passive = &s.outcome.passive_scenario;
+        let _ = writeln!(o, "  ... field off:     {}", line(passive));
         match s.outcome.best {
             Some(b) => {
-                let _ = writeln!(o, "  best feasible:     {}", line(&s.outcome.evaluations[b]));
+                let e = &s.outcome.evaluations[b];
+                let _ = writeln!(o, "  best feasible:     {}", line(e));
+                let _ = writeln!(
+                    o,
+                    "  best over the scenario's passive seat: {:.3}×",
+                    e.aw_m_s2 / passive.aw_m_s2
+                );
             }
             None => {
                 let _ = writeln!(o, "  no feasible design");

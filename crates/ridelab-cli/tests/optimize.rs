@@ -38,9 +38,27 @@ fn the_best_design_of_one_cell_is_what_ride_gives() {
     let best = &s["best"];
     let aw = best["aw_m_s2"].as_f64().unwrap();
     assert_eq!(best["feasible"], true);
+    assert_eq!(s["damper_parameter_mode"], "identified", "which c_e the result used");
     assert_eq!(s["searches"][0]["evaluations"], 1 + 6 * 4);
     let given = s["searches"][0]["scenario_design"]["aw_m_s2"].as_f64().unwrap();
     assert!(aw <= given, "the best {aw} is no worse than the scenario's own design {given}");
+    let passive = json(&ridelab(&[
+        "ride",
+        "--controller",
+        "passive",
+        "--road",
+        "paved",
+        "--driver-mass",
+        "65",
+        "--duration",
+        "5",
+        "--json",
+    ]));
+    let field_off = &s["searches"][0]["passive_scenario_design"]["aw_m_s2"];
+    assert_eq!(
+        field_off, &passive["cushion"]["aw_m_s2"],
+        "the scenario's design, field off, is the passive ride"
+    );
     let ride = json(&ridelab(&["ride", "--config", t, "--json"]));
     let ridden = ride["cushion"]["aw_m_s2"].as_f64().unwrap();
     assert!((ridden - aw).abs() <= 1e-9, "ride {ridden} vs optimize {aw}");

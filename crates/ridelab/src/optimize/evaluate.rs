@@ -106,6 +106,12 @@ impl DesignProblem {
         Ok(Self { scenario: scenario.clone(), vars, controller, grid, keys, max_travel_rms_m, path })
     }
 
+    /// The same problem for another controller.
+    pub fn with_controller(&self, controller: ControllerKind) -> Self {
+        let grid = CompareGrid { controllers: vec![controller], ..self.grid.clone() };
+        Self { controller, grid, ..self.clone() }
+    }
+
     /// The decision variables.
     pub fn vars(&self) -> &[DesignVar] {
         &self.vars

@@ -3,6 +3,7 @@
 
 use super::evaluate::{DesignProblem, Evaluation, Origin};
 use super::pareto::front;
+use crate::control::ControllerKind;
 use crate::error::{Error, Result};
 use argmin::core::{CostFunction, Executor};
 use argmin::solver::particleswarm::ParticleSwarm;
@@ -32,6 +33,9 @@ impl Default for SearchSettings {
 pub struct Outcome {
     /// Every evaluation in order; the first is the scenario as given.
     pub evaluations: Vec<Evaluation>,
+    /// The scenario as given with the field off (passive): the reference a design is worth
+    /// comparing with besides its own passive.
+    pub passive_scenario: Evaluation,
     /// The evaluation with the lowest a_w among those meeting every constraint, if any.
     pub best: Option<usize>,
     /// The feasible evaluations no other feasible one beats in both a_w and travel r.m.s.
@@ -43,6 +47,12 @@ impl SearchSettings {
     /// Designs it will evaluate: the scenario's, then `particles` per generation.
     pub fn designs(&self) -> usize {
         1 + self.particles * (self.generations + 1)
+    }
+
+    /// Rides a search of `problem` takes: every design's, and the scenario's design with the
+    /// field off.
+    pub fn rides(&self, problem: &DesignProblem) -> usize {
+        self.designs() * problem.rides_per_design() + problem.grid().cell_count()
     }
 
     fn validate(&self, rides_per_design: usize) -> Result<()> {
@@ -117,6 +127,9 @@ pub fn optimize(
     let given = problem.scenario_values()?;
     let d = problem.vars().len();
     let evaluations = pool.install(|| {
+        let passive = problem.with_controller(ControllerKind::Passive);
+        let mut reference =
+            passive.evaluate(std::slice::from_ref(&given), 0, (Origin::Scenario, 0), progress);
         let first = problem.evaluate(&[given], 0, (Origin::Scenario, 0), progress);
         let archive = Mutex::new(first);
         let swarm = Swarm { problem, archive: &archive, progress };
@@ -126,21 +139,22 @@ pub fn optimize(
             .configure(|s| s.max_iters(settings.generations as u64))
             .run()
             .map_err(|e| Error::Numerical(format!("particle swarm: {e}")))?;
-        Ok::<_, Error>(archive.into_inner().unwrap_or_else(|e| e.into_inner()))
+        let evaluations = archive.into_inner().unwrap_or_else(|e| e.into_inner());
+        Ok::<_, Error>((evaluations, reference.remove(0)))
     })?;
+    let (evaluations, passive_scenario) = evaluations;
     let feasible: Vec<usize> = (0..evaluations.len()).filter(|&i| evaluations[i].feasible).collect();
     let best =
         feasible.iter().copied().min_by(|&a, &b| evaluations[a].aw_m_s2.total_cmp(&evaluations[b].aw_m_s2));
     let points: Vec<(f64, f64)> =
         feasible.iter().map(|&i| (evaluations[i].aw_m_s2, evaluations[i].travel_rms_m)).collect();
     let front = front(&points).into_iter().map(|k| feasible[k]).collect();
-    Ok(Outcome { evaluations, best, front })
+    Ok(Outcome { evaluations, passive_scenario, best, front })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::ControllerKind;
     use crate::experiments::batched::Kernel;
     use crate::experiments::compare::CompareGrid;
     use crate::optimize::DesignVar;
@@ -179,6 +193,11 @@ mod tests {
         assert!(best.aw_m_s2 <= scan_best.aw_m_s2 * 1.002, "{best:?} vs {scan_best:?}");
         assert!((best.set.values[0] - scan_best.set.values[0]).abs() <= 120.0, "{best:?} vs {scan_best:?}");
         assert!(out.front.contains(&out.best.unwrap()));
+        let given = &out.evaluations[0];
+        assert_eq!(
+            serde_json::to_value(&out.passive_scenario).unwrap(),
+            serde_json::to_value(given).unwrap()
+        );
         for &i in &out.front {
             assert!(out.evaluations[i].feasible);
         }

@@ -45,7 +45,8 @@ impl DesignVar {
     /// Checks the key as a sweep axis does (a numeric key the grid does not set itself, both
     /// bounds valid alone) and that it takes values between whole numbers, which a search asks for.
     pub fn validate(&self, scenario: &Scenario) -> Result<()> {
-        let inner = self.at(0.377);
+        let mid = self.at(0.5);
+        let inner = if mid.fract() == 0.0 { mid + (0.25 * (self.hi - self.lo)).min(0.5) } else { mid };
         SweepAxis { key: self.key.clone(), values: vec![self.lo, self.hi] }
             .validate_as("--vary", scenario)?;
         let mut s = scenario.clone();
@@ -77,7 +78,13 @@ mod tests {
         assert!(e.to_string().contains("damper.ce_ns_m"), "{e}");
         let e = DesignVar::parse("seat.driver_mass_kg=40:90").unwrap().validate(&Scenario::default());
         assert!(e.unwrap_err().to_string().contains("--driver-masses"));
-        let e = DesignVar::parse("transmissibility.points=10:50").unwrap().validate(&Scenario::default());
-        assert!(e.unwrap_err().to_string().contains("real values"));
+        for whole in [
+            "transmissibility.points=10:50",
+            "transmissibility.points=10:1000",
+            "transmissibility.points=10:11",
+        ] {
+            let e = DesignVar::parse(whole).unwrap().validate(&Scenario::default());
+            assert!(e.unwrap_err().to_string().contains("real values"), "{whole}");
+        }
     }
 }
