@@ -71,7 +71,8 @@ pub struct GridArgs {
     kernel: Kernel,
 }
 
-fn kernel(s: &str) -> Result<Kernel, String> {
+/// `--kernel NAME` (also `optimize`'s).
+pub fn kernel(s: &str) -> Result<Kernel, String> {
     s.parse::<Kernel>().map_err(|e| e.to_string())
 }
 
@@ -88,16 +89,8 @@ impl GridArgs {
         axes: Vec<SweepAxis>,
         output: &OutputArgs,
     ) -> Result<()> {
-        let grid = CompareGrid {
-            controllers: list(&self.controllers, "controllers", |x| {
-                x.parse::<ControllerKind>().map_err(Into::into)
-            })?,
-            roads: list(&self.roads, "roads", |x| Ok(x.to_string()))?,
-            speeds_m_s: list(&self.speeds, "speeds", number)?,
-            driver_masses_kg: list(&self.driver_masses, "driver-masses", number)?,
-            seeds: self.seeds,
-            duration_s: self.duration,
-        };
+        let lists = [&self.controllers, &self.roads, &self.speeds, &self.driver_masses];
+        let grid = compare_grid(lists.map(String::as_str), self.seeds, self.duration)?;
         let mut scenario = scenario.clone();
         self.weighting.apply(&mut scenario);
         let scenario = &scenario;
@@ -114,6 +107,23 @@ impl GridArgs {
         let result = GridResult { command, keys: plan.keys(), rows, plan: described };
         result.finish(output, self.parquet.as_deref(), manifest.as_ref())
     }
+}
+
+/// The grid of the comma-separated `--controllers`, `--roads`, `--speeds` and `--driver-masses`
+/// (also `optimize`'s).
+pub fn compare_grid(
+    [controllers, roads, speeds, masses]: [&str; 4],
+    seeds: u64,
+    duration_s: f64,
+) -> Result<CompareGrid> {
+    Ok(CompareGrid {
+        controllers: list(controllers, "controllers", |x| x.parse::<ControllerKind>().map_err(Into::into))?,
+        roads: list(roads, "roads", |x| Ok(x.to_string()))?,
+        speeds_m_s: list(speeds, "speeds", number)?,
+        driver_masses_kg: list(masses, "driver-masses", number)?,
+        seeds,
+        duration_s,
+    })
 }
 
 /// The plan as JSON: axes, grid and the scenario's TOML (what makes two shards parts of one run).

@@ -1,14 +1,12 @@
 //! `ridelab optimize`: the damper and controller design that lowers a_w most over a compare grid,
 //! found by a particle swarm, with the Pareto front of a_w against suspension travel.
 
-use crate::common::{list, number, progress_bar, OutputArgs, ScenarioArgs, WeightingArgs};
+use crate::common::{progress_bar, OutputArgs, ScenarioArgs, WeightingArgs};
 use crate::plot::{Figure, Series};
 use anyhow::Result;
-use ridelab::control::ControllerKind;
 use ridelab::experiments::batched::Kernel;
 use ridelab::experiments::compare::CompareGrid;
 use ridelab::optimize::{self, DesignProblem, DesignVar, Evaluation, Outcome, SearchSettings};
-use ridelab::scenario::Scenario;
 use serde_json::json;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -70,7 +68,7 @@ pub struct Args {
     #[arg(long, default_value_t = 0)]
     threads: usize,
     /// The path of the rides, as in `compare --kernel`.
-    #[arg(long, default_value = "auto", value_parser = kernel)]
+    #[arg(long, default_value = "auto", value_parser = crate::compare_cmd::kernel)]
     kernel: Kernel,
     #[command(flatten)]
     weighting: WeightingArgs,
@@ -86,10 +84,6 @@ fn vary(s: &str) -> Result<DesignVar, String> {
     DesignVar::parse(s).map_err(|e| e.to_string())
 }
 
-fn kernel(s: &str) -> Result<Kernel, String> {
-    s.parse::<Kernel>().map_err(|e| e.to_string())
-}
-
 /// One controller's search.
 struct Searched {
     problem: DesignProblem,
@@ -100,19 +94,12 @@ pub fn run(args: Args) -> Result<()> {
     let mut scenario = args.scenario.load()?;
     args.weighting.apply(&mut scenario);
     crate::common::built(&scenario)?;
-    let controllers =
-        list(&args.controllers, "controllers", |x| x.parse::<ControllerKind>().map_err(Into::into))?;
-    let grid = CompareGrid {
-        controllers: controllers.clone(),
-        roads: list(&args.roads, "roads", |x| Ok(x.to_string()))?,
-        speeds_m_s: list(&args.speeds, "speeds", number)?,
-        driver_masses_kg: list(&args.driver_masses, "driver-masses", number)?,
-        seeds: args.seeds,
-        duration_s: args.duration,
-    };
+    let lists = [&args.controllers, &args.roads, &args.speeds, &args.driver_masses];
+    let grid = crate::compare_cmd::compare_grid(lists.map(String::as_str), args.seeds, args.duration)?;
     let settings =
         SearchSettings { particles: args.particles, generations: args.generations, seed: args.search_seed };
-    let problems = controllers
+    let problems = grid
+        .controllers
         .iter()
         .map(|&k| {
             DesignProblem::new(&scenario, args.vary.clone(), k, &grid, args.max_travel_rms_m, args.kernel)
@@ -153,16 +140,8 @@ fn overall_best(searched: &[Searched]) -> Option<(&Searched, &Evaluation)> {
 /// The best design as a commented scenario: its values set, its controller selected, and the ride
 /// of a one-cell grid.
 fn best_toml(s: &Searched, e: &Evaluation, grid: &CompareGrid) -> Result<String> {
-    let mut best: Scenario = s.problem.scenario_at(&e.set.values)?;
-    best.control.controller = e.controller;
+    let best = s.problem.design_scenario(&e.set.values)?;
     let one_cell = grid.cell_count() == 1;
-    if one_cell {
-        best.ride.road = grid.roads[0].clone();
-        best.ride.speed_m_s = grid.speeds_m_s[0];
-        best.ride.seed = 1;
-        best.ride.duration_s = grid.duration_s;
-        best.seat.driver_mass_kg = grid.driver_masses_kg[0];
-    }
     let set: Vec<String> = e.set.keys.iter().zip(&e.set.values).map(|(k, v)| format!("{k} = {v}")).collect();
     let mut head = format!(
         "# ridelab optimize: the best feasible design, controller {}, a_w {} m/s² (mean over the grid), \
@@ -180,54 +159,37 @@ fn best_toml(s: &Searched, e: &Evaluation, grid: &CompareGrid) -> Result<String>
     Ok(head + &best.to_commented_toml())
 }
 
-fn evaluations_csv(searched: &[Searched]) -> String {
-    let keys = searched.first().map(|s| s.problem.vars().iter().map(|v| v.key.clone()).collect::<Vec<_>>());
+/// Evaluations as CSV rows: controller, order, origin, generation, the keys' values, the means.
+fn evaluations_csv<'a>(keys: &[String], rows: impl Iterator<Item = &'a Evaluation>) -> String {
     let mut o = String::from("controller,evaluation,origin,generation");
-    for k in keys.iter().flatten() {
+    for k in keys {
         let _ = write!(o, ",{k}");
     }
     o.push_str(",aw_m_s2,travel_rms_m,end_stop_hits,aw_rel_passive,feasible,objective,error\n");
-    for s in searched {
-        for e in &s.outcome.evaluations {
-            let origin = serde_json::to_value(e.origin).ok().and_then(|v| v.as_str().map(String::from));
-            let _ = write!(
-                o,
-                "{},{},{},{}",
-                e.controller,
-                e.evaluation,
-                origin.unwrap_or_default(),
-                e.generation
-            );
-            for v in &e.set.values {
-                let _ = write!(o, ",{v}");
-            }
-            let error =
-                e.error.as_deref().map(|m| format!("\"{}\"", m.replace('"', "\"\""))).unwrap_or_default();
-            let _ = writeln!(
-                o,
-                ",{},{},{},{},{},{},{error}",
-                e.aw_m_s2, e.travel_rms_m, e.end_stop_hits, e.aw_rel_passive, e.feasible, e.objective
-            );
+    for e in rows {
+        let origin = serde_json::to_value(e.origin).ok().and_then(|v| v.as_str().map(String::from));
+        let _ =
+            write!(o, "{},{},{},{}", e.controller, e.evaluation, origin.unwrap_or_default(), e.generation);
+        for v in &e.set.values {
+            let _ = write!(o, ",{v}");
         }
+        let error = e.error.as_deref().map(|m| format!("\"{}\"", m.replace('"', "\"\""))).unwrap_or_default();
+        let _ = writeln!(
+            o,
+            ",{},{},{},{},{},{},{error}",
+            e.aw_m_s2, e.travel_rms_m, e.end_stop_hits, e.aw_rel_passive, e.feasible, e.objective
+        );
     }
     o
 }
 
 fn write(dir: &Path, searched: &[Searched]) -> Result<()> {
-    crate::common::write_file(&dir.join("optimize_evaluations.csv"), evaluations_csv(searched).as_bytes())?;
-    let front: Vec<Searched> = searched
-        .iter()
-        .map(|s| Searched {
-            problem: s.problem.clone(),
-            outcome: Outcome {
-                evaluations: s.outcome.front.iter().map(|&i| s.outcome.evaluations[i].clone()).collect(),
-                passive_scenario: s.outcome.passive_scenario.clone(),
-                best: None,
-                front: Vec::new(),
-            },
-        })
-        .collect();
-    crate::common::write_file(&dir.join("optimize_front.csv"), evaluations_csv(&front).as_bytes())?;
+    let keys: Vec<String> =
+        searched.first().map_or_else(Vec::new, |s| s.problem.vars().iter().map(|v| v.key.clone()).collect());
+    let all = searched.iter().flat_map(|s| &s.outcome.evaluations);
+    crate::common::write_file(&dir.join("optimize_evaluations.csv"), evaluations_csv(&keys, all).as_bytes())?;
+    let front = searched.iter().flat_map(|s| s.outcome.front.iter().map(|&i| &s.outcome.evaluations[i]));
+    crate::common::write_file(&dir.join("optimize_front.csv"), evaluations_csv(&keys, front).as_bytes())?;
     let mut fig = Figure::new(
         "Designs evaluated: cushion a_w against suspension travel",
         "travel r.m.s. (mm)",

@@ -141,6 +141,20 @@ impl DesignProblem {
         Ok(s)
     }
 
+    /// The scenario of the design at `values` as a file would hold it: the values set, the
+    /// controller selected and, when the grid has one cell, that cell's ride and driver (the
+    /// compare grid's own mapping, [`CompareGrid::cell_ride`]), so that riding it is that cell's ride.
+    pub fn design_scenario(&self, values: &[f64]) -> Result<Scenario> {
+        let mut s = self.scenario_at(values)?;
+        s.control.controller = self.controller;
+        if let [cell] = &self.grid.cells()[..] {
+            let (system, ride) = self.grid.cell_ride(&s.system()?, &s.ride, cell);
+            s.ride = RideConfig { history_decimation: s.ride.history_decimation, ..ride };
+            s.seat.driver_mass_kg = system.seat.driver_mass_kg;
+        }
+        Ok(s)
+    }
+
     /// Rides per evaluated design.
     pub fn rides_per_design(&self) -> usize {
         self.grid.rides()
