@@ -253,7 +253,7 @@ pub fn apply_driver_mass(scenario: &mut Scenario, driver_mass_kg: Option<f64>) -
 /// `--controller`, `--design-surface`, `--driver-mass`: the controller of a run and the plant.
 #[derive(clap::Args, Debug, Clone)]
 pub struct ControlArgs {
-    /// Controller: passive, constant, skyhook, skyhook-onoff, groundhook, hybrid or smc
+    /// Controller: passive, constant, skyhook, skyhook-onoff, groundhook, hybrid, smc, smc-designed or lqr
     /// (default: control.controller of the scenario, smc).
     #[arg(long, value_name = "NAME", value_parser = parse_controller)]
     pub controller: Option<ControllerKind>,

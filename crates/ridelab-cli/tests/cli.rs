@@ -697,3 +697,36 @@ fn cosim_replays_a_floor_file_and_names_a_bad_step() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("bad.csv:3") && err.contains("whole multiple"), "{err}");
 }
+
+/// The designed SMC and the clipped LQR are chosen by name, tuned from the scenario, and an LQR
+/// whose force costs everything (u_ref → 0) is the passive seat.
+#[test]
+fn designed_controllers_are_chosen_and_tuned_from_the_scenario() {
+    let dir = temp_dir("lqr");
+    let aw = |args: &[&str]| {
+        let mut all = vec!["ride", "--road", "paved", "--duration", "20", "--json"];
+        all.extend_from_slice(args);
+        let s = json(&ridelab(&all));
+        (s["controller"].as_str().unwrap().to_string(), s["cushion"]["aw_m_s2"].as_f64().unwrap())
+    };
+    let (_, passive) = aw(&["--controller", "passive"]);
+    let (name, lqr) = aw(&["--controller", "lqr"]);
+    assert_eq!(name, "lqr");
+    assert!(lqr < passive, "lqr {lqr} vs passive {passive}");
+    let costly = dir.join("costly.toml");
+    std::fs::write(&costly, "[control]\ncontroller = \"lqr\"\n[control.lqr]\nforce_ref_n = 1e-4\n").unwrap();
+    let (name, off) = aw(&["--config", costly.to_str().unwrap()]);
+    assert_eq!(name, "lqr");
+    assert!((off - passive).abs() <= 1e-6 * passive, "{off} vs passive {passive}");
+    let designed = dir.join("designed.toml");
+    std::fs::write(&designed, "[control]\ncontroller = \"smc-designed\"\n").unwrap();
+    let (name, smc) = aw(&["--config", designed.to_str().unwrap()]);
+    assert_eq!(name, "smc-designed");
+    assert!(smc.is_finite() && smc > 0.0);
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "[control.lqr]\nforce_ref_n = 0\n").unwrap();
+    let out = ridelab(&["ride", "--config", bad.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("control.lqr.force_ref_n must be > 0, got 0"), "{err}");
+}

@@ -3,6 +3,7 @@
 
 use super::classic::{ConstantField, Groundhook, Hybrid, Passive, SkyReference, Skyhook, SkyhookOnOff};
 use super::controller::{Controller, Demand, Observation};
+use super::lqr::{ClippedLqr, LqrConfig};
 use super::smc::{SlidingModeController, SmcConfig};
 use crate::error::{require_non_negative, Error, Result};
 use crate::seat::LinearSeat;
@@ -28,11 +29,16 @@ pub enum ControllerKind {
     /// The paper's sliding-mode controller (default).
     #[default]
     Smc,
+    /// The sliding-mode controller designed rather than printed: the surface from the poles, K at
+    /// the Eq. 16 bound, the boundary layer from the loop's delay.
+    SmcDesigned,
+    /// Clipped-optimal control: the LQR of the nominal linear seat, clipped by Eq. 18.
+    Lqr,
 }
 
 impl ControllerKind {
     /// Every controller, in the order of the comparison tables.
-    pub const ALL: [ControllerKind; 7] = [
+    pub const ALL: [ControllerKind; 9] = [
         ControllerKind::Passive,
         ControllerKind::Constant,
         ControllerKind::Skyhook,
@@ -40,7 +46,14 @@ impl ControllerKind {
         ControllerKind::Groundhook,
         ControllerKind::Hybrid,
         ControllerKind::Smc,
+        ControllerKind::SmcDesigned,
+        ControllerKind::Lqr,
     ];
+
+    /// The family the paper's controller is compared with in `reproduce`'s tables and by
+    /// `compare`'s default: the paper's and the classic laws (the designed SMC and the LQR are
+    /// chosen by name).
+    pub const TABLE: &'static [ControllerKind] = Self::ALL.as_slice().split_at(7).0;
 
     /// The name used on the command line and in scenario files.
     pub fn name(self) -> &'static str {
@@ -52,6 +65,8 @@ impl ControllerKind {
             ControllerKind::Groundhook => "groundhook",
             ControllerKind::Hybrid => "hybrid",
             ControllerKind::Smc => "smc",
+            ControllerKind::SmcDesigned => "smc-designed",
+            ControllerKind::Lqr => "lqr",
         }
     }
 }
@@ -136,8 +151,10 @@ pub struct ControlConfig {
     pub sample_rate_hz: f64,
     /// Time constant of the field's first-order lag, s (0 = instantaneous, as the paper).
     pub field_lag_s: f64,
-    /// The sliding-mode controller.
+    /// The sliding-mode controller (also the designed one's poles, Ā, φ and ψ).
     pub smc: SmcConfig,
+    /// Clipped-optimal control.
+    pub lqr: LqrConfig,
     /// The constant field.
     pub constant: ConstantConfig,
     /// Skyhook, continuous and on–off.
@@ -155,6 +172,7 @@ impl Default for ControlConfig {
             sample_rate_hz: 1000.0,
             field_lag_s: 0.0,
             smc: SmcConfig::default(),
+            lqr: LqrConfig::default(),
             constant: ConstantConfig::default(),
             skyhook: SkyhookConfig::default(),
             groundhook: GroundhookConfig::default(),
@@ -171,6 +189,7 @@ impl ControlConfig {
         crate::error::require_positive("control.sample_rate_hz", self.sample_rate_hz)?;
         require_non_negative("control.field_lag_s", self.field_lag_s)?;
         self.smc.validate("control.smc")?;
+        self.lqr.validate("control.lqr")?;
         let in_range = |key: &str, e: f64| {
             if e.is_finite() && (0.0..=field_max_kv_mm).contains(&e) {
                 Ok(())
@@ -218,6 +237,10 @@ pub enum AnyController {
     Hybrid(Hybrid),
     /// The paper's sliding-mode controller.
     Smc(SlidingModeController),
+    /// The designed sliding-mode controller.
+    SmcDesigned(SlidingModeController),
+    /// Clipped-optimal control.
+    Lqr(ClippedLqr),
 }
 
 impl AnyController {
@@ -259,6 +282,12 @@ impl AnyController {
                 let design = cfg.smc.design(nominal, actual, None)?;
                 AnyController::Smc(SlidingModeController::new(&design, nominal, cfg.smc.epsilon))
             }
+            ControllerKind::SmcDesigned => {
+                let (design, epsilon) =
+                    cfg.smc.designed(nominal, actual, cfg.field_lag_s, cfg.sample_rate_hz)?;
+                AnyController::SmcDesigned(SlidingModeController::new(&design, nominal, epsilon))
+            }
+            ControllerKind::Lqr => AnyController::Lqr(ClippedLqr { gain: cfg.lqr.gain(nominal)? }),
         })
     }
 }
@@ -274,6 +303,8 @@ impl AnyController {
             AnyController::Groundhook(_) => ControllerKind::Groundhook,
             AnyController::Hybrid(_) => ControllerKind::Hybrid,
             AnyController::Smc(_) => ControllerKind::Smc,
+            AnyController::SmcDesigned(_) => ControllerKind::SmcDesigned,
+            AnyController::Lqr(_) => ControllerKind::Lqr,
         }
     }
 }
@@ -292,7 +323,8 @@ impl Controller for AnyController {
             AnyController::SkyhookOnOff(c) => c.demand(obs),
             AnyController::Groundhook(c) => c.demand(obs),
             AnyController::Hybrid(c) => c.demand(obs),
-            AnyController::Smc(c) => c.demand(obs),
+            AnyController::Smc(c) | AnyController::SmcDesigned(c) => c.demand(obs),
+            AnyController::Lqr(c) => c.demand(obs),
         }
     }
 }

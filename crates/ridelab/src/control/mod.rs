@@ -5,6 +5,7 @@
 pub mod classic;
 mod controller;
 mod family;
+pub mod lqr;
 mod sampler;
 mod semi_active;
 pub mod smc;

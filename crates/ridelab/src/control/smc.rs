@@ -57,6 +57,9 @@ pub struct SmcConfig {
     pub psi1_m: f64,
     /// ψ2 ≥ |q̇0|, m/s, for the K bound of Eq. 16 (report only).
     pub psi2_m_s: f64,
+    /// For `smc-designed`: the boundary layer's time constant at the smallest gain, in loop
+    /// delays (the field lag plus half a sample of the zero-order hold).
+    pub layer_delays: f64,
 }
 
 impl Default for SmcConfig {
@@ -73,6 +76,7 @@ impl Default for SmcConfig {
             epsilon: 0.18,
             psi1_m: 0.02,
             psi2_m_s: 0.2,
+            layer_delays: 2.0,
         }
     }
 }
@@ -130,6 +134,7 @@ impl SmcConfig {
         require_positive(&format!("{p}.epsilon"), self.epsilon)?;
         require_non_negative(&format!("{p}.psi1_m"), self.psi1_m)?;
         require_non_negative(&format!("{p}.psi2_m_s"), self.psi2_m_s)?;
+        require_positive(&format!("{p}.layer_delays"), self.layer_delays)?;
         parse_poles(&self.poles.join(",")).map_err(|e| Error::Parse(format!("{p}.poles: {e}")))?;
         Ok(())
     }
@@ -197,6 +202,35 @@ impl SmcConfig {
             phi,
             k: self.k,
         })
+    }
+}
+
+impl SmcConfig {
+    /// The designed controller `smc-designed` and its ε: the surface from `poles` by
+    /// eigenstructure assignment (Eq. 15), K at the Eq. 16 bound |C·D̄| for ψ1, ψ2, and ε so that
+    /// inside the layer, where Ṡ ≈ −(|C·A0·X| + |C·Ā·X| + K)/(1 − φ)·S/ε, the time constant at the
+    /// smallest gain K is `layer_delays` loop delays: ε = layer_delays·(τ + T_s/2)·K/(1 − φ), τ the
+    /// field lag and T_s = 1/`sample_rate_hz` (the hold's delay is half a sample).
+    pub fn designed(
+        &self,
+        nominal: &LinearSeat,
+        actual: &LinearSeat,
+        field_lag_s: f64,
+        sample_rate_hz: f64,
+    ) -> Result<(SmcDesign, f64)> {
+        let cfg = SmcConfig { surface: SurfaceChoice::Designed, ..self.clone() };
+        let mut design = cfg.design(nominal, actual, None)?;
+        design.k = design.k_bound;
+        let delay_s = field_lag_s + 0.5 / sample_rate_hz;
+        let epsilon = self.layer_delays * delay_s * design.k / (1.0 - design.phi);
+        if !(epsilon.is_finite() && epsilon > 0.0) {
+            return Err(Error::invalid(
+                "control.smc.psi1_m",
+                "ψ1, ψ2 giving a K bound > 0 for smc-designed (its boundary layer scales with K)",
+                format!("ψ1 = {}, ψ2 = {} (K = {})", self.psi1_m, self.psi2_m_s, design.k),
+            ));
+        }
+        Ok((design, epsilon))
     }
 }
 
@@ -303,6 +337,19 @@ mod tests {
         let c = Vector4::new(-1137.63, 739.726, -20.0, -126.279);
         let expect = 20.0 * (7414.86 * 0.02 + 1429.84 * 0.2) / 20.0;
         assert_relative_eq!(k_bound(&c, &s, 0.02, 0.2), expect, max_relative = 1e-12);
+    }
+
+    /// smc-designed: the designed C, K at its bound, ε from the loop's delay by its formula.
+    #[test]
+    fn designed_controller_takes_the_bound_and_the_delay() {
+        let s = System::default().nominal_seat();
+        let cfg = SmcConfig::default();
+        let (d, eps) = cfg.designed(&s, &s, 0.004, 500.0).unwrap();
+        assert_eq!(d.c_used, d.c_designed);
+        assert_relative_eq!(d.k, k_bound(&d.c_designed, &s, 0.02, 0.2), max_relative = 1e-15);
+        assert_relative_eq!(eps, 2.0 * (0.004 + 0.001) * d.k / (1.0 - 0.53), max_relative = 1e-12);
+        let e = SmcConfig { psi1_m: 0.0, psi2_m_s: 0.0, ..cfg }.designed(&s, &s, 0.0, 1000.0).unwrap_err();
+        assert!(e.to_string().contains("control.smc.psi1_m"), "{e}");
     }
 
     /// Eq. 17: with the active force applied (no semi-active limit, no field limit) and K at its

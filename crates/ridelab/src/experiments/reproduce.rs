@@ -185,7 +185,7 @@ pub fn run(
     let st = &cfg.seat_test;
     let plan = SeatTestPlan { cfg: *st, seed: cfg.ride.seed, travel_limit_m: cfg.ride.travel_limit_m };
     let masses = [st.light_mass_kg, st.heavy_mass_kg];
-    let seat_table = seat_test::seat_table(system, &classes, &ControllerKind::ALL, &masses, &plan, &|| {})?;
+    let seat_table = seat_test::seat_table(system, &classes, ControllerKind::TABLE, &masses, &plan, &|| {})?;
     progress("seat tests (beyond the paper)");
     let mut rep = Reproduction {
         quick,
