@@ -20,7 +20,6 @@ mod merge_cmd;
 mod modes_cmd;
 mod occupant_cmd;
 mod optimize_cmd;
-mod parquet_out;
 mod plot;
 mod reproduce_cmd;
 mod ride_cmd;
@@ -33,6 +32,7 @@ mod surface_cmd;
 mod sweep_cmd;
 mod sweep_output;
 pub mod table_input;
+mod table_out;
 mod transmissibility_cmd;
 
 use clap::{Parser, Subcommand};

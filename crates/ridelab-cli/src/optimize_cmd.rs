@@ -3,10 +3,12 @@
 
 use crate::common::{progress_bar, OutputArgs, ScenarioArgs, WeightingArgs};
 use crate::plot::{Figure, Series};
+use crate::table_out::{csv, Column};
 use anyhow::Result;
 use ridelab::experiments::batched::Kernel;
 use ridelab::experiments::compare::CompareGrid;
-use ridelab::optimize::{self, DesignProblem, DesignVar, Evaluation, Outcome, SearchSettings};
+use ridelab::optimize::{self, DesignProblem, DesignVar, Evaluation, FrontSearch, SearchSettings};
+use serde::Serialize;
 use serde_json::json;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -23,7 +25,8 @@ its limit by the semi-active stage). Each controller is searched on its own by a
 seeded by --search-seed. The damper's geometry keys change F_ER through Eq. 8; c_e is its own variable \
 with damper.parameter_mode = \"identified\" (the default) and follows from Eqs. 2-6 in \"design\" mode. \
 Files: optimize_evaluations.csv (every design), optimize_front.csv (the Pareto front of a_w against travel \
-r.m.s. among the feasible designs evaluated), optimize_front.svg/png.\n\n\
+r.m.s. among the feasible designs evaluated; --front-points N adds N searches under travel limits to fill it \
+in), optimize_front.svg/png; --json prints the summary with every evaluation under `rows`.\n\n\
 Examples:\n  ridelab optimize --vary control.skyhook.c_sky_ns_m=0:5000 --vary damper.ce_ns_m=100:1600 \
 --controllers passive,skyhook --roads paved --out results/optimize --emit-toml results/best.toml\n  \
 ridelab ride --config results/best.toml --json     # one road, mass and seed: the reported a_w"
@@ -61,6 +64,10 @@ pub struct Args {
     /// Generations after the first.
     #[arg(long, default_value_t = 10)]
     generations: usize,
+    /// ε-constraint searches that fill in the Pareto front: after the first search, N more, each
+    /// as long, under travel r.m.s. limits from the least travel seen up to the best design's.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    front_points: usize,
     /// Seed of the swarm.
     #[arg(long, default_value_t = 1)]
     search_seed: u64,
@@ -76,6 +83,10 @@ pub struct Args {
     /// speed, mass and seed, the ride too, so that `ridelab ride --config FILE` gives its a_w).
     #[arg(long, value_name = "FILE", value_parser = crate::common::writable_file)]
     emit_toml: Option<PathBuf>,
+    /// Also write every evaluation as a Parquet file (the columns of optimize_evaluations.csv,
+    /// units in each field's metadata, the search in the file's, `ridelab.optimize`).
+    #[arg(long, value_name = "FILE", value_parser = crate::common::writable_file)]
+    parquet: Option<PathBuf>,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -84,10 +95,43 @@ fn vary(s: &str) -> Result<DesignVar, String> {
     DesignVar::parse(s).map_err(|e| e.to_string())
 }
 
-/// One controller's search.
+/// One controller's searches.
 struct Searched {
     problem: DesignProblem,
-    outcome: Outcome,
+    search: FrontSearch,
+}
+
+/// One evaluated design with the search it came from, as the evaluations' rows.
+#[derive(Serialize)]
+struct Row<'a> {
+    #[serde(flatten)]
+    evaluation: &'a Evaluation,
+    /// 0: the first search; k: the k-th ε-constraint search.
+    search: usize,
+    /// The travel r.m.s. limit of that search, m (None: the problem's own constraints).
+    travel_limit_m: Option<f64>,
+}
+
+impl Searched {
+    fn rows(&self) -> impl Iterator<Item = Row<'_>> {
+        self.search.searches().flat_map(|(search, travel_limit_m, evaluations)| {
+            evaluations.iter().map(move |evaluation| Row { evaluation, search, travel_limit_m })
+        })
+    }
+
+    /// The front, judged by the problem's own constraints, as rows.
+    fn front(&self) -> impl Iterator<Item = Row<'_>> {
+        let limit = |k: usize| if k == 0 { None } else { Some(self.search.constrained[k - 1].0) };
+        self.search.front.iter().map(move |(k, evaluation)| Row {
+            evaluation,
+            search: *k,
+            travel_limit_m: limit(*k),
+        })
+    }
+
+    fn evaluations(&self) -> usize {
+        self.search.searches().map(|(_, _, e)| e.len()).sum()
+    }
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -105,13 +149,15 @@ pub fn run(args: Args) -> Result<()> {
             DesignProblem::new(&scenario, args.vary.clone(), k, &grid, args.max_travel_rms_m, args.kernel)
         })
         .collect::<ridelab::Result<Vec<_>>>()?;
-    let rides: usize = problems.iter().map(|p| settings.rides(p)).sum();
+    let rides: usize =
+        problems.iter().map(|p| optimize::front_search_rides(p, settings, args.front_points)).sum();
     let bar = progress_bar(rides as u64, "rides");
     let mut searched = Vec::with_capacity(problems.len());
     for problem in problems {
         bar.set_message(problem.controller().to_string());
-        let outcome = optimize::optimize(&problem, settings, args.threads, &|| bar.inc(1))?;
-        searched.push(Searched { problem, outcome });
+        let search =
+            optimize::front_search(&problem, settings, args.front_points, args.threads, &|| bar.inc(1))?;
+        searched.push(Searched { problem, search });
     }
     bar.finish_and_clear();
     let best = overall_best(&searched);
@@ -124,6 +170,15 @@ pub fn run(args: Args) -> Result<()> {
     }
     let mode = serde_json::to_value(scenario.damper.parameter_mode)?;
     let summary = summary(&searched, &grid, settings, best, args.emit_toml.as_deref(), &mode);
+    if let Some(path) = &args.parquet {
+        let all = searched.iter().flat_map(Searched::rows);
+        let search = serde_json::to_string(&summary["search"])?;
+        crate::table_out::write_table(
+            path,
+            evaluation_columns(&keys(&searched), all),
+            ("ridelab.optimize", search),
+        )?;
+    }
     args.output.finish(&summary, || {
         format!("c_e of the ER damper: {} mode\n{}", mode.as_str().unwrap_or_default(), table(&searched))
     })
@@ -133,7 +188,7 @@ pub fn run(args: Args) -> Result<()> {
 fn overall_best(searched: &[Searched]) -> Option<(&Searched, &Evaluation)> {
     searched
         .iter()
-        .filter_map(|s| s.outcome.best.map(|b| (s, &s.outcome.evaluations[b])))
+        .filter_map(|s| s.search.best().map(|b| (s, b)))
         .min_by(|a, b| a.1.aw_m_s2.total_cmp(&b.1.aw_m_s2))
 }
 
@@ -159,37 +214,58 @@ fn best_toml(s: &Searched, e: &Evaluation, grid: &CompareGrid) -> Result<String>
     Ok(head + &best.to_commented_toml())
 }
 
-/// Evaluations as CSV rows: controller, order, origin, generation, the keys' values, the means.
-fn evaluations_csv<'a>(keys: &[String], rows: impl Iterator<Item = &'a Evaluation>) -> String {
-    let mut o = String::from("controller,evaluation,origin,generation");
-    for k in keys {
-        let _ = write!(o, ",{k}");
+/// Evaluations as columns: controller, order, origin, generation, the keys' values, the means.
+fn evaluation_columns<'a>(keys: &[String], rows: impl Iterator<Item = Row<'a>>) -> Vec<(String, Column)> {
+    let with_search: Vec<Row> = rows.collect();
+    let rows: Vec<&Evaluation> = with_search.iter().map(|r| r.evaluation).collect();
+    let f64s = |f: &dyn Fn(&Evaluation) -> f64| Column::F64(rows.iter().map(|e| f(e)).collect());
+    let u64s = |f: &dyn Fn(&Evaluation) -> u64| Column::U64(rows.iter().map(|e| f(e)).collect());
+    let text = |f: &dyn Fn(&Evaluation) -> String| Column::Text(rows.iter().map(|e| f(e)).collect());
+    let origin = |e: &Evaluation| {
+        serde_json::to_value(e.origin).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default()
+    };
+    let mut columns = vec![
+        ("controller".to_string(), text(&|e| e.controller.to_string())),
+        ("evaluation".into(), u64s(&|e| e.evaluation as u64)),
+        ("origin".into(), text(&origin)),
+        ("generation".into(), u64s(&|e| e.generation as u64)),
+    ];
+    for (i, k) in keys.iter().enumerate() {
+        columns.push((k.clone(), f64s(&|e| e.set.values[i])));
     }
-    o.push_str(",aw_m_s2,travel_rms_m,end_stop_hits,aw_rel_passive,feasible,objective,error\n");
-    for e in rows {
-        let origin = serde_json::to_value(e.origin).ok().and_then(|v| v.as_str().map(String::from));
-        let _ =
-            write!(o, "{},{},{},{}", e.controller, e.evaluation, origin.unwrap_or_default(), e.generation);
-        for v in &e.set.values {
-            let _ = write!(o, ",{v}");
-        }
-        let error = e.error.as_deref().map(|m| format!("\"{}\"", m.replace('"', "\"\""))).unwrap_or_default();
-        let _ = writeln!(
-            o,
-            ",{},{},{},{},{},{},{error}",
-            e.aw_m_s2, e.travel_rms_m, e.end_stop_hits, e.aw_rel_passive, e.feasible, e.objective
-        );
-    }
-    o
+    columns.extend([
+        ("aw_m_s2".to_string(), f64s(&|e| e.aw_m_s2)),
+        ("travel_rms_m".into(), f64s(&|e| e.travel_rms_m)),
+        ("end_stop_hits".into(), u64s(&|e| e.end_stop_hits as u64)),
+        ("aw_rel_passive".into(), f64s(&|e| e.aw_rel_passive)),
+        ("feasible".into(), Column::Bool(rows.iter().map(|e| e.feasible).collect())),
+        ("objective".into(), f64s(&|e| e.objective)),
+        ("error".into(), text(&|e| e.error.clone().unwrap_or_default())),
+        ("search".into(), Column::U64(with_search.iter().map(|r| r.search as u64).collect())),
+        (
+            "travel_limit_m".into(),
+            Column::F64(with_search.iter().map(|r| r.travel_limit_m.unwrap_or(f64::NAN)).collect()),
+        ),
+    ]);
+    columns
+}
+
+fn keys(searched: &[Searched]) -> Vec<String> {
+    searched.first().map_or_else(Vec::new, |s| s.problem.vars().iter().map(|v| v.key.clone()).collect())
 }
 
 fn write(dir: &Path, searched: &[Searched]) -> Result<()> {
-    let keys: Vec<String> =
-        searched.first().map_or_else(Vec::new, |s| s.problem.vars().iter().map(|v| v.key.clone()).collect());
-    let all = searched.iter().flat_map(|s| &s.outcome.evaluations);
-    crate::common::write_file(&dir.join("optimize_evaluations.csv"), evaluations_csv(&keys, all).as_bytes())?;
-    let front = searched.iter().flat_map(|s| s.outcome.front.iter().map(|&i| &s.outcome.evaluations[i]));
-    crate::common::write_file(&dir.join("optimize_front.csv"), evaluations_csv(&keys, front).as_bytes())?;
+    let keys = keys(searched);
+    let all = searched.iter().flat_map(Searched::rows);
+    crate::common::write_file(
+        &dir.join("optimize_evaluations.csv"),
+        csv(&evaluation_columns(&keys, all)).as_bytes(),
+    )?;
+    let front = searched.iter().flat_map(Searched::front);
+    crate::common::write_file(
+        &dir.join("optimize_front.csv"),
+        csv(&evaluation_columns(&keys, front)).as_bytes(),
+    )?;
     let mut fig = Figure::new(
         "Designs evaluated: cushion a_w against suspension travel",
         "travel r.m.s. (mm)",
@@ -198,20 +274,20 @@ fn write(dir: &Path, searched: &[Searched]) -> Result<()> {
     let at = |e: &Evaluation| (e.travel_rms_m * 1e3, e.aw_m_s2);
     for s in searched {
         let name = s.problem.controller();
-        let feasible: Vec<(f64, f64)> = s.outcome.evaluations.iter().filter(|e| e.feasible).map(at).collect();
-        let mut front: Vec<(f64, f64)> =
-            s.outcome.front.iter().map(|&i| at(&s.outcome.evaluations[i])).collect();
+        let feasible: Vec<(f64, f64)> =
+            s.rows().map(|r| r.evaluation).filter(|e| e.feasible).map(at).collect();
+        let mut front: Vec<(f64, f64)> = s.search.front.iter().map(|(_, e)| at(e)).collect();
         front.sort_by(|a, b| a.0.total_cmp(&b.0));
         fig = fig
             .with(Series::markers(format!("{name}, feasible designs"), feasible))
             .with(Series::line(format!("{name}, Pareto front"), front))
             .with(Series::markers(
                 format!("{name}, the scenario's design"),
-                vec![at(&s.outcome.evaluations[0])],
+                vec![at(&s.search.main.evaluations[0])],
             ));
     }
     if let Some(s) = searched.first() {
-        let p = &s.outcome.passive_scenario;
+        let p = &s.search.main.passive_scenario;
         fig = fig.with(Series::markers("passive, the scenario's design", vec![at(p)]));
     }
     fig.save(dir, "optimize_front")
@@ -231,14 +307,15 @@ fn summary(
     let per: Vec<serde_json::Value> = searched
         .iter()
         .map(|s| {
-            let o = &s.outcome;
+            let o = &s.search.main;
             json!({
                 "controller": s.problem.controller(),
                 "scenario_design": o.evaluations[0],
                 "passive_scenario_design": o.passive_scenario,
-                "best": o.best.map(|b| &o.evaluations[b]),
-                "front": o.front.iter().map(|&i| &o.evaluations[i]).collect::<Vec<_>>(),
-                "evaluations": o.evaluations.len(),
+                "best": s.search.best(),
+                "front": s.front().collect::<Vec<_>>(),
+                "travel_limits_m": s.search.constrained.iter().map(|(l, _)| l).collect::<Vec<_>>(),
+                "evaluations": s.evaluations(),
             })
         })
         .collect();
@@ -256,20 +333,20 @@ fn summary(
         "searches": per,
         "best": best.map(|(_, e)| e),
         "emitted_toml": emitted,
+        "rows": searched.iter().flat_map(Searched::rows).collect::<Vec<_>>(),
     })
 }
 
 fn table(searched: &[Searched]) -> String {
     let mut o = String::new();
     for s in searched {
-        let given = &s.outcome.evaluations[0];
-        let _ = writeln!(o, "{}: {} designs", s.problem.controller(), s.outcome.evaluations.len());
+        let given = &s.search.main.evaluations[0];
+        let _ = writeln!(o, "{}: {} designs", s.problem.controller(), s.evaluations());
         let _ = writeln!(o, "  scenario's design: {}", line(given));
-        let passive = &s.outcome.passive_scenario;
+        let passive = &s.search.main.passive_scenario;
         let _ = writeln!(o, "  ... field off:     {}", line(passive));
-        match s.outcome.best {
-            Some(b) => {
-                let e = &s.outcome.evaluations[b];
+        match s.search.best() {
+            Some(e) => {
                 let _ = writeln!(o, "  best feasible:     {}", line(e));
                 let _ = writeln!(
                     o,
@@ -281,7 +358,7 @@ fn table(searched: &[Searched]) -> String {
                 let _ = writeln!(o, "  no feasible design");
             }
         }
-        let _ = writeln!(o, "  Pareto front (a_w vs travel): {} designs", s.outcome.front.len());
+        let _ = writeln!(o, "  Pareto front (a_w vs travel): {} designs", s.search.front.len());
     }
     o
 }

@@ -99,7 +99,7 @@ impl GridResult {
     ) -> Result<()> {
         let summary = sweep::summarize(&self.rows, self.command.grouping());
         if let Some(path) = parquet {
-            crate::parquet_out::write(path, &self.keys, &self.rows, &self.plan)?;
+            crate::table_out::write(path, &self.keys, &self.rows, &self.plan)?;
         }
         if let Some(dir) = output.dir()? {
             self.write(dir, &summary)?;

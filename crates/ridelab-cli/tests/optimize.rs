@@ -119,6 +119,7 @@ fn bad_searches_are_refused_naming_the_option() {
         (vec!["--particles", "1"], "--particles"),
         (vec!["--max-travel-rms-m", "-1"], "--max-travel-rms-m"),
         (vec!["--vary", "seat.driver_mass_kg=40:90"], "--driver-masses"),
+        (vec!["--front-points", "65"], "--front-points"),
     ] {
         let out = ridelab(&args(&extra));
         let err = String::from_utf8_lossy(&out.stderr);
@@ -126,4 +127,41 @@ fn bad_searches_are_refused_naming_the_option() {
     }
     let out = ridelab(&["optimize", "--roads", "paved"]);
     assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("--vary"));
+}
+
+/// ε-constraint searches fill in the front: each runs under its travel limit, the front is judged
+/// by the problem's own constraints, its first design is the best, and the rows say which search
+/// each design came from.
+#[test]
+fn front_points_add_constrained_searches() {
+    let dir = temp_dir("optimize-front");
+    let o = dir.join("out");
+    let s = json(&ridelab(&args(&[
+        "--driver-masses",
+        "65",
+        "--front-points",
+        "2",
+        "--out",
+        o.to_str().unwrap(),
+    ])));
+    let search = &s["searches"][0];
+    let limits: Vec<f64> =
+        search["travel_limits_m"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    assert_eq!(limits.len(), 2);
+    assert!(limits[0] < limits[1] && limits[1] < s["best"]["travel_rms_m"].as_f64().unwrap());
+    assert_eq!(search["evaluations"], 3 * (1 + 6 * 4));
+    let rows = s["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 3 * 25);
+    for r in rows.iter().filter(|r| r["search"] != 0 && r["feasible"] == true) {
+        let k = r["search"].as_u64().unwrap() as usize;
+        assert_eq!(r["travel_limit_m"].as_f64().unwrap(), limits[k - 1]);
+        assert!(r["travel_rms_m"].as_f64().unwrap() <= limits[k - 1], "{r}");
+    }
+    let front = search["front"].as_array().unwrap();
+    assert_eq!(front[0]["aw_m_s2"], s["best"]["aw_m_s2"]);
+    assert!(front.iter().all(|e| e["feasible"] == true && e["end_stop_hits"] == 0));
+    assert!(front.iter().any(|e| e["search"] != 0), "the constrained searches add to the front");
+    let csv = std::fs::read_to_string(o.join("optimize_front.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + front.len());
+    assert!(csv.lines().next().unwrap().ends_with(",error,search,travel_limit_m"));
 }

@@ -217,3 +217,57 @@ def test_sweep_is_a_dataframe_of_the_command_lines_rows_with_parquet_units(tmp_p
     assert units["aw_m_s2"] == "m/s²" and units["damper.ce_ns_m"] == "N·s/m" and units["field_mean_kv_mm"] == "kV/mm"
     with pytest.raises(ValueError, match="control.smc.nope"):
         ridelab.sweep(None, {"control.smc.nope": [1]}, duration_s=1)
+
+
+def test_optimize_parquet_is_its_evaluations_csv(tmp_path):
+    pq = tmp_path / "evaluations.parquet"
+    s = cli("optimize", "--vary", "control.lqr.force_ref_n=10:200", "--vary", "damper.ce_ns_m=300:1600",
+            "--controllers", "lqr", "--roads", "paved", "--driver-masses", 65, "--duration", 4,
+            "--particles", 4, "--generations", 2, "--out", tmp_path, "--parquet", pq)
+    pa = pytest.importorskip("pyarrow.parquet")
+    table = pa.read_table(pq)
+    frame = table.to_pandas()
+    from_csv = pd.read_csv(tmp_path / "optimize_evaluations.csv", keep_default_na=False)
+    assert len(frame) == s["searches"][0]["evaluations"] == 1 + 4 * 3
+    assert list(frame.columns) == list(from_csv.columns)
+    for c in frame.columns:
+        if frame[c].dtype.kind == "f":
+            assert np.array_equal(frame[c].to_numpy(), from_csv[c].to_numpy(dtype=float), equal_nan=True), c
+        else:
+            assert frame[c].astype(str).tolist() == from_csv[c].astype(str).tolist(), c
+    units = {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in table.schema}
+    assert units["control.lqr.force_ref_n"] == "N" and units["aw_m_s2"] == "m/s²" and units["travel_rms_m"] == "m"
+    assert str(table.schema.field("feasible").type) == "bool"
+    assert json.loads(table.schema.metadata[b"ridelab.optimize"]) == s["search"]
+    best = frame[frame["feasible"]].sort_values("objective").iloc[0]
+    assert best["aw_m_s2"] == s["best"]["aw_m_s2"]
+
+
+def test_optimize_is_the_command_lines_search(tmp_path):
+    vary = {"control.lqr.force_ref_n": (10, 200), "damper.ce_ns_m": (300, 1600)}
+    o = ridelab.optimize(None, vary, controllers=["lqr"], roads=["paved"], driver_masses=[65], duration_s=4,
+                         particles=4, generations=2, front_points=1)
+    s = cli("optimize", "--vary", "control.lqr.force_ref_n=10:200", "--vary", "damper.ce_ns_m=300:1600",
+            "--controllers", "lqr", "--roads", "paved", "--driver-masses", 65, "--duration", 4,
+            "--particles", 4, "--generations", 2, "--front-points", 1, "--out", tmp_path)
+    ev = o.evaluations
+    assert ev.astype(object).where(ev.notna(), None).to_dict("records") == s["rows"]  # JSON null: NaN here
+    assert ev["search"].tolist().count(1) == 1 + 4 * 3 and ev["travel_limit_m"].isna().sum() == 1 + 4 * 3
+    assert o.best == s["best"] and o.best["controller"] == "lqr"
+    feasible = o.evaluations[o.evaluations["feasible"]]
+    assert o.best["aw_m_s2"] == feasible["aw_m_s2"].min()
+    from_csv = pd.read_csv(tmp_path / "optimize_evaluations.csv", keep_default_na=False)
+    assert list(o.evaluations.columns) == list(from_csv.columns)
+    assert "designs" in repr(o)
+    with pytest.raises(ValueError, match="control.lqr.nope"):
+        ridelab.optimize(None, {"control.lqr.nope": (0, 1)}, duration_s=1)
+
+
+def test_the_kernels_give_the_same_rows():
+    kw = dict(controllers=["passive", "lqr", "smc"], roads=["paved"], driver_masses=[50, 65], seeds=1,
+              duration_s=3)
+    auto = ridelab.compare(None, **kw)
+    scalar = ridelab.compare(None, kernel="scalar", **kw)
+    assert auto.to_dict("records") == scalar.to_dict("records")
+    with pytest.raises(ValueError, match="kernel"):
+        ridelab.compare(None, kernel="gpu", **kw)

@@ -3,7 +3,7 @@
 The models, controllers and tests of Choi & Han, "Vibration Control of an ER Seat Suspension for
 a Commercial Vehicle" (ASME JDSMC 125, 2003) and beyond, at the speed of the Rust library. Every
 experiment is a function that returns what ``ridelab COMMAND --json`` prints, with arrays as
-numpy arrays; ``compare`` and ``sweep`` return a pandas DataFrame (``ridelab.dask.sweep`` the
+numpy arrays; ``compare`` and ``sweep`` return a pandas DataFrame, ``optimize`` its designs as one (``ridelab.dask.sweep`` the
 same from a Dask cluster); ``SeatBlock`` is the seat one step at a
 time for a vehicle model of your own.
 
@@ -47,6 +47,8 @@ __all__ = [
     "reproduce",
     "compare",
     "sweep",
+    "optimize",
+    "OptimizeResult",
 ]
 
 
@@ -310,8 +312,9 @@ def reproduce(out_dir, quick: bool = True, scenario=None):
     return _run(_scenario(scenario), args)
 
 
-def _grid_args(controllers, roads, speeds, driver_masses, seeds, duration_s, threads):
-    args = ["--seeds", int(seeds), "--duration", float(duration_s), "--threads", int(threads or 0)]
+def _grid_args(controllers, roads, speeds, driver_masses, seeds, duration_s, threads, kernel="auto"):
+    args = ["--seeds", int(seeds), "--duration", float(duration_s), "--threads", int(threads or 0),
+            "--kernel", str(kernel)]
     for flag, v in [("--controllers", controllers), ("--roads", roads), ("--speeds", speeds),
                     ("--driver-masses", driver_masses)]:
         if v is not None:
@@ -329,37 +332,103 @@ def _set_args(grid):
 
 
 def compare(scenario=None, controllers: Optional[Iterable[str]] = None, roads: Optional[Iterable[str]] = None,
-            speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0, threads: Optional[int] = None):
+            speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0, threads: Optional[int] = None,
+            kernel: str = "auto"):
     """Controllers over a grid of roads, speeds (m/s; 0 = the preset's), driver masses (kg) and
     seeds, in parallel: a pandas DataFrame with a row per ride, named as ``ridelab compare``'s rows
-    (``aw_m_s2``, ``aw_rel_passive``, …). ``threads`` None or 0 = all cores."""
+    (``aw_m_s2``, ``aw_rel_passive``, …). ``threads`` None or 0 = all cores. ``kernel`` as
+    ``compare --kernel``: ``"auto"`` (the batched SIMD kernel where it covers a cell), ``"scalar"``,
+    or one instruction set (``"avx512"``, ``"avx2"``, ``"portable"``); the rows are the same on every
+    path."""
     import pandas as pd
 
-    args = ["compare"] + _grid_args(controllers, roads, speeds, driver_masses, seeds, duration_s, threads)
+    args = ["compare"] + _grid_args(controllers, roads, speeds, driver_masses, seeds, duration_s, threads,
+                                    kernel)
     out = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
     return pd.DataFrame(out["rows"])
 
 
 def sweep(scenario=None, grid: Optional[Dict[str, Iterable[float]]] = None, controllers=None, roads=None,
           speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0,
-          threads: Optional[int] = None, parquet=None, shard=None):
+          threads: Optional[int] = None, parquet=None, shard=None, kernel: str = "auto"):
     """``ridelab sweep``: the compare grid at every combination of ``grid``'s values, ``grid`` a
     dict from scenario key to a list of values (``{"control.smc.k": [10, 35, 100],
     "damper.ce_ns_m": numpy.linspace(400, 1600, 7)}``; the first key outermost). A pandas
     DataFrame with a row per ride: the grid's keys, ``controller``, ``road``, ``speed_m_s``,
     ``driver_mass_kg``, ``seed`` and the metrics as the CLI's rows (``aw_m_s2``,
     ``aw_rel_passive``, …). ``parquet`` also writes the rows as Parquet (units in the fields'
-    metadata); ``shard=(i, n)`` runs part i of n (see :func:`ridelab.dask.sweep`)."""
+    metadata); ``shard=(i, n)`` runs part i of n (see :func:`ridelab.dask.sweep`); ``kernel`` as in
+    :func:`compare`."""
     import pandas as pd
 
     args = ["sweep"] + _set_args(grid) + _grid_args(controllers, roads, speeds, driver_masses, seeds,
-                                                    duration_s, threads)
+                                                    duration_s, threads, kernel)
     if parquet is not None:
         args += ["--parquet", str(parquet)]
     if shard is not None:
         args += ["--shard", "{}/{}".format(*shard)]
     out = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
     return pd.DataFrame(out["rows"])
+
+
+class OptimizeResult:
+    """What :func:`optimize` found: ``summary`` (what ``ridelab optimize --json`` prints: the best
+    feasible design, each controller's search with its scenario design, passive reference and
+    Pareto front), ``best`` (the best feasible design as a dict, None if none was feasible) and
+    ``evaluations`` (a pandas DataFrame with a row per design evaluated: ``controller``,
+    ``evaluation``, ``origin``, ``generation``, the varied keys, ``aw_m_s2``, ``travel_rms_m``,
+    ``end_stop_hits``, ``aw_rel_passive``, ``feasible``, ``objective``, ``error``, ``search``,
+    ``travel_limit_m``: the columns of ``optimize_evaluations.csv``)."""
+
+    def __init__(self, summary, evaluations):
+        self.summary = summary
+        self.best = summary.get("best")
+        self.evaluations = evaluations
+
+    def __repr__(self) -> str:
+        best = self.best
+        what = "no feasible design" if best is None else "best a_w {:.4f} m/s² ({})".format(
+            best["aw_m_s2"], best["controller"])
+        return "OptimizeResult({} designs, {})".format(len(self.evaluations), what)
+
+
+# The columns of ``optimize_evaluations.csv`` after the varied keys, in its order.
+_OPTIMIZE_METRICS = ["aw_m_s2", "travel_rms_m", "end_stop_hits", "aw_rel_passive", "feasible", "objective",
+                     "error", "search", "travel_limit_m"]
+
+
+def optimize(scenario=None, vary: Optional[Dict[str, Any]] = None, controllers=None, roads=None, speeds=None,
+             driver_masses=None, seeds: int = 1, duration_s: float = 30.0,
+             max_travel_rms_m: Optional[float] = None, particles: int = 16, generations: int = 10,
+             search_seed: int = 1, front_points: int = 0, threads: Optional[int] = None, kernel: str = "auto",
+             parquet=None, emit_toml=None) -> OptimizeResult:
+    """``ridelab optimize``: for each controller, the design of the ``vary`` keys (a dict from a
+    scenario key to its bounds ``(lo, hi)``, e.g. ``{"damper.ce_ns_m": (100, 1600),
+    "control.skyhook.c_sky_ns_m": (0, 5000)}``) with the lowest mean cushion a_w over the grid
+    (controllers default ``["skyhook"]``, roads ``["paved"]``, driver masses ``[50, 65]``; the same
+    road seeds for every design), feasible with no end-stop hit and travel r.m.s. within
+    ``max_travel_rms_m``; found by a seeded particle swarm. ``front_points`` more searches under
+    travel limits fill in the Pareto front (``--front-points``). ``parquet`` writes every
+    evaluation as Parquet, ``emit_toml`` the best design as a scenario file."""
+    import pandas as pd
+
+    if not vary:
+        raise ValueError("vary must name at least one scenario key with its bounds (lo, hi)")
+    args = ["optimize"]
+    for key, bounds in vary.items():
+        lo, hi = bounds
+        args += ["--vary", "{}={}:{}".format(key, repr(float(lo)), repr(float(hi)))]
+    args += _grid_args(controllers, roads, speeds, driver_masses, seeds, duration_s, threads, kernel)
+    args += ["--particles", int(particles), "--generations", int(generations), "--search-seed", int(search_seed),
+             "--front-points", int(front_points)]
+    for flag, v in [("--max-travel-rms-m", max_travel_rms_m), ("--parquet", parquet), ("--emit-toml", emit_toml)]:
+        if v is not None:
+            args += [flag, v]
+    out = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
+    frame = pd.DataFrame(out.pop("rows"))
+    order = ["controller", "evaluation", "origin", "generation", *vary, *_OPTIMIZE_METRICS]
+    frame = frame[[c for c in order if c in frame] + [c for c in frame if c not in order]]
+    return OptimizeResult(out, frame)
 
 
 class SeatBlock:

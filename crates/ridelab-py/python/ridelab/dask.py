@@ -37,7 +37,7 @@ def _run_shard(toml: str, args, index: int, count: int):
 
 def sweep(client, scenario=None, grid: Optional[Dict[str, Iterable[float]]] = None, controllers=None,
           roads=None, speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0,
-          chunks: Optional[int] = None, threads_per_chunk: int = 1, parquet=None):
+          chunks: Optional[int] = None, threads_per_chunk: int = 1, parquet=None, kernel: str = "auto"):
     """:func:`ridelab.sweep` on the cluster of ``client`` (a ``dask.distributed.Client``), the same
     keywords; the same DataFrame, row for row and bit for bit, and with ``parquet`` the same
     file. ``chunks`` (default: 4 per worker, at most the grid's cells) shards are run by the
@@ -54,7 +54,7 @@ def sweep(client, scenario=None, grid: Optional[Dict[str, Iterable[float]]] = No
         chunks = 4 * workers
     chunks = max(1, min(int(chunks), cells))
     args = ["sweep"] + _set_args(grid) + _grid_args(controllers, roads, speeds, driver_masses, seeds,
-                                                    duration_s, threads_per_chunk)
+                                                    duration_s, threads_per_chunk, kernel)
     args = [str(a) for a in args]
     toml = s.to_toml()
     futures = [client.submit(_run_shard, toml, args, i, chunks, pure=False) for i in range(1, chunks + 1)]

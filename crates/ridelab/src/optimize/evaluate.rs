@@ -112,6 +112,12 @@ impl DesignProblem {
         Self { controller, grid, ..self.clone() }
     }
 
+    /// The same problem with the travel constraint at `max_travel_rms_m` (the ε-constraint
+    /// searches of [`front_search`](super::front_search)).
+    pub fn with_travel_limit(&self, max_travel_rms_m: f64) -> Self {
+        Self { max_travel_rms_m: Some(max_travel_rms_m), ..self.clone() }
+    }
+
     /// The decision variables.
     pub fn vars(&self) -> &[DesignVar] {
         &self.vars
@@ -240,21 +246,26 @@ impl DesignProblem {
         };
         match scored {
             Err(e) => Evaluation { error: Some(e.to_string()), ..base },
-            Ok((aw, travel, hits, rel)) => {
-                let excess = self.max_travel_rms_m.map_or(0.0, |t| ((travel - t) / t).max(0.0));
-                let feasible = hits == 0 && excess == 0.0;
-                let objective = if feasible { aw } else { INFEASIBLE + hits as f64 + excess };
-                Evaluation {
-                    aw_m_s2: aw,
-                    travel_rms_m: travel,
-                    end_stop_hits: hits,
-                    aw_rel_passive: rel,
-                    feasible,
-                    objective,
-                    ..base
-                }
-            }
+            Ok((aw, travel, hits, rel)) => self.judged(Evaluation {
+                aw_m_s2: aw,
+                travel_rms_m: travel,
+                end_stop_hits: hits,
+                aw_rel_passive: rel,
+                ..base
+            }),
         }
+    }
+
+    /// `e` with its feasibility and objective under this problem's constraints (an evaluation of
+    /// a problem with another travel limit judged by this one's).
+    pub fn judged(&self, e: Evaluation) -> Evaluation {
+        if e.error.is_some() {
+            return Evaluation { feasible: false, objective: FAILED, ..e };
+        }
+        let excess = self.max_travel_rms_m.map_or(0.0, |t| ((e.travel_rms_m - t) / t).max(0.0));
+        let feasible = e.end_stop_hits == 0 && excess == 0.0;
+        let objective = if feasible { e.aw_m_s2 } else { INFEASIBLE + e.end_stop_hits as f64 + excess };
+        Evaluation { feasible, objective, ..e }
     }
 }
 

@@ -153,14 +153,15 @@ pub fn optimize(
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use crate::experiments::batched::Kernel;
     use crate::experiments::compare::CompareGrid;
     use crate::optimize::DesignVar;
     use crate::scenario::Scenario;
 
-    fn problem() -> DesignProblem {
+    /// Passive damping c_e over 100–2500 N·s/m on one 5 s paved ride with 65 kg.
+    pub(in crate::optimize) fn problem() -> DesignProblem {
         let grid = CompareGrid {
             controllers: vec![ControllerKind::Passive],
             roads: vec!["paved".into()],
