@@ -121,11 +121,11 @@ impl Searched {
 
     /// The front, judged by the problem's own constraints, as rows.
     fn front(&self) -> impl Iterator<Item = Row<'_>> {
-        let limit = |k: usize| if k == 0 { None } else { Some(self.search.constrained[k - 1].0) };
-        self.search.front.iter().map(move |(k, evaluation)| Row {
+        let limit = |k| self.search.limit(k);
+        self.search.front.iter().map(move |&(search, ref evaluation)| Row {
             evaluation,
-            search: *k,
-            travel_limit_m: limit(*k),
+            search,
+            travel_limit_m: limit(search),
         })
     }
 
@@ -216,36 +216,33 @@ fn best_toml(s: &Searched, e: &Evaluation, grid: &CompareGrid) -> Result<String>
 
 /// Evaluations as columns: controller, order, origin, generation, the keys' values, the means.
 fn evaluation_columns<'a>(keys: &[String], rows: impl Iterator<Item = Row<'a>>) -> Vec<(String, Column)> {
-    let with_search: Vec<Row> = rows.collect();
-    let rows: Vec<&Evaluation> = with_search.iter().map(|r| r.evaluation).collect();
-    let f64s = |f: &dyn Fn(&Evaluation) -> f64| Column::F64(rows.iter().map(|e| f(e)).collect());
-    let u64s = |f: &dyn Fn(&Evaluation) -> u64| Column::U64(rows.iter().map(|e| f(e)).collect());
-    let text = |f: &dyn Fn(&Evaluation) -> String| Column::Text(rows.iter().map(|e| f(e)).collect());
-    let origin = |e: &Evaluation| {
-        serde_json::to_value(e.origin).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default()
+    let rows: Vec<Row> = rows.collect();
+    let f64s = |f: &dyn Fn(&Row) -> f64| Column::F64(rows.iter().map(f).collect());
+    let u64s = |f: &dyn Fn(&Row) -> u64| Column::U64(rows.iter().map(f).collect());
+    let text = |f: &dyn Fn(&Row) -> String| Column::Text(rows.iter().map(f).collect());
+    let origin = |r: &Row| {
+        let name = serde_json::to_value(r.evaluation.origin).ok();
+        name.and_then(|v| v.as_str().map(String::from)).unwrap_or_default()
     };
     let mut columns = vec![
-        ("controller".to_string(), text(&|e| e.controller.to_string())),
-        ("evaluation".into(), u64s(&|e| e.evaluation as u64)),
+        ("controller".to_string(), text(&|r| r.evaluation.controller.to_string())),
+        ("evaluation".into(), u64s(&|r| r.evaluation.evaluation as u64)),
         ("origin".into(), text(&origin)),
-        ("generation".into(), u64s(&|e| e.generation as u64)),
+        ("generation".into(), u64s(&|r| r.evaluation.generation as u64)),
     ];
     for (i, k) in keys.iter().enumerate() {
-        columns.push((k.clone(), f64s(&|e| e.set.values[i])));
+        columns.push((k.clone(), f64s(&|r| r.evaluation.set.values[i])));
     }
     columns.extend([
-        ("aw_m_s2".to_string(), f64s(&|e| e.aw_m_s2)),
-        ("travel_rms_m".into(), f64s(&|e| e.travel_rms_m)),
-        ("end_stop_hits".into(), u64s(&|e| e.end_stop_hits as u64)),
-        ("aw_rel_passive".into(), f64s(&|e| e.aw_rel_passive)),
-        ("feasible".into(), Column::Bool(rows.iter().map(|e| e.feasible).collect())),
-        ("objective".into(), f64s(&|e| e.objective)),
-        ("error".into(), text(&|e| e.error.clone().unwrap_or_default())),
-        ("search".into(), Column::U64(with_search.iter().map(|r| r.search as u64).collect())),
-        (
-            "travel_limit_m".into(),
-            Column::F64(with_search.iter().map(|r| r.travel_limit_m.unwrap_or(f64::NAN)).collect()),
-        ),
+        ("aw_m_s2".to_string(), f64s(&|r| r.evaluation.aw_m_s2)),
+        ("travel_rms_m".into(), f64s(&|r| r.evaluation.travel_rms_m)),
+        ("end_stop_hits".into(), u64s(&|r| r.evaluation.end_stop_hits as u64)),
+        ("aw_rel_passive".into(), f64s(&|r| r.evaluation.aw_rel_passive)),
+        ("feasible".into(), Column::Bool(rows.iter().map(|r| r.evaluation.feasible).collect())),
+        ("objective".into(), f64s(&|r| r.evaluation.objective)),
+        ("error".into(), text(&|r| r.evaluation.error.clone().unwrap_or_default())),
+        ("search".into(), u64s(&|r| r.search as u64)),
+        ("travel_limit_m".into(), f64s(&|r| r.travel_limit_m.unwrap_or(f64::NAN))),
     ]);
     columns
 }

@@ -46,8 +46,7 @@ impl LqrConfig {
 
     /// The weights of the cost for the seat `nominal`: Q (4 × 4, on z) and r (on u).
     pub fn weights(&self, nominal: &LinearSeat) -> (DMatrix<f64>, f64) {
-        let a4 = nominal.a_matrix().row(3).transpose();
-        let a4 = DVector::from_column_slice(a4.as_slice());
+        let a4 = DVector::from_iterator(4, nominal.a_matrix().row(3).iter().copied());
         let mut q = &a4 * a4.transpose() / self.accel_ref_m_s2.powi(2);
         q[(0, 0)] += 1.0 / self.travel_ref_m.powi(2);
         (q, 1.0 / self.force_ref_n.powi(2))

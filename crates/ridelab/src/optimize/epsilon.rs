@@ -23,11 +23,15 @@ pub struct FrontSearch {
 }
 
 impl FrontSearch {
+    /// The travel limit of search `search` (`None` for the main one, 0).
+    pub fn limit(&self, search: usize) -> Option<f64> {
+        search.checked_sub(1).map(|k| self.constrained[k].0)
+    }
+
     /// Every search's evaluations: (search, its travel limit if constrained, the evaluations).
     pub fn searches(&self) -> impl Iterator<Item = (usize, Option<f64>, &[Evaluation])> {
-        std::iter::once((0, None, &self.main.evaluations[..])).chain(
-            self.constrained.iter().enumerate().map(|(k, (l, o))| (k + 1, Some(*l), &o.evaluations[..])),
-        )
+        let outcomes = std::iter::once(&self.main).chain(self.constrained.iter().map(|(_, o)| o));
+        outcomes.enumerate().map(|(k, o)| (k, self.limit(k), &o.evaluations[..]))
     }
 
     /// The best feasible design of all the searches.
