@@ -5,6 +5,8 @@
 //! weighting, a shock road whose ISO 2631-5 dose needs the record) run on the scalar path. A
 //! ride's row is the scalar ride's, bit for bit, on any path and in any batch.
 
+use rayon::prelude::*;
+
 use super::grid::{Cell, CompareGrid};
 use super::ride::{self, RideConfig, RideRoad, StartedRoad};
 use crate::comfort::{time_domain_filter, LaneMetrics, LaneSample, RideScore, Weighting, WeightingMethod};
@@ -346,9 +348,10 @@ fn step_batch(
     for first_step in (0..total).step_by(CHUNK_STEPS) {
         let len = CHUNK_STEPS.min(total - first_step);
         fill_roads(&roads, &mut buf[..len], first_step, dt);
-        for (rides, sink) in batches.iter_mut() {
-            path.run_chunk(rides, sink, Chunk { road: &buf[..len], first: first_step, warm });
-        }
+        // Each controller's lanes are independent, so the pool steps them side by side: a grid
+        // of one batch still uses every core, and the bytes are those of a serial loop.
+        let chunk = Chunk { road: &buf[..len], first: first_step, warm };
+        batches.par_iter_mut().for_each(|(rides, sink)| path.run_chunk(rides, sink, chunk));
         reported.advance(first_step + len, progress);
     }
     let mut per_cell: Vec<Result<Vec<RideScore>>> =

@@ -219,7 +219,8 @@ mod tests {
     fn one_thread_and_all_threads_give_identical_numbers() {
         let (s, r) = (System::default(), RideConfig::default());
         let a = run(&s, &r, &grid(), 1, &|| {}).unwrap();
-        let b = run(&s, &r, &grid(), 0, &|| {}).unwrap();
+        // Three workers even on a one-core machine, so that a batch's controllers run in parallel.
+        let b = run(&s, &r, &grid(), 3, &|| {}).unwrap();
         assert_eq!(serde_json::to_string(&a).unwrap(), serde_json::to_string(&b).unwrap());
         assert_eq!(a.len(), 2 * 2 * 2 * 3);
     }
