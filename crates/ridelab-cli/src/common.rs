@@ -405,3 +405,8 @@ impl RoadArgs {
         self.weighting.apply(scenario);
     }
 }
+
+/// `s` as HTML text (the report's tables and captions).
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}

@@ -28,6 +28,7 @@ mod rig_link;
 mod seat_test_cmd;
 mod sine_cmd;
 mod spectrum_cmd;
+mod study_out;
 mod surface_cmd;
 mod sweep_cmd;
 mod sweep_output;

@@ -8,6 +8,7 @@ use anyhow::Result;
 use ridelab::experiments::batched::Kernel;
 use ridelab::experiments::compare::CompareGrid;
 use ridelab::optimize::{self, DesignProblem, DesignVar, Evaluation, FrontSearch, SearchSettings};
+use ridelab::scenario::Scenario;
 use serde::Serialize;
 use serde_json::json;
 use std::fmt::Write;
@@ -103,13 +104,13 @@ struct Searched {
 
 /// One evaluated design with the search it came from, as the evaluations' rows.
 #[derive(Serialize)]
-struct Row<'a> {
+pub(crate) struct Row<'a> {
     #[serde(flatten)]
-    evaluation: &'a Evaluation,
+    pub evaluation: &'a Evaluation,
     /// 0: the first search; k: the k-th ε-constraint search.
-    search: usize,
+    pub search: usize,
     /// The travel r.m.s. limit of that search, m (None: the problem's own constraints).
-    travel_limit_m: Option<f64>,
+    pub travel_limit_m: Option<f64>,
 }
 
 impl Searched {
@@ -196,26 +197,34 @@ fn overall_best(searched: &[Searched]) -> Option<(&Searched, &Evaluation)> {
 /// of a one-cell grid.
 fn best_toml(s: &Searched, e: &Evaluation, grid: &CompareGrid) -> Result<String> {
     let best = s.problem.design_scenario(&e.set.values)?;
-    let one_cell = grid.cell_count() == 1;
+    let how = if grid.cell_count() == 1 {
+        "The ride is the grid's one cell: `ridelab ride --config FILE` gives that a_w."
+    } else {
+        "`ridelab compare --config FILE` with the optimize grid's options gives that mean."
+    };
+    Ok(design_toml("ridelab optimize: the best feasible design", &best, e, how))
+}
+
+/// A design's scenario as a commented file: `title`, the design's controller, a_w, travel and
+/// decision variables, then `how` to reproduce its a_w.
+pub(crate) fn design_toml(title: &str, scenario: &Scenario, e: &Evaluation, how: &str) -> String {
     let set: Vec<String> = e.set.keys.iter().zip(&e.set.values).map(|(k, v)| format!("{k} = {v}")).collect();
-    let mut head = format!(
-        "# ridelab optimize: the best feasible design, controller {}, a_w {} m/s² (mean over the grid), \
-         travel r.m.s. {} m.\n# Decision variables: {}.\n",
+    let head = format!(
+        "# {title}, controller {}, a_w {} m/s² (mean over the grid), travel r.m.s. {} m.\n\
+         # Decision variables: {}.\n# {how}\n",
         e.controller,
         e.aw_m_s2,
         e.travel_rms_m,
         set.join(", ")
     );
-    head.push_str(if one_cell {
-        "# The ride is the grid's one cell: `ridelab ride --config FILE` gives that a_w.\n"
-    } else {
-        "# `ridelab compare --config FILE` with the optimize grid's options gives that mean.\n"
-    });
-    Ok(head + &best.to_commented_toml())
+    head + &scenario.to_commented_toml()
 }
 
 /// Evaluations as columns: controller, order, origin, generation, the keys' values, the means.
-fn evaluation_columns<'a>(keys: &[String], rows: impl Iterator<Item = Row<'a>>) -> Vec<(String, Column)> {
+pub(crate) fn evaluation_columns<'a>(
+    keys: &[String],
+    rows: impl Iterator<Item = Row<'a>>,
+) -> Vec<(String, Column)> {
     let rows: Vec<Row> = rows.collect();
     let f64s = |f: &dyn Fn(&Row) -> f64| Column::F64(rows.iter().map(f).collect());
     let u64s = |f: &dyn Fn(&Row) -> u64| Column::U64(rows.iter().map(f).collect());

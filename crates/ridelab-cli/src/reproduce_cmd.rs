@@ -1,11 +1,12 @@
 //! `ridelab reproduce`: every experiment of the paper on the embedded defaults, its data and
 //! figures, an audit of the paper's statements, and one self-contained `report.html`.
 
-use crate::common::{progress_bar, OutputArgs, ScenarioArgs};
+use crate::common::{escape, progress_bar, OutputArgs, ScenarioArgs};
 use crate::plot::{Figure, Series};
 use anyhow::{Context, Result};
 use ridelab::experiments::reproduce::{self, AuditRow, Reproduction};
 use ridelab::experiments::seat_test::SeatCell;
+use ridelab::optimize::study::{self, Study, StudyConfig};
 use serde_json::json;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -14,8 +15,9 @@ use std::path::{Path, PathBuf};
 #[derive(clap::Args, Debug)]
 #[command(
     after_help = "Writes into DIR (default results/): one folder per figure (fig2b, fig4, fig6_*, fig7, \
-fig8, fig11_*) with CSV data and SVG/PNG plots, audit.json, summary.json and report.html (figures inline, opens \
-offline).\n\nExamples:\n  ridelab reproduce\n  ridelab reproduce --quick --out /tmp/r --json"
+fig8, fig11_*, seat_test, study) with CSV data and SVG/PNG plots, audit.json, summary.json and report.html \
+(figures inline, opens offline). study/ holds the design study: study_table.csv, a scenario file per design \
+(NAME.toml; the compare command in its header gives its a_w), every search's evaluations and the Pareto plot.\n\nExamples:\n  ridelab reproduce\n  ridelab reproduce --quick --out /tmp/r --json"
 )]
 pub struct Args {
     #[command(flatten)]
@@ -33,19 +35,22 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let scenario = args.scenario.load()?;
-    let bar = progress_bar(reproduce::STEPS, "reproduce");
+    let bar = progress_bar(reproduce::STEPS + study::STUDY_STEPS, "reproduce");
     let system = crate::common::built(&scenario)?;
     let (cfg, differs) = scenario.reproduce_plan(args.quick);
-    let rep = reproduce::run(&system, &cfg, differs, args.quick, &|label| {
+    let step = |label: &str| {
         bar.set_message(label.to_string());
         bar.inc(1);
-    })?;
+    };
+    let rep = reproduce::run(&system, &cfg, differs, args.quick, &step)?;
+    let full = StudyConfig::new(scenario.seat.driver_mass_kg);
+    let study = study::run(&scenario, &if args.quick { full.quick() } else { full }, 0, &step)?;
     bar.finish_and_clear();
     let out = OutputArgs { out: Some(args.out.clone()), json: args.json };
     let dir = out.dir()?.context("no output directory")?;
-    let figures = write_all(dir, &scenario, &rep)?;
+    let figures = write_all(dir, &scenario, &rep, &study)?;
     crate::common::write_file(&dir.join("audit.json"), serde_json::to_string_pretty(&rep.audit)?.as_bytes())?;
-    let html = report_html(dir, &scenario, &rep, &figures)?;
+    let html = report_html(dir, &scenario, &rep, &study, &figures)?;
     crate::common::write_file(&dir.join("report.html"), html.as_bytes())?;
     let summary = json!({
         "quick": rep.quick,
@@ -54,8 +59,9 @@ pub fn run(args: Args) -> Result<()> {
         "figures": figures.iter().map(|(_, p)| p.display().to_string()).collect::<Vec<_>>(),
         "audit": rep.audit,
         "differs_from_print": rep.differs_from_print,
+        "study": crate::study_out::summary(&study),
     });
-    out.finish(&summary, || table(&rep, dir))
+    out.finish(&summary, || table(&rep, dir) + &crate::study_out::table(&study))
 }
 
 /// Writes every experiment's files; returns (caption, SVG path) of every figure.
@@ -63,6 +69,7 @@ fn write_all(
     dir: &Path,
     scenario: &ridelab::scenario::Scenario,
     rep: &Reproduction,
+    study: &Study,
 ) -> Result<Vec<(String, PathBuf)>> {
     let sub = |name: &str| -> Result<PathBuf> {
         let d = dir.join(name);
@@ -86,6 +93,7 @@ fn write_all(
         crate::ride_cmd::write_outputs(&d, &scenario.ride, &f.smc, Some(&f.passive), None)?;
     }
     write_seat_table(&sub("seat_test")?, &rep.seat_table)?;
+    crate::study_out::write(&sub("study")?, study)?;
     let mut figs = Vec::new();
     for entry in walk(dir)? {
         if entry.extension().is_some_and(|e| e == "svg") {
@@ -202,14 +210,11 @@ fn walk(dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(out)
 }
 
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
-}
-
 fn report_html(
     dir: &Path,
     scenario: &ridelab::scenario::Scenario,
     rep: &Reproduction,
+    study: &Study,
     figures: &[(String, PathBuf)],
 ) -> Result<String> {
     let mut h = String::new();
@@ -272,6 +277,9 @@ fn report_html(
         if id == "seat_test" {
             h.push_str(&seat_table_html(&rep.seat_table));
         }
+        if id == "study" {
+            h.push_str(&crate::study_out::html(study));
+        }
         for (rel, path) in figs {
             let svg = crate::common::read_own_output(path)?;
             let body = svg.find("<svg").map(|i| &svg[i..]).unwrap_or(&svg);
@@ -299,6 +307,7 @@ const FIGURES: &[(&str, &str, &str)] = &[
     ("fig8", "Fig. 8: durability", "30 min at 1.6 Hz ±20 mm while the fluid warms (lumped thermal model, documented estimates): the q2 amplitude per cycle and the fluid's temperature."),
     ("fig11", "Fig. 11: the truck ride", "Cushion acceleration PSD on the paper's asphalt and paved roads, passive and with the sliding-mode controller, against the withdrawn ISO 2631 FDP 1 h boundary (commonly quoted values)."),
     ("seat_test", "Beyond the paper: the seat by the standards' test", "SEAT (ISO 10326-1, Wk) of the paper's seat on the platform inputs EM1–EM9 of EN ISO 7096 (HVLab's class definitions; EM7's G0 misses its own r.m.s. target by 4.7 %, the signal follows the target), for the standards' light and heavy test persons, passive and with every controller, beside the linear passive seat's prediction from the PSD. The standards' acceptance values are not public here."),
+    ("study", "Beyond the paper: what damper and control design buy", "The question the paper leaves open. On both of its roads and both driver masses, with the same random roads for every candidate: the paper's seat passive and under its SMC; the best passive damping c_e for the same seat; the best skyhook and clipped-optimal LQR designs with the paper's ER geometry, and with the electrode gap and length free (F_ER through Eq. 8); skyhook on Spencer's MR damper. Each found by a particle swarm, then ridden on more seeds than it was searched on. The plot: each search's Pareto front of a_w against travel, each design marked."),
 ];
 
 fn sections(figures: &[(String, PathBuf)]) -> Vec<Section<'_>> {

@@ -493,6 +493,40 @@ fn reproduce_quick_writes_a_report_holding_every_figure() {
         .iter()
         .any(|r| r["statement"].as_str().unwrap().contains("sliding poles") && r["verdict"] == "differs"));
     assert!(html.contains("Parameters used") && !html.contains("src=\"http"));
+    assert!(html.contains("What control buys") && dir.join("study/study_front.svg").exists());
+    study_rows_are_reproduced_by_their_commands(&dir, &v["study"]);
+}
+
+/// Every row of the design study: the `compare` command its scenario file names gives the row's
+/// mean a_w and travel over the study's grid to 1e-9, the MR damper's row (scalar path) too.
+fn study_rows_are_reproduced_by_their_commands(dir: &std::path::Path, study: &serde_json::Value) {
+    let rows = study["rows"].as_array().unwrap();
+    let names: Vec<&str> = rows.iter().map(|r| r["design"].as_str().unwrap()).collect();
+    for must in ["paper-passive", "paper-smc", "best-passive", "skyhook-paper-geometry", "skyhook-mr"] {
+        assert!(names.contains(&must), "{must} not in {names:?}");
+    }
+    for row in rows {
+        let command = row["reproduce"].as_str().unwrap();
+        let toml = std::fs::read_to_string(dir.join(row["toml"].as_str().unwrap())).unwrap();
+        assert!(toml.contains(command), "{}: the file's header names its command", row["design"]);
+        let args: Vec<String> = command
+            .split(' ')
+            .skip(1)
+            .map(|a| a.replace("study/", &format!("{}/study/", dir.display())))
+            .chain(["--json".to_string()])
+            .collect();
+        let out = json(&ridelab(&args.iter().map(String::as_str).collect::<Vec<_>>()));
+        let controller = row["searched"]["controller"].as_str().unwrap();
+        let mine: Vec<&serde_json::Value> =
+            out["rows"].as_array().unwrap().iter().filter(|r| r["controller"] == controller).collect();
+        let mean = |k: &str| mine.iter().map(|r| r[k].as_f64().unwrap()).sum::<f64>() / mine.len() as f64;
+        for k in ["aw_m_s2", "travel_rms_m"] {
+            let want = row["searched"][k].as_f64().unwrap();
+            assert!((mean(k) - want).abs() <= 1e-9 * want, "{}: {k} {} vs {want}", row["design"], mean(k));
+        }
+    }
+    let gain = &study["gain"];
+    assert!(gain["over_best_passive"].as_f64().unwrap() < 1.0, "{gain}");
 }
 
 #[test]

@@ -75,7 +75,8 @@ def test_the_report_loads_with_every_figure_in_the_papers_order(report):
     assert len(page.figures) == len(svgs) >= 20
     assert all(n and n > 10 for n in page.figures), page.figures
     order = ["Contents", "The paper's statements", "Options", "Fig. 2b", "Fig. 4", "Fig. 6", "Fig. 7", "Fig. 8",
-             "Fig. 11", "Beyond the paper: the seat by the standards", "Parameters used"]
+             "Fig. 11", "Beyond the paper: the seat by the standards", "Beyond the paper: what damper",
+             "Parameters used"]
     firsts = [next(i for i, h in enumerate(page.headings) if h.startswith(o)) for o in order]
     assert firsts == sorted(firsts), page.headings
     # The seat-test table as the browser built it: a header and EM1-EM9 × two test persons, with
@@ -86,6 +87,14 @@ def test_the_report_loads_with_every_figure_in_the_papers_order(report):
     assert len(rows) == 19, len(rows)
     assert all(len(re.findall(r"<td>", row)) == 10 for row in rows[1:]), rows[1]
     assert all(re.search(r"\d\.\d{3}", row) for row in rows[1:])
+    # The design study's table: the paper's two rows and six searched designs, nine columns each,
+    # after its verdict.
+    section = r.stdout[r.stdout.index('id="study"'):]
+    assert "What control buys" in section[:section.index("<table")]
+    table = section[section.index("<table"):section.index("</table>")]
+    rows = re.findall(r"<tr>(.*?)</tr>", table, re.S)
+    assert len(rows) == 9, len(rows)
+    assert all(len(re.findall(r"<td", row)) == 9 for row in rows[1:]), rows[1]
 
 
 def test_a_full_page_screenshot_is_kept(report):

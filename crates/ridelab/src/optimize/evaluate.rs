@@ -118,6 +118,14 @@ impl DesignProblem {
         Self { max_travel_rms_m: Some(max_travel_rms_m), ..self.clone() }
     }
 
+    /// The same problem riding another grid of roads, speeds, masses and seeds (its controllers
+    /// replaced as in [`DesignProblem::new`]), checked as there.
+    pub fn with_grid(&self, grid: &CompareGrid) -> Result<Self> {
+        let grid = CompareGrid { controllers: vec![self.controller], ..grid.clone() };
+        grid.validate(&self.scenario.system()?, &self.scenario.ride)?;
+        Ok(Self { grid, ..self.clone() })
+    }
+
     /// The decision variables.
     pub fn vars(&self) -> &[DesignVar] {
         &self.vars
