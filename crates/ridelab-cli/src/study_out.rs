@@ -108,13 +108,21 @@ fn front_plot(dir: &Path, study: &Study) -> Result<()> {
     fig.save(dir, "study_front")
 }
 
+/// The damper's parameter mode as the scenario file spells it.
+fn mode(s: &ridelab::scenario::Scenario) -> String {
+    let v = serde_json::to_value(s.damper.parameter_mode).unwrap_or_default();
+    v.as_str().unwrap_or_default().to_string()
+}
+
 /// The report's table and its verdict.
 pub fn html(study: &Study) -> String {
     let esc = crate::common::escape;
     let g = &study.cfg;
     let mut h = format!(
-        "<p>Grid: roads {}, driver masses {} kg, seed 1..={}, {} s rides; a particle swarm of {} for {} \
-         generations per design (search seed {}); then each design on seeds 1..={}. Each design's scenario is \
+        "<p>Grid: roads {}, driver masses {} kg, road seeds 1 to {}, {} s rides; a particle swarm of {} particles \
+         for {} generations after the first per design (search seed {}); then each design on road seeds 1 to {}. \
+         The damper's parameters are in {} mode (identified: c_e is its own variable; design: c_e follows \
+         from the geometry by Eqs. 2–6, and searching it changes nothing). Each design's scenario is \
          <code>study/NAME.toml</code>; the command in its header gives its a_w.</p>",
         esc(&g.grid.roads.join(", ")),
         g.grid.driver_masses_kg.iter().map(f64::to_string).collect::<Vec<_>>().join(", "),
@@ -123,13 +131,14 @@ pub fn html(study: &Study) -> String {
         g.settings.particles,
         g.settings.generations,
         g.settings.seed,
-        g.check_seeds
+        g.check_seeds,
+        study.rows.first().map_or_else(String::new, |r| mode(&r.scenario))
     );
     if let Some(gain) = study.gain() {
         let _ = write!(
             h,
             "<p><b>What control buys.</b> The best semi-active design ({}) gives {:.3}× the a_w of the best passive \
-             seat and {:.3}× the paper's passive seat on the searched seed; on seeds 1..={} {:.3}× and {:.3}×, with {} \
+             seat and {:.3}× the paper's passive seat on the searched seed; on road seeds 1 to {} {:.3}× and {:.3}×, with {} \
              end-stop hits.</p>",
             esc(gain.design),
             gain.over_best_passive,

@@ -23,11 +23,9 @@ use crate::damper::DamperModel;
 use crate::error::Result;
 use crate::experiments::batched::Kernel;
 use crate::experiments::compare::CompareGrid;
+use crate::experiments::reproduce::PAPER_DELTA_M_KG;
 use crate::scenario::Scenario;
 use serde::Serialize;
-
-/// The driver mass added to the nominal for the heavier driver, kg (Section 4.2's Δm).
-const HEAVIER_KG: f64 = 15.0;
 
 /// The grid and the search of the study.
 #[derive(Debug, Clone, PartialEq)]
@@ -50,7 +48,7 @@ impl StudyConfig {
                 controllers: vec![ControllerKind::Passive],
                 roads: vec!["asphalt".into(), "paved".into()],
                 speeds_m_s: vec![0.0],
-                driver_masses_kg: vec![driver_mass_kg, driver_mass_kg + HEAVIER_KG],
+                driver_masses_kg: vec![driver_mass_kg, driver_mass_kg + PAPER_DELTA_M_KG],
                 seeds: 1,
                 duration_s: 30.0,
             },
