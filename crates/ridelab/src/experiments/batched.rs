@@ -341,18 +341,31 @@ fn step_batch(
             BatchedRides::new(first.truck, seats, controllers, dt, first.control.sample_rate_hz).ok()?;
         batches.push((rides, LaneMetrics::new(&filter, limits)));
     }
-    let roads: Vec<StartedRoad<'_>> = cells.iter().map(|c| c.road.start()).collect();
+    let mut roads: Vec<StartedRoad<'_>> = cells.iter().map(|c| c.road.start()).collect();
     let total = warm + steps;
-    let mut buf = vec![[RoadLanes::<LANES>::default(); 3]; CHUNK_STEPS.min(total)];
+    let chunk_len = |first_step: usize| CHUNK_STEPS.min(total - first_step);
+    let mut now = vec![[RoadLanes::<LANES>::default(); 3]; CHUNK_STEPS.min(total)];
+    let mut next = now.clone();
+    fill_roads(&roads, &mut now[..chunk_len(0)], 0, dt);
     let mut reported = RidesDone::new(m * kinds.len(), total);
     for first_step in (0..total).step_by(CHUNK_STEPS) {
-        let len = CHUNK_STEPS.min(total - first_step);
-        fill_roads(&roads, &mut buf[..len], first_step, dt);
-        // Each controller's lanes are independent, so the pool steps them side by side: a grid
-        // of one batch still uses every core, and the bytes are those of a serial loop.
-        let chunk = Chunk { road: &buf[..len], first: first_step, warm };
-        batches.par_iter_mut().for_each(|(rides, sink)| path.run_chunk(rides, sink, chunk));
-        reported.advance(first_step + len, progress);
+        let (len, ahead) = (chunk_len(first_step), first_step + chunk_len(first_step));
+        // Each controller's lanes are independent, so the pool steps them side by side while the
+        // next chunk's roads are generated: a grid of one batch still uses every core, and the
+        // bytes are those of a serial loop (the roads are read in the same order).
+        let chunk = Chunk { road: &now[..len], first: first_step, warm };
+        let (roads, into) = (&mut roads, &mut next);
+        rayon::join(
+            || batches.par_iter_mut().for_each(|(rides, sink)| path.run_chunk(rides, sink, chunk)),
+            // Moved in: the roads are Send, not Sync (a streamed road keeps its state in a cell).
+            move || {
+                if ahead < total {
+                    fill_roads(roads, &mut into[..chunk_len(ahead)], ahead, dt);
+                }
+            },
+        );
+        std::mem::swap(&mut now, &mut next);
+        reported.advance(ahead, progress);
     }
     let mut per_cell: Vec<Result<Vec<RideScore>>> =
         (0..m).map(|_| Ok(Vec::with_capacity(kinds.len()))).collect();
