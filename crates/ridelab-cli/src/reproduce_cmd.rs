@@ -22,7 +22,8 @@ fig8, fig11_*, seat_test, study) with CSV data and SVG/PNG plots, audit.json, su
 pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// Shorter runs (fewer frequencies, 5 min durability, 20 s rides) for a first look.
+    /// Shorter runs (fewer frequencies, 5 min durability, 20 s rides, a smaller design study: 10 s
+    /// rides, 6 particles × 4 generations, 2 seeds) for a first look.
     #[arg(long)]
     quick: bool,
     /// Print the summary as one JSON object on stdout instead of the table.
