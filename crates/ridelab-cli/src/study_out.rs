@@ -12,16 +12,17 @@ use serde_json::json;
 use std::fmt::Write;
 use std::path::Path;
 
-/// The `compare` command that gives a row's mean a_w from its scenario file, on `seeds` seeds.
-fn compare_command(study: &Study, row: &StudyRow, seeds: u64) -> String {
+/// The `compare` command that gives a row's mean a_w from its scenario file over the study's grid.
+fn compare_command(study: &Study, row: &StudyRow) -> String {
     let g = &study.cfg.grid;
     let masses: Vec<String> = g.driver_masses_kg.iter().map(f64::to_string).collect();
     format!(
-        "ridelab compare --config study/{}.toml --controllers {} --roads {} --driver-masses {} --seeds {seeds} --duration {}",
+        "ridelab compare --config study/{}.toml --controllers {} --roads {} --driver-masses {} --seeds {} --duration {}",
         row.name,
         row.design.controller,
         g.roads.join(","),
         masses.join(","),
+        g.seeds,
         g.duration_s
     )
 }
@@ -46,7 +47,7 @@ pub fn write(dir: &Path, study: &Study) -> Result<()> {
     for row in &study.rows {
         let how = format!(
             "`{}` gives that mean over its rows; --seeds {} the check's.",
-            compare_command(study, row, study.cfg.grid.seeds),
+            compare_command(study, row),
             study.cfg.check_seeds
         );
         let title = format!("ridelab reproduce, design study: {}", row.what);
@@ -185,7 +186,7 @@ pub fn summary(study: &Study) -> serde_json::Value {
                 "searched": r.design,
                 "checked": r.checked,
                 "toml": format!("study/{}.toml", r.name),
-                "reproduce": compare_command(study, r, study.cfg.grid.seeds),
+                "reproduce": compare_command(study, r),
             })
         })
         .collect();

@@ -349,7 +349,8 @@ fn step_batch(
     fill_roads(&roads, &mut now[..chunk_len(0)], 0, dt);
     let mut reported = RidesDone::new(m * kinds.len(), total);
     for first_step in (0..total).step_by(CHUNK_STEPS) {
-        let (len, ahead) = (chunk_len(first_step), first_step + chunk_len(first_step));
+        let len = chunk_len(first_step);
+        let ahead = first_step + len;
         // Each controller's lanes are independent, so the pool steps them side by side while the
         // next chunk's roads are generated: a grid of one batch still uses every core, and the
         // bytes are those of a serial loop (the roads are read in the same order).

@@ -212,7 +212,8 @@ impl Study {
         let best = self
             .rows
             .iter()
-            .filter(|r| !r.name.starts_with("paper") && r.design.controller != ControllerKind::Passive)
+            .filter(|r| r.design.controller != ControllerKind::Passive)
+            .filter(|r| self.searches.iter().any(|s| s.name == r.name))
             .min_by(|a, b| a.design.aw_m_s2.total_cmp(&b.design.aw_m_s2))?;
         let over = |r: &StudyRow, checked: bool| {
             if checked {
