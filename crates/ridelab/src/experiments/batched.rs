@@ -412,19 +412,23 @@ impl RidesDone {
 /// The road of each lane at the start, middle and end of every step of a chunk (the times the
 /// scalar loop asks for); lanes past the cells repeat the last cell's road.
 fn fill_roads(roads: &[StartedRoad<'_>], buf: &mut [[RoadLanes<LANES>; 3]], first_step: usize, dt: f64) {
-    for (s, slot) in buf.iter_mut().enumerate() {
-        let t = (first_step + s) as f64 * dt;
-        let times = [t, t + 0.5 * dt, t + dt];
-        for (k, &tk) in times.iter().enumerate() {
-            for (j, road) in roads.iter().enumerate() {
+    // Road by road, so that each road's state stays in registers across the chunk.
+    for (j, road) in roads.iter().enumerate() {
+        for (s, slot) in buf.iter_mut().enumerate() {
+            let t = (first_step + s) as f64 * dt;
+            for (k, tk) in [t, t + 0.5 * dt, t + dt].into_iter().enumerate() {
                 let u = road.at(tk);
                 slot[k].front_m.0[j] = u.front_m;
                 slot[k].rear_m.0[j] = u.rear_m;
             }
-            let last = roads.len() - 1;
+        }
+    }
+    let last = roads.len() - 1;
+    for slot in buf.iter_mut() {
+        for lanes in slot.iter_mut() {
             for j in roads.len()..LANES {
-                slot[k].front_m.0[j] = slot[k].front_m.0[last];
-                slot[k].rear_m.0[j] = slot[k].rear_m.0[last];
+                lanes.front_m.0[j] = lanes.front_m.0[last];
+                lanes.rear_m.0[j] = lanes.rear_m.0[last];
             }
         }
     }

@@ -39,6 +39,15 @@ pub struct RoadSignal {
     delay_samples: f64,
 }
 
+/// The sample index at or before a fractional index `x > 0`, and the fraction past it. Through
+/// `i64`, whose conversions are one instruction each way on x86-64 (`usize`'s take a dozen); the
+/// same numbers as through `usize` below 2^63, and an index past any road above it.
+#[inline(always)]
+pub(super) fn split_index(x: f64) -> (usize, f64) {
+    let i = x as i64; // x > 0: truncation is the floor
+    (i as usize, x - i as f64)
+}
+
 impl RoadSignal {
     /// Samples from `t0_s` every `dt_s` (s) under the front tyre, and under the rear either its
     /// own or (`None`) the front's delayed by `delay_s` (s).
@@ -52,11 +61,10 @@ impl RoadSignal {
         if x <= 0.0 {
             return v.first().copied().unwrap_or(0.0);
         }
-        let i = x as usize; // x > 0: truncation is the floor
+        let (i, f) = split_index(x);
         if i + 1 >= v.len() {
             return v.last().copied().unwrap_or(0.0);
         }
-        let f = x - i as f64;
         v[i] + (v[i + 1] - v[i]) * f
     }
 

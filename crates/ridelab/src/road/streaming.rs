@@ -3,7 +3,7 @@
 //! instead of the whole ride (an 8-hour ride at 1 ms would hold 230 MB of road).
 
 use super::gaussian;
-use super::signal::{RoadInput, RoadProfile};
+use super::signal::{split_index, RoadInput, RoadProfile};
 use rand::rngs::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use std::cell::RefCell;
@@ -94,10 +94,10 @@ impl Lane {
         if x <= 0.0 {
             return self.get(0);
         }
-        let i = x as usize;
+        let (i, f) = split_index(x);
         let a = self.get(i + 1);
         let b = self.ring[i & self.mask];
-        b + (a - b) * (x - i as f64)
+        b + (a - b) * f
     }
 }
 
