@@ -25,7 +25,7 @@ use crate::road::{
 use crate::seat::Seat;
 use crate::signal::Psd;
 use crate::signals::Signal;
-use crate::sim::{MountedStateOf, SeatOn, StateVector, TruckOnRoad};
+use crate::sim::{run_beside, MountedStateOf, SeatOn, StateVector, TruckOnRoad};
 use crate::system::System;
 use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
@@ -459,33 +459,13 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile>(
     let mut metrics = RideMetrics::new(metrics_config(cfg, dt), n)?;
     let mut hist = (cfg.history_decimation > 0)
         .then(|| RideHistory { command_signal: command.name, ..Default::default() });
-    for i in 0..warm + n {
-        let start = block.advance();
-        if i >= warm {
-            let o = block.outputs_at(&start);
-            let road_m = start.input.front_m;
-            metrics.push(&RideSample {
-                cushion_m_s2: o.cushion_accel_m_s2,
-                floor_m_s2: o.floor_accel_m_s2,
-                travel_m: o.travel_m,
-                command: o.command,
-                saturated: o.saturated,
-                road_m,
-                head_m_s2: o.head_accel_m_s2,
-            });
-            if let Some(h) = hist.as_mut() {
-                if (i - warm).is_multiple_of(cfg.history_decimation) {
-                    h.time_s.push(o.time_s - cfg.warmup_s);
-                    h.road_front_m.push(road_m);
-                    h.floor_m.push(o.floor_m);
-                    h.q2_m.push(o.q2_m);
-                    h.travel_m.push(o.travel_m);
-                    h.cushion_accel_m_s2.push(o.cushion_accel_m_s2);
-                    h.floor_accel_m_s2.push(o.floor_accel_m_s2);
-                    h.command.push(o.command);
-                }
-            }
-        }
+    if metrics_beside(warm + n) {
+        run_beside(
+            |s| metrics.push(s),
+            |feed| ride_steps(&mut block, cfg, warm, n, &mut hist, |s| feed.push(s)),
+        );
+    } else {
+        ride_steps(&mut block, cfg, warm, n, &mut hist, |s| metrics.push(&s));
     }
     if !block.lp.is_finite() {
         return Err(diverged());
@@ -494,6 +474,58 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile>(
     let summary =
         summarize(block.lp.controller.name(), mass, cfg, &system.roads, spec, speed, command, &report);
     Ok(RideResult { summary, cushion_psd: report.cushion_psd, history: hist })
+}
+
+/// Steps of a ride from which a ride run on its own (not as one task of a pool, whose other
+/// rides keep the cores busy) accumulates its metrics on a second core.
+const METRICS_BESIDE_MIN_STEPS: usize = 1 << 16;
+
+/// Whether a ride of `steps` steps accumulates its metrics beside the stepping: long and on its
+/// own. The numbers are the same either way (on one core the two threads take turns).
+fn metrics_beside(steps: usize) -> bool {
+    steps >= METRICS_BESIDE_MIN_STEPS && rayon::current_thread_index().is_none()
+}
+
+/// Steps the block through the run-in and `n` steps more, each later step's sample into `sink`
+/// and every `history_decimation`-th into `hist`.
+#[inline(always)]
+fn ride_steps<R: RoadProfile, D: Damper, O: Occupant, C: Controller>(
+    block: &mut SeatBlock<TruckOnRoad<R>, D, O, C>,
+    cfg: &RideConfig,
+    warm: usize,
+    n: usize,
+    hist: &mut Option<RideHistory>,
+    mut sink: impl FnMut(RideSample),
+) {
+    for i in 0..warm + n {
+        let start = block.advance();
+        if i < warm {
+            continue;
+        }
+        let o = block.outputs_at(&start);
+        let road_m = start.input.front_m;
+        sink(RideSample {
+            cushion_m_s2: o.cushion_accel_m_s2,
+            floor_m_s2: o.floor_accel_m_s2,
+            travel_m: o.travel_m,
+            command: o.command,
+            saturated: o.saturated,
+            road_m,
+            head_m_s2: o.head_accel_m_s2,
+        });
+        if let Some(h) = hist.as_mut() {
+            if (i - warm).is_multiple_of(cfg.history_decimation) {
+                h.time_s.push(o.time_s - cfg.warmup_s);
+                h.road_front_m.push(road_m);
+                h.floor_m.push(o.floor_m);
+                h.q2_m.push(o.q2_m);
+                h.travel_m.push(o.travel_m);
+                h.cushion_accel_m_s2.push(o.cushion_accel_m_s2);
+                h.floor_accel_m_s2.push(o.floor_accel_m_s2);
+                h.command.push(o.command);
+            }
+        }
+    }
 }
 
 /// The error of a ride whose state went non-finite.
@@ -592,6 +624,30 @@ mod tests {
             let predicted = passive_cushion_rms_prediction(&sys, &s).unwrap().unwrap();
             let sim = ms.sqrt();
             assert!((sim / predicted - 1.0).abs() < 0.03, "{road}: {sim} vs {predicted}");
+        }
+    }
+
+    #[test]
+    fn metrics_beside_the_stepping_give_the_serial_loops_numbers() {
+        // Outside a pool a long ride accumulates its metrics on a second thread; inside one it
+        // runs serially. Both must give the same bytes, history included.
+        let sys = System::default();
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        for (road, kind, speed_m_s) in
+            [("asphalt", ControllerKind::Smc, 0.0), ("iso8608:C", ControllerKind::Skyhook, 15.0)]
+        {
+            let cfg = RideConfig { duration_s: 70.0, history_decimation: 7, speed_m_s, ..short(road) };
+            assert!(metrics_beside(cfg.steps(sys.dt_s).0 + cfg.steps(sys.dt_s).1));
+            let beside = run(&sys, &cfg, kind, None).unwrap();
+            let serial = pool.install(|| run(&sys, &cfg, kind, None)).unwrap();
+            let json = |r: &RideResult| serde_json::to_string(&r.summary).unwrap();
+            assert_eq!(json(&beside), json(&serial), "{road}");
+            let (a, b) = (beside.history.unwrap(), serial.history.unwrap());
+            assert_eq!(
+                (a.time_s, a.cushion_accel_m_s2, a.command),
+                (b.time_s, b.cushion_accel_m_s2, b.command)
+            );
+            assert_eq!(beside.cushion_psd.density, serial.cushion_psd.density, "{road}");
         }
     }
 

@@ -7,6 +7,7 @@
 
 mod bases;
 mod batch;
+mod beside;
 mod closed_loop;
 mod coupling;
 mod plant;
@@ -17,6 +18,7 @@ mod stability;
 pub use crate::state::{to_vec, NoState, StateVector};
 pub use bases::{Prescribed, TruckOnRoad};
 pub use batch::{BatchedRides, LaneOutputs, LaneState, RoadLanes};
+pub use beside::{run_beside, Beside};
 pub use closed_loop::{ClosedLoop, DamperStateOf, StepStart};
 pub use coupling::{MountedState, MountedStateOf, SeatOn};
 pub use plant::{Base, Plant};
