@@ -637,7 +637,8 @@ mod tests {
             [("asphalt", ControllerKind::Smc, 0.0), ("iso8608:C", ControllerKind::Skyhook, 15.0)]
         {
             let cfg = RideConfig { duration_s: 70.0, history_decimation: 7, speed_m_s, ..short(road) };
-            assert!(metrics_beside(cfg.steps(sys.dt_s).0 + cfg.steps(sys.dt_s).1));
+            let (warm, n) = cfg.steps(sys.dt_s);
+            assert!(metrics_beside(warm + n));
             let beside = run(&sys, &cfg, kind, None).unwrap();
             let serial = pool.install(|| run(&sys, &cfg, kind, None)).unwrap();
             let json = |r: &RideResult| serde_json::to_string(&r.summary).unwrap();
