@@ -226,6 +226,23 @@ pub struct RideHistory {
 }
 
 impl RideHistory {
+    /// Empty histories of the command `command_signal` with room for `rows` rows each, so that
+    /// the ride loop never grows them.
+    pub fn with_capacity(command_signal: &'static str, rows: usize) -> Self {
+        let col = || Vec::with_capacity(rows);
+        Self {
+            time_s: col(),
+            road_front_m: col(),
+            floor_m: col(),
+            q2_m: col(),
+            travel_m: col(),
+            cushion_accel_m_s2: col(),
+            floor_accel_m_s2: col(),
+            command: col(),
+            command_signal,
+        }
+    }
+
     /// The columns under their signal names ([`signals`](crate::signals)), in CSV order.
     pub fn columns(&self) -> [(&'static str, &[f64]); 8] {
         use crate::signals as sig;
@@ -458,7 +475,7 @@ pub fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile>(
     let (warm, n) = cfg.steps(dt);
     let mut metrics = RideMetrics::new(metrics_config(cfg, dt), n)?;
     let mut hist = (cfg.history_decimation > 0)
-        .then(|| RideHistory { command_signal: command.name, ..Default::default() });
+        .then(|| RideHistory::with_capacity(command.name, n.div_ceil(cfg.history_decimation)));
     if metrics_beside(warm + n) {
         run_beside(
             |s| metrics.push(s),
@@ -673,6 +690,20 @@ mod tests {
         s.history_decimation = 1;
         let r = run(&System::default(), &s, ControllerKind::Passive, None).unwrap();
         let h = r.history.unwrap();
+        let columns = [
+            &h.time_s,
+            &h.road_front_m,
+            &h.floor_m,
+            &h.q2_m,
+            &h.travel_m,
+            &h.cushion_accel_m_s2,
+            &h.floor_accel_m_s2,
+            &h.command,
+        ];
+        for (i, col) in columns.into_iter().enumerate() {
+            // 15 s at 1 ms, every step kept: reserved whole, never grown (growth would double).
+            assert_eq!((col.len(), col.capacity()), (15_000, 15_000), "column {i}");
+        }
         // The bump starts at 5 m: t = 0.5 s at 10 m/s. Nothing moves before.
         for (i, &t) in h.time_s.iter().enumerate() {
             if t < 0.5 {
