@@ -169,8 +169,8 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(dir) = args.output.dir()? {
         write(dir, &searched)?;
     }
-    let mode = serde_json::to_value(scenario.damper.parameter_mode)?;
-    let summary = summary(&searched, &grid, settings, best, args.emit_toml.as_deref(), &mode);
+    let mode = scenario.damper.parameter_mode.name();
+    let summary = summary(&searched, &grid, settings, best, args.emit_toml.as_deref(), mode);
     if let Some(path) = &args.parquet {
         let all = searched.iter().flat_map(Searched::rows);
         let search = serde_json::to_string(&summary["search"])?;
@@ -180,9 +180,7 @@ pub fn run(args: Args) -> Result<()> {
             ("ridelab.optimize", search),
         )?;
     }
-    args.output.finish(&summary, || {
-        format!("c_e of the ER damper: {} mode\n{}", mode.as_str().unwrap_or_default(), table(&searched))
-    })
+    args.output.finish(&summary, || format!("c_e of the ER damper: {mode} mode\n{}", table(&searched)))
 }
 
 /// The controller and design with the lowest feasible a_w over every search.
@@ -305,7 +303,7 @@ fn summary(
     settings: SearchSettings,
     best: Option<(&Searched, &Evaluation)>,
     emitted: Option<&Path>,
-    mode: &serde_json::Value,
+    mode: &str,
 ) -> serde_json::Value {
     let vars: Vec<serde_json::Value> = searched.first().map_or_else(Vec::new, |s| {
         s.problem.vars().iter().map(|v| json!({ "key": v.key, "lo": v.lo, "hi": v.hi })).collect()

@@ -109,12 +109,6 @@ fn front_plot(dir: &Path, study: &Study) -> Result<()> {
     fig.save(dir, "study_front")
 }
 
-/// The damper's parameter mode as the scenario file spells it.
-fn mode(s: &ridelab::scenario::Scenario) -> String {
-    let v = serde_json::to_value(s.damper.parameter_mode).unwrap_or_default();
-    v.as_str().unwrap_or_default().to_string()
-}
-
 /// The report's table and its verdict.
 pub fn html(study: &Study) -> String {
     let esc = crate::common::escape;
@@ -133,7 +127,7 @@ pub fn html(study: &Study) -> String {
         g.settings.generations,
         g.settings.seed,
         g.check_seeds,
-        study.rows.first().map_or_else(String::new, |r| mode(&r.scenario))
+        study.rows.first().map_or("", |r| r.scenario.damper.parameter_mode.name())
     );
     if let Some(gain) = study.gain() {
         let _ = write!(

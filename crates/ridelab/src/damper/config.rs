@@ -100,6 +100,16 @@ pub enum ParameterMode {
     Design,
 }
 
+impl ParameterMode {
+    /// Its name as the scenario file spells it (`damper.parameter_mode`).
+    pub fn name(self) -> &'static str {
+        match self {
+            ParameterMode::Identified => "identified",
+            ParameterMode::Design => "design",
+        }
+    }
+}
+
 /// Scenario section of the damper.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -176,6 +186,15 @@ impl DamperConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_parameter_modes_name_is_its_scenario_spelling() {
+        for mode in [ParameterMode::Identified, ParameterMode::Design] {
+            let toml = format!("parameter_mode = \"{}\"\n", mode.name());
+            let cfg: DamperConfig = toml::from_str(&toml).unwrap();
+            assert_eq!(cfg.parameter_mode, mode);
+        }
+    }
 
     #[test]
     fn rod_wider_than_piston_is_an_error() {
