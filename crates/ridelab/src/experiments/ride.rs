@@ -690,20 +690,6 @@ mod tests {
         s.history_decimation = 1;
         let r = run(&System::default(), &s, ControllerKind::Passive, None).unwrap();
         let h = r.history.unwrap();
-        let columns = [
-            &h.time_s,
-            &h.road_front_m,
-            &h.floor_m,
-            &h.q2_m,
-            &h.travel_m,
-            &h.cushion_accel_m_s2,
-            &h.floor_accel_m_s2,
-            &h.command,
-        ];
-        for (i, col) in columns.into_iter().enumerate() {
-            // 15 s at 1 ms, every step kept: reserved whole, never grown (growth would double).
-            assert_eq!((col.len(), col.capacity()), (15_000, 15_000), "column {i}");
-        }
         // The bump starts at 5 m: t = 0.5 s at 10 m/s. Nothing moves before.
         for (i, &t) in h.time_s.iter().enumerate() {
             if t < 0.5 {
@@ -718,6 +704,34 @@ mod tests {
             .filter(|(_, &t)| t > 12.0)
             .fold(0.0f64, |m, (v, _)| m.max(v.abs()));
         assert!(peak > 0.1 && tail < 1e-3 * peak, "peak {peak}, tail {tail}");
+    }
+
+    #[test]
+    fn a_rides_histories_are_reserved_whole_before_it_runs() {
+        // 15 s at 1 ms without run-in: 15 000 steps; every 7th kept is steps 0, 7, …, 14 994, i.e.
+        // 2 143 rows. Growing a Vec by doubling would leave its capacity above its length.
+        for (decimation, rows) in [(1, 15_000), (7, 2_143)] {
+            let cfg = RideConfig {
+                warmup_s: 0.0,
+                duration_s: 15.0,
+                history_decimation: decimation,
+                ..short("asphalt")
+            };
+            let h = run(&System::default(), &cfg, ControllerKind::Passive, None).unwrap().history.unwrap();
+            let columns = [
+                &h.time_s,
+                &h.road_front_m,
+                &h.floor_m,
+                &h.q2_m,
+                &h.travel_m,
+                &h.cushion_accel_m_s2,
+                &h.floor_accel_m_s2,
+                &h.command,
+            ];
+            for (i, col) in columns.into_iter().enumerate() {
+                assert_eq!((col.len(), col.capacity()), (rows, rows), "decimation {decimation}, column {i}");
+            }
+        }
     }
 
     #[test]
