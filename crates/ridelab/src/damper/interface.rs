@@ -24,15 +24,20 @@ pub struct LinearCoefficients {
     pub damping_ns_m: f64,
 }
 
-/// The sign of a force that opposes the velocity `v_m_s`: +1, −1, or 0 at rest.
+/// `force_n` with the sign that opposes the velocity `v_m_s`: `force_n` for v > 0, `−force_n`
+/// for v < 0, 0 at rest (and for a NaN velocity).
+///
+/// Written as two selects rather than nested branches: the compiler makes each a branch-free
+/// select, so that the batched kernel's lanes ([`Lanes::from_fn`](crate::lanes::Lanes::from_fn))
+/// take it as one vector compare and blend instead of a branch per ride (the sign of v is not
+/// predictable).
 #[inline(always)]
 pub fn opposing(force_n: f64, v_m_s: f64) -> f64 {
+    let backwards = if v_m_s < 0.0 { -force_n } else { 0.0 };
     if v_m_s > 0.0 {
         force_n
-    } else if v_m_s < 0.0 {
-        -force_n
     } else {
-        0.0
+        backwards
     }
 }
 
@@ -188,5 +193,24 @@ impl<P: PassiveDamper> Damper for P {
     }
     fn linear(&self) -> LinearCoefficients {
         self.passive_coefficients()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::opposing;
+
+    #[test]
+    fn the_opposing_force_takes_the_velocitys_sign_and_vanishes_at_rest() {
+        let bits = |f: f64, v: f64| opposing(f, v).to_bits();
+        assert_eq!(bits(3.0, 0.1), 3f64.to_bits());
+        assert_eq!(bits(3.0, -0.1), (-3f64).to_bits());
+        assert_eq!(bits(-0.0, 1.0), (-0f64).to_bits(), "the force's own sign is kept");
+        assert_eq!(bits(-0.0, -1.0), 0f64.to_bits());
+        for v in [0.0, -0.0, f64::NAN] {
+            assert_eq!(bits(3.0, v), 0f64.to_bits(), "at rest (v = {v}) no force, +0");
+        }
+        assert!(opposing(f64::NAN, 1.0).is_nan() && opposing(f64::NAN, -1.0).is_nan());
+        assert_eq!(bits(f64::NAN, 0.0), 0f64.to_bits());
     }
 }
