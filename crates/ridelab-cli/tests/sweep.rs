@@ -255,12 +255,14 @@ fn the_batched_kernel_and_the_scalar_path_write_the_same_bytes_and_say_which_ran
     assert_eq!(auto.stdout, scalar.stdout);
     same_files(&a, &b, &["sweep.csv", "sweep_summary.csv", "summary.json"]);
     let said = String::from_utf8_lossy(&auto.stderr);
-    assert!(said.contains("batched kernel (") && said.contains("for all 72 rides"), "{said}");
-    assert!(String::from_utf8_lossy(&scalar.stderr).contains("scalar kernel for all 72 rides"));
+    // 72 rides: the SMC gain leaves skyhook's and passive's 2 × 12 rides at k = 100 those of k = 10.
+    let shared = "for all 48 rides stepped; 24 more rides repeat one of these exactly";
+    assert!(said.contains("batched kernel (") && said.contains(shared), "{said}");
+    assert!(String::from_utf8_lossy(&scalar.stderr).contains(&format!("scalar kernel {shared}")));
     let config = dir.join("mr.toml");
     std::fs::write(&config, "[damper]\nmodel = \"mr-spencer\"\n").unwrap();
     let (mr, _) = run("auto", &["--config", config.to_str().unwrap()]);
-    assert!(String::from_utf8_lossy(&mr.stderr).contains("scalar kernel for all 72 rides"));
+    assert!(String::from_utf8_lossy(&mr.stderr).contains(&format!("scalar kernel {shared}")));
     refused(
         &["compare", "--kernel", "gpu"],
         "kernel must be one of auto, avx512, avx2, portable, scalar, got \"gpu\"",

@@ -1,7 +1,7 @@
 //! The library's error type: every error names the quantity and the value that caused it.
 
 /// Errors of the ridelab library.
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug, Clone, thiserror::Error)]
 pub enum Error {
     /// A parameter is outside its valid range: `key` is its scenario name.
     #[error("{key} must be {requirement}, got {value}")]

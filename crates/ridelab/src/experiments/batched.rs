@@ -7,8 +7,9 @@
 
 use rayon::prelude::*;
 
-use super::grid::{Cell, CompareGrid};
+use super::grid::{CompareGrid, Job};
 use super::ride::{self, RideConfig, RideRoad, StartedRoad};
+use super::twins::{Stepped, Twins};
 use crate::comfort::{time_domain_filter, LaneMetrics, LaneSample, RideScore, Weighting, WeightingMethod};
 use crate::control::ControllerKind;
 use crate::error::Result;
@@ -140,37 +141,40 @@ impl KernelPath {
     }
 }
 
-/// Which path a grid's rides took: the batched kernel's instructions and the rides on each path.
+/// Which path a grid's rides took: the batched kernel's instructions, the rides stepped on each
+/// path and those taken from a twin.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct KernelUse {
     /// The batched kernel's instructions (`None`: every ride scalar).
     pub path: Option<KernelPath>,
-    /// Rides on the batched kernel.
+    /// Rides stepped on the batched kernel.
     pub batched_rides: usize,
-    /// Rides on the scalar path.
+    /// Rides stepped on the scalar path.
     pub scalar_rides: usize,
+    /// Rides not stepped: the same inputs as another ride of the grid, whose scores they take
+    /// (see [`twins`](super::twins)).
+    pub shared_rides: usize,
 }
 
 impl std::fmt::Display for KernelUse {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let path = self.path.map_or("scalar", KernelPath::name);
         match (self.batched_rides, self.scalar_rides) {
-            (0, s) => write!(f, "scalar kernel for all {s} rides"),
-            (b, 0) => write!(f, "batched kernel ({path}, {LANES} lanes) for all {b} rides"),
+            (0, s) => write!(f, "scalar kernel for all {s} rides stepped"),
+            (b, 0) => write!(f, "batched kernel ({path}, {LANES} lanes) for all {b} rides stepped"),
             (b, s) => write!(
                 f,
                 "batched kernel ({path}, {LANES} lanes) for {b} rides, scalar for {s} (not covered: another damper, occupant, weighting or a shock road)"
             ),
+        }?;
+        match self.shared_rides {
+            0 => Ok(()),
+            n => write!(
+                f,
+                "; {n} more rides repeat one of these exactly (only another controller's keys or a repeated value tell them apart) and take its scores"
+            ),
         }
     }
-}
-
-/// A cell of a grid with its system and ride settings.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Job<'a> {
-    pub system: &'a System,
-    pub base: &'a RideConfig,
-    pub cell: &'a Cell,
 }
 
 /// What cells must share to be stepped together.
@@ -204,46 +208,82 @@ fn batch_key(job: &Job<'_>, grid: &CompareGrid) -> Option<BatchKey> {
     })
 }
 
-/// A run of jobs: up to [`LANES`] consecutive covered cells with one key on the batched kernel,
-/// or one cell on the scalar path.
+/// Jobs run together: up to [`LANES`] covered cells with one key and the same controllers to
+/// step on the batched kernel, or one cell on the scalar path.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Unit {
-    /// These jobs in one batch.
-    Batch(std::ops::Range<usize>),
+    /// These jobs (indices, in order) in one batch.
+    Batch(Vec<usize>),
     /// This job alone, scalar.
     Scalar(usize),
 }
 
-/// The jobs in runs, in order (`path` `None`: every job scalar).
-pub(crate) fn units(jobs: &[Job<'_>], grid: &CompareGrid, path: Option<KernelPath>) -> Vec<Unit> {
-    let mut out: Vec<Unit> = Vec::new();
-    let mut last: Option<BatchKey> = None;
-    for (i, job) in jobs.iter().enumerate() {
-        let key = path.and_then(|_| batch_key(job, grid));
-        match (out.last_mut(), key) {
-            (Some(Unit::Batch(r)), Some(k)) if last == Some(k) && r.len() < LANES => r.end = i + 1,
-            (_, Some(_)) => out.push(Unit::Batch(i..i + 1)),
-            (_, None) => out.push(Unit::Scalar(i)),
+impl Unit {
+    /// Its jobs' indices.
+    pub fn jobs(&self) -> &[usize] {
+        match self {
+            Unit::Batch(b) => b,
+            Unit::Scalar(i) => std::slice::from_ref(i),
         }
-        last = key;
+    }
+}
+
+/// The jobs in units, in the order of each unit's first job (`path` `None`: every job scalar).
+/// A batch takes the next covered jobs of its key whose rides `twins` leaves to step under the
+/// same controllers, neighbours or not (a ride's bytes do not depend on its batch), so that no
+/// lane steps a ride that a twin gives.
+pub(crate) fn units(
+    jobs: &[Job<'_>],
+    grid: &CompareGrid,
+    path: Option<KernelPath>,
+    twins: &Twins,
+) -> Vec<Unit> {
+    let mut out: Vec<Unit> = Vec::new();
+    // Per key and controllers to step: the batch being filled (its index in `out`).
+    let mut open: Vec<(BatchKey, Vec<bool>, usize)> = Vec::new();
+    for (i, job) in jobs.iter().enumerate() {
+        let Some(key) = path.and_then(|_| batch_key(job, grid)) else {
+            out.push(Unit::Scalar(i));
+            continue;
+        };
+        let steps = twins.steps(i);
+        let fill = open.iter_mut().find(|(k, s, _)| *k == key && *s == steps);
+        match fill.map(|(_, _, at)| at) {
+            Some(&mut at) if matches!(&out[at], Unit::Batch(b) if b.len() < LANES) => {
+                if let Unit::Batch(b) = &mut out[at] {
+                    b.push(i);
+                }
+            }
+            Some(at) => {
+                *at = out.len();
+                out.push(Unit::Batch(vec![i]));
+            }
+            None => {
+                open.push((key, steps, out.len()));
+                out.push(Unit::Batch(vec![i]));
+            }
+        }
     }
     out
 }
 
-/// The rides of a grid on each path.
+/// The rides of a grid on each path, and those taken from a twin.
 pub(crate) fn kernel_use(jobs: &[Job<'_>], grid: &CompareGrid, path: Option<KernelPath>) -> KernelUse {
-    let batched: usize =
-        units(jobs, grid, path).iter().map(|u| if let Unit::Batch(r) = u { r.len() } else { 0 }).sum();
-    let per_cell = grid.rides_per_cell();
-    KernelUse {
-        path: path.filter(|_| batched > 0),
-        batched_rides: batched * per_cell,
-        scalar_rides: (jobs.len() - batched) * per_cell,
+    let (kinds, _) = grid.kinds();
+    let twins = Twins::find(jobs, &kinds);
+    let mut used = KernelUse { path: None, batched_rides: 0, scalar_rides: 0, shared_rides: 0 };
+    for unit in units(jobs, grid, path, &twins) {
+        let at = unit.jobs();
+        let n = at.len() * twins.steps(at[0]).iter().filter(|&&s| s).count();
+        match unit {
+            Unit::Batch(_) => used.batched_rides += n,
+            Unit::Scalar(_) => used.scalar_rides += n,
+        }
+        used.shared_rides += at.len() * kinds.len() - n;
     }
+    used.path = path.filter(|_| used.batched_rides > 0);
+    used
 }
-
-/// A cell's scores in the order of its controllers, each with the ride's speed, m/s.
-pub(crate) type CellScores = Vec<(RideScore, f64)>;
 
 /// A cell made ready: its system with the cell's driver, its ride, road and speed.
 struct Ready {
@@ -289,16 +329,20 @@ fn chunk_avx512(rides: &mut BatchedRides<LANES>, sink: &mut LaneMetrics<LANES>, 
     chunk_steps(rides, sink, chunk)
 }
 
-/// The scores of a batch of covered cells (one key), per cell in `kinds` order with the ride's
-/// speed (m/s); `None` when a cell's road or a controller cannot be made, for the scalar path to
-/// report as it does.
+/// The rides of a batch of covered cells (one key), per cell in `kinds` order with the ride's
+/// speed (m/s): those of the controllers `stepped` marks, the others left to their twins. `None`
+/// when a cell's road or a controller cannot be made, for the scalar path to report as it does.
 pub(crate) fn run_batch(
     jobs: &[Job<'_>],
     grid: &CompareGrid,
     kinds: &[ControllerKind],
+    stepped: &[bool],
     path: KernelPath,
     progress: &(dyn Fn() + Sync),
-) -> Option<Vec<Result<CellScores>>> {
+) -> Option<Vec<Result<Stepped>>> {
+    if !stepped.contains(&true) {
+        return Some(jobs.iter().map(|_| Ok(vec![None; kinds.len()])).collect());
+    }
     let mut ready = Vec::with_capacity(jobs.len());
     for job in jobs {
         let (system, cfg) = grid.cell_ride(job.system, job.base, job.cell);
@@ -306,24 +350,25 @@ pub(crate) fn run_batch(
         let (_, speed_m_s) = cfg.road_and_speed(&system.roads).ok()?;
         ready.push(Ready { system, cfg, road, speed_m_s });
     }
-    let scores = step_batch(&ready, kinds, path, progress)?;
+    let scores = step_batch(&ready, kinds, stepped, path, progress)?;
     Some(
         scores
             .into_iter()
             .zip(&ready)
-            .map(|(s, r)| s.map(|s| s.into_iter().map(|score| (score, r.speed_m_s)).collect()))
+            .map(|(s, r)| Ok(s.into_iter().map(|o| o.map(|s| s.map(|score| (score, r.speed_m_s)))).collect()))
             .collect(),
     )
 }
 
-/// Steps the ready cells (1..=LANES) under each controller; per cell, the scores in `kinds`
-/// order or the first error.
+/// Steps the ready cells (1..=LANES) under each controller `stepped` marks; per cell, each
+/// ride's score in `kinds` order (`None` for those not stepped).
 fn step_batch(
     cells: &[Ready],
     kinds: &[ControllerKind],
+    stepped: &[bool],
     path: KernelPath,
     progress: &(dyn Fn() + Sync),
-) -> Option<Vec<Result<Vec<RideScore>>>> {
+) -> Option<Vec<Vec<Option<Result<RideScore>>>>> {
     let m = cells.len();
     let lane = |i: usize| &cells[i.min(m - 1)];
     let first = &cells[0].system;
@@ -332,14 +377,14 @@ fn step_batch(
     let filter = time_domain_filter(Weighting::Wk, 1.0 / dt)?;
     let limits = Lanes::from_fn(|i| lane(i).cfg.travel_limit_m);
     let mut batches = Vec::with_capacity(kinds.len());
-    for &kind in kinds {
+    for (k, &kind) in kinds.iter().enumerate().filter(|&(k, _)| stepped[k]) {
         let controllers: Vec<_> =
             (0..LANES).map(|i| lane(i).system.controller(kind)).collect::<Result<_>>().ok()?;
         let controllers: [_; LANES] = std::array::from_fn(|i| controllers[i]);
         let seats = std::array::from_fn(|i| lane(i).system.er_seat());
         let rides =
             BatchedRides::new(first.truck, seats, controllers, dt, first.control.sample_rate_hz).ok()?;
-        batches.push((rides, LaneMetrics::new(&filter, limits)));
+        batches.push((k, rides, LaneMetrics::new(&filter, limits)));
     }
     let mut roads: Vec<StartedRoad<'_>> = cells.iter().map(|c| c.road.start()).collect();
     let total = warm + steps;
@@ -347,7 +392,7 @@ fn step_batch(
     let mut now = vec![[RoadLanes::<LANES>::default(); 3]; CHUNK_STEPS.min(total)];
     let mut next = now.clone();
     fill_roads(&roads, &mut now[..chunk_len(0)], 0, dt);
-    let mut reported = RidesDone::new(m * kinds.len(), total);
+    let mut reported = RidesDone::new(m * batches.len(), total);
     for first_step in (0..total).step_by(CHUNK_STEPS) {
         let len = chunk_len(first_step);
         let ahead = first_step + len;
@@ -357,7 +402,7 @@ fn step_batch(
         let chunk = Chunk { road: &now[..len], first: first_step, warm };
         let (roads, into) = (&mut roads, &mut next);
         rayon::join(
-            || batches.par_iter_mut().for_each(|(rides, sink)| path.run_chunk(rides, sink, chunk)),
+            || batches.par_iter_mut().for_each(|(_, rides, sink)| path.run_chunk(rides, sink, chunk)),
             // Moved in: the roads are Send, not Sync (a streamed road keeps its state in a cell).
             move || {
                 if ahead < total {
@@ -368,17 +413,10 @@ fn step_batch(
         std::mem::swap(&mut now, &mut next);
         reported.advance(ahead, progress);
     }
-    let mut per_cell: Vec<Result<Vec<RideScore>>> =
-        (0..m).map(|_| Ok(Vec::with_capacity(kinds.len()))).collect();
-    for (rides, sink) in &batches {
+    let mut per_cell: Vec<Vec<Option<Result<RideScore>>>> = vec![vec![None; kinds.len()]; m];
+    for (k, rides, sink) in &batches {
         for (j, cell) in per_cell.iter_mut().enumerate() {
-            let score = if rides.is_finite(j) { sink.finish(j) } else { Err(ride::diverged()) };
-            if let Ok(scores) = cell {
-                match score {
-                    Ok(s) => scores.push(s),
-                    Err(e) => *cell = Err(e),
-                }
-            }
+            cell[*k] = Some(if rides.is_finite(j) { sink.finish(j) } else { Err(ride::diverged()) });
         }
     }
     Some(per_cell)

@@ -2,11 +2,12 @@
 //! roads, speeds, driver masses and seeds, run in parallel, each cell reduced to its metrics at
 //! once (no histories kept) and set against passive on the same road, speed, mass and seed.
 
-use super::batched::{self, Job, Kernel, KernelPath, Unit};
+use super::batched::{self, Kernel, KernelPath, Unit};
 use super::by_command::ByCommand;
-use super::grid::Cell;
 pub use super::grid::CompareGrid;
+use super::grid::{Cell, Job};
 use super::ride::{self, RideConfig};
+use super::twins::{Stepped, Twins};
 use crate::comfort::RideScore;
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
@@ -85,7 +86,9 @@ pub fn run_with(
 }
 
 /// The rows of each job's cell, in job order, on the current thread pool: batches of covered
-/// cells on the batched kernel at `path` (`None`: every cell scalar), the others one by one.
+/// cells on the batched kernel at `path` (`None`: every cell scalar), the others one by one; a
+/// ride with the same inputs as an earlier one ([`Twins`]) is not stepped again but takes its
+/// scores.
 pub(crate) fn run_jobs(
     jobs: &[Job<'_>],
     grid: &CompareGrid,
@@ -93,28 +96,40 @@ pub(crate) fn run_jobs(
     progress: &(dyn Fn() + Sync),
 ) -> Vec<Result<Vec<CompareRow>>> {
     let (kinds, _) = grid.kinds();
-    let per_unit: Vec<Vec<Result<Vec<CompareRow>>>> = batched::units(jobs, grid, path)
-        .into_par_iter()
+    let twins = Twins::find(jobs, &kinds);
+    let units = batched::units(jobs, grid, path, &twins);
+    let per_unit: Vec<Vec<Result<Stepped>>> = units
+        .par_iter()
         .map(|unit| {
-            let (mine, batch) = match unit {
-                Unit::Batch(r) => (&jobs[r], path),
-                Unit::Scalar(i) => (&jobs[i..i + 1], None),
-            };
-            let scored = batch.and_then(|p| batched::run_batch(mine, grid, &kinds, p, progress));
-            match scored {
-                Some(cells) => cells
-                    .into_iter()
-                    .zip(mine)
-                    .map(|(s, job)| {
-                        let command = job.system.seat_damper().command_signal();
-                        s.map(|s| rows_of(grid, job.cell, &s, command))
-                    })
-                    .collect(),
-                None => mine.iter().map(|j| run_cell(j.system, j.base, grid, j.cell, progress)).collect(),
-            }
+            let mine: Vec<Job<'_>> = unit.jobs().iter().map(|&i| jobs[i]).collect();
+            let steps = twins.steps(unit.jobs()[0]);
+            let batch = if let Unit::Batch(_) = unit { path } else { None };
+            let cells = batch
+                .and_then(|p| batched::run_batch(&mine, grid, &kinds, &steps, p, progress))
+                .unwrap_or_else(|| {
+                    let cell =
+                        |job: &Job<'_>| run_cell(job.system, job.base, grid, job.cell, &steps, progress);
+                    mine.iter().map(cell).collect()
+                });
+            // The rides left to a twin are done as far as a progress bar is concerned.
+            let shared = cells.iter().flatten().flatten().filter(|r| r.is_none()).count();
+            (0..shared).for_each(|_| progress());
+            cells
         })
         .collect();
-    per_unit.into_iter().flatten().collect()
+    let mut stepped: Vec<Option<Result<Stepped>>> = jobs.iter().map(|_| None).collect();
+    for (unit, cells) in units.iter().zip(per_unit) {
+        for (&i, cell) in unit.jobs().iter().zip(cells) {
+            stepped[i] = Some(cell);
+        }
+    }
+    let stepped = stepped.into_iter().map(|c| c.unwrap_or_else(|| Err(unrun()))).collect();
+    let scores = twins.fill(stepped);
+    scores
+        .into_iter()
+        .zip(jobs)
+        .map(|(s, job)| s.map(|s| rows_of(grid, job.cell, &s, job.system.seat_damper().command_signal())))
+        .collect()
 }
 
 /// A pool of `threads` workers (0 = all cores), within the budget.
@@ -126,45 +141,48 @@ pub(crate) fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
         .map_err(|e| Error::Numerical(format!("thread pool: {e}")))
 }
 
-/// The rows of one cell on the scalar path: each controller's ride and passive's as the
-/// reference.
+/// Every job is in one unit: a cell no unit ran would be a fault of the grid's plan.
+fn unrun() -> Error {
+    Error::Numerical("a cell of the grid was in no batch and not run".into())
+}
+
+/// The rides of one cell on the scalar path: those of the controllers `stepped` marks (the
+/// others are left to their twins), passive's among them as the reference.
 fn run_cell(
     system: &System,
     base: &RideConfig,
     grid: &CompareGrid,
     c: &Cell,
+    stepped: &[bool],
     progress: &(dyn Fn() + Sync),
-) -> Result<Vec<CompareRow>> {
+) -> Result<Stepped> {
+    let (kinds, _) = grid.kinds();
+    if !stepped.contains(&true) {
+        return Ok(vec![None; kinds.len()]);
+    }
     let (sys, cfg) = grid.cell_ride(system, base, c);
     let (spec, road) = ride::road_signal(&sys, &cfg, None)?;
     // The cell's rides run in parallel too, so that the two cores stay busy to the end of a grid
     // with few cells.
-    let (kinds, _) = grid.kinds();
-    let summaries: Vec<Result<ride::RideSummary>> = kinds
-        .par_iter()
-        .map(|&k| {
-            let r = ride::run_on(&sys, &cfg, k, &spec, &road).map(|r| r.summary);
+    let ride = |(k, &kind): (usize, &ControllerKind)| {
+        stepped[k].then(|| {
+            let r = ride::run_on(&sys, &cfg, kind, &spec, &road).map(|r| {
+                let r = r.summary;
+                let score = RideScore {
+                    aw_m_s2: r.cushion.aw_m_s2,
+                    vdv_m_s175: r.cushion.vdv_m_s175,
+                    rms_m_s2: r.cushion.rms_m_s2,
+                    travel_rms_m: r.travel.rms_m,
+                    end_stop_hits: r.travel.end_stop_hits,
+                    command_mean: r.command.mean,
+                };
+                (score, r.road.speed_m_s)
+            });
             progress();
             r
         })
-        .collect();
-    let summaries = summaries.into_iter().collect::<Result<Vec<_>>>()?;
-    let command = summaries.first().map_or(sys.seat_damper().command_signal(), |r| r.command.signal);
-    let scores: Vec<(RideScore, f64)> = summaries
-        .iter()
-        .map(|r| {
-            let score = RideScore {
-                aw_m_s2: r.cushion.aw_m_s2,
-                vdv_m_s175: r.cushion.vdv_m_s175,
-                rms_m_s2: r.cushion.rms_m_s2,
-                travel_rms_m: r.travel.rms_m,
-                end_stop_hits: r.travel.end_stop_hits,
-                command_mean: r.command.mean,
-            };
-            (score, r.road.speed_m_s)
-        })
-        .collect();
-    Ok(rows_of(grid, c, &scores, command))
+    };
+    Ok(kinds.par_iter().enumerate().map(ride).collect())
 }
 
 /// A cell's rows from its rides' scores and speeds (m/s), in the order of [`CompareGrid::kinds`].

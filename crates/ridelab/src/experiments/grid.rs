@@ -26,10 +26,20 @@ pub struct CompareGrid {
 /// A cell's inputs: the rides of every controller on one road, speed, driver mass and seed.
 #[derive(Debug, Clone)]
 pub(crate) struct Cell {
+    /// Its place among the grid's cells.
+    pub index: usize,
     pub road: String,
     pub speed: f64,
     pub mass: f64,
     pub seed: u64,
+}
+
+/// A cell of a grid with its system and ride settings.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Job<'a> {
+    pub system: &'a System,
+    pub base: &'a RideConfig,
+    pub cell: &'a Cell,
 }
 
 impl CompareGrid {
@@ -82,7 +92,7 @@ impl CompareGrid {
             for &speed in &self.speeds_m_s {
                 for &mass in &self.driver_masses_kg {
                     for seed in 1..=self.seeds {
-                        out.push(Cell { road: road.clone(), speed, mass, seed });
+                        out.push(Cell { index: out.len(), road: road.clone(), speed, mass, seed });
                     }
                 }
             }

@@ -17,3 +17,4 @@ pub mod rig;
 pub mod seat_test;
 pub mod surface;
 pub mod transmissibility;
+pub(crate) mod twins;

@@ -5,8 +5,9 @@
 use super::vary::DesignVar;
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
-use crate::experiments::batched::{Job, Kernel, KernelPath};
+use crate::experiments::batched::{Kernel, KernelPath};
 use crate::experiments::compare::{self, CompareGrid, CompareRow};
+use crate::experiments::grid::Job;
 use crate::experiments::ride::RideConfig;
 use crate::scenario::Scenario;
 use crate::sweep::SetValues;

@@ -4,10 +4,10 @@
 use super::axis::SweepAxis;
 use super::shard::Shard;
 use crate::error::{Error, Result};
-use crate::experiments::batched::{self, Job, Kernel, KernelPath, KernelUse};
+use crate::experiments::batched::{self, Kernel, KernelPath, KernelUse};
 use crate::experiments::by_command::ByCommand;
 use crate::experiments::compare::{self, CompareGrid, CompareRow};
-use crate::experiments::grid::Cell;
+use crate::experiments::grid::{Cell, Job};
 use crate::experiments::ride::RideConfig;
 use crate::scenario::Scenario;
 use crate::system::System;
