@@ -229,9 +229,9 @@ impl Unit {
 }
 
 /// The jobs in units, in the order of each unit's first job (`path` `None`: every job scalar).
-/// A batch takes the next covered jobs of its key whose rides `twins` leaves to step under the
-/// same controllers, neighbours or not (a ride's bytes do not depend on its batch), so that no
-/// lane steps a ride that a twin gives.
+/// A batch takes covered jobs of one key whose rides `twins` leaves to step under the same
+/// controllers, [`LANES`] at a time in job order, neighbours or not (a ride's bytes do not depend
+/// on its batch), so that no lane steps a ride that a twin gives.
 pub(crate) fn units(
     jobs: &[Job<'_>],
     grid: &CompareGrid,
@@ -239,31 +239,23 @@ pub(crate) fn units(
     twins: &Twins,
 ) -> Vec<Unit> {
     let mut out: Vec<Unit> = Vec::new();
-    // Per key and controllers to step: the batch being filled (its index in `out`).
-    let mut open: Vec<(BatchKey, Vec<bool>, usize)> = Vec::new();
+    // The covered jobs by key and controllers to step, in order.
+    let mut groups: Vec<(BatchKey, Vec<bool>, Vec<usize>)> = Vec::new();
     for (i, job) in jobs.iter().enumerate() {
         let Some(key) = path.and_then(|_| batch_key(job, grid)) else {
             out.push(Unit::Scalar(i));
             continue;
         };
         let steps = twins.steps(i);
-        let fill = open.iter_mut().find(|(k, s, _)| *k == key && *s == steps);
-        match fill.map(|(_, _, at)| at) {
-            Some(&mut at) if matches!(&out[at], Unit::Batch(b) if b.len() < LANES) => {
-                if let Unit::Batch(b) = &mut out[at] {
-                    b.push(i);
-                }
-            }
-            Some(at) => {
-                *at = out.len();
-                out.push(Unit::Batch(vec![i]));
-            }
-            None => {
-                open.push((key, steps, out.len()));
-                out.push(Unit::Batch(vec![i]));
-            }
+        match groups.iter_mut().find(|(k, s, _)| *k == key && *s == steps) {
+            Some((_, _, group)) => group.push(i),
+            None => groups.push((key, steps, vec![i])),
         }
     }
+    for (_, _, group) in &groups {
+        out.extend(group.chunks(LANES).map(|batch| Unit::Batch(batch.to_vec())));
+    }
+    out.sort_by_key(|u| u.jobs()[0]);
     out
 }
 
@@ -340,9 +332,6 @@ pub(crate) fn run_batch(
     path: KernelPath,
     progress: &(dyn Fn() + Sync),
 ) -> Option<Vec<Result<Stepped>>> {
-    if !stepped.contains(&true) {
-        return Some(jobs.iter().map(|_| Ok(vec![None; kinds.len()])).collect());
-    }
     let mut ready = Vec::with_capacity(jobs.len());
     for job in jobs {
         let (system, cfg) = grid.cell_ride(job.system, job.base, job.cell);

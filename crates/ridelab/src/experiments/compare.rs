@@ -104,27 +104,27 @@ pub(crate) fn run_jobs(
             let mine: Vec<Job<'_>> = unit.jobs().iter().map(|&i| jobs[i]).collect();
             let steps = twins.steps(unit.jobs()[0]);
             let batch = if let Unit::Batch(_) = unit { path } else { None };
-            let cells = batch
-                .and_then(|p| batched::run_batch(&mine, grid, &kinds, &steps, p, progress))
-                .unwrap_or_else(|| {
-                    let cell =
-                        |job: &Job<'_>| run_cell(job.system, job.base, grid, job.cell, &steps, progress);
-                    mine.iter().map(cell).collect()
-                });
+            let cells = if !steps.contains(&true) {
+                mine.iter().map(|_| Ok(vec![None; kinds.len()])).collect()
+            } else {
+                batch
+                    .and_then(|p| batched::run_batch(&mine, grid, &kinds, &steps, p, progress))
+                    .unwrap_or_else(|| {
+                        let cell =
+                            |job: &Job<'_>| run_cell(job.system, job.base, grid, job.cell, &steps, progress);
+                        mine.iter().map(cell).collect()
+                    })
+            };
             // The rides left to a twin are done as far as a progress bar is concerned.
-            let shared = cells.iter().flatten().flatten().filter(|r| r.is_none()).count();
-            (0..shared).for_each(|_| progress());
+            (0..mine.len() * steps.iter().filter(|&&s| !s).count()).for_each(|_| progress());
             cells
         })
         .collect();
-    let mut stepped: Vec<Option<Result<Stepped>>> = jobs.iter().map(|_| None).collect();
-    for (unit, cells) in units.iter().zip(per_unit) {
-        for (&i, cell) in unit.jobs().iter().zip(cells) {
-            stepped[i] = Some(cell);
-        }
-    }
-    let stepped = stepped.into_iter().map(|c| c.unwrap_or_else(|| Err(unrun()))).collect();
-    let scores = twins.fill(stepped);
+    // Every job is in one unit: sorted by job, the units' cells are the jobs' in order.
+    let mut stepped: Vec<(usize, Result<Stepped>)> =
+        units.iter().zip(per_unit).flat_map(|(unit, cells)| unit.jobs().iter().copied().zip(cells)).collect();
+    stepped.sort_by_key(|(i, _)| *i);
+    let scores = twins.fill(stepped.into_iter().map(|(_, cell)| cell).collect());
     scores
         .into_iter()
         .zip(jobs)
@@ -141,11 +141,6 @@ pub(crate) fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
         .map_err(|e| Error::Numerical(format!("thread pool: {e}")))
 }
 
-/// Every job is in one unit: a cell no unit ran would be a fault of the grid's plan.
-fn unrun() -> Error {
-    Error::Numerical("a cell of the grid was in no batch and not run".into())
-}
-
 /// The rides of one cell on the scalar path: those of the controllers `stepped` marks (the
 /// others are left to their twins), passive's among them as the reference.
 fn run_cell(
@@ -157,9 +152,6 @@ fn run_cell(
     progress: &(dyn Fn() + Sync),
 ) -> Result<Stepped> {
     let (kinds, _) = grid.kinds();
-    if !stepped.contains(&true) {
-        return Ok(vec![None; kinds.len()]);
-    }
     let (sys, cfg) = grid.cell_ride(system, base, c);
     let (spec, road) = ride::road_signal(&sys, &cfg, None)?;
     // The cell's rides run in parallel too, so that the two cores stay busy to the end of a grid
