@@ -1,6 +1,6 @@
 //! `ridelab compare`: a grid of rides over controllers, roads, speeds, masses and seeds.
 
-use crate::common::{list, number, progress_bar, OutputArgs, ScenarioArgs, WeightingArgs};
+use crate::common::{list, number, progress_bar, OutputArgs, ScenarioArgs, Settings, WeightingArgs};
 use crate::sweep_output::{manifest, GridCommand, GridResult};
 use anyhow::Result;
 use ridelab::control::ControllerKind;
@@ -32,8 +32,9 @@ pub struct Args {
 /// The grid of `compare` and `sweep`, how it runs and where its rows go besides `--out`.
 #[derive(clap::Args, Debug)]
 pub struct GridArgs {
-    /// Controllers, comma-separated.
-    #[arg(long, default_value = "passive,constant,skyhook,skyhook-onoff,groundhook,hybrid,smc")]
+    /// Controllers, comma-separated (default: the paper's and the classic laws; any of
+    /// `ridelab config`'s control.controller).
+    #[arg(long, default_value_t = table_controllers())]
     controllers: String,
     /// Roads, comma-separated (as `ride --road`).
     #[arg(long, default_value = "asphalt,paved")]
@@ -58,7 +59,7 @@ pub struct GridArgs {
     #[arg(long, value_name = "I/N", value_parser = shard)]
     shard: Option<Shard>,
     #[command(flatten)]
-    weighting: WeightingArgs,
+    pub weighting: WeightingArgs,
     /// Also write the rows as a Parquet file (units in each field's metadata).
     #[arg(long, value_name = "FILE", value_parser = crate::common::writable_file)]
     parquet: Option<PathBuf>,
@@ -91,9 +92,6 @@ impl GridArgs {
     ) -> Result<()> {
         let lists = [&self.controllers, &self.roads, &self.speeds, &self.driver_masses];
         let grid = compare_grid(lists.map(String::as_str), self.seeds, self.duration)?;
-        let mut scenario = scenario.clone();
-        self.weighting.apply(&mut scenario);
-        let scenario = &scenario;
         crate::common::built(scenario)?;
         let plan = SweepPlan { axes, grid };
         let shard = self.shard.unwrap_or_default();
@@ -111,6 +109,11 @@ impl GridArgs {
 
 /// The grid of the comma-separated `--controllers`, `--roads`, `--speeds` and `--driver-masses`
 /// (also `optimize`'s).
+/// The controllers of the comparison tables, as `--controllers` takes them.
+fn table_controllers() -> String {
+    ControllerKind::TABLE.iter().map(|k| k.name()).collect::<Vec<_>>().join(",")
+}
+
 pub fn compare_grid(
     [controllers, roads, speeds, masses]: [&str; 4],
     seeds: u64,
@@ -144,6 +147,6 @@ fn describe(plan: &SweepPlan, scenario: &Scenario) -> Result<serde_json::Value> 
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load()?;
+    let scenario = args.scenario.load_with(Settings::new().with(&args.grid.weighting))?;
     args.grid.run(GridCommand::Compare, &scenario, Vec::new(), &args.output)
 }

@@ -1,7 +1,7 @@
 //! `ridelab cosim`: the seat block driven from a file of floor motion, one communication step
 //! per row with the inputs held over it, as a co-simulation master (or the FMU's importer) would.
 
-use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs};
+use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
 use crate::table_input::Table;
 use anyhow::{bail, Result};
 use std::path::PathBuf;
@@ -28,8 +28,8 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut scenario = args.scenario.load()?;
-    let kind = args.control.apply(&mut scenario)?;
+    let scenario = args.scenario.load_with(Settings::new().with(&args.control))?;
+    let kind = scenario.control.controller;
     let system = crate::common::built(&scenario)?;
     let t = Table::read(&args.input)?;
     let (time, q0, v0) = (t.column("time_s")?, t.column("floor_m")?, t.column("floor_velocity_m_s")?);

@@ -38,7 +38,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let scenario = args.scenario.load()?;
     let system = crate::common::built(&scenario)?;
-    let damper = system.seat_damper();
+    let damper = system.damper;
     let mut cfg = scenario.damper_test.clone();
     let unit = damper.command_signal().unit;
     for (flag, given, wants, other, levels) in [
@@ -121,8 +121,8 @@ pub fn write(dir: &std::path::Path, r: &DamperTestResult) -> Result<()> {
         );
         for l in r.loops.iter().filter(|l| l.freq_hz == f_top) {
             let label = label(r, l.command);
-            fx = fx.with(Series::line(label.clone(), crate::common::points(&l.displacement_m, &l.force_n)));
-            fv = fv.with(Series::line(label, crate::common::points(&l.velocity_m_s, &l.force_n)));
+            fx = fx.with(Series::line(label.clone(), crate::plot::points(&l.displacement_m, &l.force_n)));
+            fv = fv.with(Series::line(label, crate::plot::points(&l.velocity_m_s, &l.force_n)));
         }
         fx.save(dir, "damper_force_displacement")?;
         fv.save(dir, "damper_force_velocity")?;

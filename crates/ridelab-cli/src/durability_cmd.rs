@@ -1,7 +1,7 @@
 //! `ridelab durability`: the long resonance test of Fig. 8 with fluid heating.
 
-use crate::common::{points, progress_bar, write_columns, ControlArgs, OutputArgs, ScenarioArgs};
-use crate::plot::{Figure, Series};
+use crate::common::{progress_bar, write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
+use crate::plot::{points, Figure, Series};
 use anyhow::Result;
 use ridelab::experiments::durability::{self, DurabilityResult, DurabilityRun};
 use std::fmt::Write;
@@ -28,11 +28,10 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut scenario = args.scenario.load()?;
-    if let Some(d) = args.duration {
-        scenario.durability.duration_s = d;
-    }
-    let kind = args.control.apply(&mut scenario)?;
+    let scenario = args.scenario.load_with(
+        Settings::new().flag("--duration", "durability.duration_s", args.duration).with(&args.control),
+    )?;
+    let kind = scenario.control.controller;
     let system = crate::common::built(&scenario)?;
     let bar = progress_bar(1000, "durability");
     let r = durability::run(&system, &scenario.durability, kind, &|f| bar.set_position((f * 1000.0) as u64))?;

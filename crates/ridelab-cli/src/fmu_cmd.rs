@@ -1,6 +1,6 @@
 //! `ridelab fmu`: the seat as an FMI 2.0 Co-Simulation FMU for the user's own vehicle model.
 
-use crate::common::{print_stdout, write_file, ControlArgs, ScenarioArgs};
+use crate::common::{print_stdout, write_file, ControlArgs, ScenarioArgs, Settings};
 use anyhow::{bail, Context, Result};
 use ridelab_fmu::vars::{guid, Causality, VARS};
 use ridelab_fmu::{model_description_xml, MODEL_IDENTIFIER};
@@ -45,10 +45,8 @@ fn platform() -> Result<(&'static str, &'static str, &'static str)> {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut scenario = args.scenario.load()?;
-    let kind = args.control.apply(&mut scenario)?;
-    scenario.control.controller = kind;
-    scenario.validate()?;
+    let scenario = args.scenario.load_with(Settings::new().with(&args.control))?;
+    let kind = scenario.control.controller;
     if args.file.extension().and_then(|e| e.to_str()) != Some("fmu") {
         bail!("the FMU's file name must end in .fmu, got {}", args.file.display());
     }

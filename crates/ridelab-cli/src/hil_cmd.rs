@@ -1,6 +1,6 @@
 //! `ridelab hil`: the hardware-in-the-loop run.
 
-use crate::common::{ControlArgs, OutputArgs, RoadArgs, ScenarioArgs};
+use crate::common::{ControlArgs, OutputArgs, RoadArgs, ScenarioArgs, Settings};
 use crate::hil_plots::HilTrace;
 use crate::rig_link::{interrupt_flag, KeyArgs};
 use anyhow::{anyhow, bail, Result};
@@ -70,9 +70,8 @@ pub struct HilArgs {
 }
 
 pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
-    let mut scenario = args.scenario.load()?;
-    args.ride.apply(&mut scenario);
-    let kind = args.control.apply(&mut scenario)?;
+    let scenario = args.scenario.load_with(Settings::new().with(&args.ride).with(&args.control))?;
+    let kind = scenario.control.controller;
     let system = crate::common::built(&scenario)?;
     let opts = HilOptions {
         rate_hz: args.rate,
@@ -97,7 +96,7 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         }
         s => match s.strip_prefix("udp://") {
             Some(addr) => {
-                let quantity = ridelab::with_damper!(system.seat_damper(), |d| damper_quantity(&d))?;
+                let quantity = ridelab::with_damper!(system.damper, |d| damper_quantity(&d))?;
                 let link = LinkOptions { key, rate_hz: args.rate, quantity, ..Default::default() };
                 let udp = UdpRig::connect(addr, &link).map_err(flags)?;
                 eprintln!("hil: session {:016x} with the rig at {addr}", udp.session());
@@ -107,15 +106,14 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         },
     };
     let mut log = match dir {
-        Some(d) => Some(LogFile::create(&d.join("hil_log.csv"), system.seat_damper().command_signal().name)?),
+        Some(d) => Some(LogFile::create(&d.join("hil_log.csv"), system.damper.command_signal().name)?),
         None => None,
     };
     // The figures' values, reserved for the run-in, the run and the fail-safe ramp so the loop does not
     // allocate (up to 2^24 ticks, 4.7 h at 1 kHz; longer runs grow the buffers as they go).
     let ride = &scenario.ride;
     let ticks = ((ride.warmup_s + ride.duration_s + opts.ramp_s) * args.rate).ceil() as usize + 1;
-    let mut trace =
-        dir.map(|_| HilTrace::with_capacity(ticks.min(1 << 24), system.seat_damper().command_signal()));
+    let mut trace = dir.map(|_| HilTrace::with_capacity(ticks.min(1 << 24), system.damper.command_signal()));
     eprintln!(
         "hil: {} s run-in + {} s evaluated at {} Hz = {} ticks{}",
         ride.warmup_s,

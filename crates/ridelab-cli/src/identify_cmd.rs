@@ -98,7 +98,7 @@ pub fn run(args: Args) -> Result<()> {
                 t.column("field_kv_mm")?,
                 t.column("displacement_m")?,
                 t.column("force_n")?,
-                &crate::common::built(&scenario)?.damper,
+                &crate::common::built(&scenario)?.er_damper,
             ),
             DamperModel::MrSpencer => identify::mr_spencer(
                 t.column("time_s")?,

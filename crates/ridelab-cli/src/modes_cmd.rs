@@ -1,6 +1,6 @@
 //! `ridelab modes`.
 
-use crate::common::{apply_driver_mass, write_csv, OutputArgs, ScenarioArgs};
+use crate::common::{write_csv, OutputArgs, ScenarioArgs, Settings};
 use anyhow::Result;
 use ridelab::experiments::modes::{self, ModesReport, TruckModes};
 use ridelab::linear::{seat_transmissibility, Mode};
@@ -21,8 +21,11 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut scenario = args.scenario.load()?;
-    apply_driver_mass(&mut scenario, args.driver_mass)?;
+    let scenario = args.scenario.load_with(Settings::new().flag(
+        "--driver-mass",
+        "seat.driver_mass_kg",
+        args.driver_mass,
+    ))?;
     let system = crate::common::built(&scenario)?;
     let report = modes::run(&system)?;
     if let Some(dir) = args.output.dir()? {

@@ -1,7 +1,7 @@
 //! `ridelab occupant`: an occupant model alone on a rigid seat, its apparent mass and
 //! seat-to-head transmissibility.
 
-use crate::common::{write_csv, OutputArgs, ScenarioArgs};
+use crate::common::{write_csv, ModelArgs, OutputArgs, ScenarioArgs, Settings};
 use crate::plot::{Figure, Series};
 use anyhow::Result;
 use ridelab::experiments::occupant::{self, OccupantResult};
@@ -25,6 +25,9 @@ pub struct Args {
     /// Scenario file (TOML); `[seat.custom_occupant]` and `[seat.fairley_griffin]` are read from it.
     #[arg(long, value_name = "FILE")]
     config: Option<PathBuf>,
+    /// Set any key of `ridelab config` (repeatable), after --config and before --model.
+    #[arg(long = "set", value_name = "KEY=VALUE", value_parser = crate::common::parse_set)]
+    set: Vec<(String, String)>,
     /// The occupant: rigid, fairley-griffin, wan-schimmels, boileau-rakheja or custom
     /// (default: seat.occupant of the scenario).
     #[arg(long, value_name = "NAME", value_parser = model)]
@@ -53,8 +56,12 @@ struct Summary<'a> {
 }
 
 pub fn run(args: Args) -> Result<()> {
+    let scenario_args = ScenarioArgs {
+        models: ModelArgs { config: args.config.clone(), ..Default::default() },
+        set: args.set.clone(),
+    };
     let mut scenario =
-        ScenarioArgs { config: args.config.clone(), damper: None, occupant: args.model }.load()?;
+        scenario_args.load_with(Settings::new().flag("--model", "seat.occupant", args.model))?;
     let model = scenario.seat.occupant;
     let (mass, source) = match args.mass {
         Some(m) => {

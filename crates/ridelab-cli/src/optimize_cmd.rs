@@ -1,7 +1,7 @@
 //! `ridelab optimize`: the damper and controller design that lowers a_w most over a compare grid,
 //! found by a particle swarm, with the Pareto front of a_w against suspension travel.
 
-use crate::common::{progress_bar, OutputArgs, ScenarioArgs, WeightingArgs};
+use crate::common::{progress_bar, OutputArgs, ScenarioArgs, Settings, WeightingArgs};
 use crate::plot::{Figure, Series};
 use crate::table_out::{csv, Column};
 use anyhow::Result;
@@ -136,8 +136,7 @@ impl Searched {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut scenario = args.scenario.load()?;
-    args.weighting.apply(&mut scenario);
+    let scenario = args.scenario.load_with(Settings::new().with(&args.weighting))?;
     crate::common::built(&scenario)?;
     let lists = [&args.controllers, &args.roads, &args.speeds, &args.driver_masses];
     let grid = crate::compare_cmd::compare_grid(lists.map(String::as_str), args.seeds, args.duration)?;

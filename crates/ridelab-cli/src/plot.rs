@@ -432,6 +432,11 @@ impl BarChart {
     }
 }
 
+/// Zips two equal-length slices into plot points.
+pub fn points(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
+    x.iter().copied().zip(y.iter().copied()).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::{log_ticks, tick, tick_on};

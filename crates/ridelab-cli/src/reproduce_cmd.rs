@@ -1,7 +1,7 @@
 //! `ridelab reproduce`: every experiment of the paper on the embedded defaults, its data and
 //! figures, an audit of the paper's statements, and one self-contained `report.html`.
 
-use crate::common::{escape, progress_bar, OutputArgs, ScenarioArgs};
+use crate::common::{progress_bar, OutputArgs, ScenarioArgs};
 use crate::plot::{Figure, Series};
 use anyhow::{Context, Result};
 use ridelab::experiments::reproduce::{self, AuditRow, Reproduction};
@@ -379,4 +379,9 @@ fn table(rep: &Reproduction, dir: &Path) -> String {
     }
     let _ = writeln!(o, "report: {}", dir.join("report.html").display());
     o
+}
+
+/// `s` as HTML text (the report's tables and captions).
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }

@@ -1,6 +1,6 @@
 //! `ridelab ride`: the truck ride on a road, judged against ISO 2631 (Fig. 11).
 
-use crate::common::{write_columns, ControlArgs, OutputArgs, RoadArgs, ScenarioArgs};
+use crate::common::{write_columns, ControlArgs, OutputArgs, RoadArgs, ScenarioArgs, Settings};
 use crate::plot::{Figure, Series};
 use crate::table_input::Table;
 use anyhow::{bail, Result};
@@ -78,12 +78,14 @@ pub fn load_profile(spec: &RoadSpec) -> Result<Option<MeasuredProfile>> {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut scenario = args.scenario.load()?;
-    args.ride.apply(&mut scenario);
-    if args.output.out.is_some() {
-        scenario.ride.history_decimation = args.history.unwrap_or(1);
-    }
-    let kind = args.control.apply(&mut scenario)?;
+    let history = args.output.out.as_ref().map(|_| args.history.unwrap_or(1));
+    let scenario = args.scenario.load_with(
+        Settings::new()
+            .with(&args.ride)
+            .flag("--history", "ride.history_decimation", history)
+            .with(&args.control),
+    )?;
+    let kind = scenario.control.controller;
     let system = crate::common::built(&scenario)?;
     let cfg = &scenario.ride;
     let (spec, _) = cfg.road_and_speed(&system.roads)?;

@@ -1,7 +1,7 @@
 //! `ridelab seat-test`: SEAT and the damping test of the seat-test standards.
 
-use crate::common::{points, progress_bar, write_columns, ControlArgs, OutputArgs, ScenarioArgs};
-use crate::plot::{Figure, Series};
+use crate::common::{progress_bar, write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
+use crate::plot::{points, Figure, Series};
 use anyhow::Result;
 use ridelab::control::ControllerKind;
 use ridelab::experiments::seat_test::{self, Acceptance, SeatTestPlan, SeatTestResult};
@@ -52,17 +52,18 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut scenario = args.scenario.load()?;
-    if let Some(d) = args.duration {
-        scenario.seat_test.duration_s = d;
-        scenario.validate().map_err(|e| anyhow::anyhow!("--duration: {e}"))?;
-    }
+    let scenario = args.scenario.load_with(
+        Settings::new()
+            .flag("--duration", "seat_test.duration_s", args.duration)
+            .flag("--seed", "ride.seed", args.seed)
+            .with(&args.control),
+    )?;
     for (flag, v) in [("--seat-limit", args.seat_limit), ("--damping-limit", args.damping_limit)] {
         if let Some(v) = v {
             ridelab::error::require_positive(flag, v)?;
         }
     }
-    let kind = args.control.apply(&mut scenario)?;
+    let kind = scenario.control.controller;
     let system = crate::common::built(&scenario)?;
     let cfg = scenario.seat_test;
     let masses = match args.control.driver_mass {
@@ -72,11 +73,7 @@ pub fn run(args: Args) -> Result<()> {
     let controllers = if kind == ControllerKind::Passive { 1 } else { 2 };
     let bar =
         progress_bar((controllers * (masses.len() * cfg.runs + cfg.damping_points)) as u64, "seat test");
-    let plan = SeatTestPlan {
-        cfg,
-        seed: args.seed.unwrap_or(scenario.ride.seed),
-        travel_limit_m: scenario.ride.travel_limit_m,
-    };
+    let plan = SeatTestPlan { cfg, seed: scenario.ride.seed, travel_limit_m: scenario.ride.travel_limit_m };
     let (input, results) =
         seat_test::seat_values(&system, &args.class, kind, &masses, &plan, &|| bar.inc(1))?;
     let damping = seat_test::damping_test(&system, kind, &plan, &|| bar.inc(1))?;

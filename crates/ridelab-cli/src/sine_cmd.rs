@@ -1,7 +1,7 @@
 //! `ridelab sine`: the resonance response of Fig. 7.
 
-use crate::common::{points, write_columns, ControlArgs, OutputArgs, ScenarioArgs};
-use crate::plot::{Figure, Series};
+use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
+use crate::plot::{points, Figure, Series};
 use anyhow::Result;
 use ridelab::experiments::resonance::{self, SineResult};
 use std::fmt::Write;
@@ -30,17 +30,14 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut scenario = args.scenario.load()?;
-    if let Some(f) = args.freq {
-        scenario.sine.freq_hz = f;
-    }
-    if let Some(a) = args.amplitude {
-        scenario.sine.amplitude_m = a;
-    }
-    if let Some(d) = args.duration {
-        scenario.sine.duration_s = d;
-    }
-    let kind = args.control.apply(&mut scenario)?;
+    let scenario = args.scenario.load_with(
+        Settings::new()
+            .flag("--freq", "sine.freq_hz", args.freq)
+            .flag("--amplitude", "sine.amplitude_m", args.amplitude)
+            .flag("--duration", "sine.duration_s", args.duration)
+            .with(&args.control),
+    )?;
+    let kind = scenario.control.controller;
     let r = resonance::run(&crate::common::built(&scenario)?, &scenario.sine, kind)?;
     if let Some(dir) = args.output.dir()? {
         write(dir, &r)?;

@@ -1,6 +1,6 @@
 //! `ridelab surface`.
 
-use crate::common::{apply_driver_mass, OutputArgs, ScenarioArgs};
+use crate::common::{OutputArgs, ScenarioArgs, Settings};
 use anyhow::{bail, Result};
 use nalgebra::Vector4;
 use ridelab::experiments::surface::{self, PoleJson, SurfaceReport};
@@ -48,14 +48,16 @@ fn parse_c(text: &str) -> Result<Vector4<f64>> {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut scenario = args.scenario.load()?;
-    if let Some(p) = &args.poles {
-        scenario.control.smc.poles = p.split(',').map(|s| s.trim().to_string()).collect();
-    }
-    if args.design_surface {
-        scenario.control.smc.surface = ridelab::control::smc::SurfaceChoice::Designed;
-    }
-    apply_driver_mass(&mut scenario, args.driver_mass)?;
+    let poles = args.poles.as_deref().map(|p| {
+        let quoted: Vec<String> = p.split(',').map(|s| format!("{:?}", s.trim())).collect();
+        format!("[{}]", quoted.join(", "))
+    });
+    let scenario = args.scenario.load_with(
+        Settings::new()
+            .flag("--poles", "control.smc.poles", poles)
+            .flag("--design-surface", "control.smc.surface", args.design_surface.then_some("designed"))
+            .flag("--driver-mass", "seat.driver_mass_kg", args.driver_mass),
+    )?;
     let c = args.c.as_deref().map(parse_c).transpose()?;
     let report = surface::run(&crate::common::built(&scenario)?, c)?;
     args.output.finish(&report, || table(&report))

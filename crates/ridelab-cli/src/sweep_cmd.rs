@@ -1,6 +1,6 @@
 //! `ridelab sweep`: the compare grid over every combination of any scenario keys' values.
 
-use crate::common::{OutputArgs, ScenarioArgs};
+use crate::common::{ModelArgs, OutputArgs, Settings};
 use crate::compare_cmd::GridArgs;
 use crate::sweep_output::GridCommand;
 use anyhow::Result;
@@ -22,7 +22,7 @@ ridelab merge part* --out results/sweep      # the files of one run, byte for by
 )]
 pub struct Args {
     #[command(flatten)]
-    scenario: ScenarioArgs,
+    scenario: ModelArgs,
     /// An axis: KEY=A,B,C or KEY=LO:HI:N (repeat for more axes; the first is outermost).
     #[arg(long = "set", value_name = "KEY=VALUES", value_parser = axis)]
     set: Vec<SweepAxis>,
@@ -37,6 +37,6 @@ fn axis(s: &str) -> Result<SweepAxis, String> {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load()?;
+    let scenario = args.scenario.load_with(Settings::new().with(&args.grid.weighting))?;
     args.grid.run(GridCommand::Sweep, &scenario, args.set, &args.output)
 }

@@ -1,7 +1,7 @@
 //! `ridelab transmissibility`: the stepped-sine test of Fig. 6.
 
-use crate::common::{points, progress_bar, write_columns, ControlArgs, OutputArgs, ScenarioArgs};
-use crate::plot::{Figure, Series};
+use crate::common::{progress_bar, write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
+use crate::plot::{points, Figure, Series};
 use anyhow::Result;
 use ridelab::experiments::transmissibility::{self, Curve, TransmissibilityResult};
 use serde_json::json;
@@ -28,11 +28,12 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut scenario = args.scenario.load()?;
-    if let Some(a) = args.amplitude {
-        scenario.transmissibility.amplitude_m = a;
-    }
-    let kind = args.control.apply(&mut scenario)?;
+    let scenario = args.scenario.load_with(
+        Settings::new()
+            .flag("--amplitude", "transmissibility.amplitude_m", args.amplitude)
+            .with(&args.control),
+    )?;
+    let kind = scenario.control.controller;
     let system = crate::common::built(&scenario)?;
     let runs = if kind == ridelab::control::ControllerKind::Passive { 1 } else { 2 };
     let bar = progress_bar((runs * scenario.transmissibility.points) as u64, "stepped sine");

@@ -219,7 +219,7 @@ pub fn run<'r, C: Controller, R: Rig + ?Sized>(
     log: &mut dyn FnMut(&TickLog),
 ) -> Result<(HilReport, Option<HilError>), HilError> {
     let ride = ride.into();
-    ridelab::with_damper!(system.seat_damper(), |damper| {
+    ridelab::with_damper!(system.damper, |damper| {
         run_with(damper, system, ride, controller, rig, opts, interrupt, log)
     })
 }

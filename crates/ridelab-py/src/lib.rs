@@ -262,7 +262,7 @@ fn identify_run(
             col("field_kv_mm")?,
             col("displacement_m")?,
             col("force_n")?,
-            &system.damper,
+            &system.er_damper,
         ),
         k => {
             return Err(value_error(format!(

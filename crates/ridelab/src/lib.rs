@@ -31,6 +31,7 @@ pub mod linear;
 mod names;
 pub mod occupant;
 pub mod optimize;
+pub mod registry;
 pub mod road;
 pub mod scenario;
 pub mod seat;

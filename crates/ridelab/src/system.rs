@@ -2,11 +2,9 @@
 //! presets, the controllers' parameters and the integration step. Experiments take a `System`
 //! (or the models in it) and their own configuration; the scenario file builds it.
 
-use crate::control::{AnyController, ControlConfig, ControllerKind};
+use crate::control::{AnyController, ControlConfig, ControllerInputs, ControllerKind};
 use crate::cosim::{Block, HeldSeatBlock};
-use crate::damper::{
-    AnyDamper, Damper, DamperConfig, DamperModel, ErDamper, LinearDamper, SpencerDamper, TanhDamper,
-};
+use crate::damper::{AnyDamper, Damper, DamperConfig, DamperInputs, DamperModel, ErDamper};
 use crate::error::{require_positive, Error, Result};
 use crate::fluid::BinghamFluid;
 use crate::linear;
@@ -23,11 +21,13 @@ pub struct System {
     /// The occupant model of `seat.occupant` at its reference mass ([`System::occupant`] gives
     /// it for the driver mass).
     pub occupant: AnyOccupant,
-    /// The ER damper of the damper section (with the field lag of the controllers' section):
-    /// the paper's, and the seat's unless `other_damper` says otherwise.
-    pub damper: ErDamper,
-    /// The seat's damper when `damper.model` is not `er` (`None`: the ER damper above).
-    pub other_damper: Option<AnyDamper>,
+    /// The seat's damper, of the model `damper.model` names; generic code takes the concrete
+    /// one through [`with_seat!`](crate::with_seat) or [`with_damper!`](crate::with_damper).
+    pub damper: AnyDamper,
+    /// The paper's ER damper of the damper section (with the field lag of the controllers'
+    /// section), whatever `damper.model` says: `reproduce`, the durability test and the ER
+    /// identification use it (and refuse other models).
+    pub er_damper: ErDamper,
     /// The seat's masses, springs and cushion; `driver_mass_kg` is the occupant's mass and
     /// `nominal_driver_mass_kg` the controller's model's.
     pub seat: SeatConfig,
@@ -73,15 +73,8 @@ impl System {
         seat.validate("seat")?;
         truck.validate("truck")?;
         roads.validate("road")?;
-        let er = ErDamper::new(damper, fluid).with_field_lag(control.field_lag_s);
-        let other_damper = match (damper.model, damper.mr_tanh) {
-            (DamperModel::Er, _) => None,
-            (DamperModel::MrSpencer, _) => Some(AnyDamper::MrSpencer(SpencerDamper::new(&damper.mr_spencer))),
-            (DamperModel::MrTanh, Some(t)) => Some(AnyDamper::MrTanh(TanhDamper::new(&t))),
-            (DamperModel::MrTanh, None) => unreachable!("DamperConfig::validate requires damper.mr_tanh"),
-            (DamperModel::Linear, _) => Some(AnyDamper::Linear(LinearDamper::of(&er))),
-        };
-        let seat_damper = other_damper.unwrap_or(AnyDamper::Er(er));
+        let inputs = DamperInputs { config: damper, fluid, field_lag_s: control.field_lag_s };
+        let (seat_damper, er_damper) = (AnyDamper::build(damper.model, &inputs)?, ErDamper::build(&inputs)?);
         control.validate(
             damper.field_max_kv_mm,
             seat_damper.command_signal(),
@@ -89,8 +82,16 @@ impl System {
         )?;
         let occupant =
             crate::occupant::build(seat.occupant, &seat.fairley_griffin, seat.custom_occupant.as_ref())?;
-        let s =
-            Self { damper: er, other_damper, occupant, seat, truck: Truck::new(truck), roads, control, dt_s };
+        let s = Self {
+            damper: seat_damper,
+            er_damper,
+            occupant,
+            seat,
+            truck: Truck::new(truck),
+            roads,
+            control,
+            dt_s,
+        };
         s.check_contact()?;
         s.check_step()?;
         Ok(s)
@@ -132,12 +133,6 @@ impl System {
         self.occupant.for_driver(self.seat.driver_mass_kg, self.seat.occupant_mass)
     }
 
-    /// The seat's damper, of the model `damper.model` names; generic code takes the concrete
-    /// one through [`with_seat!`](crate::with_seat) or [`with_damper!`](crate::with_damper).
-    pub fn seat_damper(&self) -> AnyDamper {
-        self.other_damper.unwrap_or(AnyDamper::Er(self.damper))
-    }
-
     /// The seat with `damper` and the paper's rigid driver of `seat.driver_mass_kg`.
     pub fn seat_with<D: Damper>(&self, damper: D) -> Seat<D, RigidOccupant> {
         Seat::new(&self.seat, damper, RigidOccupant::new(self.seat.driver_mass_kg))
@@ -148,30 +143,36 @@ impl System {
     /// and refuse other models). Everything that simulates the seat of the scenario takes it
     /// through [`with_seat!`](crate::with_seat).
     pub fn er_seat(&self) -> PaperSeat {
-        self.seat_with(self.damper)
+        self.seat_with(self.er_damper)
     }
 
     /// Whether the seat is the paper's: the ER damper and the rigid driver.
     pub fn is_paper_seat(&self) -> bool {
-        self.other_damper.is_none() && matches!(self.occupant, AnyOccupant::Rigid(_))
+        self.damper.kind() == DamperModel::Er && matches!(self.occupant, AnyOccupant::Rigid(_))
     }
 
     /// The paper's linear seat (Eq. 10) with the actual driver mass and the seat's damper's
     /// passive linear part.
     pub fn linear_seat(&self) -> LinearSeat {
-        LinearSeat::new(&self.seat, &self.seat_damper().linear(), self.seat.driver_mass_kg)
+        LinearSeat::new(&self.seat, &self.damper.linear(), self.seat.driver_mass_kg)
     }
 
     /// The controller's model: the linear seat with the nominal driver mass m20.
     pub fn nominal_seat(&self) -> LinearSeat {
-        LinearSeat::new(&self.seat, &self.seat_damper().linear(), self.seat.nominal_driver_mass_kg)
+        LinearSeat::new(&self.seat, &self.damper.linear(), self.seat.nominal_driver_mass_kg)
     }
 
     /// The built-in controller `kind` with the scenario's parameters, commanding the seat's
     /// damper in its own unit.
     pub fn controller(&self, kind: ControllerKind) -> Result<AnyController> {
-        let command = self.seat_damper().command_signal();
-        AnyController::build(kind, &self.control, command, &self.nominal_seat(), &self.linear_seat())
+        let (nominal, actual) = (self.nominal_seat(), self.linear_seat());
+        let inputs = ControllerInputs {
+            config: &self.control,
+            command: self.damper.command_signal(),
+            nominal: &nominal,
+            actual: &actual,
+        };
+        AnyController::build(kind, &inputs)
     }
 
     /// The paper's seat on the truck driven by `road`.
@@ -219,7 +220,7 @@ impl System {
 macro_rules! with_seat {
     ($system:expr, |$seat:ident| $body:expr) => {{
         let system: &$crate::System = &$system;
-        $crate::with_damper!(system.seat_damper(), |damper| {
+        $crate::with_damper!(system.damper, |damper| {
             $crate::with_occupant!(system.occupant(), |occupant| {
                 let $seat = $crate::seat::Seat::new(&system.seat, damper, occupant);
                 $body

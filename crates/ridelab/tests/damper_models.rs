@@ -31,7 +31,7 @@ fn every_model_absorbs_net_work_over_every_cycle_at_every_constant_command() {
     };
     for model in DamperModel::ALL {
         let system = scenario(model).system().unwrap();
-        let r = ridelab::with_damper!(system.seat_damper(), |d| damper_test::run(&d, &cfg)).unwrap();
+        let r = ridelab::with_damper!(system.damper, |d| damper_test::run(&d, &cfg)).unwrap();
         assert!(!r.peaks.is_empty());
         for p in &r.peaks {
             assert!(

@@ -34,7 +34,7 @@ fn random_floor(seed: u64) -> impl Fn(f64) -> PlatformMotion + Copy {
 #[test]
 fn no_controller_puts_energy_in_and_fields_stay_in_range() {
     let system = System::default();
-    let damper = system.damper;
+    let damper = system.er_damper;
     for kind in ControllerKind::ALL {
         for seed in [1, 2] {
             let floor = random_floor(seed);

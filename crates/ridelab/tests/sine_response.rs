@@ -17,7 +17,7 @@ use std::f64::consts::PI;
 fn simulated_sine_response_equals_the_frequency_response() {
     let system = System::default();
     let seat = system.er_seat();
-    let rest = system.damper.initial_state();
+    let rest = system.er_damper.initial_state();
     let lin = system.linear_seat();
     let (amp, dt) = (0.005, 1e-3);
     for f in [0.8, 1.3, 2.5, 6.0] {
@@ -48,7 +48,7 @@ fn simulated_sine_response_equals_the_frequency_response() {
 #[test]
 fn a_constant_floor_offset_is_a_static_equilibrium() {
     let system = System::default();
-    let (seat, rest) = (system.er_seat(), system.damper.initial_state());
+    let (seat, rest) = (system.er_seat(), system.er_damper.initial_state());
     let q0 = 0.03;
     let eq = SeatState { q1_m: q0, v1_m_s: 0.0, occupant: Vector2::new(q0, 0.0) };
     let (d, _) = seat.derivative(&eq, q0, 0.0, &rest);
@@ -68,7 +68,7 @@ fn the_coupled_ride_settles_on_a_constant_road_lift() {
         let system = Scenario::from_toml_str(&text, "t").unwrap().system().unwrap();
         let still = RoadSignal::new(0.0, 1.0, Vec::new(), None, 0.0);
         let plant = system.ride_plant(&still);
-        let rest = system.damper.initial_state();
+        let rest = system.er_damper.initial_state();
         let lift = 0.02;
         let road = RoadInput { front_m: lift, rear_m: lift };
         let mut s = plant.rest();

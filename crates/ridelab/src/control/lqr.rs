@@ -125,6 +125,13 @@ pub struct ClippedLqr {
     pub gain: RowVector4<f64>,
 }
 
+impl ClippedLqr {
+    /// The built-in `lqr` of `control.lqr` on the nominal linear seat.
+    pub fn build(inputs: &super::ControllerInputs) -> Result<Self> {
+        Ok(Self { gain: inputs.config.lqr.gain(inputs.nominal)? })
+    }
+}
+
 impl Controller for ClippedLqr {
     #[inline(always)]
     fn demand(&mut self, obs: &Observation) -> Demand {
@@ -132,7 +139,7 @@ impl Controller for ClippedLqr {
         Demand::Force(-(self.gain * z)[0])
     }
     fn name(&self) -> &str {
-        "lqr"
+        super::ControllerKind::Lqr.name()
     }
 }
 

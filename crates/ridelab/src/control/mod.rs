@@ -6,15 +6,15 @@ pub mod classic;
 mod controller;
 mod family;
 pub mod lqr;
+mod models;
 mod sampler;
 mod semi_active;
 pub mod smc;
 pub mod surface;
 
+pub use classic::{ConstantConfig, GroundhookConfig, HybridConfig, SkyhookConfig};
 pub use controller::{Controller, Demand, Observation};
-pub use family::{
-    AnyController, ConstantConfig, ControlConfig, ControllerKind, GroundhookConfig, HybridConfig,
-    SkyhookConfig,
-};
+pub use family::{AnyController, ControlConfig, ControllerKind};
+pub use models::ControllerInputs;
 pub use sampler::Sampler;
 pub use semi_active::{actuate, Actuation};

@@ -193,7 +193,7 @@ fn batch_key(job: &Job<'_>, grid: &CompareGrid) -> Option<BatchKey> {
     let shock = cfg.road.parse::<RoadSpec>().map_or(true, |r| r.is_shock());
     let (warm, steps) = cfg.steps(s.dt_s);
     let covered = s.is_paper_seat()
-        && s.damper.thermal.is_none()
+        && s.er_damper.thermal.is_none()
         && cfg.weighting_method == WeightingMethod::TimeDomain
         && !shock
         // The scalar sink's PSD needs a segment of 64 samples; shorter rides take its error.

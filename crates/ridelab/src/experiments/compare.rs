@@ -128,7 +128,7 @@ pub(crate) fn run_jobs(
     scores
         .into_iter()
         .zip(jobs)
-        .map(|(s, job)| s.map(|s| rows_of(grid, job.cell, &s, job.system.seat_damper().command_signal())))
+        .map(|(s, job)| s.map(|s| rows_of(grid, job.cell, &s, job.system.damper.command_signal())))
         .collect()
 }
 

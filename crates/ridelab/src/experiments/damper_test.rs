@@ -280,7 +280,7 @@ mod tests {
     fn loop_energy_is_viscous_plus_coulomb() {
         // One cycle of x = X·sin(ωt): ∮F dx = π·c_e·ω·X² + 4·F_ER·X (the gas spring stores none).
         let cfg = DamperTestConfig { samples_per_cycle: 20_000, ..Default::default() };
-        let d = crate::system::System::default().damper;
+        let d = crate::system::System::default().er_damper;
         let r = run(&d, &cfg).unwrap();
         for p in &r.peaks {
             let w = 2.0 * PI * p.freq_hz;

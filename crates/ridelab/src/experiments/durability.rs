@@ -113,14 +113,14 @@ pub fn run_one<C: Controller>(
 ) -> Result<DurabilityRun> {
     let platform = SinePlatform { amplitude_m: cfg.amplitude_m, freq_hz: cfg.freq_hz };
     let name = controller.name().to_string();
-    if let Some(other) = system.other_damper {
+    if system.damper.kind() != crate::damper::DamperModel::Er {
         return Err(Error::invalid(
             "damper.model",
             "er for the durability test (it heats the ER fluid)",
-            format!("\"{}\"", other.model()),
+            format!("\"{}\"", system.damper.kind()),
         ));
     }
-    let damper = system.damper.with_thermal(cfg.thermal);
+    let damper = system.er_damper.with_thermal(cfg.thermal);
     crate::with_occupant!(system.occupant(), |occupant| {
         run_seat(Seat::new(&system.seat, damper, occupant), system, cfg, controller, platform, name, progress)
     })
@@ -219,8 +219,8 @@ mod tests {
     #[test]
     fn without_a_temperature_law_the_amplitude_stays_flat() {
         let mut s = System::default();
-        s.damper.fluid.viscosity_temp_coeff_per_k = 0.0;
-        s.damper.fluid.yield_temp_coeff_per_k = 0.0;
+        s.er_damper.fluid.viscosity_temp_coeff_per_k = 0.0;
+        s.er_damper.fluid.yield_temp_coeff_per_k = 0.0;
         let cfg = DurabilityConfig { duration_s: 120.0, ..Default::default() };
         let r = run_one(&s, &cfg, s.controller(ControllerKind::Passive).unwrap(), &|_| {}).unwrap();
         let late: Vec<f64> = r.cycles.iter().filter(|c| c.time_s > 10.0).map(|c| c.q2_amplitude_m).collect();
@@ -237,7 +237,7 @@ mod tests {
         let cfg = DurabilityConfig { duration_s: 600.0, ..Default::default() };
         let r = run_one(&s, &cfg, s.controller(ControllerKind::Passive).unwrap(), &|_| {}).unwrap();
         assert!(
-            r.ce_end_ns_m < s.damper.ce_ns_m && r.temp_end_c > 30.0,
+            r.ce_end_ns_m < s.er_damper.ce_ns_m && r.temp_end_c > 30.0,
             "{} {}",
             r.ce_end_ns_m,
             r.temp_end_c

@@ -108,7 +108,7 @@ mod tests {
     fn fairley_griffin_is_its_closed_form() {
         // M(ω) = m0 + m1·(k + jωc)/(k − ω²·m1 + jωc), k = m1·ω_n², c = 2ζ·m1·ω_n.
         let cfg = FairleyGriffinConfig { fixed_fraction: 0.2, ..Default::default() };
-        let o = AnyOccupant::OneDof(cfg.build(60.0).unwrap());
+        let o = AnyOccupant::FairleyGriffin(cfg.build(60.0).unwrap());
         let (m0, m1, wn, z) = (12.0, 48.0, 2.0 * std::f64::consts::PI * 5.0, 0.475);
         let (k, c) = (m1 * wn * wn, 2.0 * z * m1 * wn);
         for f in [0.3, 1.0, 3.0, 5.0, 8.0, 15.0] {
@@ -134,7 +134,7 @@ mod tests {
         for (name, o) in
             [("wan-schimmels", wan_schimmels()), ("boileau-rakheja", crate::occupant::boileau_rakheja())]
         {
-            let r = run(name, true, &AnyOccupant::FourDof(o), 200).unwrap();
+            let r = run(name, true, &AnyOccupant::WanSchimmels(o), 200).unwrap();
             assert!(
                 (r.apparent_mass_0p5hz_kg / o.mass_kg() - 1.0).abs() < 0.02,
                 "{name}: {}",

@@ -125,7 +125,7 @@ pub fn run(
         return Err(Error::invalid(
             "damper.model / seat.occupant",
             "er / rigid for reproduce (it reproduces the paper's seat; ride, compare, damper, sine, transmissibility and hil take any)",
-            format!("\"{}\" / \"{}\"", system.seat_damper().model(), system.seat.occupant),
+            format!("\"{}\" / \"{}\"", system.damper.model(), system.seat.occupant),
         ));
     }
     let heavy_mass = system.seat.nominal_driver_mass_kg + PAPER_DELTA_M_KG;
@@ -133,7 +133,7 @@ pub fn run(
     let modes = modes::run(system)?;
     let surface = surface::run(system, None)?;
     progress("modes, surface");
-    let damper = damper_test::run(&system.damper, &cfg.damper_test)?;
+    let damper = damper_test::run(&system.er_damper, &cfg.damper_test)?;
     progress("damper (Fig. 2b)");
     let mut identification = Vec::new();
     for kind in examples::KINDS {
@@ -151,7 +151,7 @@ pub fn run(
                 &col("field_kv_mm"),
                 &col("displacement_m"),
                 &col("force_n"),
-                &system.damper,
+                &system.er_damper,
             )?,
         });
     }
@@ -297,17 +297,17 @@ fn audit(s: &System, r: &Reproduction) -> Vec<AuditRow> {
         "a controllable force comparable to the passive damper's".into(),
         format!(
             "F_ER ≤ {f_max:.1} N at {} kV/mm; the viscous force c_e·V is {:.0}–{:.0} N at the test velocities",
-            s.damper.field_max_kv_mm,
+            s.er_damper.field_max_kv_mm,
             r.damper.linear_damping_ns_m * v_lo,
             r.damper.linear_damping_ns_m * v_hi
         ),
         "differs",
     ));
-    let design_ce = s.damper.design_damping_ns_m(s.damper.fluid.viscosity_pa_s);
+    let design_ce = s.er_damper.design_damping_ns_m(s.er_damper.fluid.viscosity_pa_s);
     out.push(row(
         "2.2, 4.1",
         "c1 = c_e of Eq. 7",
-        format!("c1 = {} N·s/m (identified)", s.damper.ce_ns_m),
+        format!("c1 = {} N·s/m (identified)", s.er_damper.ce_ns_m),
         format!("Eq. 2 with the base-oil viscosity gives c_e = {design_ce:.1} N·s/m"),
         "differs",
     ));
@@ -354,7 +354,7 @@ fn audit(s: &System, r: &Reproduction) -> Vec<AuditRow> {
         "uncontrolled grows, controlled flat".into(),
         format!(
             "{} s: passive {:+.1} % (fluid {:.1} °C, c_e {:.0} N·s/m), SMC {:+.1} % (thermal model and β = {} 1/K are documented estimates)",
-            d.duration_s, d.passive.q2_amplitude_change_percent, d.passive.temp_end_c, d.passive.ce_end_ns_m, d.controlled.q2_amplitude_change_percent, s.damper.fluid.viscosity_temp_coeff_per_k
+            d.duration_s, d.passive.q2_amplitude_change_percent, d.passive.temp_end_c, d.passive.ce_end_ns_m, d.controlled.q2_amplitude_change_percent, s.er_damper.fluid.viscosity_temp_coeff_per_k
         ),
         if d.passive.q2_amplitude_change_percent > 0.0 && d.controlled.q2_amplitude_change_percent.abs() < d.passive.q2_amplitude_change_percent { "agrees" } else { "differs" },
     ));

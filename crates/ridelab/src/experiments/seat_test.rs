@@ -512,7 +512,7 @@ pub fn damping_test(
     let (cfg, travel_limit_m) = (&plan.cfg, plan.travel_limit_m);
     let sys = system.with_driver_mass(cfg.damping_mass_kg)?;
     let amplitude = 0.5 * cfg.damping_stroke_fraction * 2.0 * travel_limit_m;
-    crate::with_damper!(sys.seat_damper(), |damper| {
+    crate::with_damper!(sys.damper, |damper| {
         let seat = sys.seat_with(damper);
         let resonance = crate::linear::peak(0.2, 20.0, |f| seat.floor_transmissibility(f).norm()).freq_hz;
         let sweep = cfg.damping_sweep(resonance, amplitude);

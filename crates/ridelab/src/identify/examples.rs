@@ -73,10 +73,10 @@ pub fn mr_dyno<D: Damper>(
 pub fn make(kind: &str, system: &System, seed: u64) -> Result<ExampleData> {
     let mut rng = rand::rngs::ChaCha8Rng::seed_from_u64(seed);
     let mut noise = |sd: f64| Normal::new(0.0, sd).map(|n| n.sample(&mut rng)).unwrap_or(0.0);
-    let fl = &system.damper.fluid;
+    let fl = &system.er_damper.fluid;
     Ok(match kind {
         "mr-spencer" => {
-            let d = match system.seat_damper() {
+            let d = match system.damper {
                 AnyDamper::MrSpencer(d) => d,
                 _ => SpencerDamper::new(&SpencerConfig::default()),
             };
@@ -137,7 +137,7 @@ pub fn make(kind: &str, system: &System, seed: u64) -> Result<ExampleData> {
             }
         }
         "damper" => {
-            let d = system.damper;
+            let d = system.er_damper;
             let (f, x0, fs, per_field) = (1.5, 0.02, 200.0, 4.0);
             let w = 2.0 * PI * f;
             let mut rows = Vec::new();
@@ -219,7 +219,7 @@ mod tests {
                 &col(&d, "field_kv_mm"),
                 &col(&d, "displacement_m"),
                 &col(&d, "force_n"),
-                &s.damper,
+                &s.er_damper,
             )
             .unwrap();
             within(&id, "damper.ke_n_m", 1114.86);

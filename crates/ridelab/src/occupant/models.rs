@@ -8,48 +8,64 @@
 //!   commonly reproduced in reviews: **unverified** against the original papers.
 
 use super::lumped::{Link, LumpedOccupant, MAX_LINKS, MAX_MASSES};
-use super::RigidOccupant;
 use crate::error::{require_positive, Error, Result};
 use serde::{Deserialize, Serialize};
 
-/// The occupants by name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum OccupantModel {
-    /// The paper's rigid driver (default).
-    #[default]
-    Rigid,
-    /// Fairley & Griffin 1989, one DOF.
-    FairleyGriffin,
-    /// Wan & Schimmels 1995, four DOF (unverified values).
-    WanSchimmels,
-    /// Boileau & Rakheja 1998, four DOF (unverified values).
-    BoileauRakheja,
-    /// The masses and links of `[seat.custom_occupant]`.
-    Custom,
+/// What a built-in occupant is built from: the scenario's occupant sections.
+#[derive(Debug, Clone, Copy)]
+pub struct OccupantInputs<'a> {
+    /// `[seat.fairley_griffin]`.
+    pub fairley_griffin: &'a FairleyGriffinConfig,
+    /// `[seat.custom_occupant]`, if given.
+    pub custom: Option<&'a CustomOccupantConfig>,
+}
+
+/// The list of built-in occupants, handed to the registry's macro `$callback` with `$args`
+/// (see [`crate::registry`]). Each is built at its reference mass (the rigid and
+/// Fairley–Griffin models at 1 kg, the others as published or given);
+/// [`AnyOccupant::for_driver`] scales it.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! occupant_models {
+    ($callback:ident ! $args:tt) => {
+        $crate::$callback! { $args
+            /// The paper's rigid driver (default).
+            Rigid = "rigid" => $crate::occupant::RigidOccupant, $crate::occupant::RigidOccupant::build;
+            /// Fairley & Griffin 1989, one DOF on the contact point (`[seat.fairley_griffin]`).
+            FairleyGriffin = "fairley-griffin" => $crate::occupant::LumpedOccupant<4>,
+                $crate::occupant::FairleyGriffinConfig::build_from;
+            /// Wan & Schimmels 1995, four DOF (unverified values).
+            WanSchimmels = "wan-schimmels" => $crate::occupant::LumpedOccupant<10>,
+                $crate::occupant::wan_schimmels_from;
+            /// Boileau & Rakheja 1998, four DOF (unverified values).
+            BoileauRakheja = "boileau-rakheja" => $crate::occupant::LumpedOccupant<10>,
+                $crate::occupant::boileau_rakheja_from;
+            /// The masses and links of `[seat.custom_occupant]`, up to eight masses.
+            Custom = "custom" => $crate::occupant::LumpedOccupant<{ 2 * $crate::occupant::MAX_MASSES }>,
+                $crate::occupant::CustomOccupantConfig::build_from;
+        }
+    };
+}
+
+crate::occupant_models!(__family!(
+    /// The occupants by name.
+    kind OccupantModel ("occupant"), default Rigid;
+    /// A built occupant of any model. It is not itself an [`Occupant`](super::Occupant): generic
+    /// code receives the concrete one through [`with_occupant!`](crate::with_occupant).
+    any AnyOccupant: Debug, Clone, Copy, PartialEq;
+    /// The occupant `kind` at its reference mass (errors name the key).
+    build from OccupantInputs<'_>;
+));
+
+/// Evaluates `$body` with `$o` bound to the concrete occupant inside an [`AnyOccupant`].
+#[macro_export]
+macro_rules! with_occupant {
+    ($occupant:expr, |$o:ident| $body:expr) => {
+        $crate::occupant_models!(__dispatch!($occupant, occupant::AnyOccupant, |$o| $body))
+    };
 }
 
 impl OccupantModel {
-    /// Every model.
-    pub const ALL: [OccupantModel; 5] = [
-        OccupantModel::Rigid,
-        OccupantModel::FairleyGriffin,
-        OccupantModel::WanSchimmels,
-        OccupantModel::BoileauRakheja,
-        OccupantModel::Custom,
-    ];
-
-    /// The name on the command line and in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            OccupantModel::Rigid => "rigid",
-            OccupantModel::FairleyGriffin => "fairley-griffin",
-            OccupantModel::WanSchimmels => "wan-schimmels",
-            OccupantModel::BoileauRakheja => "boileau-rakheja",
-            OccupantModel::Custom => "custom",
-        }
-    }
-
     /// Whether the model has no mass of its own and takes the driver's (the rigid driver and
     /// Fairley–Griffin): see [`AnyOccupant::for_driver`].
     pub fn takes_driver_mass(self) -> bool {
@@ -61,8 +77,6 @@ impl OccupantModel {
         matches!(self, OccupantModel::WanSchimmels | OccupantModel::BoileauRakheja)
     }
 }
-
-crate::names::named_choice!(OccupantModel, "occupant");
 
 /// `seat.fairley_griffin`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -121,33 +135,6 @@ pub enum OccupantMass {
     /// The model's published masses as they are (the rigid and Fairley–Griffin models have none
     /// of their own: they take the driver mass).
     Published,
-}
-
-/// A built occupant of any model. It is not itself an [`Occupant`](super::Occupant): generic
-/// code receives the concrete one through [`with_occupant!`](crate::with_occupant).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum AnyOccupant {
-    /// The paper's rigid driver.
-    Rigid(RigidOccupant),
-    /// Fairley–Griffin: the contact point and one mass.
-    OneDof(LumpedOccupant<4>),
-    /// Wan–Schimmels or Boileau–Rakheja: the contact point and four masses.
-    FourDof(LumpedOccupant<10>),
-    /// A custom model of up to eight masses on the contact point.
-    Custom(LumpedOccupant<{ 2 * MAX_MASSES }>),
-}
-
-/// Evaluates `$body` with `$o` bound to the concrete occupant inside an [`AnyOccupant`].
-#[macro_export]
-macro_rules! with_occupant {
-    ($occupant:expr, |$o:ident| $body:expr) => {
-        match $occupant {
-            $crate::occupant::AnyOccupant::Rigid($o) => $body,
-            $crate::occupant::AnyOccupant::OneDof($o) => $body,
-            $crate::occupant::AnyOccupant::FourDof($o) => $body,
-            $crate::occupant::AnyOccupant::Custom($o) => $body,
-        }
-    };
 }
 
 fn link(a: usize, b: usize, k_n_m: f64, c_ns_m: f64) -> Link {
@@ -241,23 +228,45 @@ pub fn build(
     custom: Option<&CustomOccupantConfig>,
 ) -> Result<AnyOccupant> {
     fairley_griffin.validate("seat.fairley_griffin")?;
-    Ok(match model {
-        OccupantModel::Rigid => AnyOccupant::Rigid(RigidOccupant::new(1.0)),
-        OccupantModel::FairleyGriffin => AnyOccupant::OneDof(fairley_griffin.build(1.0)?),
-        OccupantModel::WanSchimmels => AnyOccupant::FourDof(wan_schimmels()),
-        OccupantModel::BoileauRakheja => AnyOccupant::FourDof(boileau_rakheja()),
-        OccupantModel::Custom => AnyOccupant::Custom(
-            custom
-                .ok_or_else(|| {
-                    Error::invalid(
-                        "seat.custom_occupant",
-                        "given for seat.occupant = \"custom\" (masses_kg and links)",
-                        "no section",
-                    )
-                })?
-                .build()?,
-        ),
-    })
+    AnyOccupant::build(model, &OccupantInputs { fairley_griffin, custom })
+}
+
+impl FairleyGriffinConfig {
+    /// The built-in `fairley-griffin` of `[seat.fairley_griffin]` at 1 kg.
+    pub fn build_from(inputs: &OccupantInputs) -> Result<LumpedOccupant<4>> {
+        inputs.fairley_griffin.build(1.0)
+    }
+}
+
+/// The built-in `wan-schimmels`, as published.
+pub fn wan_schimmels_from(_: &OccupantInputs) -> Result<LumpedOccupant<10>> {
+    Ok(wan_schimmels())
+}
+
+/// The built-in `boileau-rakheja`, as published.
+pub fn boileau_rakheja_from(_: &OccupantInputs) -> Result<LumpedOccupant<10>> {
+    Ok(boileau_rakheja())
+}
+
+impl CustomOccupantConfig {
+    /// The built-in `custom` of `[seat.custom_occupant]`, which must be given.
+    pub fn build_from(inputs: &OccupantInputs) -> Result<LumpedOccupant<{ 2 * MAX_MASSES }>> {
+        let custom = inputs.custom.ok_or_else(|| {
+            Error::invalid(
+                "seat.custom_occupant",
+                "given for seat.occupant = \"custom\" (masses_kg and links)",
+                "no section",
+            )
+        })?;
+        custom.build()
+    }
+}
+
+/// `match $value { AnyOccupant::V(o) => AnyOccupant::V($body), … }`: the same model, changed.
+macro_rules! map_occupant {
+    ($value:expr, |$o:ident| $body:expr) => {
+        crate::occupant_models!(__map!($value, occupant::AnyOccupant, |$o| $body))
+    };
 }
 
 impl AnyOccupant {
@@ -266,55 +275,27 @@ impl AnyOccupant {
     /// stiffnesses and dampings by one factor, which keeps their frequencies and damping ratios)
     /// or keep their own (`Published`).
     pub fn for_driver(self, driver_mass_kg: f64, mass: OccupantMass) -> AnyOccupant {
-        use super::Occupant;
-        let factor = |total: f64| driver_mass_kg / total;
-        match (self, mass) {
-            (AnyOccupant::Rigid(_), _) => AnyOccupant::Rigid(RigidOccupant::new(driver_mass_kg)),
-            (AnyOccupant::OneDof(o), _) => AnyOccupant::OneDof(o.scaled(factor(o.mass_kg()))),
-            (AnyOccupant::FourDof(o), OccupantMass::DriverMass) => {
-                AnyOccupant::FourDof(o.scaled(factor(o.mass_kg())))
-            }
-            (AnyOccupant::Custom(o), OccupantMass::DriverMass) => {
-                AnyOccupant::Custom(o.scaled(factor(o.mass_kg())))
-            }
-            (o, OccupantMass::Published) => o,
+        if mass == OccupantMass::Published && !self.kind().takes_driver_mass() {
+            return self;
         }
+        let factor = driver_mass_kg / self.mass_kg();
+        map_occupant!(self, |o| o.scaled(factor))
     }
 
     /// The mass fixed to the seat, kg: all of a rigid occupant's, the contact point's otherwise.
     pub fn fixed_mass_kg(&self) -> f64 {
-        match self {
-            AnyOccupant::Rigid(_) => self.mass_kg(),
-            AnyOccupant::OneDof(o) => o.masses_kg()[0],
-            AnyOccupant::FourDof(o) => o.masses_kg()[0],
-            AnyOccupant::Custom(o) => o.masses_kg()[0],
-        }
+        crate::with_occupant!(self, |o| o.masses_kg()[0])
     }
 
     /// The damping of the links at a massless contact point, N·s/m (`None` when the contact
     /// point has mass, or for the rigid occupant).
     pub fn massless_contact_damping_ns_m(&self) -> Option<f64> {
-        match self {
-            AnyOccupant::Rigid(_) => None,
-            AnyOccupant::OneDof(o) => o.massless_contact_damping_ns_m(),
-            AnyOccupant::FourDof(o) => o.massless_contact_damping_ns_m(),
-            AnyOccupant::Custom(o) => o.massless_contact_damping_ns_m(),
-        }
+        crate::with_occupant!(self, |o| o.massless_contact_damping_ns_m())
     }
 
     /// The response at `freq_hz` on a rigid seat.
     pub fn rigid_seat_response(&self, freq_hz: f64) -> Result<super::Response> {
-        use nalgebra::Complex;
-        match self {
-            AnyOccupant::Rigid(_) => Ok(super::Response {
-                apparent_mass_kg: Complex::new(self.mass_kg(), 0.0),
-                contact: Complex::new(1.0, 0.0),
-                head: None,
-            }),
-            AnyOccupant::OneDof(o) => o.response(freq_hz, super::Support::RigidSeat),
-            AnyOccupant::FourDof(o) => o.response(freq_hz, super::Support::RigidSeat),
-            AnyOccupant::Custom(o) => o.response(freq_hz, super::Support::RigidSeat),
-        }
+        crate::with_occupant!(self, |o| o.response(freq_hz, super::Support::RigidSeat))
     }
 
     /// The total mass, kg.

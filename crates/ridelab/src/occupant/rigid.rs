@@ -15,6 +15,39 @@ impl RigidOccupant {
     pub fn new(mass_kg: f64) -> Self {
         Self { mass_kg, inverse_mass: 1.0 / mass_kg }
     }
+
+    /// The built-in `rigid` at its reference mass of 1 kg ([`AnyOccupant::for_driver`] gives it
+    /// the driver's).
+    ///
+    /// [`AnyOccupant::for_driver`]: super::AnyOccupant::for_driver
+    pub fn build(_: &super::OccupantInputs) -> crate::error::Result<Self> {
+        Ok(Self::new(1.0))
+    }
+
+    /// The same occupant with its mass times `factor`.
+    pub fn scaled(&self, factor: f64) -> Self {
+        Self::new(self.mass_kg * factor)
+    }
+
+    /// Its one mass, kg, all of it fixed to the cushion.
+    pub fn masses_kg(&self) -> &[f64] {
+        std::slice::from_ref(&self.mass_kg)
+    }
+
+    /// A rigid occupant has no massless contact point: `None`.
+    pub fn massless_contact_damping_ns_m(&self) -> Option<f64> {
+        None
+    }
+
+    /// The response on any support: the mass itself, moving with the cushion, no head.
+    pub fn response(&self, _freq_hz: f64, _support: super::Support) -> crate::error::Result<super::Response> {
+        use nalgebra::Complex;
+        Ok(super::Response {
+            apparent_mass_kg: Complex::new(self.mass_kg, 0.0),
+            contact: Complex::new(1.0, 0.0),
+            head: None,
+        })
+    }
 }
 
 impl Occupant for RigidOccupant {

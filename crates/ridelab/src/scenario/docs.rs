@@ -11,7 +11,6 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("fluid.reference_temp_c", "°C; temperature of the fluid data (paper 2.1: 25)"),
     ("fluid.viscosity_temp_coeff_per_k", "1/K; β of η(T) = η·exp(−β(T − T_ref)); acts only where a thermal model runs (durability); silicone oil ≈ 0.015 (paper: none)"),
     ("fluid.yield_temp_coeff_per_k", "1/K; κ of τ_y(T) = τ_y·exp(κ(T − T_ref)); 0 = constant (paper: none)"),
-    ("damper.model", "\"er\" (the paper's, default), \"mr-spencer\", \"mr-tanh\" (needs [damper.mr_tanh]) or \"linear\" (k_e, c_e, field off)"),
     ("damper.parameter_mode", "\"identified\" (k_e, c_e below, paper 4.1) or \"design\" (Eqs. 2, 3, 6)"),
     ("damper.ke_n_m", "N/m; gas-spring stiffness k_e of Eq. 7 (paper 4.1: 1114.86)"),
     ("damper.ce_ns_m", "N·s/m; viscous damping c_e = c1 of Eq. 7 (paper 4.1: 1429.84)"),
@@ -47,7 +46,6 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("seat.ks_n_m", "N/m; suspension spring k_s, k1 = k_s + k_e (paper 4.1: 6300)"),
     ("seat.k2_n_m", "N/m; cushion stiffness k2 (paper 4.1: 8228.78)"),
     ("seat.c2_ns_m", "N·s/m; cushion damping c2 (paper 4.1: 152.8)"),
-    ("seat.occupant", "\"rigid\" (paper), \"fairley-griffin\", \"wan-schimmels\" and \"boileau-rakheja\" (UNVERIFIED values), \"custom\""),
     ("seat.occupant_mass", "\"driver-mass\" (a model scaled to driver_mass_kg, frequencies kept) or \"published\""),
     ("seat.fairley_griffin.natural_freq_hz", "Hz; Fairley & Griffin 1989 one-DOF model (5)"),
     ("seat.fairley_griffin.damping_ratio", "1; its damping ratio (0.475)"),
@@ -76,7 +74,6 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("truck.c_m", "m; cabin C.G. to front mount c (Table 1: 0.85)"),
     ("truck.d_m", "m; cabin C.G. to rear mount d (Table 1: 1.15)"),
     ("truck.e_m", "m; cabin C.G. to seat e, q0 = z9 − e·z11 (Table 1: 0.01)"),
-    ("control.controller", "passive | constant | skyhook | skyhook-onoff | groundhook | hybrid | smc | smc-designed | lqr"),
     ("control.sample_rate_hz", "Hz; controller sample rate, zero-order hold (paper: not given)"),
     ("control.field_lag_s", "s; first-order lag of the field, ER response time (0 = as the paper)"),
     ("control.smc.surface", "\"printed\" (C below, default) or \"designed\" (from poles, Eq. 15)"),
@@ -193,9 +190,32 @@ point carries the cushion in series with the model's own seat link.\n\
     ("sim", "time integration"),
 ];
 
-/// The documentation line of a scenario key (`seat.m1_kg`), if it has one.
-pub fn key_doc(key: &str) -> Option<&'static str> {
-    KEY_DOCS.iter().find(|(k, _)| *k == key).map(|(_, d)| *d)
+/// The documentation line of a scenario key (`seat.m1_kg`), if it has one. The keys that name
+/// a built-in model list their family's names, from its registry.
+pub fn key_doc(key: &str) -> Option<String> {
+    use crate::control::ControllerKind;
+    use crate::damper::DamperModel;
+    use crate::occupant::OccupantModel;
+    let choice = |names: &[&str], default: &str, what: &str| {
+        let quoted: Vec<String> = names.iter().map(|n| format!("\"{n}\"")).collect();
+        format!("{} (default \"{default}\"); {what}", quoted.join(" | "))
+    };
+    match key {
+        "damper.model" => Some(choice(
+            &DamperModel::NAMES,
+            DamperModel::default().name(),
+            "mr-tanh needs [damper.mr_tanh], linear is k_e and c_e with the field off",
+        )),
+        "seat.occupant" => Some(choice(
+            &OccupantModel::NAMES,
+            OccupantModel::default().name(),
+            "wan-schimmels and boileau-rakheja have UNVERIFIED values, custom needs [seat.custom_occupant]",
+        )),
+        "control.controller" => {
+            Some(choice(&ControllerKind::NAMES, ControllerKind::default().name(), "the controller of a run"))
+        }
+        _ => KEY_DOCS.iter().find(|(k, _)| *k == key).map(|(_, d)| d.to_string()),
+    }
 }
 
 impl Scenario {

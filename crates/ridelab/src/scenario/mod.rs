@@ -12,6 +12,7 @@ mod schema;
 mod warnings;
 
 pub use docs::key_doc;
+pub use keys::KeyValue;
 pub use schema::{Scenario, SimConfig};
 
 #[cfg(test)]

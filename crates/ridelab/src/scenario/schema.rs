@@ -103,7 +103,7 @@ impl Scenario {
             self.control.clone(),
             self.sim.dt_s,
         )?;
-        let damper = system.seat_damper();
+        let damper = system.damper;
         let (key, commands) = self.damper_test.commands(damper.command_signal().unit, damper.command_range());
         self.damper_test.validate("damper_test", key, &commands, damper.command_range())?;
         self.transmissibility.validate("transmissibility")?;

@@ -149,8 +149,8 @@ mod tests {
                 .unwrap();
             let still = RoadSignal::new(0.0, 1.0, Vec::new(), None, 0.0);
             let plant = sys.ride_plant(&still);
-            let mut d = sys.damper.initial_state();
-            sys.damper.hold(&mut d, 3.0);
+            let mut d = sys.er_damper.initial_state();
+            sys.er_damper.hold(&mut d, 3.0);
             let flat: Vec<f64> = (0..16).map(|i| ((i * 37 % 11) as f64 - 5.0) * 0.013).collect();
             let s: MountedStateOf<TruckOnRoad<&RoadSignal>, RigidOccupant> = StateVector::read_from(&flat);
             let road = RoadInput { front_m: 0.012, rear_m: -0.007 };
@@ -161,7 +161,7 @@ mod tests {
             let (q0, v0) = sys.truck.floor_point(&z);
             let seat = sys.linear_seat();
             let x = plant.seat.paper_state(&s.seat);
-            let u = sys.damper.controllable_force_magnitude_n(3.0) * (x[2] - v0).signum();
+            let u = sys.er_damper.controllable_force_magnitude_n(3.0) * (x[2] - v0).signum();
             let dx: PaperState = seat.derivative(&x, q0, v0, u);
             let floor_force = seat.k1 * (x[0] - q0) + seat.c1 * (x[2] - v0) + u;
             let dz =
