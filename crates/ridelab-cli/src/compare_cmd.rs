@@ -4,10 +4,11 @@ use crate::common::{list, number, progress_bar, OutputArgs, ScenarioArgs, Settin
 use crate::sweep_output::{manifest, GridCommand, GridResult};
 use anyhow::Result;
 use ridelab::control::ControllerKind;
-use ridelab::experiments::batched::Kernel;
-use ridelab::experiments::compare::CompareGrid;
+use ridelab::grid::batched::Kernel;
+use ridelab::grid::compare::CompareGrid;
+use ridelab::grid::Shard;
 use ridelab::scenario::Scenario;
-use ridelab::sweep::{Shard, SweepAxis, SweepPlan};
+use ridelab::sweep::{SweepAxis, SweepPlan};
 use std::path::PathBuf;
 
 /// Compare controllers over a grid of roads, speeds, driver masses and seeds, in parallel.

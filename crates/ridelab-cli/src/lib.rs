@@ -15,6 +15,7 @@ mod fmu_cmd;
 pub mod fuzz_checks;
 mod hil_cmd;
 mod hil_plots;
+mod html;
 mod identify_cmd;
 mod merge_cmd;
 mod modes_cmd;

@@ -5,8 +5,8 @@ use crate::common::{progress_bar, OutputArgs, ScenarioArgs, Settings, WeightingA
 use crate::plot::{Figure, Series};
 use crate::table_out::{csv, Column};
 use anyhow::Result;
-use ridelab::experiments::batched::Kernel;
-use ridelab::experiments::compare::CompareGrid;
+use ridelab::grid::batched::Kernel;
+use ridelab::grid::compare::CompareGrid;
 use ridelab::optimize::{self, DesignProblem, DesignVar, Evaluation, FrontSearch, SearchSettings};
 use ridelab::scenario::Scenario;
 use serde::Serialize;

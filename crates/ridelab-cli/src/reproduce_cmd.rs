@@ -2,6 +2,7 @@
 //! figures, an audit of the paper's statements, and one self-contained `report.html`.
 
 use crate::common::{progress_bar, OutputArgs, ScenarioArgs};
+use crate::html::escape;
 use crate::plot::{Figure, Series};
 use anyhow::{Context, Result};
 use ridelab::experiments::reproduce::{self, AuditRow, Reproduction};
@@ -379,9 +380,4 @@ fn table(rep: &Reproduction, dir: &Path) -> String {
     }
     let _ = writeln!(o, "report: {}", dir.join("report.html").display());
     o
-}
-
-/// `s` as HTML text (the report's tables and captions).
-pub fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }

@@ -6,7 +6,7 @@ use crate::table_input::Table;
 use anyhow::{bail, Result};
 use ridelab::comfort::fdp::{Boundary, FdpLimit};
 use ridelab::control::ControllerKind;
-use ridelab::experiments::ride::{self, RideConfig, RideResult, RideSummary};
+use ridelab::ride::{self, RideConfig, RideResult, RideSummary};
 use ridelab::road::{MeasuredProfile, RoadSpec};
 use serde_json::json;
 use std::fmt::Write;

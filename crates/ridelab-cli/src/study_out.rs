@@ -111,7 +111,7 @@ fn front_plot(dir: &Path, study: &Study) -> Result<()> {
 
 /// The report's table and its verdict.
 pub fn html(study: &Study) -> String {
-    let esc = crate::reproduce_cmd::escape;
+    let esc = crate::html::escape;
     let g = &study.cfg;
     let mut h = format!(
         "<p>Grid: roads {}, driver masses {} kg, road seeds 1 to {}, {} s rides; a particle swarm of {} particles \

@@ -9,7 +9,7 @@ use crate::rig::{damper_quantity, FaultCounters, Rig};
 use ridelab::comfort::{RideMetrics, RideSample};
 use ridelab::control::{actuate, Controller, Observation};
 use ridelab::damper::{Damper, Stroke};
-use ridelab::experiments::ride::{self, RideConfig, RideSummary};
+use ridelab::ride::{self, RideConfig, RideSummary};
 use ridelab::road::MeasuredProfile;
 use ridelab::seat::PaperState;
 use ridelab::sim::{rk4_step_with_inputs, Base, TruckOnRoad};

@@ -2,7 +2,7 @@
 //! with injected faults.
 
 use ridelab::control::ControllerKind;
-use ridelab::experiments::ride::{self, RideConfig};
+use ridelab::ride::{self, RideConfig};
 use ridelab::System;
 use ridelab_hil::hil::{self, HilOptions, HilReport, StateSource};
 use ridelab_hil::protocol::{status, Command, Key, Message, Payload, Quantity, Sample, MAX_LEN};

@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ridelab::control::ControllerKind;
 use ridelab::cosim::Block;
-use ridelab::experiments::ride;
+use ridelab::ride;
 use ridelab::scenario::Scenario;
 use std::sync::mpsc;
 use std::time::Duration;

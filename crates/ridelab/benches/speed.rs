@@ -8,9 +8,9 @@
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use ridelab::control::ControllerKind;
-use ridelab::experiments::batched::Kernel;
-use ridelab::experiments::compare;
-use ridelab::experiments::ride::{self, RideConfig};
+use ridelab::grid::batched::Kernel;
+use ridelab::grid::compare;
+use ridelab::ride::{self, RideConfig};
 use ridelab::signal::welch_psd;
 use ridelab::sim::ClosedLoop;
 use ridelab::System;

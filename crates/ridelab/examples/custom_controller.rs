@@ -4,7 +4,7 @@
 //! `cargo run --release --example custom_controller` prints one JSON object.
 
 use ridelab::control::{Controller, ControllerKind, Demand, Observation};
-use ridelab::experiments::ride::{self, RideConfig};
+use ridelab::ride::{self, RideConfig};
 use ridelab::System;
 
 /// Skyhook on the frame's absolute velocity, u = c·q̇1; the semi-active stage clips it to what

@@ -1,7 +1,7 @@
 //! The built-in models of a family (dampers, controllers, occupants), each declared by one line
 //! of its family's list: `Variant = "name" => Type, build_fn`. From that list come the name enum
 //! with `ALL`, `NAMES`, `name()`, parsing and `Display`; the enum of built models with `kind()`,
-//! `build()` and the dispatch macro (`with_damper!`, `with_controller!`, `with_occupant!`) that
+//! `build()` (`__built!`) and the dispatch macro (`with_damper!`, `with_controller!`, `with_occupant!`) that
 //! hands generic code the concrete model once per run (no match per step).
 //!
 //! A family's list is a macro (`damper_models!` in `damper/models.rs`, and so on) that calls
@@ -12,16 +12,12 @@
 //! the family's inputs (`&DamperInputs`, `&ControllerInputs`, `&OccupantInputs`) and returns
 //! `Result<Type>`.
 
-/// Declares a family's name enum and built-model enum from its list (called back by the list).
+/// Declares a family's name enum from its list (called back by the list).
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __family {
+macro_rules! __names {
     (
-        (
-            $(#[$kind_doc:meta])* kind $Kind:ident ($what:literal), default $Default:ident;
-            $(#[$any_doc:meta])* any $Any:ident: $($derive:path),+;
-            $(#[$build_doc:meta])* build from $Inputs:ty;
-        )
+        ($(#[$kind_doc:meta])* kind $Kind:ident ($what:literal), default $Default:ident;)
         $( $(#[$doc:meta])* $Variant:ident = $name:literal => $Type:ty, $build:path; )+
     ) => {
         $(#[$kind_doc])*
@@ -53,7 +49,21 @@ macro_rules! __family {
         }
 
         $crate::names::named_choice!($Kind, $what);
+    };
+}
 
+/// Declares a family's built-model enum from its list (called back by the list); its name enum
+/// `$Kind` (of [`__names!`]) must be in scope.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __built {
+    (
+        (
+            $(#[$any_doc:meta])* any $Any:ident of $Kind:ident: $($derive:path),+;
+            $(#[$build_doc:meta])* build from $Inputs:ty;
+        )
+        $( $(#[$doc:meta])* $Variant:ident = $name:literal => $Type:ty, $build:path; )+
+    ) => {
         $(#[$any_doc])*
         #[derive($($derive),+)]
         pub enum $Any {
@@ -142,11 +152,13 @@ mod tests {
         };
     }
 
-    toy_models!(__family!(
+    toy_models!(__names!(
         /// The toys by name.
         kind ToyKind ("toy"), default Double;
+    ));
+    toy_models!(__built!(
         /// A built toy.
-        any AnyToy: Debug, Clone, Copy, PartialEq;
+        any AnyToy of ToyKind: Debug, Clone, Copy, PartialEq;
         /// Builds a toy.
         build from ToyInputs;
     ));

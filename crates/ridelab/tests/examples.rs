@@ -2,8 +2,8 @@
 //! with values checked against something independent of them.
 
 use ridelab::control::ControllerKind;
-use ridelab::experiments::ride::{self, RideConfig};
 use ridelab::linear::{peak, seat_transmissibility};
+use ridelab::ride::{self, RideConfig};
 use ridelab::System;
 use serde_json::Value;
 use std::path::PathBuf;

@@ -2,7 +2,7 @@
 //! truck + seat + SMC steps (and the controller samples in them).
 
 use ridelab::control::ControllerKind;
-use ridelab::experiments::ride::{self, RideConfig};
+use ridelab::ride::{self, RideConfig};
 use ridelab::sim::ClosedLoop;
 use ridelab::System;
 use std::alloc::{GlobalAlloc, Layout, System as Heap};

@@ -3,8 +3,8 @@
 //! key.
 
 use ridelab::control::ControllerKind;
-use ridelab::experiments::ride::{self, RideConfig};
 use ridelab::occupant::OccupantModel;
+use ridelab::ride::{self, RideConfig};
 use ridelab::scenario::Scenario;
 
 fn ride_of(s: &Scenario, kind: ControllerKind) -> ride::RideSummary {

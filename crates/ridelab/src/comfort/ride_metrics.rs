@@ -364,7 +364,7 @@ impl RideMetrics {
 mod tests {
     use super::*;
     use crate::control::ControllerKind;
-    use crate::experiments::ride::{self, RideConfig};
+    use crate::ride::{self, RideConfig};
     use crate::system::System;
 
     #[test]

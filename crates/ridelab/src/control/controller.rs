@@ -60,10 +60,10 @@ pub enum Demand {
 /// }
 ///
 /// let system = ridelab::System::default();
-/// let mut ride = ridelab::experiments::ride::RideConfig::default();
+/// let mut ride = ridelab::ride::RideConfig::default();
 /// ride.road = "paved".into();
 /// ride.duration_s = 5.0;
-/// let r = ridelab::experiments::ride::run_with(&system, &ride, MySkyhook { c_ns_m: 2000.0 }, None).unwrap();
+/// let r = ridelab::ride::run_with(&system, &ride, MySkyhook { c_ns_m: 2000.0 }, None).unwrap();
 /// assert_eq!(r.summary.controller, "my-skyhook");
 /// assert!(r.summary.cushion.aw_m_s2 > 0.0);
 /// ```

@@ -4,32 +4,24 @@
 
 use super::classic::{ConstantConfig, GroundhookConfig, HybridConfig, SkyhookConfig};
 use super::controller::{Controller, Demand, Observation};
+use super::kind::ControllerKind;
 use super::lqr::LqrConfig;
+use super::models::ControllerInputs;
 use super::smc::SmcConfig;
-use super::ControllerInputs;
 use crate::error::{require_non_negative, Error, Result};
 use crate::signals::{self, Signal};
 use serde::{Deserialize, Serialize};
 
-crate::controller_models!(__family!(
-    /// The controllers by name.
-    kind ControllerKind ("controller"), default Smc;
+crate::controller_models!(__built!(
     /// Any controller of [`ControllerKind`], dispatched by `match` (no dynamic dispatch per
     /// step); it forwards every method of [`Controller`].
-    any AnyController: Debug, Clone, Copy, PartialEq;
+    any AnyController of ControllerKind: Debug, Clone, Copy, PartialEq;
     /// Builds the controller `kind` from its parameters; the sliding-mode controller's model is
     /// the nominal seat (driver mass m20), the actual one is the plant it reports its poles for.
     /// The laws that give a command take it in the unit of the damper's command (the field keys
     /// for kV/mm, the voltage keys for V; zero for a damper with nothing to command).
     build from ControllerInputs<'_>;
 ));
-
-impl ControllerKind {
-    /// The family the paper's controller is compared with in `reproduce`'s tables and by
-    /// `compare`'s default: the paper's and the classic laws (the designed SMC and the LQR are
-    /// chosen by name).
-    pub const TABLE: &'static [ControllerKind] = Self::ALL.as_slice().split_at(7).0;
-}
 
 /// Scenario section `control`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

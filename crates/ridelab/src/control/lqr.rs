@@ -127,7 +127,7 @@ pub struct ClippedLqr {
 
 impl ClippedLqr {
     /// The built-in `lqr` of `control.lqr` on the nominal linear seat.
-    pub fn build(inputs: &super::ControllerInputs) -> Result<Self> {
+    pub fn build(inputs: &super::models::ControllerInputs) -> Result<Self> {
         Ok(Self { gain: inputs.config.lqr.gain(inputs.nominal)? })
     }
 }
@@ -139,7 +139,7 @@ impl Controller for ClippedLqr {
         Demand::Force(-(self.gain * z)[0])
     }
     fn name(&self) -> &str {
-        super::ControllerKind::Lqr.name()
+        super::kind::ControllerKind::Lqr.name()
     }
 }
 

@@ -5,6 +5,7 @@
 pub mod classic;
 mod controller;
 mod family;
+mod kind;
 pub mod lqr;
 mod models;
 mod sampler;
@@ -14,7 +15,8 @@ pub mod surface;
 
 pub use classic::{ConstantConfig, GroundhookConfig, HybridConfig, SkyhookConfig};
 pub use controller::{Controller, Demand, Observation};
-pub use family::{AnyController, ControlConfig, ControllerKind};
+pub use family::{AnyController, ControlConfig};
+pub use kind::ControllerKind;
 pub use models::ControllerInputs;
 pub use sampler::Sampler;
 pub use semi_active::{actuate, Actuation};

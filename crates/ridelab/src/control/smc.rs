@@ -2,8 +2,8 @@
 //! that the text describes.
 
 use super::controller::{Controller, Demand, Observation};
+use super::models::ControllerInputs;
 use super::surface::{design_surface, parse_poles, sliding_poles, Pole};
-use super::ControllerInputs;
 use crate::error::{require_non_negative, require_positive, Error, Result};
 use crate::seat::LinearSeat;
 use nalgebra::{Matrix4, RowVector4, Vector4};
@@ -311,7 +311,7 @@ impl Controller for SlidingModeController {
         Demand::Force(self.active_force(&obs.x))
     }
     fn name(&self) -> &str {
-        super::ControllerKind::Smc.name()
+        super::kind::ControllerKind::Smc.name()
     }
 }
 

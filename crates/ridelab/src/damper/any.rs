@@ -2,15 +2,19 @@
 //! once per run: [`with_damper!`](crate::with_damper) hands the concrete damper to generic code,
 //! so that no step matches on the model. Both come from the list in `models.rs`.
 
-use super::{DamperInputs, LinearCoefficients};
+use super::interface::LinearCoefficients;
+use super::models::DamperInputs;
 use crate::signals::Signal;
 
-crate::damper_models!(__family!(
+crate::damper_models!(__names!(
     /// The dampers by name.
     kind DamperModel ("damper"), default Er;
+));
+
+crate::damper_models!(__built!(
     /// A built damper of any model. It is not itself a [`Damper`](super::Damper): generic code
     /// receives the concrete one through [`with_damper!`](crate::with_damper).
-    any AnyDamper: Debug, Clone, Copy, PartialEq;
+    any AnyDamper of DamperModel: Debug, Clone, Copy, PartialEq;
     /// The damper `kind` from its section (errors name the key).
     build from DamperInputs<'_>;
 ));
@@ -22,14 +26,14 @@ impl AnyDamper {
     }
     /// The command signal.
     pub fn command_signal(&self) -> &'static Signal {
-        crate::with_damper!(self, |d| super::Damper::command_signal(d))
+        crate::with_damper!(self, |d| super::interface::Damper::command_signal(d))
     }
     /// The admissible commands.
     pub fn command_range(&self) -> (f64, f64) {
-        crate::with_damper!(self, |d| super::Damper::command_range(d))
+        crate::with_damper!(self, |d| super::interface::Damper::command_range(d))
     }
     /// The passive linear part.
     pub fn linear(&self) -> LinearCoefficients {
-        crate::with_damper!(self, |d| super::Damper::linear(d))
+        crate::with_damper!(self, |d| super::interface::Damper::linear(d))
     }
 }

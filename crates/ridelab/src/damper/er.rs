@@ -95,7 +95,7 @@ impl ErDamper {
     }
 
     /// The built-in `er` damper of the damper section, with the controllers' field lag.
-    pub fn build(inputs: &super::DamperInputs) -> crate::error::Result<Self> {
+    pub fn build(inputs: &super::models::DamperInputs) -> crate::error::Result<Self> {
         Ok(Self::new(inputs.config, inputs.fluid).with_field_lag(inputs.field_lag_s))
     }
 

@@ -140,11 +140,6 @@ impl LinearDamper {
     pub fn of<D: Damper>(damper: &D) -> Self {
         Self { coefficients: damper.linear(), command: damper.command_signal() }
     }
-
-    /// The built-in `linear` damper: the ER damper of the damper section with the field off.
-    pub fn build(inputs: &super::DamperInputs) -> crate::error::Result<Self> {
-        super::ErDamper::build(inputs).map(|er| Self::of(&er))
-    }
 }
 
 impl PassiveDamper for LinearDamper {

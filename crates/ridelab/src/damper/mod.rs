@@ -7,6 +7,7 @@ mod any;
 mod config;
 mod er;
 mod interface;
+mod linear;
 mod models;
 mod spencer;
 mod tanh;

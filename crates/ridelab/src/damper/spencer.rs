@@ -147,7 +147,7 @@ struct Coefficients {
 
 impl SpencerDamper {
     /// The built-in `mr-spencer` damper of `[damper.mr_spencer]`.
-    pub fn build(inputs: &super::DamperInputs) -> crate::error::Result<Self> {
+    pub fn build(inputs: &super::models::DamperInputs) -> crate::error::Result<Self> {
         Ok(Self::new(&inputs.config.mr_spencer))
     }
 

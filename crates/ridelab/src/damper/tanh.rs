@@ -74,7 +74,7 @@ pub struct TanhState {
 
 impl TanhDamper {
     /// The built-in `mr-tanh` damper of `[damper.mr_tanh]`, which must be given.
-    pub fn build(inputs: &super::DamperInputs) -> crate::error::Result<Self> {
+    pub fn build(inputs: &super::models::DamperInputs) -> crate::error::Result<Self> {
         let params = inputs.config.mr_tanh.as_ref().ok_or_else(|| {
             crate::error::Error::invalid(
                 "damper.mr_tanh",

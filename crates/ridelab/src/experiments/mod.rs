@@ -2,19 +2,13 @@
 //! [`System`](crate::system::System), or a seat, a damper) and its own settings, and returns a
 //! typed result that the command-line tool writes.
 
-pub mod batched;
-pub mod by_command;
-pub mod compare;
 pub mod damper_test;
 pub mod durability;
-pub mod grid;
 pub mod modes;
 pub mod occupant;
 pub mod reproduce;
 pub mod resonance;
-pub mod ride;
 pub mod rig;
 pub mod seat_test;
 pub mod surface;
 pub mod transmissibility;
-pub(crate) mod twins;

@@ -4,13 +4,13 @@
 use super::damper_test::{self, DamperTestConfig};
 use super::durability::{self, DurabilityConfig};
 use super::resonance::{self, SineTestConfig};
-use super::ride::{self, RideConfig};
 use super::seat_test::{self, SeatCell, SeatTestConfig, SeatTestPlan};
 use super::transmissibility::{self, TransmissibilityConfig};
 use super::{modes, surface};
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
 use crate::identify::{self, examples, Identification};
+use crate::ride::{self, RideConfig};
 use crate::system::System;
 use crate::truck::{Coupling, TruckConfig};
 use serde::Serialize;

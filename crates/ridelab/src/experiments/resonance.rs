@@ -1,11 +1,11 @@
 //! The response at resonance (the paper's Fig. 7): time histories of the driver displacement,
 //! acceleration and field, uncontrolled against controlled.
 
-use super::by_command::ByCommand;
 use super::rig::{sine_response, RigTiming};
 use crate::control::{Controller, ControllerKind};
 use crate::damper::Damper;
 use crate::error::{require_positive, Result};
+use crate::grid::by_command::ByCommand;
 use crate::occupant::Occupant;
 use crate::seat::Seat;
 use crate::sim::SinePlatform;

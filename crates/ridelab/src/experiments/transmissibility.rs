@@ -1,11 +1,11 @@
 //! Transmissibility by stepped sine (the paper's Fig. 6): at each frequency the rig runs to
 //! steady state and the fundamentals of q2 and q̈2 are fitted over whole periods.
 
-use super::by_command::ByCommand;
 use super::rig::{sine_response, RigTiming};
 use crate::control::{Controller, ControllerKind};
 use crate::damper::Damper;
 use crate::error::{require_positive, Error, Result};
+use crate::grid::by_command::ByCommand;
 use crate::linear::Peak;
 use crate::occupant::Occupant;
 use crate::seat::Seat;

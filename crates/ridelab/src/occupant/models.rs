@@ -47,12 +47,15 @@ macro_rules! occupant_models {
     };
 }
 
-crate::occupant_models!(__family!(
+crate::occupant_models!(__names!(
     /// The occupants by name.
     kind OccupantModel ("occupant"), default Rigid;
+));
+
+crate::occupant_models!(__built!(
     /// A built occupant of any model. It is not itself an [`Occupant`](super::Occupant): generic
     /// code receives the concrete one through [`with_occupant!`](crate::with_occupant).
-    any AnyOccupant: Debug, Clone, Copy, PartialEq;
+    any AnyOccupant of OccupantModel: Debug, Clone, Copy, PartialEq;
     /// The occupant `kind` at its reference mass (errors name the key).
     build from OccupantInputs<'_>;
 ));

@@ -20,7 +20,7 @@ impl RigidOccupant {
     /// the driver's).
     ///
     /// [`AnyOccupant::for_driver`]: super::AnyOccupant::for_driver
-    pub fn build(_: &super::OccupantInputs) -> crate::error::Result<Self> {
+    pub fn build(_: &super::models::OccupantInputs) -> crate::error::Result<Self> {
         Ok(Self::new(1.0))
     }
 
@@ -40,9 +40,13 @@ impl RigidOccupant {
     }
 
     /// The response on any support: the mass itself, moving with the cushion, no head.
-    pub fn response(&self, _freq_hz: f64, _support: super::Support) -> crate::error::Result<super::Response> {
+    pub fn response(
+        &self,
+        _freq_hz: f64,
+        _support: super::lumped::Support,
+    ) -> crate::error::Result<super::lumped::Response> {
         use nalgebra::Complex;
-        Ok(super::Response {
+        Ok(super::lumped::Response {
             apparent_mass_kg: Complex::new(self.mass_kg, 0.0),
             contact: Complex::new(1.0, 0.0),
             head: None,

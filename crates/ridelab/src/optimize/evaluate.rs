@@ -5,10 +5,10 @@
 use super::vary::DesignVar;
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
-use crate::experiments::batched::{Kernel, KernelPath};
-use crate::experiments::compare::{self, CompareGrid, CompareRow};
-use crate::experiments::grid::Job;
-use crate::experiments::ride::RideConfig;
+use crate::grid::batched::{Kernel, KernelPath};
+use crate::grid::compare::{self, CompareGrid, CompareRow};
+use crate::grid::Job;
+use crate::ride::RideConfig;
 use crate::scenario::Scenario;
 use crate::sweep::SetValues;
 use crate::system::System;

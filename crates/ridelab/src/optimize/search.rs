@@ -123,7 +123,7 @@ pub fn optimize(
     progress: &(dyn Fn() + Sync),
 ) -> Result<Outcome> {
     settings.validate(problem.rides_per_design())?;
-    let pool = crate::experiments::compare::thread_pool(threads)?;
+    let pool = crate::grid::compare::thread_pool(threads)?;
     let given = problem.scenario_values()?;
     let d = problem.vars().len();
     let evaluations = pool.install(|| {
@@ -155,8 +155,8 @@ pub fn optimize(
 #[cfg(test)]
 pub(super) mod tests {
     use super::*;
-    use crate::experiments::batched::Kernel;
-    use crate::experiments::compare::CompareGrid;
+    use crate::grid::batched::Kernel;
+    use crate::grid::compare::CompareGrid;
     use crate::optimize::DesignVar;
     use crate::scenario::Scenario;
 

@@ -21,9 +21,9 @@ use super::vary::DesignVar;
 use crate::control::ControllerKind;
 use crate::damper::DamperModel;
 use crate::error::Result;
-use crate::experiments::batched::Kernel;
-use crate::experiments::compare::CompareGrid;
 use crate::experiments::reproduce::PAPER_DELTA_M_KG;
+use crate::grid::batched::Kernel;
+use crate::grid::compare::CompareGrid;
 use crate::scenario::Scenario;
 use serde::Serialize;
 
@@ -246,7 +246,7 @@ pub fn run(
         DesignProblem::new(s, vars, k, grid, None, Kernel::Auto)
     };
     let mut picked: Vec<(&'static str, &'static str, DesignProblem, Vec<f64>, Evaluation)> = Vec::new();
-    let pool = crate::experiments::compare::thread_pool(threads)?;
+    let pool = crate::grid::compare::thread_pool(threads)?;
     for (name, what, k) in [
         ("paper-passive", "the paper's seat, field off", ControllerKind::Passive),
         ("paper-smc", "the paper's seat under its sliding-mode controller as printed", ControllerKind::Smc),
@@ -287,7 +287,7 @@ pub fn run(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::experiments::compare::{self, CompareRow};
+    use crate::grid::compare::{self, CompareRow};
 
     fn small() -> StudyConfig {
         let full = StudyConfig::new(50.0);

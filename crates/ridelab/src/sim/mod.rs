@@ -6,7 +6,6 @@
 //! never allocates.
 
 mod bases;
-mod batch;
 mod beside;
 mod closed_loop;
 mod coupling;
@@ -17,7 +16,6 @@ mod stability;
 
 pub use crate::state::{to_vec, NoState, StateVector};
 pub use bases::{Prescribed, TruckOnRoad};
-pub use batch::{BatchedRides, LaneOutputs, LaneState, RoadLanes};
 pub use beside::{run_beside, Beside};
 pub use closed_loop::{ClosedLoop, DamperStateOf, StepStart};
 pub use coupling::{MountedState, MountedStateOf, SeatOn};

@@ -4,10 +4,8 @@
 
 mod axis;
 mod plan;
-mod shard;
 mod summary;
 
 pub use axis::SweepAxis;
 pub use plan::{PreparedSweep, SetValues, SweepPlan, SweepRow};
-pub use shard::Shard;
 pub use summary::{summarize, Grouping, Spread, SweepSummary};

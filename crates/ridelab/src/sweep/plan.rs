@@ -2,13 +2,13 @@
 //! its rides run in parallel with rows in plan order whatever the thread count.
 
 use super::axis::SweepAxis;
-use super::shard::Shard;
 use crate::error::{Error, Result};
-use crate::experiments::batched::{self, Kernel, KernelPath, KernelUse};
-use crate::experiments::by_command::ByCommand;
-use crate::experiments::compare::{self, CompareGrid, CompareRow};
-use crate::experiments::grid::{Cell, Job};
-use crate::experiments::ride::RideConfig;
+use crate::grid::batched::{self, Kernel, KernelPath, KernelUse};
+use crate::grid::by_command::ByCommand;
+use crate::grid::compare::{self, CompareGrid, CompareRow};
+use crate::grid::Shard;
+use crate::grid::{Cell, Job};
+use crate::ride::RideConfig;
 use crate::scenario::Scenario;
 use crate::system::System;
 use serde::Serialize;

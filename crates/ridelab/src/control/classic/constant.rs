@@ -1,6 +1,8 @@
 //! A constant command: the field E0 of an ER damper, the coil voltage of an MR damper.
 
-use crate::control::{Controller, ControllerInputs, ControllerKind, Demand, Observation};
+use crate::control::controller::{Controller, Demand, Observation};
+use crate::control::kind::ControllerKind;
+use crate::control::models::ControllerInputs;
 use crate::error::Result;
 use serde::{Deserialize, Serialize};
 

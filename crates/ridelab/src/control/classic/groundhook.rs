@@ -1,6 +1,8 @@
 //! Groundhook: a damper from the floor to the ground.
 
-use crate::control::{Controller, ControllerInputs, ControllerKind, Demand, Observation};
+use crate::control::controller::{Controller, Demand, Observation};
+use crate::control::kind::ControllerKind;
+use crate::control::models::ControllerInputs;
 use crate::error::Result;
 use serde::{Deserialize, Serialize};
 

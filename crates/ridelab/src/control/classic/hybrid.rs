@@ -1,7 +1,9 @@
 //! Hybrid skyhook–groundhook.
 
 use super::SkyReference;
-use crate::control::{Controller, ControllerInputs, ControllerKind, Demand, Observation};
+use crate::control::controller::{Controller, Demand, Observation};
+use crate::control::kind::ControllerKind;
+use crate::control::models::ControllerInputs;
 use crate::error::Result;
 use serde::{Deserialize, Serialize};
 

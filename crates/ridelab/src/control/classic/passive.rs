@@ -1,6 +1,8 @@
 //! Passive: the field off.
 
-use crate::control::{Controller, ControllerInputs, ControllerKind, Demand, Observation};
+use crate::control::controller::{Controller, Demand, Observation};
+use crate::control::kind::ControllerKind;
+use crate::control::models::ControllerInputs;
 use crate::error::Result;
 
 /// E = 0: the damper's viscous and gas forces only.

@@ -5,11 +5,11 @@
 //! given to its twins, bit for bit what stepping it again would give (a ride is a deterministic
 //! function of these inputs).
 
-use super::grid::Job;
-use super::ride::RideConfig;
+use super::cells::Job;
 use crate::comfort::RideScore;
 use crate::control::{AnyController, ControlConfig, ControllerKind};
 use crate::error::{Error, Result};
+use crate::ride::RideConfig;
 use crate::system::System;
 use std::collections::HashMap;
 use std::hash::{DefaultHasher, Hasher};
@@ -146,9 +146,9 @@ impl Twins {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::experiments::batched::{kernel_use, Kernel, KernelPath};
-    use crate::experiments::compare::{self, CompareGrid};
-    use crate::experiments::grid::Cell;
+    use crate::grid::batched::{kernel_use, Kernel, KernelPath};
+    use crate::grid::compare::{self, CompareGrid};
+    use crate::grid::Cell;
     use crate::scenario::Scenario;
     use std::sync::atomic::{AtomicUsize, Ordering};
 

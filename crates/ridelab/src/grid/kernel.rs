@@ -6,15 +6,15 @@
 //! operation is one vector instruction over the rides. The controller and the semi-active stage
 //! run once per sample per ride through the scalar code itself ([`Controller::demand`],
 //! [`actuate`] with Eq. 18 and the field inversion of Eq. 19), so a ride's numbers are those of
-//! [`ClosedLoop`](super::ClosedLoop) bit for bit: the same operations in the same order.
+//! [`ClosedLoop`](crate::sim::ClosedLoop) bit for bit: the same operations in the same order.
 
-use super::rk4::{rk4_step_of, Slope, Stages};
 use crate::control::{actuate, AnyController, Controller, Observation, Sampler};
 use crate::damper::{opposing, Damper, ErDamper, ErState};
 use crate::error::{Error, Result};
 use crate::lanes::{Lanes, Real};
 use crate::occupant::{Occupant, RigidOccupant};
 use crate::seat::{PaperState, Seat};
+use crate::sim::{rk4_step_of, Slope, Stages};
 use crate::truck::Truck;
 
 /// The states of `N` rides, in the order of the scalar plant's: the truck's twelve, then q1, q̇1
@@ -156,7 +156,7 @@ impl<const N: usize> BatchedRides<N> {
     }
 
     /// One integration step of every ride with the road at the step's start, middle and end (as
-    /// [`ClosedLoop::step`](super::ClosedLoop::step) evaluates it): the controllers sample when
+    /// [`ClosedLoop::step`](crate::sim::ClosedLoop::step) evaluates it): the controllers sample when
     /// due, the dampers hold their command over the step. Returns the outputs at its start.
     #[inline(always)]
     pub fn step(&mut self, road: &[RoadLanes<N>; 3]) -> LaneOutputs<N> {

@@ -7,15 +7,15 @@
 
 use rayon::prelude::*;
 
-use super::grid::{CompareGrid, Job};
-use super::ride::{self, RideConfig, RideRoad, StartedRoad};
+use super::cells::{CompareGrid, Job};
 use super::twins::{Stepped, Twins};
+use super::{BatchedRides, RoadLanes};
 use crate::comfort::{time_domain_filter, LaneMetrics, LaneSample, RideScore, Weighting, WeightingMethod};
 use crate::control::ControllerKind;
 use crate::error::Result;
 use crate::lanes::Lanes;
+use crate::ride::{self, RideConfig, RideRoad, StartedRoad};
 use crate::road::{RoadProfile, RoadSpec};
-use crate::sim::{BatchedRides, RoadLanes};
 use crate::system::System;
 use crate::truck::Truck;
 use serde::Serialize;
@@ -464,7 +464,7 @@ fn fill_roads(roads: &[StartedRoad<'_>], buf: &mut [[RoadLanes<LANES>; 3]], firs
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::experiments::compare::{self, CompareRow};
+    use crate::grid::compare::{self, CompareRow};
     use crate::scenario::Scenario;
 
     fn grid(controllers: Vec<ControllerKind>, seeds: u64) -> CompareGrid {

@@ -1,9 +1,9 @@
 //! The grid of `compare` and `sweep`: controllers × roads × speeds × driver masses × seeds, its
 //! cells and the ride settings of each.
 
-use super::ride::RideConfig;
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
+use crate::ride::RideConfig;
 use crate::system::System;
 
 /// The grid.

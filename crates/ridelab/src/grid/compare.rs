@@ -4,13 +4,13 @@
 
 use super::batched::{self, Kernel, KernelPath, Unit};
 use super::by_command::ByCommand;
-pub use super::grid::CompareGrid;
-use super::grid::{Cell, Job};
-use super::ride::{self, RideConfig};
+pub use super::cells::CompareGrid;
+use super::cells::{Cell, Job};
 use super::twins::{Stepped, Twins};
 use crate::comfort::RideScore;
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
+use crate::ride::{self, RideConfig};
 use crate::signals::Signal;
 use crate::system::System;
 use rayon::prelude::*;
