@@ -1,5 +1,5 @@
 //! What the fuzz targets (`fuzz/`, `cargo +nightly fuzz run NAME`) check on one input, shared
-//! with the test that replays their saved corpora on stable (`tests/fuzz_corpus.rs`). Each one
+//! with the test that replays their saved corpora on stable (`tests/all/fuzz_corpus.rs`). Each one
 //! panics only on a defect: an input may be rejected, never crash or break an invariant.
 
 use crate::table_input::Table;

@@ -1,8 +1,7 @@
 //! `optimize` as a user runs it: a search over a damper and a controller key, its best design
 //! written as a scenario that `ride` and `compare` reproduce, its files, and its refusals.
 
-mod common;
-use common::{json, ridelab, temp_dir};
+use crate::common::{json, ridelab, temp_dir};
 
 const SEARCH: [&str; 14] = [
     "optimize",

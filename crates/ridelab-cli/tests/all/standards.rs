@@ -1,8 +1,7 @@
 //! The seat-test standards as a user runs them: `spectrum`, `seat-test`, `comfort` over a working
 //! day and ISO 2631-5, and rides over shocks.
 
-mod common;
-use common::{json, ridelab, temp_dir};
+use crate::common::{json, ridelab, temp_dir};
 
 fn f(v: &serde_json::Value) -> f64 {
     v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))

@@ -2,8 +2,7 @@
 
 use std::process::Command;
 
-mod common;
-use common::{free_port, json, ridelab, spawn_rig, temp_dir};
+use crate::common::{free_port, json, ridelab, spawn_rig, temp_dir};
 
 #[test]
 fn printed_config_is_accepted_back() {
@@ -763,4 +762,51 @@ fn designed_controllers_are_chosen_and_tuned_from_the_scenario() {
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("control.lqr.force_ref_n must be > 0, got 0"), "{err}");
+}
+
+#[test]
+fn set_takes_any_key_and_named_flags_win_and_say_so() {
+    let by_flag = json(&ridelab(&["sine", "--driver-mass", "65", "--duration", "4", "--json"]));
+    let by_set =
+        json(&ridelab(&["sine", "--set", "seat.driver_mass_kg=65", "--set", "sine.duration_s=4", "--json"]));
+    assert_eq!(by_flag, by_set, "--set KEY=VALUE is the named flag's key");
+    let out = ridelab(&[
+        "sine",
+        "--set",
+        "seat.driver_mass_kg=80",
+        "--driver-mass",
+        "65",
+        "--duration",
+        "4",
+        "--json",
+    ]);
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("note: --driver-mass 65 wins over --set seat.driver_mass_kg=80"), "{stderr}");
+    let won: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(won, by_flag);
+    let named = json(&ridelab(&[
+        "ride",
+        "--road",
+        "paved",
+        "--duration",
+        "2",
+        "--set",
+        "control.controller=skyhook",
+        "--json",
+    ]));
+    assert_eq!(named["controller"], "skyhook", "a name is read as the key's type");
+    for (args, says) in [
+        (
+            vec!["modes", "--set", "seat.nope=1"],
+            "--set seat.nope=1: scenario key must be a key of `ridelab config`, got \"seat.nope\"",
+        ),
+        (vec!["modes", "--set", "seat.k2_n_m=soft"], "seat.k2_n_m must be a number, got \"soft\""),
+        (vec!["modes", "--set", "seat.k2_n_m"], "--set must be KEY=VALUE"),
+        (vec!["modes", "--driver-mass", "-5"], "--driver-mass: seat.driver_mass_kg must be > 0, got -5"),
+    ] {
+        let out = ridelab(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && stderr.contains(says), "{args:?}: {stderr}");
+    }
 }

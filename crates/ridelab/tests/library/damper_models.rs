@@ -9,7 +9,7 @@ use ridelab::scenario::Scenario;
 
 /// A made-up tanh set for the tests only (not a calibration).
 fn tanh_set() -> TanhConfig {
-    toml::from_str(include_str!("data/mr_tanh_test.toml")).unwrap()
+    toml::from_str(include_str!("../data/mr_tanh_test.toml")).unwrap()
 }
 
 fn scenario(model: DamperModel) -> Scenario {

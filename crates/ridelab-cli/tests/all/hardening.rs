@@ -1,8 +1,7 @@
 //! The binary against a hostile or unlucky user: signals, strangers on the rig's port, files that
 //! could be redirected, sizes beyond any budget, closed pipes, degenerate data.
 
-mod common;
-use common::{free_port, json, ridelab, spawn_rig_with, temp_dir, write_in};
+use crate::common::{free_port, json, ridelab, spawn_rig_with, temp_dir, write_in};
 use std::process::{Command, Stdio};
 use std::time::Duration;
 

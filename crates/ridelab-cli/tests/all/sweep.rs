@@ -1,8 +1,7 @@
 //! Sweeps as a user runs them: `sweep --set` over any key, shards joined by `merge` into the files
 //! of one run byte for byte, `compare --shard`, and the errors of bad axes, shards and merges.
 
-mod common;
-use common::{json, ridelab, temp_dir};
+use crate::common::{json, ridelab, temp_dir};
 use std::path::Path;
 
 const GRID: [&str; 14] = [

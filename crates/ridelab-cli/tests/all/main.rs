@@ -1,0 +1,13 @@
+//! The command line's tests, one binary: the `ridelab` binary as a user runs it (`cli`,
+//! `hardening`, `standards`, `sweep`, `optimize`), the golden fixtures (`golden`) and the fuzz
+//! targets' saved corpora (`fuzz_corpus`). One binary links once and runs the tests of every
+//! file side by side.
+
+mod cli;
+mod common;
+mod fuzz_corpus;
+mod golden;
+mod hardening;
+mod optimize;
+mod standards;
+mod sweep;
