@@ -90,12 +90,10 @@ pub fn run(args: Args) -> Result<()> {
     let cfg = &scenario.ride;
     let (spec, _) = cfg.road_and_speed(&system.roads)?;
     let profile = load_profile(&spec)?;
-    let (spec, road) = ride::ride_road(&system, cfg, profile.as_ref())?;
-    let main = ride::run_on_road(&system, cfg, system.controller(kind)?, &spec, &road)?;
-    let other = args
-        .compare
-        .map(|k| ride::run_on_road(&system, cfg, system.controller(k)?, &spec, &road))
-        .transpose()?;
+    let (spec, road) = ride::RideRoad::plan(&system, cfg, profile.as_ref())?;
+    let main = ride::run(&system, cfg, system.controller(kind)?, &spec, &road)?;
+    let other =
+        args.compare.map(|k| ride::run(&system, cfg, system.controller(k)?, &spec, &road)).transpose()?;
     if let Some(dir) = args.output.dir()? {
         write_outputs(dir, cfg, &main, other.as_ref(), args.psd_range)?;
     }

@@ -270,7 +270,7 @@ fn run_with<C: Controller, R: Rig + ?Sized, D: Damper>(
     if let Some(p) = opts.rt_priority {
         set_realtime_priority(p).map_err(|e| HilError::option(HilOption::RtPriority, format!("{p}: {e}")))?;
     }
-    let (spec, road) = ride::road_signal(system, ride_cfg, profile)?;
+    let (spec, road) = ride::RideRoad::sample(system, ride_cfg, profile)?;
     let (_, speed) = ride_cfg.road_and_speed(&system.roads)?;
     // The host's model of the damper: the semi-active stage inverts it and the estimator
     // predicts with it; the damper itself is on the rig.

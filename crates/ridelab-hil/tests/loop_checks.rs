@@ -46,6 +46,12 @@ fn afap() -> HilOptions {
     HilOptions { as_fast_as_possible: true, ..Default::default() }
 }
 
+/// The scalar ride of the built-in `kind` on the scenario's road: the truth a rig's loop is held to.
+fn ride_of(s: &Scenario, kind: ControllerKind) -> ride::RideSummary {
+    let (spec, road) = ride::RideRoad::plan(&s.system, &s.ride, None).unwrap();
+    ride::run(&s.system, &s.ride, s.system.controller(kind).unwrap(), &spec, &road).unwrap().summary
+}
+
 #[test]
 fn ideal_rig_with_the_true_state_gives_the_ride_results() {
     let s = scenario(20.0);
@@ -55,7 +61,7 @@ fn ideal_rig_with_the_true_state_gives_the_ride_results() {
         let (rep, err) = run_loop(&s, kind, &mut rig, &opts);
         assert!(err.is_none() && !rep.failsafe);
         let h = rep.ride.unwrap();
-        let r = ride::run(&s.system, &s.ride, kind, None).unwrap().summary;
+        let r = ride_of(&s, kind);
         for (name, a, b) in [
             ("a_w", h.cushion.aw_m_s2, r.cushion.aw_m_s2),
             ("rms", h.cushion.rms_m_s2, r.cushion.rms_m_s2),
@@ -79,8 +85,7 @@ fn the_mr_seat_in_the_loop_gives_its_ride_and_a_rig_of_another_quantity_is_refus
     let opts = HilOptions { state: StateSource::Truth, ..afap() };
     let (rep, err) = run_loop(&s, ControllerKind::Skyhook, &mut rig, &opts);
     assert!(err.is_none() && !rep.failsafe);
-    let (h, r) =
-        (rep.ride.unwrap(), ride::run(&s.system, &s.ride, ControllerKind::Skyhook, None).unwrap().summary);
+    let (h, r) = (rep.ride.unwrap(), ride_of(&s, ControllerKind::Skyhook));
     assert!(
         (h.cushion.aw_m_s2 / r.cushion.aw_m_s2 - 1.0).abs() < 5e-4,
         "{} vs {}",
@@ -106,7 +111,7 @@ fn the_estimator_tracks_the_seat_from_lvdt_and_accelerometer() {
     assert!(err[0] < 1e-3 && err[1] < 2e-3, "position errors {err:?}");
     assert!(err[2] < 0.02 && err[3] < 0.03, "velocity errors {err:?}");
     let with_est = rep.ride.unwrap().cushion.aw_m_s2;
-    let truth = ride::run(&s.system, &s.ride, ControllerKind::Smc, None).unwrap().summary.cushion.aw_m_s2;
+    let truth = ride_of(&s, ControllerKind::Smc).cushion.aw_m_s2;
     assert!((with_est / truth - 1.0).abs() < 0.1, "{with_est} vs {truth}");
 }
 

@@ -187,7 +187,8 @@ fn ride_run<'py>(
             }
             _ => None,
         };
-        let r = ride::run(&system, &s.ride, kind, profile)?;
+        let (spec, road) = ride::RideRoad::plan(&system, &s.ride, profile)?;
+        let r = ride::run(&system, &s.ride, system.controller(kind)?, &spec, &road)?;
         let mut summary =
             serde_json::to_value(&r.summary).map_err(|e| ridelab::Error::Parse(e.to_string()))?;
         if prediction {

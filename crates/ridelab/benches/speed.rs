@@ -23,7 +23,7 @@ fn bench_seat_step(
     s: &System,
 ) {
     const STEPS: u64 = 10_000;
-    let (_, road) = ride::road_signal(s, &RideConfig::default(), None).unwrap();
+    let (_, road) = ride::RideRoad::sample(s, &RideConfig::default(), None).unwrap();
     let controller = s.controller(ControllerKind::Smc).unwrap();
     ridelab::with_seat!(s, |seat| {
         let plant =
@@ -63,7 +63,11 @@ fn ride_100s(c: &mut Criterion) {
     let mut g = c.benchmark_group("ride");
     g.sample_size(20);
     g.bench_function("asphalt 100 s, smc, with metrics", |b| {
-        b.iter(|| black_box(ride::run(&s, &cfg, ControllerKind::Smc, None).unwrap().summary.cushion.aw_m_s2))
+        b.iter(|| {
+            let (spec, road) = ride::RideRoad::plan(&s, &cfg, None).unwrap();
+            let smc = s.controller(ControllerKind::Smc).unwrap();
+            black_box(ride::run(&s, &cfg, smc, &spec, &road).unwrap().summary.cushion.aw_m_s2)
+        })
     });
     g.finish();
 }

@@ -25,8 +25,11 @@ impl Controller for ClippedSkyhook {
 fn main() -> ridelab::Result<()> {
     let system = System::default();
     let cfg = RideConfig { road: "paved".into(), duration_s: 60.0, ..Default::default() };
-    let mine = ride::run_with(&system, &cfg, ClippedSkyhook { c_sky_ns_m: 2000.0 }, None)?.summary;
-    let passive = ride::run(&system, &cfg, ControllerKind::Passive, None)?.summary;
+    // The road is planned once; both controllers ride it.
+    let (spec, road) = ride::RideRoad::plan(&system, &cfg, None)?;
+    let mine = ride::run(&system, &cfg, ClippedSkyhook { c_sky_ns_m: 2000.0 }, &spec, &road)?.summary;
+    let passive =
+        ride::run(&system, &cfg, system.controller(ControllerKind::Passive)?, &spec, &road)?.summary;
     let out = serde_json::json!({
         "controller": mine.controller,
         "road": mine.road.spec,

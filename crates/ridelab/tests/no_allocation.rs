@@ -36,7 +36,7 @@ fn coupled_steps_do_not_allocate() {
     for kind in [ControllerKind::Smc, ControllerKind::Skyhook, ControllerKind::Passive] {
         let mut s = System::default();
         s.er_damper = s.er_damper.with_field_lag(0.01);
-        let (_, road) = ride::road_signal(&s, &RideConfig::default(), None).unwrap();
+        let (_, road) = ride::RideRoad::sample(&s, &RideConfig::default(), None).unwrap();
         let controller = s.controller(kind).unwrap();
         let mut lp = ClosedLoop::new(s.ride_plant(&road), controller, 1e-3, 500.0).unwrap();
         let before = allocations();

@@ -396,7 +396,8 @@ mod tests {
                     weighting_method: w,
                     ..RideConfig::default()
                 };
-                ride::run(&s, &c, ControllerKind::Smc, None).unwrap().summary
+                let (spec, road) = ride::RideRoad::plan(&s, &c, None).unwrap();
+                ride::run(&s, &c, s.controller(ControllerKind::Smc).unwrap(), &spec, &road).unwrap().summary
             };
             let (td, fd) = (run(WeightingMethod::TimeDomain), run(WeightingMethod::FrequencyDomain));
             assert_eq!(td.cushion.weighting_method, WeightingMethod::TimeDomain);

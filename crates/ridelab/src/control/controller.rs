@@ -63,7 +63,8 @@ pub enum Demand {
 /// let mut ride = ridelab::ride::RideConfig::default();
 /// ride.road = "paved".into();
 /// ride.duration_s = 5.0;
-/// let r = ridelab::ride::run_with(&system, &ride, MySkyhook { c_ns_m: 2000.0 }, None).unwrap();
+/// let (spec, road) = ridelab::ride::RideRoad::plan(&system, &ride, None).unwrap();
+/// let r = ridelab::ride::run(&system, &ride, MySkyhook { c_ns_m: 2000.0 }, &spec, &road).unwrap();
 /// assert_eq!(r.summary.controller, "my-skyhook");
 /// assert!(r.summary.cushion.aw_m_s2 > 0.0);
 /// ```

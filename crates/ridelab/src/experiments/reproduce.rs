@@ -170,10 +170,11 @@ pub fn run(
         for m in [system.seat.driver_mass_kg, heavy_mass] {
             let sys = with_mass(m)?;
             let r = RideConfig { road: road.into(), speed_m_s: 0.0, ..cfg.ride.clone() };
-            let (spec, sig) = ride::road_signal(&sys, &r, None)?;
-            let passive = ride::run_on(&sys, &r, ControllerKind::Passive, &spec, &sig)?;
+            let (spec, sig) = ride::RideRoad::sample(&sys, &r, None)?;
+            let shared = ride::RideRoad::Sampled(sig);
+            let passive = ride::run(&sys, &r, sys.controller(ControllerKind::Passive)?, &spec, &shared)?;
             progress("rides (Fig. 11)");
-            let smc = ride::run_on(&sys, &r, ControllerKind::Smc, &spec, &sig)?;
+            let smc = ride::run(&sys, &r, sys.controller(ControllerKind::Smc)?, &spec, &shared)?;
             progress("rides (Fig. 11)");
             rides.push(Fig11Ride { road: road.into(), driver_mass_kg: m, passive, smc });
         }

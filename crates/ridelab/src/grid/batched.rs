@@ -335,7 +335,7 @@ pub(crate) fn run_batch(
     let mut ready = Vec::with_capacity(jobs.len());
     for job in jobs {
         let (system, cfg) = grid.cell_ride(job.system, job.base, job.cell);
-        let (_, road) = ride::ride_road(&system, &cfg, None).ok()?;
+        let (_, road) = ride::RideRoad::plan(&system, &cfg, None).ok()?;
         let (_, speed_m_s) = cfg.road_and_speed(&system.roads).ok()?;
         ready.push(Ready { system, cfg, road, speed_m_s });
     }

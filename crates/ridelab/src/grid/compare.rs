@@ -153,12 +153,13 @@ fn run_cell(
 ) -> Result<Stepped> {
     let (kinds, _) = grid.kinds();
     let (sys, cfg) = grid.cell_ride(system, base, c);
-    let (spec, road) = ride::road_signal(&sys, &cfg, None)?;
+    let (spec, road) =
+        ride::RideRoad::sample(&sys, &cfg, None).map(|(s, r)| (s, ride::RideRoad::Sampled(r)))?;
     // The cell's rides run in parallel too, so that the two cores stay busy to the end of a grid
     // with few cells.
     let ride = |(k, &kind): (usize, &ControllerKind)| {
         stepped[k].then(|| {
-            let r = ride::run_on(&sys, &cfg, kind, &spec, &road).map(|r| {
+            let r = sys.controller(kind).and_then(|c| ride::run(&sys, &cfg, c, &spec, &road)).map(|r| {
                 let r = r.summary;
                 let score = RideScore {
                     aw_m_s2: r.cushion.aw_m_s2,
@@ -249,9 +250,10 @@ mod tests {
             })
             .unwrap();
         let one = RideConfig { road: "paved".into(), seed: 2, duration_s: 10.0, ..base };
-        let r = ride::run(&s.with_driver_mass(65.0).unwrap(), &one, ControllerKind::Passive, None)
-            .unwrap()
-            .summary;
+        let heavy = s.with_driver_mass(65.0).unwrap();
+        let (spec, road) = ride::RideRoad::plan(&heavy, &one, None).unwrap();
+        let passive = heavy.controller(ControllerKind::Passive).unwrap();
+        let r = ride::run(&heavy, &one, passive, &spec, &road).unwrap().summary;
         assert_eq!(row.aw_m_s2, r.cushion.aw_m_s2);
         assert_eq!(row.vdv_m_s175, r.cushion.vdv_m_s175);
         assert_eq!(row.travel_rms_m, r.travel.rms_m);

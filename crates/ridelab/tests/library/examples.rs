@@ -37,8 +37,10 @@ fn custom_controller_equals_the_built_in_skyhook_of_the_same_gain() {
     let mut system = System::default();
     system.control.skyhook.c_sky_ns_m = 2000.0;
     let cfg = RideConfig { road: "paved".into(), duration_s: 60.0, ..Default::default() };
-    let sky = ride::run(&system, &cfg, ControllerKind::Skyhook, None).unwrap().summary;
-    let passive = ride::run(&system, &cfg, ControllerKind::Passive, None).unwrap().summary;
+    let (spec, road) = ride::RideRoad::plan(&system, &cfg, None).unwrap();
+    let ride_of =
+        |kind| ride::run(&system, &cfg, system.controller(kind).unwrap(), &spec, &road).unwrap().summary;
+    let (sky, passive) = (ride_of(ControllerKind::Skyhook), ride_of(ControllerKind::Passive));
     // The same numbers (to the JSON round trip's last digit): the public API is the built-in path.
     let same = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-14;
     assert!(same(number(&v, "aw_m_s2"), sky.cushion.aw_m_s2), "{v} vs {}", sky.cushion.aw_m_s2);

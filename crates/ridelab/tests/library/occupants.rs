@@ -9,7 +9,9 @@ use ridelab::scenario::Scenario;
 
 fn ride_of(s: &Scenario, kind: ControllerKind) -> ride::RideSummary {
     let cfg = RideConfig { road: "paved".into(), duration_s: 20.0, ..Default::default() };
-    ride::run(&s.system().unwrap(), &cfg, kind, None).unwrap().summary
+    let system = s.system().unwrap();
+    let (spec, road) = ride::RideRoad::plan(&system, &cfg, None).unwrap();
+    ride::run(&system, &cfg, system.controller(kind).unwrap(), &spec, &road).unwrap().summary
 }
 
 #[test]

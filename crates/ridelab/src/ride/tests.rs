@@ -1,0 +1,133 @@
+//! The ride against references independent of it: the frequency-domain prediction, determinism
+//! in the seed and across threads, causality, the road's variance.
+
+use super::run::metrics_beside;
+use super::*;
+use crate::control::ControllerKind;
+use crate::system::System;
+
+/// A ride of the built-in controller `kind` on the road of `cfg`, planned as `ride` plans it.
+fn run_kind(sys: &System, cfg: &RideConfig, kind: ControllerKind) -> crate::error::Result<RideResult> {
+    let (spec, road) = RideRoad::plan(sys, cfg, None)?;
+    run(sys, cfg, sys.controller(kind)?, &spec, &road)
+}
+
+fn short(road: &str) -> RideConfig {
+    RideConfig { road: road.into(), duration_s: 20.0, ..Default::default() }
+}
+
+#[test]
+fn passive_cushion_rms_matches_the_frequency_domain_prediction() {
+    // Mean square over 4 seeds × 400 s: the estimate scatters by ≈ 1 % (one seed: ≈ 2 %).
+    let sys = System::default();
+    for road in ["asphalt", "paved"] {
+        let mut s = short(road);
+        s.duration_s = 400.0;
+        let mut ms = 0.0;
+        for seed in 1..=4 {
+            s.seed = seed;
+            ms += run_kind(&sys, &s, ControllerKind::Passive).unwrap().summary.cushion.rms_m_s2.powi(2) / 4.0;
+        }
+        let predicted = passive_cushion_rms_prediction(&sys, &s).unwrap().unwrap();
+        let sim = ms.sqrt();
+        assert!((sim / predicted - 1.0).abs() < 0.03, "{road}: {sim} vs {predicted}");
+    }
+}
+
+#[test]
+fn metrics_beside_the_stepping_give_the_serial_loops_numbers() {
+    // Outside a pool a long ride accumulates its metrics on a second thread; inside one it
+    // runs serially. Both must give the same bytes, history included.
+    let sys = System::default();
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    for (road, kind, speed_m_s) in
+        [("asphalt", ControllerKind::Smc, 0.0), ("iso8608:C", ControllerKind::Skyhook, 15.0)]
+    {
+        let cfg = RideConfig { duration_s: 70.0, history_decimation: 7, speed_m_s, ..short(road) };
+        let (warm, n) = cfg.steps(sys.dt_s);
+        assert!(metrics_beside(warm + n));
+        let beside = run_kind(&sys, &cfg, kind).unwrap();
+        let serial = pool.install(|| run_kind(&sys, &cfg, kind)).unwrap();
+        let json = |r: &RideResult| serde_json::to_string(&r.summary).unwrap();
+        assert_eq!(json(&beside), json(&serial), "{road}");
+        let (a, b) = (beside.history.unwrap(), serial.history.unwrap());
+        assert_eq!((a.time_s, a.cushion_accel_m_s2, a.command), (b.time_s, b.cushion_accel_m_s2, b.command));
+        assert_eq!(beside.cushion_psd.density, serial.cushion_psd.density, "{road}");
+    }
+}
+
+#[test]
+fn the_same_seed_gives_identical_results_and_another_seed_does_not() {
+    let (sys, s) = (System::default(), short("asphalt"));
+    let a = run_kind(&sys, &s, ControllerKind::Smc).unwrap().summary;
+    let b = run_kind(&sys, &s, ControllerKind::Smc).unwrap().summary;
+    assert_eq!(serde_json::to_string(&a).unwrap(), serde_json::to_string(&b).unwrap());
+    let mut s2 = s.clone();
+    s2.seed = 2;
+    let c = run_kind(&sys, &s2, ControllerKind::Smc).unwrap().summary;
+    assert_ne!(a.cushion.rms_m_s2, c.cushion.rms_m_s2);
+}
+
+#[test]
+fn a_bump_response_is_causal_and_decays() {
+    let mut s = short("bump:0.05:0.5");
+    s.speed_m_s = 10.0;
+    s.warmup_s = 0.0;
+    s.duration_s = 15.0;
+    s.history_decimation = 1;
+    let r = run_kind(&System::default(), &s, ControllerKind::Passive).unwrap();
+    let h = r.history.unwrap();
+    // The bump starts at 5 m: t = 0.5 s at 10 m/s. Nothing moves before.
+    for (i, &t) in h.time_s.iter().enumerate() {
+        if t < 0.5 {
+            assert_eq!(h.cushion_accel_m_s2[i], 0.0, "t = {t}");
+        }
+    }
+    let peak = h.cushion_accel_m_s2.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let tail = h
+        .cushion_accel_m_s2
+        .iter()
+        .zip(&h.time_s)
+        .filter(|(_, &t)| t > 12.0)
+        .fold(0.0f64, |m, (v, _)| m.max(v.abs()));
+    assert!(peak > 0.1 && tail < 1e-3 * peak, "peak {peak}, tail {tail}");
+}
+
+#[test]
+fn a_rides_histories_are_reserved_whole_before_it_runs() {
+    // 15 s at 1 ms without run-in: 15 000 steps; every 7th kept is steps 0, 7, …, 14 994, i.e.
+    // 2 143 rows. Growing a Vec by doubling would leave its capacity above its length.
+    for (decimation, rows) in [(1, 15_000), (7, 2_143)] {
+        let cfg = RideConfig {
+            warmup_s: 0.0,
+            duration_s: 15.0,
+            history_decimation: decimation,
+            ..short("asphalt")
+        };
+        let h = run_kind(&System::default(), &cfg, ControllerKind::Passive).unwrap().history.unwrap();
+        let columns = [
+            &h.time_s,
+            &h.road_front_m,
+            &h.floor_m,
+            &h.q2_m,
+            &h.travel_m,
+            &h.cushion_accel_m_s2,
+            &h.floor_accel_m_s2,
+            &h.command,
+        ];
+        for (i, col) in columns.into_iter().enumerate() {
+            assert_eq!((col.len(), col.capacity()), (rows, rows), "decimation {decimation}, column {i}");
+        }
+    }
+}
+
+#[test]
+fn road_variance_is_reported() {
+    let mut s = short("paved");
+    s.duration_s = 200.0;
+    let r = run_kind(&System::default(), &s, ControllerKind::Passive).unwrap().summary;
+    let v = r.road.sample_variance_m2 / 300e-6;
+    // Correlation time 1/(αV) = 0.32 s: 200 s gives ±7 % at 3 standard errors.
+    assert!((v - 1.0).abs() < 0.15, "{v}");
+    assert_eq!(r.road.speed_m_s, 7.0);
+}
