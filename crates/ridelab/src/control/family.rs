@@ -107,9 +107,23 @@ impl Controller for AnyController {
         self.kind().name()
     }
 
+    /// Written out rather than through `with_controller!`: the two sliding-mode controllers share
+    /// one arm, which the ride's step needs (one arm per name costs 1.2 % more instructions a
+    /// coupled step, 1393 against 1377 under callgrind, and measured 1.06x the time). A new
+    /// built-in controller's line in `models.rs` makes this match non-exhaustive until it has
+    /// its arm.
     #[inline(always)]
     fn demand(&mut self, obs: &Observation) -> Demand {
-        crate::with_controller!(self, |c| c.demand(obs))
+        match self {
+            AnyController::Passive(c) => c.demand(obs),
+            AnyController::Constant(c) => c.demand(obs),
+            AnyController::Skyhook(c) => c.demand(obs),
+            AnyController::SkyhookOnOff(c) => c.demand(obs),
+            AnyController::Groundhook(c) => c.demand(obs),
+            AnyController::Hybrid(c) => c.demand(obs),
+            AnyController::Smc(c) | AnyController::SmcDesigned(c) => c.demand(obs),
+            AnyController::Lqr(c) => c.demand(obs),
+        }
     }
 
     fn reset(&mut self) {
