@@ -74,7 +74,8 @@ impl System {
         truck.validate("truck")?;
         roads.validate("road")?;
         let inputs = DamperInputs { config: damper, fluid, field_lag_s: control.field_lag_s };
-        let (seat_damper, er_damper) = (AnyDamper::build(damper.model, &inputs)?, ErDamper::build(&inputs)?);
+        let (seat_damper, er_damper) =
+            (AnyDamper::build(damper.model, &inputs)?, crate::damper::builds::er(&inputs)?);
         control.validate(
             damper.field_max_kv_mm,
             seat_damper.command_signal(),

@@ -1,7 +1,7 @@
 //! The built-in controllers by name (`control.controller`, `--controller`), from the list in
 //! `models.rs`; the controllers name themselves by it.
 
-crate::controller_models!(__names!(
+controller_models!(__names!(
     /// The controllers by name.
     kind ControllerKind ("controller"), default Smc;
 ));

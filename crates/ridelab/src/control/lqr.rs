@@ -125,13 +125,6 @@ pub struct ClippedLqr {
     pub gain: RowVector4<f64>,
 }
 
-impl ClippedLqr {
-    /// The built-in `lqr` of `control.lqr` on the nominal linear seat.
-    pub fn build(inputs: &super::models::ControllerInputs) -> Result<Self> {
-        Ok(Self { gain: inputs.config.lqr.gain(inputs.nominal)? })
-    }
-}
-
 impl Controller for ClippedLqr {
     #[inline(always)]
     fn demand(&mut self, obs: &Observation) -> Demand {

@@ -2,21 +2,25 @@
 //! controller of the paper (Section 3) and the semi-active family it is compared with — and one
 //! semi-active stage ([`actuate`]) that works for every damper.
 
+#[macro_use]
+mod models;
+mod builds;
 pub mod classic;
+mod config;
 mod controller;
 mod family;
 mod kind;
 pub mod lqr;
-mod models;
 mod sampler;
 mod semi_active;
 pub mod smc;
 pub mod surface;
 
+pub use builds::ControllerInputs;
 pub use classic::{ConstantConfig, GroundhookConfig, HybridConfig, SkyhookConfig};
+pub use config::ControlConfig;
 pub use controller::{Controller, Demand, Observation};
-pub use family::{AnyController, ControlConfig};
+pub use family::AnyController;
 pub use kind::ControllerKind;
-pub use models::ControllerInputs;
 pub use sampler::Sampler;
 pub use semi_active::{actuate, Actuation};

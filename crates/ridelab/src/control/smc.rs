@@ -2,7 +2,6 @@
 //! that the text describes.
 
 use super::controller::{Controller, Demand, Observation};
-use super::models::ControllerInputs;
 use super::surface::{design_surface, parse_poles, sliding_poles, Pole};
 use crate::error::{require_non_negative, require_positive, Error, Result};
 use crate::seat::LinearSeat;
@@ -260,23 +259,6 @@ pub struct SlidingModeController {
 }
 
 impl SlidingModeController {
-    /// The built-in `smc`: the printed design of `control.smc` (or the designed surface when
-    /// `control.smc.surface = "designed"`).
-    pub fn build(inputs: &ControllerInputs) -> Result<Self> {
-        let cfg = &inputs.config.smc;
-        let design = cfg.design(inputs.nominal, inputs.actual, None)?;
-        Ok(Self::new(&design, inputs.nominal, cfg.epsilon))
-    }
-
-    /// The built-in `smc-designed`: the surface from the poles, K at the Eq. 16 bound, the
-    /// boundary layer from the loop's delay (the field lag and the sample rate).
-    pub fn build_designed(inputs: &ControllerInputs) -> Result<Self> {
-        let c = inputs.config;
-        let (design, epsilon) =
-            c.smc.designed(inputs.nominal, inputs.actual, c.field_lag_s, c.sample_rate_hz)?;
-        Ok(Self::new(&design, inputs.nominal, epsilon))
-    }
-
     /// The controller of a design.
     pub fn new(design: &SmcDesign, nominal: &LinearSeat, epsilon: f64) -> Self {
         let c = design.c_used.transpose();

@@ -1,6 +1,8 @@
 //! The damper's scenario section: geometry, accumulator gas, where k_e and c_e come from.
 
-use super::{DamperModel, SpencerConfig, TanhConfig};
+use super::kind::DamperModel;
+use super::spencer::SpencerConfig;
+use super::tanh::TanhConfig;
 use crate::error::{require_non_negative, require_positive, Error, Result};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;

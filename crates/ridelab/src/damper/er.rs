@@ -94,11 +94,6 @@ impl ErDamper {
         d
     }
 
-    /// The built-in `er` damper of the damper section, with the controllers' field lag.
-    pub fn build(inputs: &super::models::DamperInputs) -> crate::error::Result<Self> {
-        Ok(Self::new(inputs.config, inputs.fluid).with_field_lag(inputs.field_lag_s))
-    }
-
     /// The same damper with a first-order field lag of `lag_s` seconds.
     pub fn with_field_lag(self, lag_s: f64) -> Self {
         Self { field_lag_s: lag_s, ..self }

@@ -3,20 +3,23 @@
 //! Bouc–Wen model and the hyperbolic-tangent model) and the passive linear damper, selected by
 //! name through [`DamperModel`].
 
+#[macro_use]
+mod models;
 mod any;
+pub(crate) mod builds;
 mod config;
 mod er;
 mod interface;
-mod linear;
-mod models;
+mod kind;
 mod spencer;
 mod tanh;
 pub mod thermal;
 
-pub use any::{AnyDamper, DamperModel};
+pub use any::AnyDamper;
+pub use builds::DamperInputs;
 pub use config::{DamperConfig, DamperGeometry, GasState, ParameterMode};
 pub use er::{ErDamper, ErState, FieldCommand};
 pub use interface::{opposing, Damper, LinearCoefficients, LinearDamper, PassiveDamper, Stroke};
-pub use models::DamperInputs;
+pub use kind::DamperModel;
 pub use spencer::{SpencerConfig, SpencerDamper, SpencerState};
 pub use tanh::{TanhConfig, TanhDamper, TanhState};

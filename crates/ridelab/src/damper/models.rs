@@ -1,21 +1,7 @@
 //! The built-in dampers, one line each (see [`crate::registry`]): the name in scenario files and
-//! on the command line, the type, and its build from [`DamperInputs`]. A new built-in damper is
-//! its own file (the type, its config section, its `build`) plus one line here.
-
-use super::DamperConfig;
-use crate::fluid::BinghamFluid;
-
-/// What a built-in damper is built from: the damper section, the fluid, and the field's lag of
-/// the controllers' section.
-#[derive(Debug, Clone, Copy)]
-pub struct DamperInputs<'a> {
-    /// The damper section.
-    pub config: &'a DamperConfig,
-    /// The ER fluid.
-    pub fluid: &'a BinghamFluid,
-    /// The field's first-order lag, s (`control.field_lag_s`).
-    pub field_lag_s: f64,
-}
+//! on the command line, the type, and its build (in `builds.rs`) from
+//! [`DamperInputs`](super::DamperInputs). A new built-in damper is its own file (the type, its
+//! config section), its `build` in `builds.rs` and one line here.
 
 /// The list of built-in dampers, handed to the registry's macro `$callback` with `$args`.
 #[doc(hidden)]
@@ -24,13 +10,13 @@ macro_rules! damper_models {
     ($callback:ident ! $args:tt) => {
         $crate::$callback! { $args
             /// The paper's ER damper (Eqs. 2–8), the default.
-            Er = "er" => $crate::damper::ErDamper, $crate::damper::ErDamper::build;
+            Er = "er" => $crate::damper::ErDamper, $crate::damper::builds::er;
             /// Spencer et al.'s modified Bouc–Wen MR damper (`[damper.mr_spencer]`).
-            MrSpencer = "mr-spencer" => $crate::damper::SpencerDamper, $crate::damper::SpencerDamper::build;
+            MrSpencer = "mr-spencer" => $crate::damper::SpencerDamper, $crate::damper::builds::mr_spencer;
             /// The hyperbolic-tangent MR damper (`[damper.mr_tanh]`, which has no defaults).
-            MrTanh = "mr-tanh" => $crate::damper::TanhDamper, $crate::damper::TanhDamper::build;
+            MrTanh = "mr-tanh" => $crate::damper::TanhDamper, $crate::damper::builds::mr_tanh;
             /// A passive linear damper: the ER damper with the field off (k_e, c_e).
-            Linear = "linear" => $crate::damper::LinearDamper, $crate::damper::LinearDamper::build;
+            Linear = "linear" => $crate::damper::LinearDamper, $crate::damper::builds::linear;
         }
     };
 }

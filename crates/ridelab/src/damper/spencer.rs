@@ -146,11 +146,6 @@ struct Coefficients {
 }
 
 impl SpencerDamper {
-    /// The built-in `mr-spencer` damper of `[damper.mr_spencer]`.
-    pub fn build(inputs: &super::models::DamperInputs) -> crate::error::Result<Self> {
-        Ok(Self::new(&inputs.config.mr_spencer))
-    }
-
     /// The damper of `params` (checked by [`SpencerConfig::validate`]).
     pub fn new(params: &SpencerConfig) -> Self {
         let p = params;

@@ -73,18 +73,6 @@ pub struct TanhState {
 }
 
 impl TanhDamper {
-    /// The built-in `mr-tanh` damper of `[damper.mr_tanh]`, which must be given.
-    pub fn build(inputs: &super::models::DamperInputs) -> crate::error::Result<Self> {
-        let params = inputs.config.mr_tanh.as_ref().ok_or_else(|| {
-            crate::error::Error::invalid(
-                "damper.mr_tanh",
-                "given for damper.model = \"mr-tanh\"",
-                "no section",
-            )
-        })?;
-        Ok(Self::new(params))
-    }
-
     /// The damper of `params` (checked by [`TanhConfig::validate`]).
     pub fn new(params: &TanhConfig) -> Self {
         Self { params: *params }

@@ -47,12 +47,12 @@ macro_rules! occupant_models {
     };
 }
 
-crate::occupant_models!(__names!(
+occupant_models!(__names!(
     /// The occupants by name.
     kind OccupantModel ("occupant"), default Rigid;
 ));
 
-crate::occupant_models!(__built!(
+occupant_models!(__built!(
     /// A built occupant of any model. It is not itself an [`Occupant`](super::Occupant): generic
     /// code receives the concrete one through [`with_occupant!`](crate::with_occupant).
     any AnyOccupant of OccupantModel: Debug, Clone, Copy, PartialEq;
@@ -268,7 +268,7 @@ impl CustomOccupantConfig {
 /// `match $value { AnyOccupant::V(o) => AnyOccupant::V($body), … }`: the same model, changed.
 macro_rules! map_occupant {
     ($value:expr, |$o:ident| $body:expr) => {
-        crate::occupant_models!(__map!($value, occupant::AnyOccupant, |$o| $body))
+        occupant_models!(__map!($value, occupant::AnyOccupant, |$o| $body))
     };
 }
 
@@ -287,23 +287,23 @@ impl AnyOccupant {
 
     /// The mass fixed to the seat, kg: all of a rigid occupant's, the contact point's otherwise.
     pub fn fixed_mass_kg(&self) -> f64 {
-        crate::with_occupant!(self, |o| o.masses_kg()[0])
+        with_occupant!(self, |o| o.masses_kg()[0])
     }
 
     /// The damping of the links at a massless contact point, N·s/m (`None` when the contact
     /// point has mass, or for the rigid occupant).
     pub fn massless_contact_damping_ns_m(&self) -> Option<f64> {
-        crate::with_occupant!(self, |o| o.massless_contact_damping_ns_m())
+        with_occupant!(self, |o| o.massless_contact_damping_ns_m())
     }
 
     /// The response at `freq_hz` on a rigid seat.
-    pub fn rigid_seat_response(&self, freq_hz: f64) -> Result<super::Response> {
-        crate::with_occupant!(self, |o| o.response(freq_hz, super::Support::RigidSeat))
+    pub fn rigid_seat_response(&self, freq_hz: f64) -> Result<super::lumped::Response> {
+        with_occupant!(self, |o| o.response(freq_hz, super::lumped::Support::RigidSeat))
     }
 
     /// The total mass, kg.
     pub fn mass_kg(&self) -> f64 {
         use super::Occupant;
-        crate::with_occupant!(self, |o| o.mass_kg())
+        with_occupant!(self, |o| o.mass_kg())
     }
 }

@@ -1,7 +1,7 @@
 //! The frequency-domain check of a ride: the passive linear seat's cushion r.m.s. on the paper's
 //! Gaussian roads.
 
-use super::RideConfig;
+use super::config::RideConfig;
 use crate::damper::LinearDamper;
 use crate::error::Result;
 use crate::linear;

@@ -2,7 +2,7 @@
 //! truck, generated as the ride runs where it can be (the paper's Gaussian roads), sampled whole
 //! otherwise.
 
-use super::RideConfig;
+use super::config::RideConfig;
 use crate::error::Result;
 use crate::road::{
     GaussianStream, MeasuredProfile, RoadInput, RoadProfile, RoadSignal, RoadSpec, StreamingRoad,

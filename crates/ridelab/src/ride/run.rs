@@ -1,7 +1,9 @@
 //! Running a ride: the seat block on the truck, every step's outputs into the comfort sink (on a
 //! second thread for a long ride on its own), the decimated histories kept when asked.
 
-use super::{metrics_config, summarize, RideConfig, RideHistory, RideResult, RideRoad};
+use super::config::RideConfig;
+use super::road::RideRoad;
+use super::summary::{metrics_config, summarize, RideHistory, RideResult};
 use crate::comfort::{RideMetrics, RideSample};
 use crate::control::Controller;
 use crate::cosim::SeatBlock;

@@ -1,7 +1,7 @@
 //! What a ride reports: its summary (the metrics of the comfort sink, the road as driven, the
 //! damper's command), the cushion PSD and the decimated time histories.
 
-use super::RideConfig;
+use super::config::RideConfig;
 use crate::comfort::{
     CushionMetrics, FdpPsdCheck, FloorMetrics, HeadMetrics, HoursToValues, RideMetricsConfig,
     RideMetricsReport, RideSpineDose, TravelMetrics,

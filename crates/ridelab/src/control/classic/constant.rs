@@ -2,8 +2,6 @@
 
 use crate::control::controller::{Controller, Demand, Observation};
 use crate::control::kind::ControllerKind;
-use crate::control::models::ControllerInputs;
-use crate::error::Result;
 use serde::{Deserialize, Serialize};
 
 /// `control.constant`.
@@ -29,14 +27,6 @@ impl Default for ConstantConfig {
 pub struct ConstantField {
     /// The command, in the damper's unit (kV/mm for ER).
     pub command: f64,
-}
-
-impl ConstantField {
-    /// The built-in `constant`: `control.constant`'s key in the damper's unit.
-    pub fn build(inputs: &ControllerInputs) -> Result<Self> {
-        let c = &inputs.config.constant;
-        Ok(Self { command: inputs.in_command_unit(c.field_kv_mm, c.voltage_v) })
-    }
 }
 
 impl Controller for ConstantField {

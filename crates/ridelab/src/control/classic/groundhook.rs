@@ -2,8 +2,6 @@
 
 use crate::control::controller::{Controller, Demand, Observation};
 use crate::control::kind::ControllerKind;
-use crate::control::models::ControllerInputs;
-use crate::error::Result;
 use serde::{Deserialize, Serialize};
 
 /// `control.groundhook`.
@@ -25,13 +23,6 @@ impl Default for GroundhookConfig {
 pub struct Groundhook {
     /// c_gnd, N·s/m.
     pub c_ground_ns_m: f64,
-}
-
-impl Groundhook {
-    /// The built-in `groundhook` of `control.groundhook`.
-    pub fn build(inputs: &ControllerInputs) -> Result<Self> {
-        Ok(Self { c_ground_ns_m: inputs.config.groundhook.c_ground_ns_m })
-    }
 }
 
 impl Controller for Groundhook {

@@ -3,8 +3,6 @@
 use super::SkyReference;
 use crate::control::controller::{Controller, Demand, Observation};
 use crate::control::kind::ControllerKind;
-use crate::control::models::ControllerInputs;
-use crate::error::Result;
 use serde::{Deserialize, Serialize};
 
 /// `control.hybrid`.
@@ -33,14 +31,6 @@ pub struct Hybrid {
     pub alpha: f64,
     /// Whose absolute velocity is v_sky.
     pub reference: SkyReference,
-}
-
-impl Hybrid {
-    /// The built-in `hybrid` of `control.hybrid`, its sky velocity `control.skyhook.reference`.
-    pub fn build(inputs: &ControllerInputs) -> Result<Self> {
-        let c = &inputs.config;
-        Ok(Self { gain_ns_m: c.hybrid.gain_ns_m, alpha: c.hybrid.alpha, reference: c.skyhook.reference })
-    }
 }
 
 impl Controller for Hybrid {

@@ -2,19 +2,10 @@
 
 use crate::control::controller::{Controller, Demand, Observation};
 use crate::control::kind::ControllerKind;
-use crate::control::models::ControllerInputs;
-use crate::error::Result;
 
 /// E = 0: the damper's viscous and gas forces only.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Passive;
-
-impl Passive {
-    /// The built-in `passive`.
-    pub fn build(_: &ControllerInputs) -> Result<Self> {
-        Ok(Passive)
-    }
-}
 
 impl Controller for Passive {
     #[inline(always)]

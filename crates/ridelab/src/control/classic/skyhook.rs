@@ -2,8 +2,6 @@
 
 use crate::control::controller::{Controller, Demand, Observation};
 use crate::control::kind::ControllerKind;
-use crate::control::models::ControllerInputs;
-use crate::error::Result;
 use serde::{Deserialize, Serialize};
 
 /// Which absolute velocity the skyhook term uses.
@@ -58,14 +56,6 @@ pub struct Skyhook {
     pub reference: SkyReference,
 }
 
-impl Skyhook {
-    /// The built-in `skyhook` of `control.skyhook`.
-    pub fn build(inputs: &ControllerInputs) -> Result<Self> {
-        let c = &inputs.config.skyhook;
-        Ok(Self { c_sky_ns_m: c.c_sky_ns_m, reference: c.reference })
-    }
-}
-
 impl Controller for Skyhook {
     #[inline(always)]
     fn demand(&mut self, obs: &Observation) -> Demand {
@@ -83,17 +73,6 @@ pub struct SkyhookOnOff {
     pub command_on: f64,
     /// Whose absolute velocity is v_sky.
     pub reference: SkyReference,
-}
-
-impl SkyhookOnOff {
-    /// The built-in `skyhook-onoff` of `control.skyhook`: its "on" key in the damper's unit.
-    pub fn build(inputs: &ControllerInputs) -> Result<Self> {
-        let c = &inputs.config.skyhook;
-        Ok(Self {
-            command_on: inputs.in_command_unit(c.field_on_kv_mm, c.voltage_on_v),
-            reference: c.reference,
-        })
-    }
 }
 
 impl Controller for SkyhookOnOff {
