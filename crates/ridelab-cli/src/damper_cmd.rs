@@ -49,7 +49,7 @@ pub fn run(args: Args) -> Result<()> {
             if unit != wants {
                 bail!(
                     "--{flag} is for a damper commanded in {wants}; the {} damper is commanded in {unit} (use --{other})",
-                    damper.model()
+                    damper.kind()
                 );
             }
             *levels = list(text, flag, number)?;
@@ -65,7 +65,7 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(dir) = args.output.dir()? {
         write(dir, &r)?;
     }
-    args.output.finish(&r, || table(&damper.model().to_string(), &r))
+    args.output.finish(&r, || table(&damper.kind().to_string(), &r))
 }
 
 /// The label of a level: `E = 2 kV/mm` for a field, `coil_voltage_v = 1 V` otherwise.

@@ -69,7 +69,7 @@ impl Instance {
         if !system.is_paper_seat() {
             return Err(format!(
                 "damper.model = \"{}\", seat.occupant = \"{}\": the FMU's variables are the paper's seat's (its command output is field_kv_mm); use \"er\" and \"rigid\"",
-                system.damper.model(),
+                system.damper.kind(),
                 system.seat.occupant
             ));
         }

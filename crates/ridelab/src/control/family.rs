@@ -61,9 +61,8 @@ mod tests {
         assert!(e.starts_with("controller must be one of passive, constant, skyhook"), "{e}");
         let system = crate::System::default();
         for kind in ControllerKind::ALL {
-            let mut c = system.controller(kind).unwrap();
+            let c = system.controller(kind).unwrap();
             assert_eq!((c.kind(), c.name()), (kind, kind.name()));
-            c.reset();
         }
     }
 }

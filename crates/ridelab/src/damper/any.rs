@@ -16,10 +16,6 @@ damper_models!(__built!(
 ));
 
 impl AnyDamper {
-    /// Which model this is.
-    pub fn model(&self) -> DamperModel {
-        self.kind()
-    }
     /// The command signal.
     pub fn command_signal(&self) -> &'static Signal {
         with_damper!(self, |d| super::interface::Damper::command_signal(d))

@@ -101,7 +101,7 @@ pub fn run(model: &str, unverified: bool, occupant: &AnyOccupant, points: usize)
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::occupant::{wan_schimmels, FairleyGriffinConfig, Occupant};
+    use crate::occupant::{wan_schimmels, FairleyGriffinConfig};
     use approx::assert_relative_eq;
 
     #[test]
@@ -131,10 +131,11 @@ mod tests {
 
     #[test]
     fn the_four_dof_models_weigh_their_mass_at_low_frequency_and_peak_at_a_few_hertz() {
-        for (name, o) in
-            [("wan-schimmels", wan_schimmels()), ("boileau-rakheja", crate::occupant::boileau_rakheja())]
-        {
-            let r = run(name, true, &AnyOccupant::WanSchimmels(o), 200).unwrap();
+        for (name, o) in [
+            ("wan-schimmels", AnyOccupant::WanSchimmels(wan_schimmels())),
+            ("boileau-rakheja", AnyOccupant::BoileauRakheja(crate::occupant::boileau_rakheja())),
+        ] {
+            let r = run(name, true, &o, 200).unwrap();
             assert!(
                 (r.apparent_mass_0p5hz_kg / o.mass_kg() - 1.0).abs() < 0.02,
                 "{name}: {}",

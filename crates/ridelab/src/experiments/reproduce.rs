@@ -125,7 +125,7 @@ pub fn run(
         return Err(Error::invalid(
             "damper.model / seat.occupant",
             "er / rigid for reproduce (it reproduces the paper's seat; ride, compare, damper, sine, transmissibility and hil take any)",
-            format!("\"{}\" / \"{}\"", system.damper.model(), system.seat.occupant),
+            format!("\"{}\" / \"{}\"", system.damper.kind(), system.seat.occupant),
         ));
     }
     let heavy_mass = system.seat.nominal_driver_mass_kg + PAPER_DELTA_M_KG;

@@ -365,7 +365,7 @@ fn finish(
     rec: &Records,
     fitted: Vec<f64>,
     ss: f64,
-    params: Vec<super::Param>,
+    params: Vec<super::methods::Param>,
     mut notes: Vec<String>,
 ) -> Result<Identification> {
     let n = rec.force.len() as f64;

@@ -10,7 +10,7 @@ mod rigid;
 pub use interface::{Cushion, Occupant};
 pub use lumped::{Link, LumpedOccupant, Response, Support, MAX_LINKS, MAX_MASSES};
 pub use models::{
-    boileau_rakheja, boileau_rakheja_from, build, wan_schimmels, wan_schimmels_from, AnyOccupant,
+    boileau_rakheja, boileau_rakheja_from, build, rigid_from, wan_schimmels, wan_schimmels_from, AnyOccupant,
     CustomOccupantConfig, FairleyGriffinConfig, LinkConfig, OccupantInputs, OccupantMass, OccupantModel,
 };
 pub use rigid::RigidOccupant;

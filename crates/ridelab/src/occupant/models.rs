@@ -30,7 +30,7 @@ macro_rules! occupant_models {
     ($callback:ident ! $args:tt) => {
         $crate::$callback! { $args
             /// The paper's rigid driver (default).
-            Rigid = "rigid" => $crate::occupant::RigidOccupant, $crate::occupant::RigidOccupant::build;
+            Rigid = "rigid" => $crate::occupant::RigidOccupant, $crate::occupant::rigid_from;
             /// Fairley & Griffin 1989, one DOF on the contact point (`[seat.fairley_griffin]`).
             FairleyGriffin = "fairley-griffin" => $crate::occupant::LumpedOccupant<4>,
                 $crate::occupant::FairleyGriffinConfig::build_from;
@@ -239,6 +239,12 @@ impl FairleyGriffinConfig {
     pub fn build_from(inputs: &OccupantInputs) -> Result<LumpedOccupant<4>> {
         inputs.fairley_griffin.build(1.0)
     }
+}
+
+/// The built-in `rigid` at its reference mass of 1 kg ([`AnyOccupant::for_driver`] gives it
+/// the driver's).
+pub fn rigid_from(_: &OccupantInputs) -> Result<super::RigidOccupant> {
+    Ok(super::RigidOccupant::new(1.0))
 }
 
 /// The built-in `wan-schimmels`, as published.

@@ -16,14 +16,6 @@ impl RigidOccupant {
         Self { mass_kg, inverse_mass: 1.0 / mass_kg }
     }
 
-    /// The built-in `rigid` at its reference mass of 1 kg ([`AnyOccupant::for_driver`] gives it
-    /// the driver's).
-    ///
-    /// [`AnyOccupant::for_driver`]: super::AnyOccupant::for_driver
-    pub fn build(_: &super::models::OccupantInputs) -> crate::error::Result<Self> {
-        Ok(Self::new(1.0))
-    }
-
     /// The same occupant with its mass times `factor`.
     pub fn scaled(&self, factor: f64) -> Self {
         Self::new(self.mass_kg * factor)

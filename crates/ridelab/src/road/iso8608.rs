@@ -62,8 +62,8 @@ pub fn synthesise(
 
 #[cfg(test)]
 mod tests {
+    use super::super::gaussian::rng;
     use super::*;
-    use crate::road::gaussian::rng;
     use crate::signal::welch_psd;
 
     #[test]

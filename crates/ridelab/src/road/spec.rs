@@ -1,7 +1,9 @@
 //! Road specifications (`asphalt`, `paved`, `iso8608:C`, `bump:H:L`, `file:PATH`, …), their
 //! scenario section and their sampling into a [`RoadSignal`].
 
-use super::{gaussian, iso8608, GaussianStream, RoadSignal};
+use super::signal::RoadSignal;
+use super::streaming::GaussianStream;
+use super::{gaussian, iso8608};
 use crate::error::{require_finite, require_non_negative, require_positive, Error, Result};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;

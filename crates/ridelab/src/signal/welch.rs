@@ -77,7 +77,7 @@ impl WelchStream {
         let n = segment_len;
         let window: Vec<f64> =
             (0..n).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()).collect();
-        let fft = super::forward_fft(n);
+        let fft = super::fft::forward_fft(n);
         Ok(Self {
             fs_hz,
             window,
