@@ -23,8 +23,8 @@ impl Cushion {
     }
 }
 
-/// An occupant of the seat: a rigid mass (the paper's driver, [`RigidOccupant`](super::RigidOccupant))
-/// or a lumped biodynamic model ([`LumpedOccupant`](super::LumpedOccupant)). Its state size is a
+/// An occupant of the seat: a rigid mass (the paper's driver, `RigidOccupant`)
+/// or a lumped biodynamic model (`LumpedOccupant`). Its state size is a
 /// compile-time constant of its state type; only the occupant reads its own states.
 ///
 /// The occupant's seat-contact point (q2 of the paper) rests on the cushion; it may carry a mass

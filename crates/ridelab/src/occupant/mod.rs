@@ -14,3 +14,6 @@ pub use models::{
     CustomOccupantConfig, FairleyGriffinConfig, LinkConfig, OccupantInputs, OccupantMass, OccupantModel,
 };
 pub use rigid::RigidOccupant;
+
+#[cfg(test)]
+mod tests;

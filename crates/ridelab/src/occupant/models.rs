@@ -53,7 +53,7 @@ occupant_models!(__names!(
 ));
 
 occupant_models!(__built!(
-    /// A built occupant of any model. It is not itself an [`Occupant`](super::Occupant): generic
+    /// A built occupant of any model. It is not itself an [`Occupant`](super::interface::Occupant): generic
     /// code receives the concrete one through [`with_occupant!`](crate::with_occupant).
     any AnyOccupant of OccupantModel: Debug, Clone, Copy, PartialEq;
     /// The occupant `kind` at its reference mass (errors name the key).
@@ -243,8 +243,8 @@ impl FairleyGriffinConfig {
 
 /// The built-in `rigid` at its reference mass of 1 kg ([`AnyOccupant::for_driver`] gives it
 /// the driver's).
-pub fn rigid_from(_: &OccupantInputs) -> Result<super::RigidOccupant> {
-    Ok(super::RigidOccupant::new(1.0))
+pub fn rigid_from(_: &OccupantInputs) -> Result<super::rigid::RigidOccupant> {
+    Ok(super::rigid::RigidOccupant::new(1.0))
 }
 
 /// The built-in `wan-schimmels`, as published.
@@ -309,7 +309,7 @@ impl AnyOccupant {
 
     /// The total mass, kg.
     pub fn mass_kg(&self) -> f64 {
-        use super::Occupant;
+        use super::interface::Occupant;
         with_occupant!(self, |o| o.mass_kg())
     }
 }
