@@ -9,6 +9,7 @@ use ridelab::grid::compare::CompareGrid;
 use ridelab::grid::Shard;
 use ridelab::scenario::Scenario;
 use ridelab::sweep::{SweepAxis, SweepPlan};
+use ridelab_app::Caller;
 use std::path::PathBuf;
 
 /// Compare controllers over a grid of roads, speeds, driver masses and seeds, in parallel.
@@ -148,6 +149,6 @@ fn describe(plan: &SweepPlan, scenario: &Scenario) -> Result<serde_json::Value> 
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(Settings::new().with(&args.grid.weighting))?;
+    let scenario = args.scenario.load_with(Settings::new(Caller::Cli).with(&args.grid.weighting))?;
     args.grid.run(GridCommand::Compare, &scenario, Vec::new(), &args.output)
 }

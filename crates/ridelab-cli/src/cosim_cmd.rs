@@ -4,6 +4,7 @@
 use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
 use crate::table_input::Table;
 use anyhow::{bail, Result};
+use ridelab_app::Caller;
 use std::path::PathBuf;
 
 /// Drive the seat block with a floor motion held over each step, as an external simulator would.
@@ -28,7 +29,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(Settings::new().with(&args.control))?;
+    let scenario = args.scenario.load_with(Settings::new(Caller::Cli).with(&args.control))?;
     let kind = scenario.control.controller;
     let system = crate::common::built(&scenario)?;
     let t = Table::read(&args.input)?;

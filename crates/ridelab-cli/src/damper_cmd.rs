@@ -2,8 +2,9 @@
 
 use crate::common::{list, number, write_csv, OutputArgs, ScenarioArgs};
 use crate::plot::{Figure, Series};
-use anyhow::{bail, Result};
-use ridelab::experiments::damper_test::{self, DamperTestResult};
+use anyhow::Result;
+use ridelab::experiments::damper_test::DamperTestResult;
+use ridelab_app::commands::damper::DamperTest;
 use std::fmt::Write;
 
 /// Sinusoidal piston displacement at several frequencies and commands (Fig. 2b): force loops,
@@ -36,36 +37,19 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load()?;
-    let system = crate::common::built(&scenario)?;
-    let damper = system.damper;
-    let mut cfg = scenario.damper_test.clone();
-    let unit = damper.command_signal().unit;
-    for (flag, given, wants, other, levels) in [
-        ("fields", &args.fields, ridelab::signals::FIELD_KV_MM.unit, "voltages", &mut cfg.fields_kv_mm),
-        ("voltages", &args.voltages, ridelab::signals::COIL_VOLTAGE_V.unit, "fields", &mut cfg.voltages_v),
-    ] {
-        if let Some(text) = given {
-            if unit != wants {
-                bail!(
-                    "--{flag} is for a damper commanded in {wants}; the {} damper is commanded in {unit} (use --{other})",
-                    damper.kind()
-                );
-            }
-            *levels = list(text, flag, number)?;
-        }
+    let levels = |text: &Option<String>, flag| text.as_deref().map(|t| list(t, flag, number)).transpose();
+    let report = DamperTest {
+        fields_kv_mm: levels(&args.fields, "fields")?,
+        voltages_v: levels(&args.voltages, "voltages")?,
+        freqs_hz: levels(&args.freq, "freq")?,
+        amplitude_m: args.amplitude,
     }
-    if let Some(f) = &args.freq {
-        cfg.freqs_hz = list(f, "freq", number)?;
-    }
-    if let Some(a) = args.amplitude {
-        cfg.amplitude_m = a;
-    }
-    let r = ridelab::with_damper!(damper, |d| damper_test::run(&d, &cfg))?;
+    .run(&args.scenario.input()?)?;
+    let r = &report.result;
     if let Some(dir) = args.output.dir()? {
-        write(dir, &r)?;
+        write(dir, r)?;
     }
-    args.output.finish(&r, || table(&damper.kind().to_string(), &r))
+    args.output.finish(&report, || table(&report.damper.to_string(), r))
 }
 
 /// The label of a level: `E = 2 kV/mm` for a field, `coil_voltage_v = 1 V` otherwise.

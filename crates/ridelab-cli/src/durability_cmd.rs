@@ -1,9 +1,10 @@
 //! `ridelab durability`: the long resonance test of Fig. 8 with fluid heating.
 
-use crate::common::{progress_bar, write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
+use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs};
 use crate::plot::{points, Figure, Series};
 use anyhow::Result;
 use ridelab::experiments::durability::{self, DurabilityResult, DurabilityRun};
+use ridelab_app::commands::durability::Durability;
 use std::fmt::Write;
 
 /// The start-up transient left out of the amplitude figure, s (16 cycles at 1.6 Hz).
@@ -28,18 +29,13 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(
-        Settings::new().flag("--duration", "durability.duration_s", args.duration).with(&args.control),
-    )?;
-    let kind = scenario.control.controller;
-    let system = crate::common::built(&scenario)?;
-    let bar = progress_bar(1000, "durability");
-    let r = durability::run(&system, &scenario.durability, kind, &|f| bar.set_position((f * 1000.0) as u64))?;
-    bar.finish_and_clear();
+    let report = Durability { control: args.control.request(), duration_s: args.duration }
+        .run(&args.scenario.input()?)?;
+    let r = &report.result;
     if let Some(dir) = args.output.dir()? {
-        write(dir, &r)?;
+        write(dir, r)?;
     }
-    args.output.finish(&r, || table(&r))
+    args.output.finish(&report, || table(r))
 }
 
 /// Writes the per-cycle data and figures of a durability test into `dir`.

@@ -2,6 +2,7 @@
 
 use crate::common::{print_stdout, write_file, ControlArgs, ScenarioArgs, Settings};
 use anyhow::{bail, Context, Result};
+use ridelab_app::Caller;
 use ridelab_fmu::vars::{guid, Causality, VARS};
 use ridelab_fmu::{model_description_xml, MODEL_IDENTIFIER};
 use std::io::Write;
@@ -45,7 +46,7 @@ fn platform() -> Result<(&'static str, &'static str, &'static str)> {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(Settings::new().with(&args.control))?;
+    let scenario = args.scenario.load_with(Settings::new(Caller::Cli).with(&args.control))?;
     let kind = scenario.control.controller;
     if args.file.extension().and_then(|e| e.to_str()) != Some("fmu") {
         bail!("the FMU's file name must end in .fmu, got {}", args.file.display());

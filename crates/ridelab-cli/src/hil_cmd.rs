@@ -4,6 +4,7 @@ use crate::common::{ControlArgs, OutputArgs, RoadArgs, ScenarioArgs, Settings};
 use crate::hil_plots::HilTrace;
 use crate::rig_link::{interrupt_flag, KeyArgs};
 use anyhow::{anyhow, bail, Result};
+use ridelab_app::Caller;
 use ridelab_hil::hil::{self, HilOptions, HilReport, RideInput, StateSource, TickLog};
 use ridelab_hil::rig::{damper_quantity, Rig, SimRig, SimRigConfig};
 use ridelab_hil::udp::{LinkOptions, UdpRig};
@@ -70,7 +71,8 @@ pub struct HilArgs {
 }
 
 pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
-    let scenario = args.scenario.load_with(Settings::new().with(&args.ride).with(&args.control))?;
+    let scenario =
+        args.scenario.load_with(Settings::new(Caller::Cli).with(&args.ride).with(&args.control))?;
     let kind = scenario.control.controller;
     let system = crate::common::built(&scenario)?;
     let opts = HilOptions {

@@ -2,7 +2,6 @@
 //! reports live here; the physics lives in the library. The binary is `src/main.rs`; the Python
 //! package runs the same commands through [`run_json`].
 
-pub mod cancel;
 mod comfort_cmd;
 mod common;
 mod compare_cmd;
@@ -171,6 +170,31 @@ fn finish(result: anyhow::Result<ExitCode>) -> ExitCode {
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    /// Every flag of the application layer's declared table is a flag of a command (a renamed
+    /// flag would leave its table entry naming nothing in errors).
+    #[test]
+    fn the_declared_inputs_are_flags_of_the_commands() {
+        let cli = super::Cli::command();
+        let flags: Vec<String> = cli
+            .get_subcommands()
+            .flat_map(|c| {
+                c.get_arguments().map(|a| a.get_long().map(|l| format!("--{l}")).unwrap_or_default())
+            })
+            .collect();
+        let table = ridelab_app::params::PARAMS
+            .iter()
+            .map(|p| &p.arg)
+            .chain(ridelab_app::params::ARGS.iter().copied());
+        for arg in table {
+            assert!(flags.iter().any(|f| f == arg.flag), "{} names no flag", arg.flag);
         }
     }
 }

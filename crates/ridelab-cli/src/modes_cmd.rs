@@ -1,9 +1,10 @@
 //! `ridelab modes`.
 
-use crate::common::{write_csv, OutputArgs, ScenarioArgs, Settings};
+use crate::common::{write_csv, OutputArgs, ScenarioArgs};
 use anyhow::Result;
-use ridelab::experiments::modes::{self, ModesReport, TruckModes};
+use ridelab::experiments::modes::{ModesReport, TruckModes};
 use ridelab::linear::{seat_transmissibility, Mode};
+use ridelab_app::commands::modes::Modes;
 use std::fmt::Write;
 
 /// Natural frequencies and damping of the seat and the truck (field off).
@@ -21,18 +22,11 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(Settings::new().flag(
-        "--driver-mass",
-        "seat.driver_mass_kg",
-        args.driver_mass,
-    ))?;
-    let system = crate::common::built(&scenario)?;
-    let report = modes::run(&system)?;
+    let report = Modes { driver_mass_kg: args.driver_mass }.run(&args.scenario.input()?)?;
     if let Some(dir) = args.output.dir()? {
-        let seat = system.linear_seat();
         let rows = (0..=400).map(|i| {
             let f = 0.1 * 1000f64.powf(i as f64 / 400.0);
-            let h = seat_transmissibility(&seat, f);
+            let h = seat_transmissibility(&report.seat, f);
             vec![f, h.norm(), h.arg().to_degrees()]
         });
         write_csv(
@@ -41,7 +35,7 @@ pub fn run(args: Args) -> Result<()> {
             rows,
         )?;
     }
-    args.output.finish(&report, || table(&report))
+    args.output.finish(&report, || table(&report.result))
 }
 
 fn mode_lines(out: &mut String, modes: &[Mode]) {

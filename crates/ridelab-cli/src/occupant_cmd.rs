@@ -1,12 +1,12 @@
 //! `ridelab occupant`: an occupant model alone on a rigid seat, its apparent mass and
 //! seat-to-head transmissibility.
 
-use crate::common::{write_csv, ModelArgs, OutputArgs, ScenarioArgs, Settings};
+use crate::common::{write_csv, ModelArgs, OutputArgs, ScenarioArgs};
 use crate::plot::{Figure, Series};
 use anyhow::Result;
 use ridelab::experiments::occupant::{self, OccupantResult};
-use ridelab::occupant::{OccupantMass, OccupantModel};
-use serde::Serialize;
+use ridelab::occupant::OccupantModel;
+use ridelab_app::commands::occupant::Occupant;
 use std::fmt::Write;
 use std::path::PathBuf;
 
@@ -46,38 +46,17 @@ fn model(s: &str) -> Result<OccupantModel, String> {
     s.parse().map_err(|e: ridelab::Error| e.to_string())
 }
 
-/// The summary: the result and where its mass came from.
-#[derive(Serialize)]
-struct Summary<'a> {
-    #[serde(flatten)]
-    result: &'a OccupantResult,
-    /// `published`, `driver_mass_kg` or `--mass`.
-    mass_source: &'static str,
-}
-
 pub fn run(args: Args) -> Result<()> {
     let scenario_args = ScenarioArgs {
         models: ModelArgs { config: args.config.clone(), ..Default::default() },
         set: args.set.clone(),
     };
-    let mut scenario =
-        scenario_args.load_with(Settings::new().flag("--model", "seat.occupant", args.model))?;
-    let model = scenario.seat.occupant;
-    let (mass, source) = match args.mass {
-        Some(m) => {
-            scenario.seat.driver_mass_kg = m;
-            (OccupantMass::DriverMass, "--mass")
-        }
-        None if model.takes_driver_mass() => (OccupantMass::DriverMass, "driver_mass_kg"),
-        None => (OccupantMass::Published, "published"),
-    };
-    scenario.seat.occupant_mass = mass;
-    let system = crate::common::built(&scenario)?;
-    let r = occupant::run(model.name(), model.unverified(), &system.occupant(), args.points)?;
+    let report = Occupant { model: args.model, mass_kg: args.mass, points: args.points }
+        .run(&scenario_args.input()?)?;
     if let Some(dir) = args.output.dir()? {
-        write(dir, &r)?;
+        write(dir, &report.result)?;
     }
-    args.output.finish(&Summary { result: &r, mass_source: source }, || table(&r, source))
+    args.output.finish(&report, || table(&report.result, report.mass_source))
 }
 
 fn write(dir: &std::path::Path, r: &OccupantResult) -> Result<()> {

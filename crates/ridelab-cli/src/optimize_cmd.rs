@@ -9,6 +9,7 @@ use ridelab::grid::batched::Kernel;
 use ridelab::grid::compare::CompareGrid;
 use ridelab::optimize::{self, DesignProblem, DesignVar, Evaluation, FrontSearch, SearchSettings};
 use ridelab::scenario::Scenario;
+use ridelab_app::Caller;
 use serde::Serialize;
 use serde_json::json;
 use std::fmt::Write;
@@ -136,7 +137,7 @@ impl Searched {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(Settings::new().with(&args.weighting))?;
+    let scenario = args.scenario.load_with(Settings::new(Caller::Cli).with(&args.weighting))?;
     crate::common::built(&scenario)?;
     let lists = [&args.controllers, &args.roads, &args.speeds, &args.driver_masses];
     let grid = crate::compare_cmd::compare_grid(lists.map(String::as_str), args.seeds, args.duration)?;

@@ -8,6 +8,7 @@ use ridelab::comfort::fdp::{Boundary, FdpLimit};
 use ridelab::control::ControllerKind;
 use ridelab::ride::{self, RideConfig, RideResult, RideSummary};
 use ridelab::road::{MeasuredProfile, RoadSpec};
+use ridelab_app::Caller;
 use serde_json::json;
 use std::fmt::Write;
 use std::path::Path;
@@ -80,9 +81,9 @@ pub fn load_profile(spec: &RoadSpec) -> Result<Option<MeasuredProfile>> {
 pub fn run(args: Args) -> Result<()> {
     let history = args.output.out.as_ref().map(|_| args.history.unwrap_or(1));
     let scenario = args.scenario.load_with(
-        Settings::new()
+        Settings::new(Caller::Cli)
             .with(&args.ride)
-            .flag("--history", "ride.history_decimation", history)
+            .param(&ridelab_app::params::HISTORY, history)
             .with(&args.control),
     )?;
     let kind = scenario.control.controller;

@@ -1,11 +1,11 @@
 //! `ridelab seat-test`: SEAT and the damping test of the seat-test standards.
 
-use crate::common::{progress_bar, write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
+use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs};
 use crate::plot::{points, Figure, Series};
 use anyhow::Result;
-use ridelab::control::ControllerKind;
-use ridelab::experiments::seat_test::{self, Acceptance, SeatTestPlan, SeatTestResult};
+use ridelab::experiments::seat_test::{Acceptance, SeatTestResult};
 use ridelab::test_input::SpectralClass;
+use ridelab_app::commands::seat_test::SeatTest;
 use std::fmt::Write;
 
 fn parse_class(s: &str) -> std::result::Result<SpectralClass, String> {
@@ -52,46 +52,19 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(
-        Settings::new()
-            .flag("--duration", "seat_test.duration_s", args.duration)
-            .flag("--seed", "ride.seed", args.seed)
-            .with(&args.control),
-    )?;
-    for (flag, v) in [("--seat-limit", args.seat_limit), ("--damping-limit", args.damping_limit)] {
-        if let Some(v) = v {
-            ridelab::error::require_positive(flag, v)?;
-        }
+    let report = SeatTest {
+        class: args.class,
+        control: args.control.request(),
+        duration_s: args.duration,
+        seed: args.seed,
+        seat_limit: args.seat_limit,
+        damping_limit: args.damping_limit,
     }
-    let kind = scenario.control.controller;
-    let system = crate::common::built(&scenario)?;
-    let cfg = scenario.seat_test;
-    let masses = match args.control.driver_mass {
-        Some(m) => vec![m],
-        None => vec![cfg.light_mass_kg, cfg.heavy_mass_kg],
-    };
-    let controllers = if kind == ControllerKind::Passive { 1 } else { 2 };
-    let bar =
-        progress_bar((controllers * (masses.len() * cfg.runs + cfg.damping_points)) as u64, "seat test");
-    let plan = SeatTestPlan { cfg, seed: scenario.ride.seed, travel_limit_m: scenario.ride.travel_limit_m };
-    let (input, results) =
-        seat_test::seat_values(&system, &args.class, kind, &masses, &plan, &|| bar.inc(1))?;
-    let damping = seat_test::damping_test(&system, kind, &plan, &|| bar.inc(1))?;
-    bar.finish_and_clear();
-    let r = SeatTestResult {
-        controller: kind.name().to_string(),
-        occupant: scenario.seat.occupant.to_string(),
-        input,
-        masses: results,
-        damping_test: damping,
-    };
+    .run(&args.scenario.input()?)?;
     if let Some(dir) = args.output.dir()? {
-        write(dir, &r)?;
+        write(dir, &report.result)?;
     }
-    let acceptance = r.acceptance(args.seat_limit, args.damping_limit);
-    let mut summary = serde_json::to_value(&r)?;
-    summary["acceptance"] = serde_json::to_value(acceptance)?;
-    args.output.finish(&summary, || table(&r, &acceptance))
+    args.output.finish(&report, || table(&report.result, &report.acceptance))
 }
 
 fn write(dir: &std::path::Path, r: &SeatTestResult) -> Result<()> {

@@ -1,9 +1,10 @@
 //! `ridelab sine`: the resonance response of Fig. 7.
 
-use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
+use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs};
 use crate::plot::{points, Figure, Series};
 use anyhow::Result;
-use ridelab::experiments::resonance::{self, SineResult};
+use ridelab::experiments::resonance::SineResult;
+use ridelab_app::commands::sine::Sine;
 use std::fmt::Write;
 
 /// Sinusoidal platform at one frequency: time histories, uncontrolled against controlled.
@@ -30,34 +31,18 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(
-        Settings::new()
-            .flag("--freq", "sine.freq_hz", args.freq)
-            .flag("--amplitude", "sine.amplitude_m", args.amplitude)
-            .flag("--duration", "sine.duration_s", args.duration)
-            .with(&args.control),
-    )?;
-    let kind = scenario.control.controller;
-    let r = resonance::run(&crate::common::built(&scenario)?, &scenario.sine, kind)?;
+    let report = Sine {
+        control: args.control.request(),
+        freq_hz: args.freq,
+        amplitude_m: args.amplitude,
+        duration_s: args.duration,
+    }
+    .run(&args.scenario.input()?)?;
+    let r = &report.result;
     if let Some(dir) = args.output.dir()? {
-        write(dir, &r)?;
+        write(dir, r)?;
     }
-    let c = &r.controlled;
-    let mut summary = serde_json::json!({
-        "freq_hz": r.freq_hz,
-        "amplitude_m": r.amplitude_m,
-        "driver_mass_kg": r.driver_mass_kg,
-        "controller": c.controller,
-        "q2_amplitude_m": c.q2_amplitude_m,
-        "accel_amplitude_m_s2": c.accel_amplitude_m_s2,
-        c.command_rms.key(): c.command_rms.value,
-        c.saturated_fraction.key(): c.saturated_fraction.value,
-        "passive": r.passive,
-    });
-    if let Some(h) = c.head_accel_amplitude_m_s2 {
-        summary["head_accel_amplitude_m_s2"] = h.into();
-    }
-    args.output.finish(&summary, || table(&r))
+    args.output.finish(&report, || table(r))
 }
 
 /// Writes the histories and figures of a sine test into `dir`.

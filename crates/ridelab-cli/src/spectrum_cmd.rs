@@ -3,9 +3,10 @@
 
 use crate::common::{write_columns, OutputArgs};
 use crate::plot::{Figure, Series};
-use anyhow::{bail, Result};
-use ridelab::test_input::{SpectralClass, TestSignal, BAND_LOW_HZ, CLASS_SOURCE, TAPER_S};
-use serde_json::json;
+use anyhow::Result;
+use ridelab::test_input::{SpectralClass, BAND_LOW_HZ, CLASS_SOURCE};
+use ridelab_app::commands::spectrum::Spectrum;
+use ridelab_app::Caller;
 use std::fmt::Write;
 use std::path::PathBuf;
 
@@ -29,35 +30,36 @@ pub struct Args {
     #[arg(value_parser = parse_class)]
     class: SpectralClass,
     /// Length of the test signal, s.
-    #[arg(long, value_name = "S", default_value_t = 180.0, allow_hyphen_values = true)]
+    #[arg(long, value_name = "S", default_value_t = Spectrum::DURATION_S, allow_hyphen_values = true)]
     duration: f64,
     /// Sample rate of the test signal, Hz.
-    #[arg(long, value_name = "HZ", default_value_t = 1000.0, allow_hyphen_values = true)]
+    #[arg(long, value_name = "HZ", default_value_t = Spectrum::SAMPLE_RATE_HZ, allow_hyphen_values = true)]
     sample_rate: f64,
     /// Seed of the test signal (same seed, same bytes).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = Spectrum::SEED)]
     seed: u64,
     /// Write the platform's displacement, velocity and acceleration to this CSV.
     #[arg(long, value_name = "FILE.csv")]
     drive_out: Option<PathBuf>,
     /// The rig's total (peak-to-peak) stroke, m; a signal beyond it is refused (an assumed
     /// servo-hydraulic rig of ±75 mm).
-    #[arg(long, value_name = "M", default_value_t = 0.15, allow_hyphen_values = true)]
+    #[arg(long, value_name = "M", default_value_t = Spectrum::STROKE_M, allow_hyphen_values = true)]
     stroke_m: f64,
     #[command(flatten)]
     output: OutputArgs,
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let c = args.class;
-    if !(args.sample_rate.is_finite() && args.sample_rate >= 4.0 * c.band_top_hz) {
-        bail!("--sample-rate: must be >= 4 × the band's top {} Hz, got {}", c.band_top_hz, args.sample_rate);
+    let report = Spectrum {
+        class: args.class,
+        duration_s: args.duration,
+        sample_rate_hz: args.sample_rate,
+        seed: args.seed,
+        stroke_m: args.stroke_m,
     }
-    let signal = TestSignal::generate(&c, args.duration, 1.0 / args.sample_rate, args.seed)
-        .map_err(|e| anyhow::anyhow!("--duration/--sample-rate: {e}"))?;
-    signal.check_stroke("--stroke-m", args.stroke_m)?;
+    .run(Caller::Cli)?;
+    let (c, signal, check) = (&report.request.class, &report.signal, &report.check);
     let fs = args.sample_rate;
-    let check = signal.check(&c)?;
     let psd = &check.psd;
     if let Some(path) = &args.drive_out {
         let t: Vec<f64> = (0..signal.accel_m_s2.len()).map(|i| i as f64 * signal.dt_s).collect();
@@ -108,32 +110,7 @@ pub fn run(args: Args) -> Result<()> {
         )?;
     }
     let g0_rms = c.band_rms_of_g0_m_s2();
-    let mut signal_summary = serde_json::to_value(&check)?;
-    for (k, v) in [
-        ("seed", json!(args.seed)),
-        ("duration_s", json!(signal.duration_s())),
-        ("sample_rate_hz", json!(fs)),
-        ("taper_s", json!(TAPER_S)),
-        ("rig_stroke_m", json!(args.stroke_m)),
-    ] {
-        signal_summary[k] = v;
-    }
-    let summary = json!({
-        "class": c.name,
-        "source": CLASS_SOURCE,
-        "high_pass": { "poles": c.high_pass_poles, "corner_hz": c.high_pass_hz },
-        "low_pass": { "poles": c.low_pass_poles, "corner_hz": c.low_pass_hz },
-        "g0_m2_s4_hz": c.g0_m2_s4_hz,
-        "psd_peak_hz": peak_hz,
-        "psd_peak_m2_s4_hz": peak,
-        "band_hz": [BAND_LOW_HZ, c.band_top_hz],
-        "rms_m_s2": c.rms_target_m_s2,
-        "g0_band_rms_m_s2": g0_rms,
-        "g0_consistent": !c.is_g0_inconsistent(),
-        "aw_m_s2": c.signal_aw_m_s2(),
-        "signal": signal_summary,
-    });
-    args.output.finish(&summary, || {
+    args.output.finish(&report, || {
         let mut o = String::new();
         let _ = writeln!(o, "{} ({CLASS_SOURCE})", c.name);
         let _ = writeln!(

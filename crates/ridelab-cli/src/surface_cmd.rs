@@ -1,9 +1,9 @@
 //! `ridelab surface`.
 
-use crate::common::{OutputArgs, ScenarioArgs, Settings};
+use crate::common::{OutputArgs, ScenarioArgs};
 use anyhow::{bail, Result};
-use nalgebra::Vector4;
-use ridelab::experiments::surface::{self, PoleJson, SurfaceReport};
+use ridelab::experiments::surface::{PoleJson, SurfaceReport};
+use ridelab_app::commands::surface::Surface;
 use std::fmt::Write;
 
 /// Design and analyse the sliding surface S = C·X (Eqs. 14-15).
@@ -34,7 +34,7 @@ pub struct Args {
     output: OutputArgs,
 }
 
-fn parse_c(text: &str) -> Result<Vector4<f64>> {
+fn parse_c(text: &str) -> Result<Vec<f64>> {
     let v: Vec<f64> = text
         .split(',')
         .map(|x| {
@@ -44,23 +44,19 @@ fn parse_c(text: &str) -> Result<Vector4<f64>> {
     if v.len() != 4 || v.iter().any(|x| !x.is_finite()) {
         bail!("--c must be 4 finite numbers c1,c2,c3,c4, got \"{text}\"");
     }
-    Ok(Vector4::new(v[0], v[1], v[2], v[3]))
+    Ok(v)
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let poles = args.poles.as_deref().map(|p| {
-        let quoted: Vec<String> = p.split(',').map(|s| format!("{:?}", s.trim())).collect();
-        format!("[{}]", quoted.join(", "))
-    });
-    let scenario = args.scenario.load_with(
-        Settings::new()
-            .flag("--poles", "control.smc.poles", poles)
-            .flag("--design-surface", "control.smc.surface", args.design_surface.then_some("designed"))
-            .flag("--driver-mass", "seat.driver_mass_kg", args.driver_mass),
-    )?;
     let c = args.c.as_deref().map(parse_c).transpose()?;
-    let report = surface::run(&crate::common::built(&scenario)?, c)?;
-    args.output.finish(&report, || table(&report))
+    let report = Surface {
+        poles: args.poles.clone(),
+        c,
+        design_surface: args.design_surface,
+        driver_mass_kg: args.driver_mass,
+    }
+    .run(&args.scenario.input()?)?;
+    args.output.finish(&report, || table(&report.result))
 }
 
 fn fmt_poles(p: &[PoleJson]) -> String {

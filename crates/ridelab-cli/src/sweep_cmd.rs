@@ -5,6 +5,7 @@ use crate::compare_cmd::GridArgs;
 use crate::sweep_output::GridCommand;
 use anyhow::Result;
 use ridelab::sweep::SweepAxis;
+use ridelab_app::Caller;
 
 /// Sweep any scenario keys over the compare grid: the cartesian product, run in parallel.
 #[derive(clap::Args, Debug)]
@@ -37,6 +38,6 @@ fn axis(s: &str) -> Result<SweepAxis, String> {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(Settings::new().with(&args.grid.weighting))?;
+    let scenario = args.scenario.load_with(Settings::new(Caller::Cli).with(&args.grid.weighting))?;
     args.grid.run(GridCommand::Sweep, &scenario, args.set, &args.output)
 }

@@ -1,10 +1,10 @@
 //! `ridelab transmissibility`: the stepped-sine test of Fig. 6.
 
-use crate::common::{progress_bar, write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
+use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs};
 use crate::plot::{points, Figure, Series};
 use anyhow::Result;
-use ridelab::experiments::transmissibility::{self, Curve, TransmissibilityResult};
-use serde_json::json;
+use ridelab::experiments::transmissibility::{Curve, TransmissibilityResult};
+use ridelab_app::commands::transmissibility::Transmissibility;
 use std::fmt::Write;
 
 /// Stepped-sine displacement and acceleration transmissibility, passive against a controller.
@@ -28,38 +28,13 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(
-        Settings::new()
-            .flag("--amplitude", "transmissibility.amplitude_m", args.amplitude)
-            .with(&args.control),
-    )?;
-    let kind = scenario.control.controller;
-    let system = crate::common::built(&scenario)?;
-    let runs = if kind == ridelab::control::ControllerKind::Passive { 1 } else { 2 };
-    let bar = progress_bar((runs * scenario.transmissibility.points) as u64, "stepped sine");
-    let r = transmissibility::run(&system, &scenario.transmissibility, kind, &|| bar.inc(1))?;
-    bar.finish_and_clear();
+    let report = Transmissibility { control: args.control.request(), amplitude_m: args.amplitude }
+        .run(&args.scenario.input()?)?;
+    let r = &report.result;
     if let Some(dir) = args.output.dir()? {
-        write(dir, &r)?;
+        write(dir, r)?;
     }
-    let main = r.controlled.as_ref().unwrap_or(&r.passive);
-    let summary = json!({
-        "controller": main.controller,
-        "driver_mass_kg": r.driver_mass_kg,
-        "nominal_driver_mass_kg": r.nominal_driver_mass_kg,
-        "amplitude_m": r.amplitude_m,
-        "freq_hz": main.freq_hz,
-        "displacement": main.displacement,
-        "acceleration": main.acceleration,
-        "peak": { "freq_hz": main.peak.freq_hz, "displacement": main.peak.value },
-        "passive": {
-            "displacement": r.passive.displacement,
-            "acceleration": r.passive.acceleration,
-            "peak": { "freq_hz": r.passive.peak.freq_hz, "displacement": r.passive.peak.value },
-        },
-        "analytic_passive_displacement": r.analytic_passive,
-    });
-    args.output.finish(&summary, || table(&r))
+    args.output.finish(&report, || table(r))
 }
 
 /// Writes the data and figures of a transmissibility test into `dir`.

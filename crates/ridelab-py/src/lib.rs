@@ -1,72 +1,31 @@
-//! `ridelab._core`: the Rust side of the Python package. Thin: every experiment is the command
-//! line's own code (`ridelab_cli::run_json`, so a result equals `ridelab … --json` by
-//! construction) or the library's; the GIL is released while Rust computes; a Rust error is a
-//! Python `ValueError`; Ctrl-C interrupts a long call between its rides or frequencies.
+//! `ridelab._core`: the Rust side of the Python package. Thin: the experiments are the
+//! application layer's requests, filled in from Python's arguments ([`commands`]; a result is
+//! the command's `--json` summary by construction, and an error names the argument); `compare`,
+//! `sweep`, `optimize` and `reproduce` still run the command line's code (`ridelab_cli::run_json`);
+//! the GIL is released while Rust computes; a Rust error is a Python `ValueError`; Ctrl-C
+//! interrupts a long call between its rides or frequencies.
 
+mod call;
+mod commands;
+
+use call::{interruptible, value_error};
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
-use pyo3::exceptions::{PyKeyboardInterrupt, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ridelab::control::ControllerKind;
 use ridelab::cosim::Block;
 use ridelab::ride;
 use ridelab::scenario::Scenario;
-use std::sync::mpsc;
-use std::time::Duration;
-
-fn value_error(e: impl std::fmt::Display) -> PyErr {
-    PyValueError::new_err(e.to_string())
-}
 
 fn parse(toml: &str) -> PyResult<Scenario> {
     Scenario::from_toml_str(toml, "scenario").map_err(value_error)
 }
 
-/// Runs `f` on a worker thread with the GIL released, checking for Ctrl-C every 50 ms; on an
-/// interrupt the worker is told to stop at its next ride or frequency.
-fn interruptible<T: Send + 'static>(
-    py: Python<'_>,
-    f: impl FnOnce() -> anyhow::Result<T> + Send + 'static,
-) -> PyResult<T> {
-    ridelab_cli::cancel::reset();
-    let (tx, rx) = mpsc::channel();
-    let worker = std::thread::spawn(move || {
-        let _ = tx.send(ridelab_cli::cancel::run(f));
-    });
-    let mut rx = rx;
-    loop {
-        // The receiver goes into the GIL-free wait and comes back (it may not be shared).
-        let (got, back) = py.detach(move || (rx.recv_timeout(Duration::from_millis(50)), rx));
-        rx = back;
-        match got {
-            Ok(r) => {
-                let _ = worker.join();
-                return match r {
-                    Some(r) => r.map_err(value_error),
-                    None => Err(PyKeyboardInterrupt::new_err("interrupted")),
-                };
-            }
-            Err(mpsc::RecvTimeoutError::Timeout) => {
-                if let Err(e) = py.check_signals() {
-                    ridelab_cli::cancel::request();
-                    let _ = py.detach(move || rx.recv());
-                    let _ = worker.join();
-                    return Err(e);
-                }
-            }
-            Err(mpsc::RecvTimeoutError::Disconnected) => {
-                let _ = worker.join();
-                return Err(PyValueError::new_err("internal error: the computation stopped"));
-            }
-        }
-    }
-}
-
 /// A scenario held parsed: keys are read and set on the Rust value (no text round trip).
 #[pyclass(name = "Scenario", from_py_object)]
 #[derive(Clone)]
-struct PyScenario {
-    inner: Scenario,
+pub struct PyScenario {
+    pub(crate) inner: Scenario,
 }
 
 fn tree_of(s: &Scenario) -> PyResult<toml::Value> {
@@ -349,5 +308,18 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(weighting_factors, m)?)?;
     m.add_function(wrap_pyfunction!(identify_run, m)?)?;
     m.add_class::<SeatBlock>()?;
+    for f in [
+        wrap_pyfunction!(commands::sine, m)?,
+        wrap_pyfunction!(commands::transmissibility, m)?,
+        wrap_pyfunction!(commands::durability, m)?,
+        wrap_pyfunction!(commands::modes, m)?,
+        wrap_pyfunction!(commands::surface, m)?,
+        wrap_pyfunction!(commands::occupant, m)?,
+        wrap_pyfunction!(commands::damper_test, m)?,
+        wrap_pyfunction!(commands::seat_test, m)?,
+        wrap_pyfunction!(commands::spectrum, m)?,
+    ] {
+        m.add_function(f)?;
+    }
     Ok(())
 }

@@ -79,7 +79,9 @@ def test_ride_summary_is_the_command_lines_and_history_adds_up():
 ])
 def test_each_experiment_returns_the_command_lines_json(name, args, kwargs):
     f = {"damper": ridelab.damper_test}.get(name, getattr(ridelab, name, None))
-    assert plain(f(**kwargs)) == cli(name, *args)
+    got, want = f(**kwargs), cli(name, *args)
+    assert plain(got) == want
+    assert list(got) == list(want), "the keys in the command line's order"
 
 
 def test_mr_dampers_and_occupants_are_the_command_lines():
@@ -167,6 +169,25 @@ def test_bad_input_raises_value_error_naming_the_key():
         ridelab.ride(duration_s=-1)
     with pytest.raises(ValueError, match="road"):
         ridelab.ride(road="gravel")
+
+
+def test_bad_arguments_raise_value_error_naming_the_argument():
+    # The experiments are the application layer's requests: an argument is named as Python
+    # names it, not as the command line's flag, and a NaN is judged as a value.
+    with pytest.raises(ValueError, match=r"^driver_mass: seat\.driver_mass_kg must be > 0, got NaN"):
+        ridelab.sine(driver_mass=float("nan"))
+    with pytest.raises(ValueError, match=r"^controller: "):
+        ridelab.transmissibility(controller="nope")
+    with pytest.raises(ValueError, match=r"^duration: sine\.duration_s"):
+        ridelab.sine(duration=-1)
+    with pytest.raises(ValueError, match=r"^sample_rate_hz: must be >= 4"):
+        ridelab.spectrum("EM3", sample_rate_hz=10)
+    with pytest.raises(ValueError, match=r"^c must be 4 finite numbers"):
+        ridelab.surface(c=[1.0, 2.0])
+    with pytest.raises(ValueError, match=r"^fields is for a damper commanded in kV/mm.*\(use voltages\)"):
+        ridelab.damper_test(damper="mr-spencer", fields=[0, 1])
+    with pytest.raises(ValueError, match=r"^seat_limit must be > 0, got -1"):
+        ridelab.seat_test("EM3", seat_limit=-1)
 
 
 def test_a_long_call_releases_the_gil():

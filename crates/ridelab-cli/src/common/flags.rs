@@ -1,15 +1,17 @@
 //! The flag groups that commands share: the scenario (`--config`, `--set`, `--damper`,
 //! `--occupant`), the controller and driver (`--controller`, `--design-surface`, `--driver-mass`)
 //! and the ride (`--road`, `--speed`, `--duration`, `--seed`, `--weighting-method`). Each flag that
-//! sets a parameter names its scenario key here, once ([`FlagKeys`]).
+//! sets a parameter is converted once into the application layer's group of it
+//! ([`ridelab_app::Models`], [`ridelab_app::Control`], [`ridelab_app::Road`]), which names its
+//! scenario key in the declared table ([`ridelab_app::params`]).
 
-use super::settings::{parse_set, FlagKeys, Settings};
 use anyhow::{anyhow, Context, Result};
 use ridelab::comfort::WeightingMethod;
 use ridelab::control::ControllerKind;
 use ridelab::damper::DamperModel;
 use ridelab::occupant::OccupantModel;
 use ridelab::scenario::Scenario;
+use ridelab_app::{parse_set, Caller, Input, Params, Settings};
 use std::path::PathBuf;
 
 /// `--config FILE`, `--damper NAME`, `--occupant NAME`: the scenario's file and models.
@@ -40,25 +42,30 @@ fn damper_model(s: &str) -> Result<DamperModel, String> {
     s.parse().map_err(|e: ridelab::Error| e.to_string())
 }
 
-impl FlagKeys for ModelArgs {
-    fn settings(&self, s: &mut Settings) {
-        s.flag("--damper", "damper.model", self.damper).flag("--occupant", "seat.occupant", self.occupant);
-    }
-}
-
 impl ModelArgs {
-    /// The scenario from `--config` (or the embedded defaults) with `settings` and these flags.
-    pub fn load_with(&self, settings: &mut Settings) -> Result<Scenario> {
-        let mut scenario = match &self.config {
+    /// The flags as the application layer's group.
+    pub fn models(&self) -> ridelab_app::Models {
+        ridelab_app::Models { damper: self.damper, occupant: self.occupant }
+    }
+
+    /// The scenario from `--config`, or the embedded defaults.
+    pub fn file(&self) -> Result<Scenario> {
+        Ok(match &self.config {
             None => Scenario::default(),
             Some(path) => {
                 let text = Scenario::read_file(path)
                     .with_context(|| format!("cannot read scenario file {}", path.display()))?;
                 Scenario::from_toml_str(&text, &path.display().to_string())?
             }
-        };
-        settings.with(self).apply(&mut scenario)?;
-        Ok(scenario)
+        })
+    }
+
+    /// The scenario from `--config` (or the embedded defaults) with `settings` and these flags.
+    pub fn load_with(&self, settings: &mut Settings) -> Result<Scenario> {
+        let input = Input::new(self.file()?, Caller::Cli).with(&self.models());
+        Ok(input.scenario(|s| {
+            s.extend(settings);
+        })?)
     }
 }
 
@@ -75,19 +82,26 @@ pub struct ScenarioArgs {
 }
 
 impl ScenarioArgs {
+    /// The scenario from `--config` (or the embedded defaults) with `--set` and the model flags,
+    /// for a request of the application layer to apply with its own inputs.
+    pub fn input(&self) -> Result<Input> {
+        let mut input = Input::new(self.models.file()?, Caller::Cli);
+        for kv in &self.set {
+            input.settings.set(kv);
+        }
+        Ok(input.with(&self.models.models()))
+    }
+
     /// The scenario from `--config`, or the embedded defaults, with `--set` and these flags.
     pub fn load(&self) -> Result<Scenario> {
-        self.load_with(&mut Settings::new())
+        self.load_with(&mut Settings::new(Caller::Cli))
     }
 
     /// The scenario with `--set`, these flags and the command's own `settings`, applied at once.
     pub fn load_with(&self, settings: &mut Settings) -> Result<Scenario> {
-        let mut all = Settings::new();
-        for kv in &self.set {
-            all.set(kv);
-        }
-        all.extend(settings);
-        self.models.load_with(&mut all)
+        Ok(self.input()?.scenario(|s| {
+            s.extend(settings);
+        })?)
     }
 }
 
@@ -107,11 +121,7 @@ pub fn number(x: &str) -> Result<f64> {
 
 /// The scenario's models, after saying on stderr what in it is valid but implausible.
 pub fn built(scenario: &Scenario) -> Result<ridelab::System> {
-    let system = scenario.system()?;
-    for w in scenario.warnings() {
-        eprintln!("warning: {w}");
-    }
-    Ok(system)
+    Ok(ridelab_app::Prepared::build(scenario.clone())?.system)
 }
 
 /// `--controller`, `--design-surface`, `--driver-mass`: the controller of a run and the plant.
@@ -133,11 +143,20 @@ fn parse_controller(s: &str) -> std::result::Result<ControllerKind, String> {
     s.parse::<ControllerKind>().map_err(|e| e.to_string())
 }
 
-impl FlagKeys for ControlArgs {
+impl ControlArgs {
+    /// The flags as the application layer's group.
+    pub fn request(&self) -> ridelab_app::Control {
+        ridelab_app::Control {
+            controller: self.controller,
+            design_surface: self.design_surface,
+            driver_mass_kg: self.driver_mass,
+        }
+    }
+}
+
+impl Params for ControlArgs {
     fn settings(&self, s: &mut Settings) {
-        s.flag("--controller", "control.controller", self.controller)
-            .flag("--design-surface", "control.smc.surface", self.design_surface.then_some("designed"))
-            .flag("--driver-mass", "seat.driver_mass_kg", self.driver_mass);
+        s.with(&self.request());
     }
 }
 
@@ -161,17 +180,15 @@ pub struct RoadArgs {
     pub weighting: WeightingArgs,
 }
 
-impl FlagKeys for RoadArgs {
+impl Params for RoadArgs {
     fn settings(&self, s: &mut Settings) {
-        s.flag("--road", "ride.road", self.road.as_deref());
-        if self.road.is_some() {
-            // A new road takes its preset's speed unless a speed is given.
-            s.implied("--road", "ride.speed_m_s", 0.0);
-        }
-        s.flag("--speed", "ride.speed_m_s", self.speed)
-            .flag("--duration", "ride.duration_s", self.duration)
-            .flag("--seed", "ride.seed", self.seed)
-            .with(&self.weighting);
+        s.with(&ridelab_app::Road {
+            road: self.road.clone(),
+            speed_m_s: self.speed,
+            duration_s: self.duration,
+            seed: self.seed,
+            weighting_method: self.weighting.weighting_method,
+        });
     }
 }
 
@@ -185,22 +202,15 @@ pub struct WeightingArgs {
     pub weighting_method: Option<WeightingMethod>,
 }
 
-impl FlagKeys for WeightingArgs {
+impl Params for WeightingArgs {
     fn settings(&self, s: &mut Settings) {
-        s.flag("--weighting-method", "ride.weighting_method", self.weighting_method.map(method_name));
-    }
-}
-
-fn method_name(m: WeightingMethod) -> &'static str {
-    match m {
-        WeightingMethod::TimeDomain => "time-domain",
-        WeightingMethod::FrequencyDomain => "frequency-domain",
+        s.with(&ridelab_app::Road { weighting_method: self.weighting_method, ..Default::default() });
     }
 }
 
 fn weighting_method(s: &str) -> Result<WeightingMethod, String> {
     [WeightingMethod::TimeDomain, WeightingMethod::FrequencyDomain]
         .into_iter()
-        .find(|m| method_name(*m) == s)
+        .find(|m| ridelab_app::method_name(*m) == s)
         .ok_or_else(|| format!("--weighting-method must be time-domain or frequency-domain, got \"{s}\""))
 }

@@ -1,14 +1,12 @@
 //! What every command shares, one concern a file: the flag groups and how they become scenario
-//! keys, the summary on stdout, safe file writing, CSV tables and progress bars.
+//! keys (through the application layer, `ridelab_app`), the summary on stdout, safe file writing
+//! and CSV tables.
 
 mod files;
 mod flags;
 mod output;
-mod progress;
-mod settings;
 
 pub use files::{commit, pending_file, read_own_output, writable_file, write_columns, write_csv, write_file};
 pub use flags::{built, list, number, ControlArgs, ModelArgs, RoadArgs, ScenarioArgs, WeightingArgs};
 pub use output::{capture, print_stdout, OutputArgs};
-pub use progress::progress_bar;
-pub use settings::{parse_set, Settings};
+pub use ridelab_app::{parse_set, progress_bar, Settings};

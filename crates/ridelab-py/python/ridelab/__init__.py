@@ -21,6 +21,7 @@ True
 """
 
 import json as _json
+import math as _math
 from typing import Any, Dict, Iterable, Optional
 
 import numpy as _np
@@ -53,13 +54,17 @@ __all__ = [
 
 
 def _arrays(v):
-    """Lists of numbers become numpy arrays, recursively."""
+    """A report as the command's JSON reads: lists (and tuples) of numbers become numpy arrays,
+    recursively, and a number that is not finite is None (JSON's null)."""
     if isinstance(v, dict):
         return {k: _arrays(x) for k, x in v.items()}
-    if isinstance(v, list):
+    if isinstance(v, float) and not _math.isfinite(v):
+        return None
+    if isinstance(v, (list, tuple)):
+        v = [_arrays(x) for x in v]
         if v and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v):
             return _np.asarray(v, dtype=float)
-        return [_arrays(x) for x in v]
+        return v
     return v
 
 
@@ -135,12 +140,6 @@ def _run(scenario: Scenario, args):
     return _arrays(_json.loads(_core.run_command(scenario._s, [str(a) for a in args])))
 
 
-def _opt(args, flag, value):
-    if value is not None:
-        args += [flag, value]
-    return args
-
-
 class RideResult:
     """One ride: ``summary`` (the dict ``ridelab ride --json`` prints), ``history`` (every step's
     time histories as numpy arrays: ``time_s``, ``road_front_m``, ``floor_m``, ``q2_m``,
@@ -190,44 +189,27 @@ def ride(scenario=None, controller=None, road=None, speed=None, duration_s=None,
 
 def transmissibility(scenario=None, controller=None, driver_mass=None, amplitude=None):
     """Stepped-sine transmissibility, passive and ``controller`` (Fig. 6); ``amplitude`` in m."""
-    s = _scenario(scenario)
-    args = ["transmissibility"]
-    _opt(args, "--controller", controller)
-    _opt(args, "--driver-mass", driver_mass)
-    _opt(args, "--amplitude", amplitude)
-    return _run(s, args)
+    return _arrays(_core.transmissibility(_scenario(scenario)._s, controller, driver_mass, amplitude))
 
 
 def sine(scenario=None, controller=None, driver_mass=None, freq=None, amplitude=None, duration=None):
     """The response to a platform sine (Fig. 7): ``freq`` Hz, ``amplitude`` m, ``duration`` s."""
-    s = _scenario(scenario)
-    args = ["sine"]
-    for flag, v in [("--controller", controller), ("--driver-mass", driver_mass), ("--freq", freq),
-                    ("--amplitude", amplitude), ("--duration", duration)]:
-        _opt(args, flag, v)
-    return _run(s, args)
+    return _arrays(_core.sine(_scenario(scenario)._s, controller, driver_mass, freq, amplitude, duration))
 
 
 def damper_test(scenario=None, damper=None, fields=None, voltages=None, freq=None, amplitude=None):
     """The damper's characterisation: force against displacement and velocity (Fig. 2b), and the
     force range of each command level (``levels``). ``damper`` names the model; ``fields``
     (kV/mm, ER) or ``voltages`` (V, MR) and ``freq`` (Hz) are lists, ``amplitude`` in m."""
-    args = ["damper"]
-    join = lambda v: None if v is None else ",".join(str(x) for x in v)
-    for flag, v in [("--damper", damper), ("--fields", join(fields)), ("--voltages", join(voltages)),
-                    ("--freq", join(freq)), ("--amplitude", amplitude)]:
-        _opt(args, flag, v)
-    return _run(_scenario(scenario), args)
+    lists = [None if v is None else [float(x) for x in v] for v in (fields, voltages, freq)]
+    return _arrays(_core.damper_test(_scenario(scenario)._s, damper, *lists, amplitude))
 
 
 def occupant(model=None, scenario=None, mass=None, points=None):
     """An occupant model alone on a rigid seat: apparent mass and seat-to-head transmissibility over
     0.2-20 Hz (``points`` arrays under ``points``), with its published masses unless ``mass`` (kg)
     scales it. The four-DOF models' values are unverified (``"unverified": True``)."""
-    args = ["occupant"]
-    for flag, v in [("--model", model), ("--mass", mass), ("--points", points)]:
-        _opt(args, flag, v)
-    return _run(_scenario(scenario), args)
+    return _arrays(_core.occupant(_scenario(scenario)._s, model, mass, points))
 
 
 def spectrum(cls: str, duration_s=None, seed=None, sample_rate_hz=None, stroke_m=None):
@@ -235,11 +217,7 @@ def spectrum(cls: str, duration_s=None, seed=None, sample_rate_hz=None, stroke_m
     of EN 13490, ``"AG1"``..``"AG3"`` of BS ISO 5007): the target PSD's peak, the band r.m.s. target,
     a_w with Wk, whether G0 meets the target (``g0_consistent``; EM7's does not) and a seeded test
     signal's measured values under ``signal``, checked against the rig's total ``stroke_m``."""
-    args = ["spectrum", cls]
-    for flag, v in [("--duration", duration_s), ("--seed", seed), ("--sample-rate", sample_rate_hz),
-                    ("--stroke-m", stroke_m)]:
-        _opt(args, flag, v)
-    return _arrays(_json.loads(_core.run_plain([str(a) for a in args])))
+    return _arrays(_core.spectrum(cls, duration_s, seed, sample_rate_hz, stroke_m))
 
 
 def seat_test(cls: str, scenario=None, controller=None, occupant=None, damper=None, driver_mass=None,
@@ -248,40 +226,27 @@ def seat_test(cls: str, scenario=None, controller=None, occupant=None, damper=No
     persons (or one ``driver_mass`` in kg), three seeded runs each, beside the passive seat and the
     linear prediction; and the damping test at resonance with a 75 kg inert mass (ISO 7096 5.5).
     ``seat_limit`` / ``damping_limit`` give ``acceptance`` its pass/fail."""
-    args = ["seat-test", "--class", cls]
-    for flag, v in [("--controller", controller), ("--occupant", occupant), ("--damper", damper),
-                    ("--driver-mass", driver_mass), ("--duration", duration_s), ("--seed", seed),
-                    ("--seat-limit", seat_limit), ("--damping-limit", damping_limit)]:
-        _opt(args, flag, v)
-    return _run(_scenario(scenario), args)
+    return _arrays(_core.seat_test(_scenario(scenario)._s, cls, controller, occupant, damper, driver_mass,
+                                   duration_s, seed, seat_limit, damping_limit))
 
 
 def durability(scenario=None, controller=None, driver_mass=None, duration=None):
     """The long resonance excitation while the fluid heats (Fig. 8); ``duration`` in s."""
-    s = _scenario(scenario)
-    args = ["durability"]
-    for flag, v in [("--controller", controller), ("--driver-mass", driver_mass), ("--duration", duration)]:
-        _opt(args, flag, v)
-    return _run(s, args)
+    return _arrays(_core.durability(_scenario(scenario)._s, controller, driver_mass, duration))
 
 
 def modes(scenario=None, driver_mass=None):
     """Natural frequencies, damping ratios and the passive transmissibility peak."""
-    return _run(_scenario(scenario), _opt(["modes"], "--driver-mass", driver_mass))
+    return _arrays(_core.modes(_scenario(scenario)._s, driver_mass))
 
 
 def surface(scenario=None, poles=None, c=None, design_surface=False, driver_mass=None):
     """The sliding surface: designed C against the printed one and their poles (Eqs. 14-17).
 
     ``poles`` like ``"-10+10i,-10-10i,-60"``; ``c`` four numbers."""
-    args = ["surface"]
-    _opt(args, "--poles", poles)
     if c is not None:
-        args += ["--c", ",".join(str(float(x)) for x in c)]
-    if design_surface:
-        args.append("--design-surface")
-    _opt(args, "--driver-mass", driver_mass)
-    return _run(_scenario(scenario), args)
+        c = [float(x) for x in c]
+    return _arrays(_core.surface(_scenario(scenario)._s, poles, c, bool(design_surface), driver_mass))
 
 
 def identify(kind: str, data, scenario=None, freq_hz=None):
