@@ -1,15 +1,15 @@
 //! `ridelab compare`: a grid of rides over controllers, roads, speeds, masses and seeds.
 
-use crate::common::{list, number, progress_bar, OutputArgs, ScenarioArgs, Settings, WeightingArgs};
+use crate::common::{list, number, OutputArgs, ScenarioArgs, WeightingArgs};
 use crate::sweep_output::{manifest, GridCommand, GridResult};
 use anyhow::Result;
 use ridelab::control::ControllerKind;
 use ridelab::grid::batched::Kernel;
 use ridelab::grid::compare::CompareGrid;
 use ridelab::grid::Shard;
-use ridelab::scenario::Scenario;
-use ridelab::sweep::{SweepAxis, SweepPlan};
-use ridelab_app::Caller;
+use ridelab::sweep::SweepAxis;
+use ridelab_app::commands::grid::{self, Grid};
+use ridelab_app::Input;
 use std::path::PathBuf;
 
 /// Compare controllers over a grid of roads, speeds, driver masses and seeds, in parallel.
@@ -36,22 +36,22 @@ pub struct Args {
 pub struct GridArgs {
     /// Controllers, comma-separated (default: the paper's and the classic laws; any of
     /// `ridelab config`'s control.controller).
-    #[arg(long, default_value_t = table_controllers())]
+    #[arg(long, default_value_t = names(&grid::default_grid().controllers))]
     controllers: String,
     /// Roads, comma-separated (as `ride --road`).
-    #[arg(long, default_value = "asphalt,paved")]
+    #[arg(long, default_value_t = grid::DEFAULT_ROADS.join(","))]
     roads: String,
     /// Speeds, m/s, comma-separated; 0 = each preset's own speed.
-    #[arg(long, default_value = "0")]
+    #[arg(long, default_value_t = joined(&grid::DEFAULT_SPEEDS_M_S))]
     speeds: String,
     /// Driver masses, kg, comma-separated (the controllers keep the nominal mass).
-    #[arg(long, default_value = "50,65")]
+    #[arg(long, default_value_t = joined(&grid::DEFAULT_DRIVER_MASSES_KG))]
     driver_masses: String,
     /// Seeds per cell: 1..=N.
-    #[arg(long, default_value_t = 2)]
+    #[arg(long, default_value_t = grid::DEFAULT_SEEDS)]
     seeds: u64,
     /// Evaluated time of each ride, s.
-    #[arg(long, default_value_t = 60.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = grid::DEFAULT_DURATION_S, allow_hyphen_values = true)]
     duration: f64,
     /// Threads (0 = all cores); the numbers are the same for any count.
     #[arg(long, default_value_t = 0)]
@@ -79,43 +79,51 @@ pub fn kernel(s: &str) -> Result<Kernel, String> {
     s.parse::<Kernel>().map_err(|e| e.to_string())
 }
 
+/// Numbers as a comma-separated list.
+pub fn joined(values: &[f64]) -> String {
+    values.iter().map(f64::to_string).collect::<Vec<_>>().join(",")
+}
+
 fn shard(s: &str) -> Result<Shard, String> {
     Shard::parse(s).map_err(|e| e.to_string())
 }
 
 impl GridArgs {
-    /// Runs the plan of `axes` over this grid on `scenario` and writes what `output` asks for.
+    /// The grid request at every point of `axes`.
+    pub fn request(&self, axes: Vec<SweepAxis>) -> Result<Grid> {
+        let lists = [&self.controllers, &self.roads, &self.speeds, &self.driver_masses];
+        Ok(Grid {
+            axes,
+            grid: compare_grid(lists.map(String::as_str), self.seeds, self.duration)?,
+            weighting_method: self.weighting.weighting_method,
+            threads: self.threads,
+            shard: self.shard.unwrap_or_default(),
+            kernel: self.kernel,
+        })
+    }
+
+    /// Runs the plan of `axes` over this grid on `input` and writes what `output` asks for.
     pub fn run(
         &self,
         command: GridCommand,
-        scenario: &Scenario,
+        input: &Input,
         axes: Vec<SweepAxis>,
         output: &OutputArgs,
     ) -> Result<()> {
-        let lists = [&self.controllers, &self.roads, &self.speeds, &self.driver_masses];
-        let grid = compare_grid(lists.map(String::as_str), self.seeds, self.duration)?;
-        crate::common::built(scenario)?;
-        let plan = SweepPlan { axes, grid };
-        let shard = self.shard.unwrap_or_default();
-        let prepared = plan.prepare(scenario, shard)?.with_kernel(self.kernel)?;
-        eprintln!("{}", prepared.kernel_use());
-        let described = describe(&plan, scenario)?;
-        let bar = progress_bar(prepared.rides() as u64, "rides");
-        let rows = prepared.run(self.threads, &|| bar.inc(1))?;
-        bar.finish_and_clear();
-        let manifest = manifest(command, shard, plan.cells(), &described);
-        let result = GridResult { command, keys: plan.keys(), rows, plan: described };
+        let report = self.request(axes)?.run(input)?;
+        let manifest = manifest(command, report.shard, report.cells, &report.plan);
+        let result = GridResult { command, keys: report.keys, rows: report.rows, plan: report.plan };
         result.finish(output, self.parquet.as_deref(), manifest.as_ref())
     }
 }
 
-/// The grid of the comma-separated `--controllers`, `--roads`, `--speeds` and `--driver-masses`
-/// (also `optimize`'s).
-/// The controllers of the comparison tables, as `--controllers` takes them.
-fn table_controllers() -> String {
-    ControllerKind::TABLE.iter().map(|k| k.name()).collect::<Vec<_>>().join(",")
+/// Controllers as `--controllers` takes them.
+pub fn names(controllers: &[ControllerKind]) -> String {
+    controllers.iter().map(|k| k.name()).collect::<Vec<_>>().join(",")
 }
 
+/// The grid of the comma-separated `--controllers`, `--roads`, `--speeds` and `--driver-masses`
+/// (also `optimize`'s).
 pub fn compare_grid(
     [controllers, roads, speeds, masses]: [&str; 4],
     seeds: u64,
@@ -131,24 +139,6 @@ pub fn compare_grid(
     })
 }
 
-/// The plan as JSON: axes, grid and the scenario's TOML (what makes two shards parts of one run).
-fn describe(plan: &SweepPlan, scenario: &Scenario) -> Result<serde_json::Value> {
-    let g = &plan.grid;
-    let axes: Vec<serde_json::Value> =
-        plan.axes.iter().map(|a| serde_json::json!({ "key": a.key, "values": a.values })).collect();
-    Ok(serde_json::json!({
-        "axes": axes,
-        "controllers": g.controllers,
-        "roads": g.roads,
-        "speeds_m_s": g.speeds_m_s,
-        "driver_masses_kg": g.driver_masses_kg,
-        "seeds": g.seeds,
-        "duration_s": g.duration_s,
-        "scenario": toml::to_string(scenario)?,
-    }))
-}
-
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(Settings::new(Caller::Cli).with(&args.grid.weighting))?;
-    args.grid.run(GridCommand::Compare, &scenario, Vec::new(), &args.output)
+    args.grid.run(GridCommand::Compare, &args.scenario.input()?, Vec::new(), &args.output)
 }

@@ -1,6 +1,8 @@
-//! The `ridelab` command-line tool over the ridelab library: arguments, files, plots and
-//! reports live here; the physics lives in the library. The binary is `src/main.rs`; the Python
-//! package runs the same commands through [`run_json`].
+//! The `ridelab` command-line tool over the ridelab library and its application layer
+//! (`ridelab_app`): arguments, files, plots and reports live here; the physics lives in the
+//! library. The binary is `src/main.rs`. The Python package fills in the same requests and writes
+//! its files with the writers made public here ([`table_out`], [`sweep_output`], [`optimize_out`],
+//! [`reproduce_files`]).
 
 mod comfort_cmd;
 mod common;
@@ -20,6 +22,7 @@ mod merge_cmd;
 mod modes_cmd;
 mod occupant_cmd;
 mod optimize_cmd;
+pub mod optimize_out;
 mod plot;
 mod reproduce_cmd;
 mod ride_cmd;
@@ -31,10 +34,12 @@ mod spectrum_cmd;
 mod study_out;
 mod surface_cmd;
 mod sweep_cmd;
-mod sweep_output;
+pub mod sweep_output;
 pub mod table_input;
-mod table_out;
+pub mod table_out;
 mod transmissibility_cmd;
+
+pub use reproduce_cmd::files as reproduce_files;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -148,20 +153,6 @@ fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Weighting(a) => comfort_cmd::run_weighting(a),
     };
     result.map(|()| ExitCode::SUCCESS)
-}
-
-/// Runs `ridelab ARGS… --json` in this process and returns the JSON text the command would have
-/// printed, byte for byte (what the Python package calls). Nothing goes to stdout.
-pub fn run_json(args: &[String]) -> anyhow::Result<String> {
-    let argv =
-        std::iter::once("ridelab".to_string()).chain(args.iter().cloned()).chain(["--json".to_string()]);
-    let cli = Cli::try_parse_from(argv).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let (result, printed) = common::capture(|| execute(cli));
-    let code = result?;
-    if code != ExitCode::SUCCESS {
-        anyhow::bail!("the command ended with a failure");
-    }
-    printed.ok_or_else(|| anyhow::anyhow!("the command printed no summary"))
 }
 
 fn finish(result: anyhow::Result<ExitCode>) -> ExitCode {

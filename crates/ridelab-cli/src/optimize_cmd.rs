@@ -1,19 +1,15 @@
 //! `ridelab optimize`: the damper and controller design that lowers a_w most over a compare grid,
 //! found by a particle swarm, with the Pareto front of a_w against suspension travel.
 
-use crate::common::{progress_bar, OutputArgs, ScenarioArgs, Settings, WeightingArgs};
-use crate::plot::{Figure, Series};
-use crate::table_out::{csv, Column};
+use crate::common::{OutputArgs, ScenarioArgs, WeightingArgs};
+use crate::compare_cmd::{joined, names};
+use crate::optimize_out;
 use anyhow::Result;
 use ridelab::grid::batched::Kernel;
-use ridelab::grid::compare::CompareGrid;
-use ridelab::optimize::{self, DesignProblem, DesignVar, Evaluation, FrontSearch, SearchSettings};
-use ridelab::scenario::Scenario;
-use ridelab_app::Caller;
-use serde::Serialize;
-use serde_json::json;
+use ridelab::optimize::{DesignVar, Evaluation, SearchSettings};
+use ridelab_app::commands::optimize::{default_grid, Optimize, Searched, DEFAULT_SEARCH};
 use std::fmt::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Search damper and controller parameters for the lowest cushion a_w over a grid of rides.
 #[derive(clap::Args, Debug)]
@@ -40,38 +36,38 @@ pub struct Args {
     #[arg(long = "vary", value_name = "KEY=LO:HI", value_parser = vary, required = true)]
     vary: Vec<DesignVar>,
     /// Controllers, comma-separated; each gets its own search (passive: the best passive damping).
-    #[arg(long, default_value = "skyhook")]
+    #[arg(long, default_value_t = names(&default_grid().controllers))]
     controllers: String,
     /// Roads, comma-separated (as `ride --road`).
-    #[arg(long, default_value = "paved")]
+    #[arg(long, default_value_t = default_grid().roads.join(","))]
     roads: String,
     /// Speeds, m/s, comma-separated; 0 = each preset's own speed.
-    #[arg(long, default_value = "0")]
+    #[arg(long, default_value_t = joined(&default_grid().speeds_m_s))]
     speeds: String,
     /// Driver masses, kg, comma-separated.
-    #[arg(long, default_value = "50,65")]
+    #[arg(long, default_value_t = joined(&default_grid().driver_masses_kg))]
     driver_masses: String,
     /// Road seeds per cell: 1..=N, the same for every design.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = default_grid().seeds)]
     seeds: u64,
     /// Evaluated time of each ride, s.
-    #[arg(long, default_value_t = 30.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = default_grid().duration_s, allow_hyphen_values = true)]
     duration: f64,
     /// Constraint: the mean suspension travel r.m.s. at most this, m.
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     max_travel_rms_m: Option<f64>,
     /// Particles: designs per generation.
-    #[arg(long, default_value_t = 16)]
+    #[arg(long, default_value_t = DEFAULT_SEARCH.particles)]
     particles: usize,
     /// Generations after the first.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = DEFAULT_SEARCH.generations)]
     generations: usize,
     /// ε-constraint searches that fill in the Pareto front: after the first search, N more, each
     /// as long, under travel r.m.s. limits from the least travel seen up to the best design's.
     #[arg(long, value_name = "N", default_value_t = 0)]
     front_points: usize,
     /// Seed of the swarm.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = DEFAULT_SEARCH.seed)]
     search_seed: u64,
     /// Threads (0 = all cores); the designs and numbers are the same for any count.
     #[arg(long, default_value_t = 0)]
@@ -97,248 +93,34 @@ fn vary(s: &str) -> Result<DesignVar, String> {
     DesignVar::parse(s).map_err(|e| e.to_string())
 }
 
-/// One controller's searches.
-struct Searched {
-    problem: DesignProblem,
-    search: FrontSearch,
-}
-
-/// One evaluated design with the search it came from, as the evaluations' rows.
-#[derive(Serialize)]
-pub(crate) struct Row<'a> {
-    #[serde(flatten)]
-    pub evaluation: &'a Evaluation,
-    /// 0: the first search; k: the k-th ε-constraint search.
-    pub search: usize,
-    /// The travel r.m.s. limit of that search, m (None: the problem's own constraints).
-    pub travel_limit_m: Option<f64>,
-}
-
-impl Searched {
-    fn rows(&self) -> impl Iterator<Item = Row<'_>> {
-        self.search.searches().flat_map(|(search, travel_limit_m, evaluations)| {
-            evaluations.iter().map(move |evaluation| Row { evaluation, search, travel_limit_m })
-        })
-    }
-
-    /// The front, judged by the problem's own constraints, as rows.
-    fn front(&self) -> impl Iterator<Item = Row<'_>> {
-        let limit = |k| self.search.limit(k);
-        self.search.front.iter().map(move |&(search, ref evaluation)| Row {
-            evaluation,
-            search,
-            travel_limit_m: limit(search),
-        })
-    }
-
-    fn evaluations(&self) -> usize {
-        self.search.searches().map(|(_, _, e)| e.len()).sum()
-    }
-}
-
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(Settings::new(Caller::Cli).with(&args.weighting))?;
-    crate::common::built(&scenario)?;
     let lists = [&args.controllers, &args.roads, &args.speeds, &args.driver_masses];
-    let grid = crate::compare_cmd::compare_grid(lists.map(String::as_str), args.seeds, args.duration)?;
-    let settings =
-        SearchSettings { particles: args.particles, generations: args.generations, seed: args.search_seed };
-    let problems = grid
-        .controllers
-        .iter()
-        .map(|&k| {
-            DesignProblem::new(&scenario, args.vary.clone(), k, &grid, args.max_travel_rms_m, args.kernel)
-        })
-        .collect::<ridelab::Result<Vec<_>>>()?;
-    let rides: usize =
-        problems.iter().map(|p| optimize::front_search_rides(p, settings, args.front_points)).sum();
-    let bar = progress_bar(rides as u64, "rides");
-    let mut searched = Vec::with_capacity(problems.len());
-    for problem in problems {
-        bar.set_message(problem.controller().to_string());
-        let search =
-            optimize::front_search(&problem, settings, args.front_points, args.threads, &|| bar.inc(1))?;
-        searched.push(Searched { problem, search });
+    let mut report = Optimize {
+        vary: args.vary.clone(),
+        grid: crate::compare_cmd::compare_grid(lists.map(String::as_str), args.seeds, args.duration)?,
+        max_travel_rms_m: args.max_travel_rms_m,
+        search: SearchSettings {
+            particles: args.particles,
+            generations: args.generations,
+            seed: args.search_seed,
+        },
+        front_points: args.front_points,
+        threads: args.threads,
+        kernel: args.kernel,
+        weighting_method: args.weighting.weighting_method,
     }
-    bar.finish_and_clear();
-    let best = overall_best(&searched);
+    .run(&args.scenario.input()?)?;
     if let Some(path) = &args.emit_toml {
-        let (s, e) = best.ok_or_else(|| anyhow::anyhow!("--emit-toml: no design met every constraint"))?;
-        crate::common::write_file(path, best_toml(s, e, &grid)?.as_bytes())?;
+        optimize_out::emit_toml(path, &mut report)?;
     }
     if let Some(dir) = args.output.dir()? {
-        write(dir, &searched)?;
+        optimize_out::write(dir, &report)?;
     }
-    let mode = scenario.damper.parameter_mode.name();
-    let summary = summary(&searched, &grid, settings, best, args.emit_toml.as_deref(), mode);
     if let Some(path) = &args.parquet {
-        let all = searched.iter().flat_map(Searched::rows);
-        let search = serde_json::to_string(&summary["search"])?;
-        crate::table_out::write_table(
-            path,
-            evaluation_columns(&keys(&searched), all),
-            ("ridelab.optimize", search),
-        )?;
+        optimize_out::parquet(path, &report)?;
     }
-    args.output.finish(&summary, || format!("c_e of the ER damper: {mode} mode\n{}", table(&searched)))
-}
-
-/// The controller and design with the lowest feasible a_w over every search.
-fn overall_best(searched: &[Searched]) -> Option<(&Searched, &Evaluation)> {
-    searched
-        .iter()
-        .filter_map(|s| s.search.best().map(|b| (s, b)))
-        .min_by(|a, b| a.1.aw_m_s2.total_cmp(&b.1.aw_m_s2))
-}
-
-/// The best design as a commented scenario: its values set, its controller selected, and the ride
-/// of a one-cell grid.
-fn best_toml(s: &Searched, e: &Evaluation, grid: &CompareGrid) -> Result<String> {
-    let best = s.problem.design_scenario(&e.set.values)?;
-    let how = if grid.cell_count() == 1 {
-        "The ride is the grid's one cell: `ridelab ride --config FILE` gives that a_w."
-    } else {
-        "`ridelab compare --config FILE` with the optimize grid's options gives that mean."
-    };
-    Ok(design_toml("ridelab optimize: the best feasible design", &best, e, how))
-}
-
-/// A design's scenario as a commented file: `title`, the design's controller, a_w, travel and
-/// decision variables, then `how` to reproduce its a_w.
-pub(crate) fn design_toml(title: &str, scenario: &Scenario, e: &Evaluation, how: &str) -> String {
-    let set: Vec<String> = e.set.keys.iter().zip(&e.set.values).map(|(k, v)| format!("{k} = {v}")).collect();
-    let head = format!(
-        "# {title}, controller {}, a_w {} m/s² (mean over the grid), travel r.m.s. {} m.\n\
-         # Decision variables: {}.\n# {how}\n",
-        e.controller,
-        e.aw_m_s2,
-        e.travel_rms_m,
-        set.join(", ")
-    );
-    head + &scenario.to_commented_toml()
-}
-
-/// Evaluations as columns: controller, order, origin, generation, the keys' values, the means.
-pub(crate) fn evaluation_columns<'a>(
-    keys: &[String],
-    rows: impl Iterator<Item = Row<'a>>,
-) -> Vec<(String, Column)> {
-    let rows: Vec<Row> = rows.collect();
-    let f64s = |f: &dyn Fn(&Row) -> f64| Column::F64(rows.iter().map(f).collect());
-    let u64s = |f: &dyn Fn(&Row) -> u64| Column::U64(rows.iter().map(f).collect());
-    let text = |f: &dyn Fn(&Row) -> String| Column::Text(rows.iter().map(f).collect());
-    let origin = |r: &Row| {
-        let name = serde_json::to_value(r.evaluation.origin).ok();
-        name.and_then(|v| v.as_str().map(String::from)).unwrap_or_default()
-    };
-    let mut columns = vec![
-        ("controller".to_string(), text(&|r| r.evaluation.controller.to_string())),
-        ("evaluation".into(), u64s(&|r| r.evaluation.evaluation as u64)),
-        ("origin".into(), text(&origin)),
-        ("generation".into(), u64s(&|r| r.evaluation.generation as u64)),
-    ];
-    for (i, k) in keys.iter().enumerate() {
-        columns.push((k.clone(), f64s(&|r| r.evaluation.set.values[i])));
-    }
-    columns.extend([
-        ("aw_m_s2".to_string(), f64s(&|r| r.evaluation.aw_m_s2)),
-        ("travel_rms_m".into(), f64s(&|r| r.evaluation.travel_rms_m)),
-        ("end_stop_hits".into(), u64s(&|r| r.evaluation.end_stop_hits as u64)),
-        ("aw_rel_passive".into(), f64s(&|r| r.evaluation.aw_rel_passive)),
-        ("feasible".into(), Column::Bool(rows.iter().map(|r| r.evaluation.feasible).collect())),
-        ("objective".into(), f64s(&|r| r.evaluation.objective)),
-        ("error".into(), text(&|r| r.evaluation.error.clone().unwrap_or_default())),
-        ("search".into(), u64s(&|r| r.search as u64)),
-        ("travel_limit_m".into(), f64s(&|r| r.travel_limit_m.unwrap_or(f64::NAN))),
-    ]);
-    columns
-}
-
-fn keys(searched: &[Searched]) -> Vec<String> {
-    searched.first().map_or_else(Vec::new, |s| s.problem.vars().iter().map(|v| v.key.clone()).collect())
-}
-
-fn write(dir: &Path, searched: &[Searched]) -> Result<()> {
-    let keys = keys(searched);
-    let all = searched.iter().flat_map(Searched::rows);
-    crate::common::write_file(
-        &dir.join("optimize_evaluations.csv"),
-        csv(&evaluation_columns(&keys, all)).as_bytes(),
-    )?;
-    let front = searched.iter().flat_map(Searched::front);
-    crate::common::write_file(
-        &dir.join("optimize_front.csv"),
-        csv(&evaluation_columns(&keys, front)).as_bytes(),
-    )?;
-    let mut fig = Figure::new(
-        "Designs evaluated: cushion a_w against suspension travel",
-        "travel r.m.s. (mm)",
-        "a_w, Wk (m/s²), mean over the grid",
-    );
-    let at = |e: &Evaluation| (e.travel_rms_m * 1e3, e.aw_m_s2);
-    for s in searched {
-        let name = s.problem.controller();
-        let feasible: Vec<(f64, f64)> =
-            s.rows().map(|r| r.evaluation).filter(|e| e.feasible).map(at).collect();
-        let mut front: Vec<(f64, f64)> = s.search.front.iter().map(|(_, e)| at(e)).collect();
-        front.sort_by(|a, b| a.0.total_cmp(&b.0));
-        fig = fig
-            .with(Series::markers(format!("{name}, feasible designs"), feasible))
-            .with(Series::line(format!("{name}, Pareto front"), front))
-            .with(Series::markers(
-                format!("{name}, the scenario's design"),
-                vec![at(&s.search.main.evaluations[0])],
-            ));
-    }
-    if let Some(s) = searched.first() {
-        let p = &s.search.main.passive_scenario;
-        fig = fig.with(Series::markers("passive, the scenario's design", vec![at(p)]));
-    }
-    fig.save(dir, "optimize_front")
-}
-
-fn summary(
-    searched: &[Searched],
-    grid: &CompareGrid,
-    settings: SearchSettings,
-    best: Option<(&Searched, &Evaluation)>,
-    emitted: Option<&Path>,
-    mode: &str,
-) -> serde_json::Value {
-    let vars: Vec<serde_json::Value> = searched.first().map_or_else(Vec::new, |s| {
-        s.problem.vars().iter().map(|v| json!({ "key": v.key, "lo": v.lo, "hi": v.hi })).collect()
-    });
-    let per: Vec<serde_json::Value> = searched
-        .iter()
-        .map(|s| {
-            let o = &s.search.main;
-            json!({
-                "controller": s.problem.controller(),
-                "scenario_design": o.evaluations[0],
-                "passive_scenario_design": o.passive_scenario,
-                "best": s.search.best(),
-                "front": s.front().collect::<Vec<_>>(),
-                "travel_limits_m": s.search.constrained.iter().map(|(l, _)| l).collect::<Vec<_>>(),
-                "evaluations": s.evaluations(),
-            })
-        })
-        .collect();
-    json!({
-        "damper_parameter_mode": mode,
-        "vars": vars,
-        "grid": {
-            "roads": grid.roads,
-            "speeds_m_s": grid.speeds_m_s,
-            "driver_masses_kg": grid.driver_masses_kg,
-            "seeds": grid.seeds,
-            "duration_s": grid.duration_s,
-        },
-        "search": settings,
-        "searches": per,
-        "best": best.map(|(_, e)| e),
-        "emitted_toml": emitted,
-        "rows": searched.iter().flat_map(Searched::rows).collect::<Vec<_>>(),
-    })
+    let mode = report.mode;
+    args.output.finish(&report, || format!("c_e of the ER damper: {mode} mode\n{}", table(&report.searched)))
 }
 
 fn table(searched: &[Searched]) -> String {

@@ -1,13 +1,14 @@
 //! `ridelab reproduce`: every experiment of the paper on the embedded defaults, its data and
 //! figures, an audit of the paper's statements, and one self-contained `report.html`.
 
-use crate::common::{progress_bar, OutputArgs, ScenarioArgs};
+use crate::common::{OutputArgs, ScenarioArgs};
 use crate::html::escape;
 use crate::plot::{Figure, Series};
 use anyhow::{Context, Result};
-use ridelab::experiments::reproduce::{self, AuditRow, Reproduction};
+use ridelab::experiments::reproduce::{AuditRow, Reproduction};
 use ridelab::experiments::seat_test::SeatCell;
-use ridelab::optimize::study::{self, Study, StudyConfig};
+use ridelab::optimize::study::Study;
+use ridelab_app::commands::reproduce::{Reproduce, ReproduceReport};
 use serde_json::json;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -36,34 +37,31 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load()?;
-    let bar = progress_bar(reproduce::STEPS + study::STUDY_STEPS, "reproduce");
-    let system = crate::common::built(&scenario)?;
-    let (cfg, differs) = scenario.reproduce_plan(args.quick);
-    let step = |label: &str| {
-        bar.set_message(label.to_string());
-        bar.inc(1);
-    };
-    let rep = reproduce::run(&system, &cfg, differs, args.quick, &step)?;
-    let full = StudyConfig::new(scenario.seat.driver_mass_kg);
-    let study = study::run(&scenario, &if args.quick { full.quick() } else { full }, 0, &step)?;
-    bar.finish_and_clear();
+    let report = Reproduce { quick: args.quick }.run(&args.scenario.input()?)?;
     let out = OutputArgs { out: Some(args.out.clone()), json: args.json };
     let dir = out.dir()?.context("no output directory")?;
-    let figures = write_all(dir, &scenario, &rep, &study)?;
+    let summary = files(dir, &report)?;
+    let (rep, study) = (&report.reproduction, &report.study);
+    out.finish(&summary, || table(rep, dir) + &crate::study_out::table(study))
+}
+
+/// Writes every experiment's files, `audit.json` and `report.html` of `report` into `dir`;
+/// returns the summary (what `--json` prints).
+pub fn files(dir: &Path, report: &ReproduceReport) -> Result<serde_json::Value> {
+    let (scenario, rep, study) = (&report.scenario, &report.reproduction, &report.study);
+    let figures = write_all(dir, scenario, rep, study)?;
     crate::common::write_file(&dir.join("audit.json"), serde_json::to_string_pretty(&rep.audit)?.as_bytes())?;
-    let html = report_html(dir, &scenario, &rep, &study, &figures)?;
+    let html = report_html(dir, scenario, rep, study, &figures)?;
     crate::common::write_file(&dir.join("report.html"), html.as_bytes())?;
-    let summary = json!({
+    Ok(json!({
         "quick": rep.quick,
         "out": dir.display().to_string(),
         "report": dir.join("report.html").display().to_string(),
         "figures": figures.iter().map(|(_, p)| p.display().to_string()).collect::<Vec<_>>(),
         "audit": rep.audit,
         "differs_from_print": rep.differs_from_print,
-        "study": crate::study_out::summary(&study),
-    });
-    out.finish(&summary, || table(&rep, dir) + &crate::study_out::table(&study))
+        "study": crate::study_out::summary(study),
+    }))
 }
 
 /// Writes every experiment's files; returns (caption, SVG path) of every figure.

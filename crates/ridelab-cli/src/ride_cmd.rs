@@ -1,15 +1,14 @@
 //! `ridelab ride`: the truck ride on a road, judged against ISO 2631 (Fig. 11).
 
-use crate::common::{write_columns, ControlArgs, OutputArgs, RoadArgs, ScenarioArgs, Settings};
+use crate::common::{write_columns, ControlArgs, OutputArgs, RoadArgs, ScenarioArgs};
 use crate::plot::{Figure, Series};
 use crate::table_input::Table;
 use anyhow::{bail, Result};
 use ridelab::comfort::fdp::{Boundary, FdpLimit};
 use ridelab::control::ControllerKind;
-use ridelab::ride::{self, RideConfig, RideResult, RideSummary};
+use ridelab::ride::{RideConfig, RideResult, RideSummary};
 use ridelab::road::{MeasuredProfile, RoadSpec};
-use ridelab_app::Caller;
-use serde_json::json;
+use ridelab_app::commands::ride::Ride;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -80,32 +79,19 @@ pub fn load_profile(spec: &RoadSpec) -> Result<Option<MeasuredProfile>> {
 
 pub fn run(args: Args) -> Result<()> {
     let history = args.output.out.as_ref().map(|_| args.history.unwrap_or(1));
-    let scenario = args.scenario.load_with(
-        Settings::new(Caller::Cli)
-            .with(&args.ride)
-            .param(&ridelab_app::params::HISTORY, history)
-            .with(&args.control),
-    )?;
-    let kind = scenario.control.controller;
-    let system = crate::common::built(&scenario)?;
-    let cfg = &scenario.ride;
-    let (spec, _) = cfg.road_and_speed(&system.roads)?;
-    let profile = load_profile(&spec)?;
-    let (spec, road) = ride::RideRoad::plan(&system, cfg, profile.as_ref())?;
-    let main = ride::run(&system, cfg, system.controller(kind)?, &spec, &road)?;
-    let other =
-        args.compare.map(|k| ride::run(&system, cfg, system.controller(k)?, &spec, &road)).transpose()?;
+    let report = Ride {
+        control: args.control.request(),
+        road: args.ride.request(),
+        compare: args.compare,
+        history_decimation: history,
+        prediction: args.prediction,
+    }
+    .run(&args.scenario.input()?, &|spec| load_profile(spec).map_err(|e| format!("{e:#}")))?;
+    let (main, other) = (&report.main, report.compare.as_ref());
     if let Some(dir) = args.output.dir()? {
-        write_outputs(dir, cfg, &main, other.as_ref(), args.psd_range)?;
+        write_outputs(dir, &report.config, main, other, args.psd_range)?;
     }
-    let mut summary = serde_json::to_value(&main.summary)?;
-    if let Some(o) = &other {
-        summary["compare"] = serde_json::to_value(&o.summary)?;
-    }
-    if args.prediction {
-        summary["passive_prediction_rms_m_s2"] = json!(ride::passive_cushion_rms_prediction(&system, cfg)?);
-    }
-    args.output.finish(&summary, || table(&main.summary, other.as_ref().map(|o| &o.summary)))
+    args.output.finish(&report, || table(&main.summary, other.map(|o| &o.summary)))
 }
 
 pub fn write_outputs(

@@ -2,12 +2,13 @@
 //! file that `ridelab compare` reproduces, each search's evaluations, the Pareto plot; and the
 //! study as the report's table and the summary's JSON.
 
-use crate::optimize_cmd::{design_toml, evaluation_columns, Row};
+use crate::optimize_out::{design_toml, evaluation_columns};
 use crate::plot::{Figure, Series};
 use crate::table_out::{csv, Column};
 use anyhow::Result;
 use ridelab::optimize::study::{Study, StudyRow};
 use ridelab::optimize::Evaluation;
+use ridelab_app::commands::optimize::Row;
 use serde_json::json;
 use std::fmt::Write;
 use std::path::Path;

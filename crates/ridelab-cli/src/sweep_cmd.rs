@@ -1,11 +1,11 @@
 //! `ridelab sweep`: the compare grid over every combination of any scenario keys' values.
 
-use crate::common::{ModelArgs, OutputArgs, Settings};
+use crate::common::{ModelArgs, OutputArgs};
 use crate::compare_cmd::GridArgs;
 use crate::sweep_output::GridCommand;
 use anyhow::Result;
 use ridelab::sweep::SweepAxis;
-use ridelab_app::Caller;
+use ridelab_app::{Caller, Input};
 
 /// Sweep any scenario keys over the compare grid: the cartesian product, run in parallel.
 #[derive(clap::Args, Debug)]
@@ -38,6 +38,6 @@ fn axis(s: &str) -> Result<SweepAxis, String> {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(Settings::new(Caller::Cli).with(&args.grid.weighting))?;
-    args.grid.run(GridCommand::Sweep, &scenario, args.set, &args.output)
+    let input = Input::new(args.scenario.file()?, Caller::Cli).with(&args.scenario.models());
+    args.grid.run(GridCommand::Sweep, &input, args.set, &args.output)
 }

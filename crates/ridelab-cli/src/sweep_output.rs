@@ -98,17 +98,7 @@ impl GridResult {
         parquet: Option<&Path>,
         manifest: Option<&ShardManifest>,
     ) -> Result<()> {
-        let summary = sweep::summarize(&self.rows, self.command.grouping());
-        if let Some(path) = parquet {
-            crate::table_out::write(path, &self.keys, &self.rows, &self.plan)?;
-        }
-        if let Some(dir) = output.dir()? {
-            self.write(dir, &summary)?;
-            if let Some(m) = manifest {
-                let name = format!("{}.shard.json", self.command.name());
-                write_file(&dir.join(name), serde_json::to_string_pretty(m)?.as_bytes())?;
-            }
-        }
+        let summary = self.files(output.dir()?, parquet, manifest)?;
         // A struct, not `json!`: a map would sort the rows' keys; the columns keep the CSV's order.
         #[derive(Serialize)]
         struct Out<'a> {
@@ -120,6 +110,28 @@ impl GridResult {
             GridCommand::Compare => rows_table(&self.rows) + &summary_table(&summary),
             GridCommand::Sweep => summary_table(&summary),
         })
+    }
+
+    /// Writes the files into `dir` (the rows, the summary, the plot, a shard's manifest) and
+    /// `parquet`; returns the summary's rows.
+    pub fn files(
+        &self,
+        dir: Option<&Path>,
+        parquet: Option<&Path>,
+        manifest: Option<&ShardManifest>,
+    ) -> Result<Vec<SweepSummary>> {
+        let summary = sweep::summarize(&self.rows, self.command.grouping());
+        if let Some(path) = parquet {
+            crate::table_out::write(path, &self.keys, &self.rows, &self.plan)?;
+        }
+        if let Some(dir) = dir {
+            self.write(dir, &summary)?;
+            if let Some(m) = manifest {
+                let name = format!("{}.shard.json", self.command.name());
+                write_file(&dir.join(name), serde_json::to_string_pretty(m)?.as_bytes())?;
+            }
+        }
+        Ok(summary)
     }
 
     fn write(&self, dir: &Path, summary: &[SweepSummary]) -> Result<()> {

@@ -110,6 +110,11 @@ fn sweep_columns(keys: &[String], rows: &[SweepRow]) -> Vec<(String, Column)> {
     columns
 }
 
+/// `path` checked as `--parquet` checks it before a run: a file in a writable directory.
+pub fn target(path: &str) -> anyhow::Result<std::path::PathBuf> {
+    crate::common::writable_file(path).map_err(anyhow::Error::msg)
+}
+
 /// A sweep's rows as a Parquet file, the plan in the file's metadata (`ridelab.plan`).
 pub fn write(
     path: &Path,

@@ -4,20 +4,35 @@
 
 use crate::call::{interruptible, value_error};
 use crate::PyScenario;
+use numpy::IntoPyArray;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use ridelab::grid::batched::Kernel;
+use ridelab::grid::compare::CompareGrid;
+use ridelab::grid::Shard;
+use ridelab::optimize::{DesignVar, SearchSettings};
+use ridelab::road::RoadSpec;
+use ridelab::sweep::SweepAxis;
 use ridelab::test_input::SpectralClass;
 use ridelab_app::commands::damper::DamperTest;
 use ridelab_app::commands::durability::Durability;
+use ridelab_app::commands::grid::{self, Grid};
 use ridelab_app::commands::modes::Modes;
 use ridelab_app::commands::occupant::{Occupant, DEFAULT_POINTS};
+use ridelab_app::commands::optimize::{default_grid as optimize_grid, Optimize};
+use ridelab_app::commands::reproduce::Reproduce;
+use ridelab_app::commands::ride::Ride;
 use ridelab_app::commands::seat_test::SeatTest;
 use ridelab_app::commands::sine::Sine;
 use ridelab_app::commands::spectrum::Spectrum;
 use ridelab_app::commands::surface::Surface;
 use ridelab_app::commands::transmissibility::Transmissibility;
 use ridelab_app::params::{self, Arg};
-use ridelab_app::{Caller, Control, Input, Models};
+use ridelab_app::{Caller, Control, Input, Models, Road};
+use ridelab_cli::sweep_output::{manifest, read_shards, GridCommand, GridResult};
+use ridelab_cli::{optimize_out, table_out};
 use serde::Serialize;
+use std::path::PathBuf;
 use std::str::FromStr;
 
 /// The name `value` of the argument `arg`, parsed; the error names the argument.
@@ -58,6 +73,286 @@ fn report<R: Serialize + Send + 'static>(
 ) -> PyResult<Py<PyAny>> {
     let r = interruptible(py, move || f().map_err(anyhow::Error::from))?;
     Ok(pythonize::pythonize(py, &r).map_err(value_error)?.unbind())
+}
+
+/// `ridelab ride`: the summary (what `ridelab ride --json` prints; `prediction` adds the
+/// frequency-domain passive prediction) and, with `history`, every step's time histories under
+/// the signal table's names, and the cushion PSD.
+#[pyfunction]
+#[pyo3(signature = (scenario, controller=None, road=None, speed=None, duration_s=None, seed=None,
+    driver_mass=None, history=true, prediction=false, damper=None, occupant=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn ride<'py>(
+    py: Python<'py>,
+    scenario: &PyScenario,
+    controller: Option<&str>,
+    road: Option<String>,
+    speed: Option<f64>,
+    duration_s: Option<f64>,
+    seed: Option<u64>,
+    driver_mass: Option<f64>,
+    history: bool,
+    prediction: bool,
+    damper: Option<&str>,
+    occupant: Option<&str>,
+) -> PyResult<(Py<PyAny>, Bound<'py, PyDict>, Bound<'py, PyDict>)> {
+    let request = Ride {
+        control: control(controller, driver_mass)?,
+        road: Road { road, speed_m_s: speed, duration_s, seed, weighting_method: None },
+        compare: None,
+        history_decimation: Some(usize::from(history)),
+        prediction,
+    };
+    let input = input(scenario, damper, occupant)?;
+    let no_files = |spec: &RoadSpec| match spec {
+        RoadSpec::File(_) => Err(format!(
+            "{}: file: roads are read by the command line (`ridelab ride --road file:PATH`)",
+            params::ROAD.arg.python
+        )),
+        _ => Ok(None),
+    };
+    let report = interruptible(py, move || request.run(&input, &no_files).map_err(anyhow::Error::from))?;
+    let summary = pythonize::pythonize(py, &report).map_err(value_error)?.unbind();
+    let ride = report.main;
+    let psd = PyDict::new(py);
+    psd.set_item("freq_hz", ride.cushion_psd.freq_hz.into_pyarray(py))?;
+    psd.set_item("density_m2_s4_hz", ride.cushion_psd.density.into_pyarray(py))?;
+    let columns = PyDict::new(py);
+    if let Some(h) = ride.history {
+        for (name, col) in h.columns() {
+            columns.set_item(name, col.to_vec().into_pyarray(py))?;
+        }
+    }
+    Ok((summary, columns, psd))
+}
+
+/// The grid of `compare`, `sweep` and `optimize` from Python's arguments; `None` keeps the
+/// command line's default.
+#[allow(clippy::too_many_arguments)]
+fn grid(
+    d: CompareGrid,
+    controllers: Option<Vec<String>>,
+    roads: Option<Vec<String>>,
+    speeds: Option<Vec<f64>>,
+    driver_masses: Option<Vec<f64>>,
+    seeds: i64,
+    duration_s: f64,
+) -> PyResult<CompareGrid> {
+    let controllers = match controllers {
+        None => d.controllers,
+        Some(names) => names
+            .iter()
+            .map(|n| n.parse().map_err(|e| value_error(format!("controllers: {e}"))))
+            .collect::<PyResult<_>>()?,
+    };
+    let seeds = u64::try_from(seeds).map_err(|_| value_error(format!("seeds must be >= 1, got {seeds}")))?;
+    Ok(CompareGrid {
+        controllers,
+        roads: roads.unwrap_or(d.roads),
+        speeds_m_s: speeds.unwrap_or(d.speeds_m_s),
+        driver_masses_kg: driver_masses.unwrap_or(d.driver_masses_kg),
+        seeds,
+        duration_s,
+    })
+}
+
+/// `threads` (None or 0: all cores) and `kernel` of a grid.
+fn how(threads: Option<i64>, kernel: &str) -> PyResult<(usize, Kernel)> {
+    let t = threads.unwrap_or(0);
+    let threads = usize::try_from(t).map_err(|_| value_error(format!("threads must be >= 0, got {t}")))?;
+    Ok((threads, kernel.parse().map_err(|e| value_error(format!("kernel: {e}")))?))
+}
+
+/// `parquet`, checked before the run.
+fn parquet_target(parquet: Option<String>) -> PyResult<Option<PathBuf>> {
+    parquet.map(|p| table_out::target(&p).map_err(|e| value_error(format!("parquet: {e}")))).transpose()
+}
+
+/// Runs a grid request and hands its rows to Python, writing `parquet` if given.
+fn grid_rows(py: Python<'_>, request: Grid, input: Input, parquet: Option<PathBuf>) -> PyResult<Py<PyAny>> {
+    let report = interruptible(py, move || {
+        let r = request.run(&input)?;
+        if let Some(path) = &parquet {
+            table_out::write(path, &r.keys, &r.rows, &r.plan)?;
+        }
+        Ok(r)
+    })?;
+    Ok(pythonize::pythonize(py, &report.rows).map_err(value_error)?.unbind())
+}
+
+/// `ridelab compare`: the rows, one per ride.
+#[pyfunction]
+#[pyo3(signature = (scenario, controllers=None, roads=None, speeds=None, driver_masses=None, seeds=2,
+    duration_s=60.0, threads=None, kernel="auto"))]
+#[allow(clippy::too_many_arguments)]
+pub fn compare(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    controllers: Option<Vec<String>>,
+    roads: Option<Vec<String>>,
+    speeds: Option<Vec<f64>>,
+    driver_masses: Option<Vec<f64>>,
+    seeds: i64,
+    duration_s: f64,
+    threads: Option<i64>,
+    kernel: &str,
+) -> PyResult<Py<PyAny>> {
+    let (threads, kernel) = how(threads, kernel)?;
+    let request = Grid {
+        axes: Vec::new(),
+        grid: grid(grid::default_grid(), controllers, roads, speeds, driver_masses, seeds, duration_s)?,
+        weighting_method: None,
+        threads,
+        shard: Shard::default(),
+        kernel,
+    };
+    grid_rows(py, request, input(scenario, None, None)?, None)
+}
+
+/// `ridelab sweep`: the rows, one per ride, the swept keys first; with `shard = (i, n)` and
+/// `out`, part i of n written into `out` as `sweep --shard I/N --out DIR` writes it (for
+/// [`merge`]).
+#[pyfunction]
+#[pyo3(signature = (scenario, axes, controllers=None, roads=None, speeds=None, driver_masses=None, seeds=2,
+    duration_s=60.0, threads=None, parquet=None, shard=None, kernel="auto", out=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn sweep(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    axes: Vec<(String, Vec<f64>)>,
+    controllers: Option<Vec<String>>,
+    roads: Option<Vec<String>>,
+    speeds: Option<Vec<f64>>,
+    driver_masses: Option<Vec<f64>>,
+    seeds: i64,
+    duration_s: f64,
+    threads: Option<i64>,
+    parquet: Option<String>,
+    shard: Option<(i64, i64)>,
+    kernel: &str,
+    out: Option<PathBuf>,
+) -> PyResult<Py<PyAny>> {
+    let (threads, kernel) = how(threads, kernel)?;
+    let shard = match shard {
+        None => Shard::default(),
+        Some((i, n)) => Shard::parse(&format!("{i}/{n}")).map_err(|e| value_error(format!("shard: {e}")))?,
+    };
+    let request = Grid {
+        axes: axes.into_iter().map(|(key, values)| SweepAxis { key, values }).collect(),
+        grid: grid(grid::default_grid(), controllers, roads, speeds, driver_masses, seeds, duration_s)?,
+        weighting_method: None,
+        threads,
+        shard,
+        kernel,
+    };
+    let (input, parquet) = (input(scenario, None, None)?, parquet_target(parquet)?);
+    let rows = interruptible(py, move || {
+        let r = request.run(&input)?;
+        let manifest = manifest(GridCommand::Sweep, r.shard, r.cells, &r.plan);
+        let result = GridResult { command: GridCommand::Sweep, keys: r.keys, rows: r.rows, plan: r.plan };
+        result.files(out.as_deref(), parquet.as_deref(), manifest.as_ref())?;
+        Ok(result.rows)
+    })?;
+    Ok(pythonize::pythonize(py, &rows).map_err(value_error)?.unbind())
+}
+
+/// `ridelab merge DIRS…`: the shards' rows joined into those of one run, checked to be the
+/// shards of one plan; `parquet` as the run's own.
+#[pyfunction]
+#[pyo3(signature = (dirs, parquet=None))]
+pub fn merge(py: Python<'_>, dirs: Vec<PathBuf>, parquet: Option<String>) -> PyResult<Py<PyAny>> {
+    let parquet = parquet_target(parquet)?;
+    let rows = interruptible(py, move || {
+        let result = read_shards(&dirs)?;
+        result.files(None, parquet.as_deref(), None)?;
+        Ok(result.rows)
+    })?;
+    Ok(pythonize::pythonize(py, &rows).map_err(value_error)?.unbind())
+}
+
+/// `ridelab optimize`: the summary with every evaluation under `rows`.
+#[pyfunction]
+#[pyo3(signature = (scenario, vary, controllers=None, roads=None, speeds=None, driver_masses=None, seeds=1,
+    duration_s=30.0, max_travel_rms_m=None, particles=16, generations=10, search_seed=1, front_points=0,
+    threads=None, kernel="auto", parquet=None, emit_toml=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn optimize(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    vary: Vec<(String, (f64, f64))>,
+    controllers: Option<Vec<String>>,
+    roads: Option<Vec<String>>,
+    speeds: Option<Vec<f64>>,
+    driver_masses: Option<Vec<f64>>,
+    seeds: i64,
+    duration_s: f64,
+    max_travel_rms_m: Option<f64>,
+    particles: usize,
+    generations: usize,
+    search_seed: u64,
+    front_points: usize,
+    threads: Option<i64>,
+    kernel: &str,
+    parquet: Option<String>,
+    emit_toml: Option<String>,
+) -> PyResult<Py<PyAny>> {
+    let vary = vary
+        .into_iter()
+        .map(|(key, (lo, hi))| {
+            if lo.is_finite() && hi.is_finite() && lo < hi {
+                Ok(DesignVar { key, lo, hi })
+            } else {
+                Err(value_error(format!("vary: {key} needs bounds (lo, hi) with lo < hi, got ({lo}, {hi})")))
+            }
+        })
+        .collect::<PyResult<_>>()?;
+    let (threads, kernel) = how(threads, kernel)?;
+    let request = Optimize {
+        vary,
+        grid: grid(optimize_grid(), controllers, roads, speeds, driver_masses, seeds, duration_s)?,
+        max_travel_rms_m,
+        search: SearchSettings { particles, generations, seed: search_seed },
+        front_points,
+        threads,
+        kernel,
+        weighting_method: None,
+    };
+    let parquet = parquet_target(parquet)?;
+    let emit_toml = emit_toml
+        .map(|p| table_out::target(&p).map_err(|e| value_error(format!("emit_toml: {e}"))))
+        .transpose()?;
+    let input = input(scenario, None, None)?;
+    let report = interruptible(py, move || {
+        let mut r = request.run(&input)?;
+        if let Some(path) = &emit_toml {
+            optimize_out::emit_toml(path, &mut r)?;
+        }
+        if let Some(path) = &parquet {
+            optimize_out::parquet(path, &r)?;
+        }
+        Ok(r)
+    })?;
+    Ok(pythonize::pythonize(py, &report).map_err(value_error)?.unbind())
+}
+
+/// `ridelab reproduce --out OUT_DIR [--quick]`: the files and the summary.
+#[pyfunction]
+#[pyo3(signature = (scenario, out_dir, quick))]
+pub fn reproduce(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    out_dir: PathBuf,
+    quick: bool,
+) -> PyResult<Py<PyAny>> {
+    let input = input(scenario, None, None)?;
+    let summary = interruptible(py, move || {
+        let report = Reproduce { quick }.run(&input)?;
+        std::fs::create_dir_all(&out_dir).map_err(|e| {
+            anyhow::anyhow!("out_dir: cannot create output directory {}: {e}", out_dir.display())
+        })?;
+        ridelab_cli::reproduce_files(&out_dir, &report)
+    })?;
+    Ok(pythonize::pythonize(py, &summary).map_err(value_error)?.unbind())
 }
 
 /// `ridelab sine`.

@@ -1,20 +1,19 @@
 //! `ridelab._core`: the Rust side of the Python package. Thin: the experiments are the
 //! application layer's requests, filled in from Python's arguments ([`commands`]; a result is
-//! the command's `--json` summary by construction, and an error names the argument); `compare`,
-//! `sweep`, `optimize` and `reproduce` still run the command line's code (`ridelab_cli::run_json`);
-//! the GIL is released while Rust computes; a Rust error is a Python `ValueError`; Ctrl-C
-//! interrupts a long call between its rides or frequencies.
+//! the command's `--json` summary by construction, handed over as Python objects, and an error
+//! names the argument); the files (Parquet, a scenario file, a shard, `reproduce`'s) are written
+//! by the command line's own writers; the GIL is released while Rust computes; a Rust error is a
+//! Python `ValueError`; Ctrl-C interrupts a long call between its rides or frequencies.
 
 mod call;
 mod commands;
 
-use call::{interruptible, value_error};
+use call::value_error;
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ridelab::control::ControllerKind;
 use ridelab::cosim::Block;
-use ridelab::ride;
 use ridelab::scenario::Scenario;
 
 fn parse(toml: &str) -> PyResult<Scenario> {
@@ -56,8 +55,8 @@ impl PyScenario {
         self.clone()
     }
 
-    /// The value of `key` (a number, string or list), as JSON text.
-    fn get(&self, key: &str) -> PyResult<String> {
+    /// The value of `key`: a number, string, bool or list.
+    fn get<'py>(&self, py: Python<'py>, key: &str) -> PyResult<Bound<'py, PyAny>> {
         let tree = tree_of(&self.inner)?;
         let mut node = &tree;
         for part in key.split('.') {
@@ -65,16 +64,16 @@ impl PyScenario {
                 .get(part)
                 .ok_or_else(|| value_error(format!("no scenario key \"{key}\" (see `ridelab config`)")))?;
         }
-        serde_json::to_string(node).map_err(value_error)
+        pythonize::pythonize(py, node).map_err(value_error)
     }
 
-    /// Sets `key` to the JSON value `value`; the scenario is validated (the error names key and
-    /// value) and left unchanged when it fails.
-    fn set(&mut self, key: &str, value: &str) -> PyResult<()> {
+    /// Sets `key` to `value` (a number, string, bool or list); the scenario is validated (the
+    /// error names key and value) and left unchanged when it fails.
+    fn set(&mut self, key: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
         let mut tree = tree_of(&self.inner)?;
-        let new: toml::Value = serde_json::from_str::<serde_json::Value>(value)
-            .map_err(value_error)
-            .and_then(|v| toml::Value::try_from(v).map_err(value_error))?;
+        let new: toml::Value = pythonize::depythonize::<serde_json::Value>(value)
+            .map_err(|e| value_error(format!("{key}: {e}")))
+            .and_then(|v| toml::Value::try_from(v).map_err(|e| value_error(format!("{key}: {e}"))))?;
         let mut node = &mut tree;
         for part in key.split('.') {
             node = node
@@ -96,91 +95,18 @@ impl PyScenario {
     }
 }
 
-/// `ridelab ARGS… --json` with the scenario `toml` as `--config`, as JSON text.
-#[pyfunction]
-fn run_command(py: Python<'_>, scenario: &PyScenario, args: Vec<String>) -> PyResult<String> {
-    use std::io::Write;
-    // Created exclusively under a random name (a predictable name in a shared /tmp could be a
-    // planted link); deleted when `file` drops.
-    let mut file = tempfile::Builder::new()
-        .prefix("ridelab-py-scenario-")
-        .suffix(".toml")
-        .tempfile()
-        .map_err(value_error)?;
-    file.write_all(scenario.inner.to_commented_toml().as_bytes()).map_err(value_error)?;
-    let mut argv = args;
-    argv.push("--config".into());
-    argv.push(file.path().display().to_string());
-    interruptible(py, move || ridelab_cli::run_json(&argv))
-}
-
-/// `ridelab ARGS… --json` for commands that take no scenario.
-#[pyfunction]
-fn run_plain(py: Python<'_>, args: Vec<String>) -> PyResult<String> {
-    interruptible(py, move || ridelab_cli::run_json(&args))
-}
-
-/// One ride: the summary as JSON text (what `ridelab ride --json` prints; without `prediction`
-/// the frequency-domain passive prediction is left out) and, with `history`, every step's time
-/// histories under the signal table's names, and the cushion PSD.
-#[pyfunction]
-#[pyo3(signature = (scenario, controller, history, prediction))]
-fn ride_run<'py>(
-    py: Python<'py>,
-    scenario: &PyScenario,
-    controller: &str,
-    history: bool,
-    prediction: bool,
-) -> PyResult<(String, Bound<'py, PyDict>, Bound<'py, PyDict>)> {
-    let mut s = scenario.inner.clone();
-    let kind: ControllerKind = controller.parse().map_err(value_error)?;
-    s.ride.history_decimation = usize::from(history);
-    let result = py.detach(|| -> ridelab::Result<_> {
-        let system = s.system()?;
-        let (spec, _) = s.ride.road_and_speed(&system.roads)?;
-        let profile = match &spec {
-            ridelab::road::RoadSpec::File(_) => {
-                return Err(ridelab::Error::Parse(
-                    "file: roads are read by the command line; give the profile to ride() as an array".into(),
-                ))
-            }
-            _ => None,
-        };
-        let (spec, road) = ride::RideRoad::plan(&system, &s.ride, profile)?;
-        let r = ride::run(&system, &s.ride, system.controller(kind)?, &spec, &road)?;
-        let mut summary =
-            serde_json::to_value(&r.summary).map_err(|e| ridelab::Error::Parse(e.to_string()))?;
-        if prediction {
-            summary["passive_prediction_rms_m_s2"] =
-                serde_json::json!(ride::passive_cushion_rms_prediction(&system, &s.ride)?);
-        }
-        Ok((summary.to_string(), r.history, r.cushion_psd))
-    });
-    let (summary, hist, psd) = result.map_err(value_error)?;
-    let p = PyDict::new(py);
-    p.set_item("freq_hz", psd.freq_hz.into_pyarray(py))?;
-    p.set_item("density_m2_s4_hz", psd.density.into_pyarray(py))?;
-    let d = PyDict::new(py);
-    if let Some(h) = hist {
-        for (name, col) in h.columns() {
-            d.set_item(name, col.to_vec().into_pyarray(py))?;
-        }
-    }
-    Ok((summary, d, p))
-}
-
-/// ISO 2631-1 of one vertical acceleration sampled at `fs_hz` with `weighting`, as JSON text.
+/// ISO 2631-1 of one vertical acceleration sampled at `fs_hz` with `weighting`.
 #[pyfunction]
 fn comfort_eval(
     py: Python<'_>,
     accel: PyReadonlyArray1<'_, f64>,
     fs_hz: f64,
     weighting: &str,
-) -> PyResult<String> {
+) -> PyResult<Py<PyAny>> {
     let x = accel.as_slice()?.to_vec();
     let w: ridelab::comfort::Weighting = weighting.parse().map_err(value_error)?;
     let r = py.detach(|| ridelab::comfort::evaluate(&x, fs_hz, w)).map_err(value_error)?;
-    serde_json::to_string(&r).map_err(value_error)
+    Ok(pythonize::pythonize(py, &r).map_err(value_error)?.unbind())
 }
 
 /// |W(f)| of the weighting `name` at `freqs_hz`.
@@ -195,7 +121,7 @@ fn weighting_factors<'py>(
     Ok(f.iter().map(|&f| w.factor(f)).collect::<Vec<f64>>().into_pyarray(py))
 }
 
-/// The identification `kind` of named columns, as JSON text.
+/// The identification `kind` of named columns, with its scenario section as TOML under `toml`.
 #[pyfunction]
 #[pyo3(signature = (scenario, kind, columns, freq_hz=None))]
 fn identify_run(
@@ -204,7 +130,7 @@ fn identify_run(
     kind: &str,
     columns: std::collections::HashMap<String, Vec<f64>>,
     freq_hz: Option<f64>,
-) -> PyResult<String> {
+) -> PyResult<Py<PyAny>> {
     use ridelab::identify;
     let system = scenario.inner.system().map_err(value_error)?;
     let col = |n: &str| {
@@ -233,7 +159,7 @@ fn identify_run(
     let r = py.detach(|| r).map_err(value_error)?;
     let mut v = serde_json::to_value(&r).map_err(value_error)?;
     v["toml"] = serde_json::json!(r.to_toml());
-    Ok(v.to_string())
+    Ok(pythonize::pythonize(py, &v).map_err(value_error)?.unbind())
 }
 
 /// The seat as a co-simulation block for a Python driver: inputs held over each step.
@@ -301,14 +227,17 @@ impl SeatBlock {
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyScenario>()?;
-    m.add_function(wrap_pyfunction!(run_command, m)?)?;
-    m.add_function(wrap_pyfunction!(run_plain, m)?)?;
-    m.add_function(wrap_pyfunction!(ride_run, m)?)?;
     m.add_function(wrap_pyfunction!(comfort_eval, m)?)?;
     m.add_function(wrap_pyfunction!(weighting_factors, m)?)?;
     m.add_function(wrap_pyfunction!(identify_run, m)?)?;
     m.add_class::<SeatBlock>()?;
     for f in [
+        wrap_pyfunction!(commands::ride, m)?,
+        wrap_pyfunction!(commands::compare, m)?,
+        wrap_pyfunction!(commands::sweep, m)?,
+        wrap_pyfunction!(commands::merge, m)?,
+        wrap_pyfunction!(commands::reproduce, m)?,
+        wrap_pyfunction!(commands::optimize, m)?,
         wrap_pyfunction!(commands::sine, m)?,
         wrap_pyfunction!(commands::transmissibility, m)?,
         wrap_pyfunction!(commands::durability, m)?,

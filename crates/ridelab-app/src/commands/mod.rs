@@ -5,8 +5,12 @@
 
 pub mod damper;
 pub mod durability;
+pub mod grid;
 pub mod modes;
 pub mod occupant;
+pub mod optimize;
+pub mod reproduce;
+pub mod ride;
 pub mod seat_test;
 pub mod sine;
 pub mod spectrum;

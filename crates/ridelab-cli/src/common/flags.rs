@@ -59,14 +59,6 @@ impl ModelArgs {
             }
         })
     }
-
-    /// The scenario from `--config` (or the embedded defaults) with `settings` and these flags.
-    pub fn load_with(&self, settings: &mut Settings) -> Result<Scenario> {
-        let input = Input::new(self.file()?, Caller::Cli).with(&self.models());
-        Ok(input.scenario(|s| {
-            s.extend(settings);
-        })?)
-    }
 }
 
 /// [`ModelArgs`] and `--set KEY=VALUE`: every command that reads a scenario but `sweep` (whose
@@ -180,15 +172,22 @@ pub struct RoadArgs {
     pub weighting: WeightingArgs,
 }
 
-impl Params for RoadArgs {
-    fn settings(&self, s: &mut Settings) {
-        s.with(&ridelab_app::Road {
+impl RoadArgs {
+    /// The flags as the application layer's group.
+    pub fn request(&self) -> ridelab_app::Road {
+        ridelab_app::Road {
             road: self.road.clone(),
             speed_m_s: self.speed,
             duration_s: self.duration,
             seed: self.seed,
             weighting_method: self.weighting.weighting_method,
-        });
+        }
+    }
+}
+
+impl Params for RoadArgs {
+    fn settings(&self, s: &mut Settings) {
+        s.with(&self.request());
     }
 }
 

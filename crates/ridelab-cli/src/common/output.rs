@@ -1,5 +1,4 @@
-//! `--out DIR` and `--json`: a command's summary on stdout (or kept for the Python package) and in
-//! `summary.json`.
+//! `--out DIR` and `--json`: a command's summary on stdout and in `summary.json`.
 
 use super::files::{writable_dir, write_file};
 use anyhow::{Context, Result};
@@ -38,24 +37,8 @@ impl OutputArgs {
     }
 }
 
-thread_local! {
-    /// When set, what the commands would print on stdout is kept here instead.
-    static CAPTURED: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
-}
-
-/// Runs `f` with stdout captured: returns its result and what it printed.
-pub fn capture<R>(f: impl FnOnce() -> R) -> (R, Option<String>) {
-    CAPTURED.with(|c| *c.borrow_mut() = Some(String::new()));
-    let r = f();
-    let text = CAPTURED.with(|c| c.borrow_mut().take()).filter(|t| !t.is_empty());
-    (r, text)
-}
-
 /// Writes to stdout; a closed pipe (`ridelab … | head`) is not an error.
 pub fn print_stdout(text: &str) -> Result<()> {
-    if CAPTURED.with(|c| c.borrow_mut().as_mut().map(|buf| buf.push_str(text)).is_some()) {
-        return Ok(());
-    }
     use std::io::Write;
     let mut out = std::io::stdout().lock();
     match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {

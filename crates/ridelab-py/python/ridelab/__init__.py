@@ -20,7 +20,6 @@ threads scale; Ctrl-C stops a long call at its next ride or frequency; an invali
 True
 """
 
-import json as _json
 import math as _math
 from typing import Any, Dict, Iterable, Optional
 
@@ -104,12 +103,12 @@ class Scenario:
         return c
 
     def __getitem__(self, key: str):
-        return _json.loads(self._s.get(key))
+        return self._s.get(key)
 
     def __setitem__(self, key: str, value) -> None:
         if isinstance(value, _np.generic):
             value = value.item()
-        self._s.set(key, _json.dumps(value))
+        self._s.set(key, value)
 
     def __repr__(self) -> str:
         return "Scenario(driver {} kg, controller {}, road {})".format(
@@ -134,10 +133,6 @@ def _scenario(scenario) -> Scenario:
     if isinstance(scenario, dict):
         return Scenario.from_dict(scenario)
     raise TypeError(f"scenario must be a ridelab.Scenario, a dict or None, got {type(scenario).__name__}")
-
-
-def _run(scenario: Scenario, args):
-    return _arrays(_json.loads(_core.run_command(scenario._s, [str(a) for a in args])))
 
 
 class RideResult:
@@ -171,20 +166,9 @@ def ride(scenario=None, controller=None, road=None, speed=None, duration_s=None,
     (``"rigid"``, ``"fairley-griffin"``, ``"wan-schimmels"``, ``"boileau-rakheja"``, ``"custom"``)
     set ``damper.model`` and ``seat.occupant``.
     """
-    s = _scenario(scenario)
-    for key, value in [("damper.model", damper), ("seat.occupant", occupant)]:
-        if value is not None:
-            s[key] = value
-    if road is not None:
-        s["ride.road"] = road
-        s["ride.speed_m_s"] = 0.0
-    for key, value in [("ride.speed_m_s", speed), ("ride.duration_s", duration_s), ("ride.seed", seed),
-                       ("seat.driver_mass_kg", driver_mass)]:
-        if value is not None:
-            s[key] = value
-    name = controller if controller is not None else s["control.controller"]
-    summary, hist, psd = _core.ride_run(s._s, name, bool(history), bool(prediction))
-    return RideResult(_json.loads(summary), dict(hist) if history else {}, dict(psd))
+    summary, hist, psd = _core.ride(_scenario(scenario)._s, controller, road, speed, duration_s, seed, driver_mass,
+                                    bool(history), bool(prediction), damper, occupant)
+    return RideResult(summary, dict(hist) if history else {}, dict(psd))
 
 
 def transmissibility(scenario=None, controller=None, driver_mass=None, amplitude=None):
@@ -254,13 +238,13 @@ def identify(kind: str, data, scenario=None, freq_hz=None):
     ``cushion`` or ``damper``; ``data`` a dict of arrays or a DataFrame with the columns of
     ``ridelab identify`` (``time_s``, ``displacement_m``, ``force_n``, …)."""
     columns = {str(k): _np.asarray(data[k], dtype=float).tolist() for k in data}
-    return _arrays(_json.loads(_core.identify_run(_scenario(scenario)._s, kind, columns, freq_hz)))
+    return _arrays(_core.identify_run(_scenario(scenario)._s, kind, columns, freq_hz))
 
 
 def comfort(accel, fs, weighting: str = "Wk"):
     """ISO 2631-1 of one acceleration (m/s²) sampled at ``fs`` Hz: a_w, MTVV, VDV, crest factor."""
     a = _np.require(_np.asarray(accel, dtype=_np.float64), _np.float64, ["C", "A"])
-    return _json.loads(_core.comfort_eval(a, float(fs), weighting))
+    return _core.comfort_eval(a, float(fs), weighting)
 
 
 def weighting(name: str, freqs):
@@ -271,29 +255,28 @@ def weighting(name: str, freqs):
 
 def reproduce(out_dir, quick: bool = True, scenario=None):
     """The whole paper into ``out_dir`` (every figure, the audit, report.html); returns the summary."""
-    args = ["reproduce", "--out", str(out_dir)]
-    if quick:
-        args.append("--quick")
-    return _run(_scenario(scenario), args)
+    return _arrays(_core.reproduce(_scenario(scenario)._s, str(out_dir), bool(quick)))
 
 
-def _grid_args(controllers, roads, speeds, driver_masses, seeds, duration_s, threads, kernel="auto"):
-    args = ["--seeds", int(seeds), "--duration", float(duration_s), "--threads", int(threads or 0),
-            "--kernel", str(kernel)]
-    for flag, v in [("--controllers", controllers), ("--roads", roads), ("--speeds", speeds),
-                    ("--driver-masses", driver_masses)]:
-        if v is not None:
-            args += [flag, ",".join(str(x) for x in v)]
-    return args
-
-
-def _set_args(grid):
-    args = []
+def _axes(grid):
+    """The sweep's axes as the Rust side takes them: (key, values) in the dict's order."""
+    axes = []
     for key, values in (grid or {}).items():
         if isinstance(values, (int, float, _np.number)):
             values = [values]
-        args += ["--set", "{}={}".format(key, ",".join(repr(float(v)) for v in values))]
-    return args
+        axes.append((str(key), [float(v) for v in values]))
+    return axes
+
+
+def _grid(controllers, roads, speeds, driver_masses):
+    """The grid's lists as the Rust side takes them (None: the command line's default)."""
+    def strings(v):
+        return None if v is None else [str(x) for x in v]
+
+    def numbers(v):
+        return None if v is None else [float(x) for x in v]
+
+    return strings(controllers), strings(roads), numbers(speeds), numbers(driver_masses)
 
 
 def compare(scenario=None, controllers: Optional[Iterable[str]] = None, roads: Optional[Iterable[str]] = None,
@@ -307,10 +290,9 @@ def compare(scenario=None, controllers: Optional[Iterable[str]] = None, roads: O
     path."""
     import pandas as pd
 
-    args = ["compare"] + _grid_args(controllers, roads, speeds, driver_masses, seeds, duration_s, threads,
-                                    kernel)
-    out = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
-    return pd.DataFrame(out["rows"])
+    rows = _core.compare(_scenario(scenario)._s, *_grid(controllers, roads, speeds, driver_masses), int(seeds),
+                         float(duration_s), threads, str(kernel))
+    return pd.DataFrame(rows)
 
 
 def sweep(scenario=None, grid: Optional[Dict[str, Iterable[float]]] = None, controllers=None, roads=None,
@@ -326,14 +308,10 @@ def sweep(scenario=None, grid: Optional[Dict[str, Iterable[float]]] = None, cont
     :func:`compare`."""
     import pandas as pd
 
-    args = ["sweep"] + _set_args(grid) + _grid_args(controllers, roads, speeds, driver_masses, seeds,
-                                                    duration_s, threads, kernel)
-    if parquet is not None:
-        args += ["--parquet", str(parquet)]
-    if shard is not None:
-        args += ["--shard", "{}/{}".format(*shard)]
-    out = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
-    return pd.DataFrame(out["rows"])
+    rows = _core.sweep(_scenario(scenario)._s, _axes(grid), *_grid(controllers, roads, speeds, driver_masses), int(seeds),
+                       float(duration_s), threads, None if parquet is None else str(parquet),
+                       None if shard is None else tuple(int(x) for x in shard), str(kernel))
+    return pd.DataFrame(rows)
 
 
 class OptimizeResult:
@@ -379,17 +357,14 @@ def optimize(scenario=None, vary: Optional[Dict[str, Any]] = None, controllers=N
 
     if not vary:
         raise ValueError("vary must name at least one scenario key with its bounds (lo, hi)")
-    args = ["optimize"]
-    for key, bounds in vary.items():
-        lo, hi = bounds
-        args += ["--vary", "{}={}:{}".format(key, repr(float(lo)), repr(float(hi)))]
-    args += _grid_args(controllers, roads, speeds, driver_masses, seeds, duration_s, threads, kernel)
-    args += ["--particles", int(particles), "--generations", int(generations), "--search-seed", int(search_seed),
-             "--front-points", int(front_points)]
-    for flag, v in [("--max-travel-rms-m", max_travel_rms_m), ("--parquet", parquet), ("--emit-toml", emit_toml)]:
-        if v is not None:
-            args += [flag, v]
-    out = _json.loads(_core.run_command(_scenario(scenario)._s, [str(a) for a in args]))
+    bounds = []
+    for key, b in vary.items():
+        lo, hi = b
+        bounds.append((str(key), (float(lo), float(hi))))
+    out = _core.optimize(_scenario(scenario)._s, bounds, *_grid(controllers, roads, speeds, driver_masses), int(seeds),
+                         float(duration_s), None if max_travel_rms_m is None else float(max_travel_rms_m),
+                         int(particles), int(generations), int(search_seed), int(front_points), threads, str(kernel),
+                         None if parquet is None else str(parquet), None if emit_toml is None else str(emit_toml))
     frame = pd.DataFrame(out.pop("rows"))
     order = ["controller", "evaluation", "origin", "generation", *vary, *_OPTIMIZE_METRICS]
     frame = frame[[c for c in order if c in frame] + [c for c in frame if c not in order]]

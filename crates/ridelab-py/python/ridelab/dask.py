@@ -9,13 +9,12 @@ On Slurm, PBS or LSF the client is the same over ``dask_jobqueue`` (``SLURMClust
 README.
 """
 
-import json as _json
 import math as _math
 import os as _os
 import tempfile as _tempfile
 from typing import Dict, Iterable, Optional
 
-from . import Scenario, _core, _grid_args, _scenario, _set_args
+from . import Scenario, _axes, _core, _grid, _scenario
 
 __all__ = ["sweep"]
 
@@ -25,9 +24,10 @@ _DEFAULT_CELLS = {"roads": 2, "speeds": 1, "driver_masses": 2}
 
 def _run_shard(toml: str, args, index: int, count: int):
     """In a worker: shard ``index``/``count`` into a scratch directory; its manifest and rows."""
+    axes, lists, seeds, duration_s, threads, kernel = args
     with _tempfile.TemporaryDirectory(prefix="ridelab-shard-") as d:
         out = _os.path.join(d, "part")
-        _core.run_command(Scenario(toml)._s, list(args) + ["--shard", f"{index}/{count}", "--out", out])
+        _core.sweep(Scenario(toml)._s, axes, *lists, seeds, duration_s, threads, None, (index, count), kernel, out)
         with open(_os.path.join(out, "sweep.shard.json"), encoding="utf-8") as f:
             manifest = f.read()
         with open(_os.path.join(out, "sweep.csv"), encoding="utf-8") as f:
@@ -53,9 +53,8 @@ def sweep(client, scenario=None, grid: Optional[Dict[str, Iterable[float]]] = No
         workers = max(1, len(client.scheduler_info().get("workers", {})))
         chunks = 4 * workers
     chunks = max(1, min(int(chunks), cells))
-    args = ["sweep"] + _set_args(grid) + _grid_args(controllers, roads, speeds, driver_masses, seeds,
-                                                    duration_s, threads_per_chunk, kernel)
-    args = [str(a) for a in args]
+    args = (_axes(grid), _grid(controllers, roads, speeds, driver_masses), int(seeds), float(duration_s),
+            int(threads_per_chunk), str(kernel))
     toml = s.to_toml()
     futures = [client.submit(_run_shard, toml, args, i, chunks, pure=False) for i in range(1, chunks + 1)]
     parts = client.gather(futures)
@@ -69,6 +68,5 @@ def sweep(client, scenario=None, grid: Optional[Dict[str, Iterable[float]]] = No
             with open(_os.path.join(part, "sweep.csv"), "w", encoding="utf-8") as f:
                 f.write(rows)
             dirs.append(part)
-        merge = ["merge", *dirs] + (["--parquet", str(parquet)] if parquet is not None else [])
-        out = _json.loads(_core.run_plain(merge))
-    return pd.DataFrame(out["rows"])
+        rows = _core.merge(dirs, None if parquet is None else str(parquet))
+    return pd.DataFrame(rows)
