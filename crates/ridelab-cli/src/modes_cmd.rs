@@ -3,7 +3,7 @@
 use crate::common::{write_csv, OutputArgs, ScenarioArgs};
 use anyhow::Result;
 use ridelab::experiments::modes::{ModesReport, TruckModes};
-use ridelab::linear::{seat_transmissibility, Mode};
+use ridelab::linear::Mode;
 use ridelab_app::commands::modes::Modes;
 use std::fmt::Write;
 
@@ -26,7 +26,7 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(dir) = args.output.dir()? {
         let rows = (0..=400).map(|i| {
             let f = 0.1 * 1000f64.powf(i as f64 / 400.0);
-            let h = seat_transmissibility(&report.seat, f);
+            let h = report.seat.transmissibility(f);
             vec![f, h.norm(), h.arg().to_degrees()]
         });
         write_csv(

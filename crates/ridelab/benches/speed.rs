@@ -84,7 +84,8 @@ fn welch(c: &mut Criterion) {
 }
 
 fn seat_test(c: &mut Criterion) {
-    use ridelab::experiments::seat_test::{seat_values, SeatTestConfig, SeatTestPlan};
+    use ridelab::experiments::seat_test::{seat_values, SeatTestPlan};
+    use ridelab::scenario::sections::SeatTestConfig;
     use ridelab::test_input::{SpectralClass, TestSignal};
     let s = System::default();
     let class = SpectralClass::by_name("EM3").unwrap();

@@ -6,7 +6,8 @@
 use ridelab::control::classic::Passive;
 use ridelab::damper::{LinearCoefficients, PassiveDamper, Stroke};
 use ridelab::experiments::rig::RigTiming;
-use ridelab::experiments::transmissibility::{curve_with, TransmissibilityConfig};
+use ridelab::experiments::transmissibility::curve_with;
+use ridelab::scenario::sections::TransmissibilityConfig;
 use ridelab::signals::{self, Signal};
 use ridelab::System;
 
@@ -37,9 +38,7 @@ fn main() -> ridelab::Result<()> {
     let seat = system.er_seat().with_damper(Viscous { k_n_m: 1114.86, c_ns_m: 1429.84 });
     let cfg = TransmissibilityConfig { points: 48, f_min_hz: 0.8, f_max_hz: 4.0, ..Default::default() };
     let curve = curve_with(&seat, || Ok(Passive), RigTiming::of(&system), &cfg, &|| {})?;
-    let exact = ridelab::linear::peak(0.5, 10.0, |f| {
-        ridelab::linear::seat_transmissibility(&seat.linear_model(), f).norm()
-    });
+    let exact = ridelab::linear::peak(0.5, 10.0, |f| seat.linear_model().transmissibility(f).norm());
     let out = serde_json::json!({
         "peak_transmissibility": curve.peak.value,
         "peak_hz": curve.peak.freq_hz,

@@ -2,7 +2,6 @@
 //! frequencies from mass and stiffness, and frequency responses at s = jω.
 
 use crate::error::{Error, Result};
-use crate::seat::LinearSeat;
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -72,21 +71,6 @@ pub fn response(
     m.lu().solve(b).ok_or_else(|| Error::Numerical(format!("s·I − A is singular at s = {s}")))
 }
 
-/// The passive (field-off) seat's displacement transmissibility q2/q0 at `freq_hz` (Eq. 10 with
-/// u = 0, q̇0 = jω·q0). For a sinusoid the acceleration transmissibility q̈2/q̈0 is the same.
-pub fn seat_transmissibility(seat: &LinearSeat, freq_hz: f64) -> Complex<f64> {
-    let w = 2.0 * PI * freq_hz;
-    let s = Complex::new(0.0, w);
-    // Closed form of the two equations of Eq. 9 in the frequency domain.
-    let z1 = Complex::new(seat.k1, seat.c1 * w);
-    let z2 = Complex::new(seat.k2, seat.c2 * w);
-    let d1 = s * s * seat.m1 + z1 + z2;
-    let d2 = s * s * seat.m2 + z2;
-    // d1·Q1 − z2·Q2 = z1·Q0 ; −z2·Q1 + d2·Q2 = 0
-    let q1 = z1 / (d1 - z2 * z2 / d2);
-    q1 * z2 / d2
-}
-
 /// A peak of |H(f)|: its frequency and value.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Peak {
@@ -119,6 +103,7 @@ pub fn peak(lo_hz: f64, hi_hz: f64, g: impl Fn(f64) -> f64) -> Peak {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::seat::LinearSeat;
     use approx::assert_relative_eq;
 
     fn seat() -> LinearSeat {
@@ -138,7 +123,7 @@ mod tests {
                 Complex::new(0.0, 0.0),
             ]);
             let x = response(&a, &b, Complex::new(0.0, w)).unwrap();
-            let h = seat_transmissibility(&s, f);
+            let h = s.transmissibility(f);
             assert_relative_eq!(x[1].re, h.re, epsilon = 1e-12);
             assert_relative_eq!(x[1].im, h.im, epsilon = 1e-12);
         }

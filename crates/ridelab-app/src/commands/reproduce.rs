@@ -3,7 +3,7 @@
 use crate::error::Result;
 use crate::input::Input;
 use crate::progress::progress_bar;
-use ridelab::experiments::reproduce::{self, Reproduction};
+use ridelab::experiments::reproduce::{self, ReproduceConfig, Reproduction};
 use ridelab::optimize::study::{self, Study, StudyConfig};
 use ridelab::scenario::Scenario;
 
@@ -29,7 +29,7 @@ impl Reproduce {
     pub fn run(&self, input: &Input) -> Result<ReproduceReport> {
         let p = input.prepare(|_| {})?;
         let bar = progress_bar(reproduce::STEPS + study::STUDY_STEPS, "reproduce");
-        let (cfg, differs) = p.scenario.reproduce_plan(self.quick);
+        let (cfg, differs) = plan(&p.scenario, self.quick);
         let step = |label: &str| {
             bar.set_message(label.to_string());
             bar.inc(1);
@@ -40,4 +40,28 @@ impl Reproduce {
         bar.finish_and_clear();
         Ok(ReproduceReport { scenario: p.scenario, reproduction, study })
     }
+}
+
+/// The scenario's experiment sections as `reproduce` takes them (shortened when `quick`), with
+/// the keys whose values then differ from the paper's print.
+fn plan(scenario: &Scenario, quick: bool) -> (ReproduceConfig, Vec<String>) {
+    let all = ReproduceConfig {
+        damper_test: scenario.damper_test.clone(),
+        transmissibility: scenario.transmissibility,
+        sine: scenario.sine,
+        durability: scenario.durability,
+        ride: scenario.ride.clone(),
+        seat_test: scenario.seat_test,
+    };
+    let cfg = if quick { all.quick() } else { all };
+    let run = Scenario {
+        damper_test: cfg.damper_test.clone(),
+        transmissibility: cfg.transmissibility,
+        sine: cfg.sine,
+        durability: cfg.durability,
+        ride: cfg.ride.clone(),
+        seat_test: cfg.seat_test,
+        ..scenario.clone()
+    };
+    (cfg, run.differs_from_print())
 }

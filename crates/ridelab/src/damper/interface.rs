@@ -77,7 +77,7 @@ pub fn opposing(force_n: f64, v_m_s: f64) -> f64 {
 /// let system = ridelab::System::default();
 /// let seat = system.er_seat().with_damper(d);
 /// let peak = ridelab::linear::peak(0.5, 10.0, |f| {
-///     ridelab::linear::seat_transmissibility(&seat.linear_model(), f).norm()
+///     seat.linear_model().transmissibility(f).norm()
 /// });
 /// assert!((peak.freq_hz - 1.6).abs() < 0.05);
 /// ```

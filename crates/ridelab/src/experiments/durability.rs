@@ -8,44 +8,14 @@
 
 use super::rig::{sine_rig, RigTiming};
 use crate::control::{Controller, ControllerKind};
-use crate::damper::thermal::ThermalModel;
 use crate::damper::ErDamper;
-use crate::error::{require_positive, Error, Result};
+use crate::error::{Error, Result};
 use crate::occupant::Occupant;
+use crate::scenario::sections::DurabilityConfig;
 use crate::seat::Seat;
 use crate::sim::{PlatformInput, SinePlatform};
 use crate::system::System;
-use serde::{Deserialize, Serialize};
-
-/// Scenario section `durability`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct DurabilityConfig {
-    /// Excitation frequency, Hz (paper: 1.6).
-    pub freq_hz: f64,
-    /// Excitation amplitude, m (paper: ±20 mm).
-    pub amplitude_m: f64,
-    /// Simulated time, s (paper: not given; 30 min).
-    pub duration_s: f64,
-    /// The damper's lumped thermal model.
-    pub thermal: ThermalModel,
-}
-
-impl Default for DurabilityConfig {
-    fn default() -> Self {
-        Self { freq_hz: 1.6, amplitude_m: 0.02, duration_s: 1800.0, thermal: ThermalModel::default() }
-    }
-}
-
-impl DurabilityConfig {
-    /// Checks the section; `p` is its scenario name.
-    pub fn validate(&self, p: &str) -> Result<()> {
-        require_positive(&format!("{p}.freq_hz"), self.freq_hz)?;
-        require_positive(&format!("{p}.amplitude_m"), self.amplitude_m)?;
-        require_positive(&format!("{p}.duration_s"), self.duration_s)?;
-        self.thermal.validate(&format!("{p}.thermal"))
-    }
-}
+use serde::Serialize;
 
 /// One excitation cycle.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -244,7 +214,7 @@ mod tests {
         );
         let mut warm = s.linear_seat();
         warm.c1 = r.ce_end_ns_m;
-        let expected = cfg.amplitude_m * crate::linear::seat_transmissibility(&warm, cfg.freq_hz).norm();
+        let expected = cfg.amplitude_m * warm.transmissibility(cfg.freq_hz).norm();
         let got = r.q2_amplitude_end_m;
         assert!((got / expected - 1.0).abs() < 2e-3, "{got} vs {expected}");
     }

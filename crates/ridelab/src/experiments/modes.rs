@@ -64,7 +64,7 @@ fn dmat<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> DMa
 pub fn seat_modes(seat: &LinearSeat) -> Result<SeatModes> {
     let undamped =
         linear::undamped_frequencies_hz(&dmat(&seat.mass_matrix()), &dmat(&seat.stiffness_matrix()))?;
-    let peak = linear::peak(0.05, 50.0, |f| linear::seat_transmissibility(seat, f).norm());
+    let peak = linear::peak(0.05, 50.0, |f| seat.transmissibility(f).norm());
     Ok(SeatModes {
         driver_mass_kg: seat.m2,
         undamped_freqs_hz: undamped,

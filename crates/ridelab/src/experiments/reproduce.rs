@@ -1,16 +1,16 @@
 //! The whole paper redone from its models (`ridelab reproduce`), with an audit that sets each
 //! statement of the paper beside what the models give.
 
-use super::damper_test::{self, DamperTestConfig};
-use super::durability::{self, DurabilityConfig};
-use super::resonance::{self, SineTestConfig};
-use super::seat_test::{self, SeatCell, SeatTestConfig, SeatTestPlan};
-use super::transmissibility::{self, TransmissibilityConfig};
+use super::seat_test::{self, SeatCell, SeatTestPlan};
+use super::{damper_test, durability, resonance, transmissibility};
 use super::{modes, surface};
 use crate::control::ControllerKind;
 use crate::error::{Error, Result};
 use crate::identify::{self, examples, Identification};
 use crate::ride::{self, RideConfig};
+use crate::scenario::sections::{
+    DamperTestConfig, DurabilityConfig, SeatTestConfig, SineTestConfig, TransmissibilityConfig,
+};
 use crate::system::System;
 use crate::truck::{Coupling, TruckConfig};
 use serde::Serialize;

@@ -9,6 +9,7 @@ mod diff;
 mod docs;
 mod keys;
 mod schema;
+pub mod sections;
 mod warnings;
 
 pub use docs::key_doc;

@@ -1,14 +1,11 @@
 //! The scenario schema: every section of a run, parsed and checked, and the [`System`] it builds.
 
+use super::sections::{
+    DamperTestConfig, DurabilityConfig, SeatTestConfig, SineTestConfig, TransmissibilityConfig,
+};
 use crate::control::ControlConfig;
 use crate::damper::DamperConfig;
 use crate::error::{excerpt, Error, Result};
-use crate::experiments::damper_test::DamperTestConfig;
-use crate::experiments::durability::DurabilityConfig;
-use crate::experiments::reproduce::ReproduceConfig;
-use crate::experiments::resonance::SineTestConfig;
-use crate::experiments::seat_test::SeatTestConfig;
-use crate::experiments::transmissibility::TransmissibilityConfig;
 use crate::fluid::BinghamFluid;
 use crate::ride::RideConfig;
 use crate::road::RoadConfig;
@@ -112,30 +109,6 @@ impl Scenario {
         self.seat_test.validate("seat_test")?;
         self.ride.validate("ride", &self.road)?;
         Ok(system)
-    }
-
-    /// The experiments' sections as `reproduce` takes them (shortened when `quick`), with the
-    /// keys whose values then differ from the paper's print.
-    pub fn reproduce_plan(&self, quick: bool) -> (ReproduceConfig, Vec<String>) {
-        let all = ReproduceConfig {
-            damper_test: self.damper_test.clone(),
-            transmissibility: self.transmissibility,
-            sine: self.sine,
-            durability: self.durability,
-            ride: self.ride.clone(),
-            seat_test: self.seat_test,
-        };
-        let cfg = if quick { all.quick() } else { all };
-        let run = Scenario {
-            damper_test: cfg.damper_test.clone(),
-            transmissibility: cfg.transmissibility,
-            sine: cfg.sine,
-            durability: cfg.durability,
-            ride: cfg.ride.clone(),
-            seat_test: cfg.seat_test,
-            ..self.clone()
-        };
-        (cfg, run.differs_from_print())
     }
 }
 

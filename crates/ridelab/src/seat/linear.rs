@@ -3,7 +3,8 @@
 
 use super::config::SeatConfig;
 use crate::damper::LinearCoefficients;
-use nalgebra::{Matrix2, Matrix4, Vector4};
+use nalgebra::{Complex, Matrix2, Matrix4, Vector4};
+use std::f64::consts::PI;
 
 /// Seat state of the paper, X = [q1, q2, q̇1, q̇2] (m, m, m/s, m/s).
 pub type PaperState = Vector4<f64>;
@@ -28,6 +29,21 @@ pub struct LinearSeat {
 }
 
 impl LinearSeat {
+    /// The passive (field-off) seat's displacement transmissibility q2/q0 at `freq_hz` (Eq. 10 with
+    /// u = 0, q̇0 = jω·q0). For a sinusoid the acceleration transmissibility q̈2/q̈0 is the same.
+    pub fn transmissibility(&self, freq_hz: f64) -> Complex<f64> {
+        let w = 2.0 * PI * freq_hz;
+        let s = Complex::new(0.0, w);
+        // Closed form of the two equations of Eq. 9 in the frequency domain.
+        let z1 = Complex::new(self.k1, self.c1 * w);
+        let z2 = Complex::new(self.k2, self.c2 * w);
+        let d1 = s * s * self.m1 + z1 + z2;
+        let d2 = s * s * self.m2 + z2;
+        // d1·Q1 − z2·Q2 = z1·Q0 ; −z2·Q1 + d2·Q2 = 0
+        let q1 = z1 / (d1 - z2 * z2 / d2);
+        q1 * z2 / d2
+    }
+
     /// The seat of `cfg` with the driver mass `driver_mass_kg`, its suspension made of k_s and
     /// the damper's passive linear part (k_e, c_e for the ER damper).
     pub fn new(cfg: &SeatConfig, damper: &LinearCoefficients, driver_mass_kg: f64) -> Self {

@@ -251,10 +251,7 @@ mod tests {
         let d = ErDamper::new(&DamperConfig::default(), &BinghamFluid::default());
         let seat = Seat::new(&SeatConfig::default(), d, RigidOccupant::new(50.0));
         for f in [0.5, 1.6, 3.0, 10.0] {
-            let (a, b) = (
-                seat.floor_transmissibility(f),
-                crate::linear::seat_transmissibility(&seat.linear_model(), f),
-            );
+            let (a, b) = (seat.floor_transmissibility(f), seat.linear_model().transmissibility(f));
             assert!((a - b).norm() < 1e-12 * b.norm(), "{f} Hz: {a} vs {b}");
         }
     }

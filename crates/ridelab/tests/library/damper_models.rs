@@ -4,7 +4,8 @@
 
 use ridelab::control::ControllerKind;
 use ridelab::damper::{DamperModel, TanhConfig};
-use ridelab::experiments::damper_test::{self, DamperTestConfig};
+use ridelab::experiments::damper_test;
+use ridelab::scenario::sections::DamperTestConfig;
 use ridelab::scenario::Scenario;
 
 /// A made-up tanh set for the tests only (not a calibration).

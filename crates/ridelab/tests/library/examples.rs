@@ -2,7 +2,7 @@
 //! with values checked against something independent of them.
 
 use ridelab::control::ControllerKind;
-use ridelab::linear::{peak, seat_transmissibility};
+use ridelab::linear::peak;
 use ridelab::ride::{self, RideConfig};
 use ridelab::System;
 use serde_json::Value;
@@ -26,7 +26,7 @@ fn custom_damper_gives_the_passive_seats_transmissibility() {
     let v = example("custom_damper");
     // The same k_e, c_e as the ER damper at zero field: the paper's passive seat, analytically.
     let seat = System::default().linear_seat();
-    let exact = peak(0.5, 10.0, |f| seat_transmissibility(&seat, f).norm());
+    let exact = peak(0.5, 10.0, |f| seat.transmissibility(f).norm());
     assert!((number(&v, "peak_transmissibility") / exact.value - 1.0).abs() < 5e-3, "{v}");
     assert!((number(&v, "peak_hz") - exact.freq_hz).abs() < 0.05, "{v}");
 }
@@ -51,7 +51,7 @@ fn custom_controller_equals_the_built_in_skyhook_of_the_same_gain() {
 fn cosim_gives_the_steady_sine_response() {
     let v = example("cosim");
     let seat = System::default().linear_seat();
-    let expected = 0.02 * seat_transmissibility(&seat, 1.6).norm();
+    let expected = 0.02 * seat.transmissibility(1.6).norm();
     // Held inputs lag the sine by half a step: 0.5 % at 1.6 Hz and 1 ms is generous.
     assert!((number(&v, "q2_amplitude_m") / expected - 1.0).abs() < 5e-3, "{v} vs {expected}");
     let outputs: Vec<&str> = v["outputs"].as_array().unwrap().iter().filter_map(|s| s.as_str()).collect();

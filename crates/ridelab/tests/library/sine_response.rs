@@ -4,7 +4,6 @@
 use approx::assert_relative_eq;
 use nalgebra::Vector2;
 use ridelab::damper::Damper;
-use ridelab::linear::seat_transmissibility;
 use ridelab::road::{RoadInput, RoadSignal};
 use ridelab::scenario::Scenario;
 use ridelab::seat::SeatState;
@@ -38,7 +37,7 @@ fn simulated_sine_response_equals_the_frequency_response() {
             }
         }
         let fit = fit_sine(&t_fit, &y_fit, f).unwrap();
-        let h = seat_transmissibility(&lin, f);
+        let h = lin.transmissibility(f);
         assert_relative_eq!(fit.amplitude / amp, h.norm(), max_relative = 2e-4);
         let phase = fit.phase_rad - h.arg();
         assert!(phase.sin().abs() < 1e-3, "phase error {phase} at {f} Hz");
