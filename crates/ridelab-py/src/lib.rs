@@ -227,6 +227,10 @@ impl SeatBlock {
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyScenario>()?;
+    // The registries' names, for the docstrings that list them.
+    m.add("DAMPERS", ridelab::damper::DamperModel::NAMES.to_vec())?;
+    m.add("OCCUPANTS", ridelab::occupant::OccupantModel::NAMES.to_vec())?;
+    m.add("CONTROLLERS", ControllerKind::NAMES.to_vec())?;
     m.add_function(wrap_pyfunction!(comfort_eval, m)?)?;
     m.add_function(wrap_pyfunction!(weighting_factors, m)?)?;
     m.add_function(wrap_pyfunction!(identify_run, m)?)?;

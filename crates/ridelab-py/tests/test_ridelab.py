@@ -171,6 +171,14 @@ def test_bad_input_raises_value_error_naming_the_key():
         ridelab.ride(road="gravel")
 
 
+def test_the_docstrings_list_the_registries_names():
+    # The names come from the Rust registries; `ridelab config` documents the same keys' names.
+    config = subprocess.run([RIDELAB, "config"], capture_output=True, text=True, check=True).stdout
+    for names in (ridelab._core.DAMPERS, ridelab._core.OCCUPANTS, ridelab._core.CONTROLLERS):
+        assert names and all(f'``"{n}"``' in ridelab.ride.__doc__ and n in config for n in names)
+    assert "{" not in ridelab.ride.__doc__
+
+
 def test_bad_arguments_raise_value_error_naming_the_argument():
     # The experiments are the application layer's requests: an argument is named as Python
     # names it, not as the command line's flag, and a NaN is judged as a value.

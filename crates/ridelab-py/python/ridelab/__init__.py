@@ -152,6 +152,16 @@ class RideResult:
         return f"RideResult({s['controller']}, {s['road']['spec']}, a_w {s['cushion']['aw_m_s2']:.4f} m/s²)"
 
 
+def _names(f):
+    """Fills the registries' names into ``f``'s docstring (``{dampers}``, ``{occupants}``,
+    ``{controllers}``): the lists come from the Rust side's registries, not from this file."""
+    for field, names in [("dampers", _core.DAMPERS), ("occupants", _core.OCCUPANTS),
+                         ("controllers", _core.CONTROLLERS)]:
+        f.__doc__ = f.__doc__.replace("{" + field + "}", ", ".join(f'``"{n}"``' for n in names))
+    return f
+
+
+@_names
 def ride(scenario=None, controller=None, road=None, speed=None, duration_s=None, seed=None,
          driver_mass=None, history=True, prediction=False, damper=None, occupant=None) -> RideResult:
     """The truck with the seat over a road, judged by ISO 2631 (the paper's Fig. 11).
@@ -162,9 +172,8 @@ def ride(scenario=None, controller=None, road=None, speed=None, duration_s=None,
     ``prediction=True`` adds ``passive_prediction_rms_m_s2`` to the summary (the passive seat's
     r.m.s. from its frequency response, about 40 ms of work whatever the ride's length), as
     ``ridelab ride --prediction``.
-    ``damper`` (``"er"``, ``"mr-spencer"``, ``"mr-tanh"``, ``"linear"``) and ``occupant``
-    (``"rigid"``, ``"fairley-griffin"``, ``"wan-schimmels"``, ``"boileau-rakheja"``, ``"custom"``)
-    set ``damper.model`` and ``seat.occupant``.
+    ``damper`` ({dampers}) and ``occupant`` ({occupants}) set ``damper.model`` and
+    ``seat.occupant``; ``controller`` is one of {controllers}.
     """
     summary, hist, psd = _core.ride(_scenario(scenario)._s, controller, road, speed, duration_s, seed, driver_mass,
                                     bool(history), bool(prediction), damper, occupant)
