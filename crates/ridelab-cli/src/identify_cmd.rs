@@ -3,9 +3,9 @@
 use crate::common::{OutputArgs, ScenarioArgs};
 use crate::plot::{Figure, Series};
 use crate::table_input::Table;
-use anyhow::{anyhow, bail, Result};
-use ridelab::damper::DamperModel;
-use ridelab::identify::{self, examples, Identification};
+use anyhow::{bail, Result};
+use ridelab::identify::{examples, Identification};
+use ridelab_app::commands::identify::Identify;
 use std::fmt::Write;
 use std::path::PathBuf;
 
@@ -49,12 +49,11 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load()?;
     if args.example.is_some() && args.output.json {
         bail!("--example writes a measurement as CSV (on stdout, or KIND.csv with --out DIR); --json is for an identification's summary");
     }
     if let Some(kind) = &args.example {
-        let d = examples::make(kind, &crate::common::built(&scenario)?, args.seed)?;
+        let d = examples::make(kind, &crate::common::built(&args.scenario.load()?)?, args.seed)?;
         let mut text = format!(
             "# synthetic {kind} measurement made by ridelab: {}; seed {}\n",
             d.description, args.seed
@@ -75,49 +74,7 @@ pub fn run(args: Args) -> Result<()> {
         bail!("give KIND and FILE, or --example KIND")
     };
     let t = Table::read(file)?;
-    let prefix = |e: ridelab::Error| anyhow!("{}: {e}", t.path);
-    let id = match kind.as_str() {
-        "fluid" => identify::fluid(
-            t.column("field_kv_mm")?,
-            t.column("shear_rate_1_s")?,
-            t.column("shear_stress_pa")?,
-        ),
-        "spring" => identify::spring(t.column("deflection_m")?, t.column("force_n")?),
-        "cushion" => {
-            t.uniform_rate("time_s")?;
-            identify::cushion(
-                t.column("time_s")?,
-                t.column("displacement_m")?,
-                t.column("force_n")?,
-                args.freq,
-            )
-        }
-        "damper" => match scenario.damper.model {
-            DamperModel::Er | DamperModel::Linear => identify::damper(
-                t.column("time_s")?,
-                t.column("field_kv_mm")?,
-                t.column("displacement_m")?,
-                t.column("force_n")?,
-                &crate::common::built(&scenario)?.er_damper,
-            ),
-            DamperModel::MrSpencer => identify::mr_spencer(
-                t.column("time_s")?,
-                t.column("coil_voltage_v")?,
-                t.column("displacement_m")?,
-                t.column("force_n")?,
-                &scenario.damper.mr_spencer,
-            ),
-            DamperModel::MrTanh => identify::mr_tanh(
-                t.column("time_s")?,
-                t.column("coil_voltage_v")?,
-                t.column("displacement_m")?,
-                t.column("force_n")?,
-                scenario.damper.mr_tanh.as_ref(),
-            ),
-        },
-        other => bail!("unknown kind \"{other}\": one of {}", examples::KINDS.join(", ")),
-    }
-    .map_err(prefix)?;
+    let id = Identify { kind: kind.clone(), freq_hz: args.freq }.run(&args.scenario.input()?, &t)?;
     if let Some(dir) = args.output.dir()? {
         write(dir, &id, &t.path)?;
     }

@@ -153,3 +153,17 @@ impl<R: Read> Read for Capped<R> {
         Ok(n)
     }
 }
+
+impl ridelab_app::commands::identify::Columns for Table {
+    fn column(&self, name: &str) -> ridelab_app::Result<&[f64]> {
+        Table::column(self, name).map_err(|e| ridelab_app::Error::Input(format!("{e:#}")))
+    }
+
+    fn uniform_rate(&self, name: &str) -> ridelab_app::Result<()> {
+        Table::uniform_rate(self, name).map(|_| ()).map_err(|e| ridelab_app::Error::Input(format!("{e:#}")))
+    }
+
+    fn source(&self) -> &str {
+        &self.path
+    }
+}

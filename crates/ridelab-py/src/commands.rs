@@ -17,6 +17,7 @@ use ridelab::test_input::SpectralClass;
 use ridelab_app::commands::damper::DamperTest;
 use ridelab_app::commands::durability::Durability;
 use ridelab_app::commands::grid::{self, Grid};
+use ridelab_app::commands::identify::{Columns, Identify};
 use ridelab_app::commands::modes::Modes;
 use ridelab_app::commands::occupant::{Occupant, DEFAULT_POINTS};
 use ridelab_app::commands::optimize::{default_grid as optimize_grid, Optimize};
@@ -32,6 +33,7 @@ use ridelab_app::{Caller, Control, Input, Models, Road};
 use ridelab_cli::sweep_output::{manifest, read_shards, GridCommand, GridResult};
 use ridelab_cli::{optimize_out, table_out};
 use serde::Serialize;
+use std::collections::HashMap;
 use std::path::PathBuf;
 use std::str::FromStr;
 
@@ -353,6 +355,49 @@ pub fn reproduce(
         ridelab_cli::reproduce_files(&out_dir, &report)
     })?;
     Ok(pythonize::pythonize(py, &summary).map_err(value_error)?.unbind())
+}
+
+/// Python's named arrays as measured data.
+struct Arrays {
+    columns: HashMap<String, Vec<f64>>,
+    kind: String,
+}
+
+impl Columns for Arrays {
+    fn column(&self, name: &str) -> ridelab_app::Result<&[f64]> {
+        self.columns
+            .get(name)
+            .map(Vec::as_slice)
+            .ok_or_else(|| ridelab_app::Error::Input(format!("{} data needs a column {name}", self.kind)))
+    }
+
+    fn uniform_rate(&self, _: &str) -> ridelab_app::Result<()> {
+        // As before: the fit itself judges the samples' times.
+        Ok(())
+    }
+
+    fn source(&self) -> &str {
+        "data"
+    }
+}
+
+/// `ridelab identify KIND`: the identification of the named columns, with its scenario
+/// fragment under `toml`.
+#[pyfunction]
+#[pyo3(signature = (scenario, kind, columns, freq_hz=None))]
+pub fn identify(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    kind: String,
+    columns: HashMap<String, Vec<f64>>,
+    freq_hz: Option<f64>,
+) -> PyResult<Py<PyAny>> {
+    let input = input(scenario, None, None)?;
+    let data = Arrays { columns, kind: kind.clone() };
+    let id = interruptible(py, move || Ok(Identify { kind, freq_hz }.run(&input, &data)?))?;
+    let mut v = serde_json::to_value(&id).map_err(value_error)?;
+    v["toml"] = serde_json::json!(id.to_toml());
+    Ok(pythonize::pythonize(py, &v).map_err(value_error)?.unbind())
 }
 
 /// `ridelab sine`.

@@ -121,47 +121,6 @@ fn weighting_factors<'py>(
     Ok(f.iter().map(|&f| w.factor(f)).collect::<Vec<f64>>().into_pyarray(py))
 }
 
-/// The identification `kind` of named columns, with its scenario section as TOML under `toml`.
-#[pyfunction]
-#[pyo3(signature = (scenario, kind, columns, freq_hz=None))]
-fn identify_run(
-    py: Python<'_>,
-    scenario: &PyScenario,
-    kind: &str,
-    columns: std::collections::HashMap<String, Vec<f64>>,
-    freq_hz: Option<f64>,
-) -> PyResult<Py<PyAny>> {
-    use ridelab::identify;
-    let system = scenario.inner.system().map_err(value_error)?;
-    let col = |n: &str| {
-        columns
-            .get(n)
-            .map(|v| v.as_slice())
-            .ok_or_else(|| value_error(format!("{kind} data needs a column {n}")))
-    };
-    let r = match kind {
-        "fluid" => identify::fluid(col("field_kv_mm")?, col("shear_rate_1_s")?, col("shear_stress_pa")?),
-        "spring" => identify::spring(col("deflection_m")?, col("force_n")?),
-        "cushion" => identify::cushion(col("time_s")?, col("displacement_m")?, col("force_n")?, freq_hz),
-        "damper" => identify::damper(
-            col("time_s")?,
-            col("field_kv_mm")?,
-            col("displacement_m")?,
-            col("force_n")?,
-            &system.er_damper,
-        ),
-        k => {
-            return Err(value_error(format!(
-                "identification kind must be fluid, spring, cushion or damper, got \"{k}\""
-            )))
-        }
-    };
-    let r = py.detach(|| r).map_err(value_error)?;
-    let mut v = serde_json::to_value(&r).map_err(value_error)?;
-    v["toml"] = serde_json::json!(r.to_toml());
-    Ok(pythonize::pythonize(py, &v).map_err(value_error)?.unbind())
-}
-
 /// The seat as a co-simulation block for a Python driver: inputs held over each step.
 #[pyclass(unsendable)]
 struct SeatBlock {
@@ -233,7 +192,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("CONTROLLERS", ControllerKind::NAMES.to_vec())?;
     m.add_function(wrap_pyfunction!(comfort_eval, m)?)?;
     m.add_function(wrap_pyfunction!(weighting_factors, m)?)?;
-    m.add_function(wrap_pyfunction!(identify_run, m)?)?;
     m.add_class::<SeatBlock>()?;
     for f in [
         wrap_pyfunction!(commands::ride, m)?,
@@ -241,6 +199,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(commands::sweep, m)?,
         wrap_pyfunction!(commands::merge, m)?,
         wrap_pyfunction!(commands::reproduce, m)?,
+        wrap_pyfunction!(commands::identify, m)?,
         wrap_pyfunction!(commands::optimize, m)?,
         wrap_pyfunction!(commands::sine, m)?,
         wrap_pyfunction!(commands::transmissibility, m)?,

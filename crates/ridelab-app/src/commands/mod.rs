@@ -6,6 +6,7 @@
 pub mod damper;
 pub mod durability;
 pub mod grid;
+pub mod identify;
 pub mod modes;
 pub mod occupant;
 pub mod optimize;

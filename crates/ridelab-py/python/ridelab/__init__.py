@@ -247,7 +247,7 @@ def identify(kind: str, data, scenario=None, freq_hz=None):
     ``cushion`` or ``damper``; ``data`` a dict of arrays or a DataFrame with the columns of
     ``ridelab identify`` (``time_s``, ``displacement_m``, ``force_n``, …)."""
     columns = {str(k): _np.asarray(data[k], dtype=float).tolist() for k in data}
-    return _arrays(_core.identify_run(_scenario(scenario)._s, kind, columns, freq_hz))
+    return _arrays(_core.identify(_scenario(scenario)._s, kind, columns, freq_hz))
 
 
 def comfort(accel, fs, weighting: str = "Wk"):
