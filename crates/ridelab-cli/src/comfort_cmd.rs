@@ -4,10 +4,11 @@ use crate::common::{write_csv, OutputArgs};
 use crate::plot::{Figure, Series};
 use crate::table_input::Table;
 use anyhow::{anyhow, bail, Result};
-use ridelab::comfort::assess::{assess, AssessOptions, Assessment, Axis};
+use ridelab::comfort::assess::{Assessment, Axis};
 use ridelab::comfort::fdp::Boundary;
-use ridelab::comfort::{nominal_third_octaves, EuExposure, Sex, SpineDose, SpinePerson, Weighting};
-use serde_json::json;
+use ridelab::comfort::{EuExposure, Sex, SpineDose, SpinePerson, Weighting};
+use ridelab_app::commands::comfort::{Comfort, ComfortRecord};
+use ridelab_app::commands::weighting::WeightingTable;
 use std::fmt::Write;
 use std::path::PathBuf;
 
@@ -170,63 +171,35 @@ fn axes<'t>(table: &'t Table, args: &ComfortArgs) -> Result<Vec<(Axis, &'t [f64]
     Ok(axes)
 }
 
-/// One record read and assessed.
-struct Record {
-    path: PathBuf,
-    table: Table,
-    fs: f64,
-    assessment: Assessment,
-}
-
-fn assess_record(path: &std::path::Path, hours: f64, args: &ComfortArgs) -> Result<Record> {
-    let table = Table::read(path)?;
-    let fs = table.uniform_rate("time_s")?;
-    let axes = axes(&table, args)?;
-    let duration = table.column("time_s")?.len() as f64 / fs;
-    if duration < 1.0 {
-        bail!(
-            "{}: {duration:.3} s of data is too short: the running r.m.s. needs at least τ = 1 s",
-            table.path
-        );
-    }
-    let opts = AssessOptions {
-        exposure_h: hours,
-        fdp_exposure_h: args.fdp_exposure_h,
-        fdp_boundary: args.fdp_boundary,
-    };
-    let assessment = assess(&axes, fs, &opts)?;
-    Ok(Record { path: path.to_path_buf(), table, fs, assessment })
-}
-
-/// The spine dose of the day's records (their vertical axes).
-fn spine_dose(records: &[Record], args: &ComfortArgs) -> Result<SpineDose> {
-    let person = person(args)?;
-    let mut parts = Vec::with_capacity(records.len());
-    for r in records {
-        let vertical = axes(&r.table, args)?.into_iter().find(|a| a.0 == Axis::Z).ok_or_else(|| {
-            anyhow!("{}: --iso2631-5 needs the vertical axis (accel_z_m_s2 or --column)", r.path.display())
-        })?;
-        let dose = ridelab::comfort::spine::record_dose(vertical.1, r.fs)?;
-        parts.push((dose, r.assessment.exposure_part.exposure_h));
-    }
-    Ok(SpineDose::of_day(&parts, args.sex, person.as_ref())?)
-}
-
 pub fn run_comfort(args: ComfortArgs) -> Result<()> {
-    let records = records(&args)?
-        .iter()
-        .map(|(path, hours)| assess_record(path, *hours, &args))
+    let tables = records(&args)?
+        .into_iter()
+        .map(|(path, hours)| Ok((Table::read(&path)?, path, hours)))
         .collect::<Result<Vec<_>>>()?;
-    let day = EuExposure::of(&records.iter().map(|r| r.assessment.exposure_part).collect::<Vec<_>>())?;
+    let records = tables
+        .iter()
+        .map(|(table, path, hours)| {
+            Ok(ComfortRecord {
+                source: path.display().to_string(),
+                exposure_h: *hours,
+                sample_rate_hz: table.uniform_rate("time_s")?,
+                axes: axes(table, &args)?,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
     let spine = if args.iso2631_5 {
-        Some(spine_dose(&records, &args)?)
+        Some((args.sex, person(&args)?))
     } else {
         if person(&args)?.is_some() {
             bail!("--start-age, --years and --days-per-year belong to --iso2631-5");
         }
         None
     };
-    let (a, fs) = (&records[0].assessment, records[0].fs);
+    let report =
+        Comfort { records, fdp_exposure_h: args.fdp_exposure_h, fdp_boundary: args.fdp_boundary, spine }
+            .run()?;
+    let (records, day, spine) = (&report.records, &report.day, &report.spine);
+    let (a, fs) = (&records[0].assessment, records[0].sample_rate_hz);
     if let Some(dir) = args.output.dir()? {
         write_csv(
             &dir.join("bands.csv"),
@@ -249,39 +222,19 @@ pub fn run_comfort(args: ComfortArgs) -> Result<()> {
         }
         fig.save(dir, "bands")?;
     }
-    let mut summary = summary(a, fs, &day);
-    if records.len() > 1 {
-        summary["exposures"] = json!(records
-            .iter()
-            .map(|r| {
-                let p = &r.assessment.exposure_part;
-                json!({
-                    "file": r.path.display().to_string(), "exposure_h": p.exposure_h, "aw_m_s2": p.aw_m_s2,
-                    "vdv_m_s175": p.vdv_m_s175, "measured_s": p.measured_s,
-                })
-            })
-            .collect::<Vec<_>>());
-    }
-    if let Some(d) = &spine {
-        summary["iso2631_5"] = serde_json::to_value(d)?;
-    }
-    args.output.finish(&summary, || {
-        let mut o = table_text(a, fs, &day);
+    args.output.finish(&report, || {
+        let mut o = table_text(a, fs, day);
         if records.len() > 1 {
-            for r in &records {
+            for r in records {
                 let p = &r.assessment.exposure_part;
                 let _ = writeln!(
                     o,
                     "  part {}: {} h at a_w {:.4} m/s², VDV {:.4} m/s^1.75 over {:.1} s",
-                    r.path.display(),
-                    p.exposure_h,
-                    p.aw_m_s2,
-                    p.vdv_m_s175,
-                    p.measured_s
+                    r.source, p.exposure_h, p.aw_m_s2, p.vdv_m_s175, p.measured_s
                 );
             }
         }
-        if let Some(d) = &spine {
+        if let Some(d) = spine {
             o.push_str(&spine_text(d));
         }
         o
@@ -305,32 +258,6 @@ fn boundary_name(b: Boundary) -> &'static str {
         Boundary::ExposureLimit => "exposure limit",
         Boundary::ReducedComfort => "reduced comfort",
     }
-}
-
-fn summary(a: &Assessment, fs: f64, day: &EuExposure) -> serde_json::Value {
-    let main = a.axes.iter().find(|r| r.axis == Axis::Z).unwrap_or(&a.axes[0]);
-    let r = &main.report;
-    json!({
-        "sample_rate_hz": fs,
-        "axis": main.axis,
-        "weighting": r.weighting,
-        "method": r.method,
-        "aw_m_s2": r.aw_m_s2,
-        "rms_m_s2": r.rms_m_s2,
-        "mtvv_m_s2": r.mtvv_m_s2,
-        "vdv_m_s175": r.vdv_m_s175,
-        "crest_factor": r.crest_factor,
-        "comfort": a.comfort.join(" / "),
-        "warnings": r.warnings,
-        "a8": day,
-        "vibration_total_value_comfort_m_s2": a.vibration_total_value_comfort_m_s2,
-        "vibration_total_value_health_m_s2": a.vibration_total_value_health_m_s2,
-        "fdp": a.fdp.as_ref().map(|f| json!({
-            "source": f.source, "exposure_h": f.exposure_h, "boundary": f.boundary,
-            "max_ratio": f.max_ratio, "max_ratio_freq_hz": f.max_ratio_freq_hz, "exceeded_bands_hz": f.exceeded_bands_hz,
-        })),
-        "axes": a.axes,
-    })
 }
 
 fn table_text(a: &Assessment, fs: f64, e: &EuExposure) -> String {
@@ -424,13 +351,8 @@ pub struct WeightingArgs {
 }
 
 pub fn run_weighting(args: WeightingArgs) -> Result<()> {
-    let w = args.name;
-    let (lo, hi) = if w == Weighting::Wf { (0.02, 4.0) } else { (0.1, 400.0) };
-    let rows: Vec<(f64, f64)> = nominal_third_octaves()
-        .into_iter()
-        .filter(|&(_, f)| f >= lo && f <= hi)
-        .map(|(_, f)| (f, w.factor(f)))
-        .collect();
+    let report = WeightingTable { weighting: args.name }.run();
+    let (w, (lo, hi), rows) = (report.weighting, report.band_hz, &report.rows);
     if let Some(dir) = args.output.dir()? {
         write_csv(
             &dir.join(format!("weighting_{}.csv", w.name())),
@@ -446,14 +368,9 @@ pub fn run_weighting(args: WeightingArgs) -> Result<()> {
             .with(Series::markers("nominal one-third-octave frequencies", rows.clone()))
             .save(dir, &format!("weighting_{}", w.name()))?;
     }
-    let summary = json!({
-        "weighting": w,
-        "freq_hz": rows.iter().map(|r| r.0).collect::<Vec<_>>(),
-        "factor": rows.iter().map(|r| r.1).collect::<Vec<_>>(),
-    });
-    args.output.finish(&summary, || {
+    args.output.finish(&report, || {
         let mut o = format!("{:>10} {:>10}\n", "f (Hz)", w.name());
-        for (f, k) in &rows {
+        for (f, k) in rows {
             let _ = writeln!(o, "{f:>10} {k:>10.4}");
         }
         o

@@ -1,10 +1,10 @@
 //! `ridelab cosim`: the seat block driven from a file of floor motion, one communication step
 //! per row with the inputs held over it, as a co-simulation master (or the FMU's importer) would.
 
-use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs, Settings};
+use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs};
 use crate::table_input::Table;
-use anyhow::{bail, Result};
-use ridelab_app::Caller;
+use anyhow::Result;
+use ridelab_app::commands::cosim::{Cosim, FloorMotion};
 use std::path::PathBuf;
 
 /// Drive the seat block with a floor motion held over each step, as an external simulator would.
@@ -29,50 +29,28 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let scenario = args.scenario.load_with(Settings::new(Caller::Cli).with(&args.control))?;
-    let kind = scenario.control.controller;
-    let system = crate::common::built(&scenario)?;
+    let input = args.scenario.input()?;
     let t = Table::read(&args.input)?;
-    let (time, q0, v0) = (t.column("time_s")?, t.column("floor_m")?, t.column("floor_velocity_m_s")?);
-    if time.len() < 2 {
-        bail!("{}: at least 2 rows are needed, got {}", t.path, time.len());
-    }
-    let mut block = system.seat_block(kind)?;
-    let names: Vec<&'static str> = block.outputs().iter().map(|s| s.name).collect();
-    let mut cols: Vec<Vec<f64>> = vec![Vec::with_capacity(time.len()); names.len() + 1];
-    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
-    let q2 = block.output_index("q2_m")?;
-    for k in 0..time.len() - 1 {
-        block.set_input(0, q0[k]);
-        block.set_input(1, v0[k]);
-        block
-            .step(time[k + 1] - time[k])
-            .map_err(|e| anyhow::anyhow!("{}:{}: {e}", t.path, t.line_of(k + 1)))?;
-        cols[0].push(time[k + 1]);
-        for (i, c) in cols[1..].iter_mut().enumerate() {
-            c.push(block.output(i));
-        }
-        lo = lo.min(block.output(q2));
-        hi = hi.max(block.output(q2));
-    }
+    let floor = FloorMotion {
+        time_s: t.column("time_s")?,
+        floor_m: t.column("floor_m")?,
+        floor_velocity_m_s: t.column("floor_velocity_m_s")?,
+        source: &t.path,
+        line_of: &|k| t.line_of(k),
+    };
+    let report = Cosim { control: args.control.request() }.run(&input, &floor)?;
     if let Some(dir) = args.output.dir()? {
-        let mut named: Vec<(&str, &[f64])> = vec![("time_s", &cols[0])];
-        named.extend(names.iter().zip(&cols[1..]).map(|(n, c)| (*n, c.as_slice())));
+        let mut named: Vec<(&str, &[f64])> = vec![("time_s", &report.time_s)];
+        named.extend(report.outputs.iter().zip(&report.columns).map(|(n, c)| (*n, c.as_slice())));
         write_columns(&dir.join("cosim.csv"), &named)?;
     }
-    let summary = serde_json::json!({
-        "controller": kind.name(),
-        "steps": time.len() - 1,
-        "end_time_s": time[time.len() - 1],
-        "q2_range_m": [lo, hi],
-        "outputs": names,
-    });
-    args.output.finish(&summary, || {
+    let (lo, hi) = report.q2_range_m;
+    args.output.finish(&report, || {
         format!(
             "cosim: {} steps of the {} seat block to {} s; q2 from {lo:.5} to {hi:.5} m\n",
-            time.len() - 1,
-            kind.name(),
-            time[time.len() - 1]
+            report.time_s.len(),
+            report.controller.name(),
+            report.time_s.last().copied().unwrap_or_default()
         )
     })
 }

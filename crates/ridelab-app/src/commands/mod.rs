@@ -3,6 +3,8 @@
 //! experiment's result, and its serialised form is the command's `--json` summary and what the
 //! Python function returns.
 
+pub mod comfort;
+pub mod cosim;
 pub mod damper;
 pub mod durability;
 pub mod grid;
@@ -17,3 +19,4 @@ pub mod sine;
 pub mod spectrum;
 pub mod surface;
 pub mod transmissibility;
+pub mod weighting;
