@@ -196,6 +196,10 @@ def test_bad_arguments_raise_value_error_naming_the_argument():
         ridelab.damper_test(damper="mr-spencer", fields=[0, 1])
     with pytest.raises(ValueError, match=r"^seat_limit must be > 0, got -1"):
         ridelab.seat_test("EM3", seat_limit=-1)
+    with pytest.raises(ValueError, match=r"^seeds must be >= 1, got -1"):
+        ridelab.compare(seeds=-1)
+    with pytest.raises(ValueError, match=r"^vary: damper\.ce_ns_m needs bounds"):
+        ridelab.optimize(vary={"damper.ce_ns_m": (5.0, 1.0)})
 
 
 def test_a_long_call_releases_the_gil():
