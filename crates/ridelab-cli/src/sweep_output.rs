@@ -210,7 +210,7 @@ fn unique<T: PartialEq>(it: impl Iterator<Item = T>) -> Vec<T> {
     out
 }
 
-/// The rows as CSV: the swept keys, then [`ROW_COLUMNS`]; numbers as Rust prints them (the
+/// The rows as CSV: the swept keys, then `ROW_COLUMNS`; numbers as Rust prints them (the
 /// shortest text that reads back to the same value).
 pub fn rows_csv(keys: &[String], rows: &[SweepRow]) -> String {
     let command = SweepRow::command_column(rows);

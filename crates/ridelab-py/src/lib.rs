@@ -1,5 +1,5 @@
 //! `ridelab._core`: the Rust side of the Python package. Thin: the experiments are the
-//! application layer's requests, filled in from Python's arguments ([`commands`]; a result is
+//! application layer's requests, filled in from Python's arguments (`commands.rs`; a result is
 //! the command's `--json` summary by construction, handed over as Python objects, and an error
 //! names the argument); the files (Parquet, a scenario file, a shard, `reproduce`'s) are written
 //! by the command line's own writers; the GIL is released while Rust computes; a Rust error is a

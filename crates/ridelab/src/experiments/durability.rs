@@ -1,8 +1,8 @@
-//! Durability (the paper's Fig. 8): a long resonance excitation (1.6 Hz, ±20 mm, 30 min) while
-//! the fluid heats. The lumped [`ThermalModel`] takes the power the damper dissipates; the
-//! viscosity falls with temperature (fluid.viscosity_temp_coeff_per_k), so c_e falls, and the
-//! yield stress may change too (fluid.yield_temp_coeff_per_k). The controller's model keeps the
-//! nominal c_e: it does not know the temperature.
+//! Durability (the paper's Fig. 8): a long resonance excitation (1.6 Hz, ±20 mm, 30 min) while the
+//! fluid heats. The lumped [`ThermalModel`](crate::damper::thermal::ThermalModel) takes the power
+//! the damper dissipates; the viscosity falls with temperature (fluid.viscosity_temp_coeff_per_k),
+//! so c_e falls, and the yield stress may change too (fluid.yield_temp_coeff_per_k). The
+//! controller's model keeps the nominal c_e: it does not know the temperature.
 //!
 //! Memory stays bounded: one record per excitation cycle, not per step.
 
