@@ -98,5 +98,16 @@ table! {
         SAMPLE_RATE = "--sample-rate", "sample_rate_hz";
         SPECTRUM_SEED = "--seed", "seed";
         STROKE = "--stroke-m", "stroke_m";
+        RIG_RATE = "--rate", "rate_hz";
+        HIL_WATCHDOG = "--watchdog", "watchdog_periods";
+        HIL_RT_PRIORITY = "--rt-priority", "rt_priority";
+        HIL_PIN_CPU = "--pin-cpu", "pin_cpu";
+        HIL_RIG = "--rig", "rig";
+        RIG_DROP = "--drop", "drop";
+        RIG_DELAY = "--delay-ms", "delay_ms";
+        RIG_DUPLICATE = "--duplicate", "duplicate";
+        RIG_CORRUPT = "--corrupt", "corrupt";
+        RIG_SESSIONS = "--sessions", "sessions";
+        RIG_SESSION_TIMEOUT = "--session-timeout", "session_timeout_s";
     }
 }

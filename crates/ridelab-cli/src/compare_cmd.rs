@@ -1,7 +1,7 @@
 //! `ridelab compare`: a grid of rides over controllers, roads, speeds, masses and seeds.
 
 use crate::common::{list, number, OutputArgs, ScenarioArgs, WeightingArgs};
-use crate::sweep_output::{manifest, GridCommand, GridResult};
+use crate::sweep_output::GridResult;
 use anyhow::Result;
 use ridelab::control::ControllerKind;
 use ridelab::grid::batched::Kernel;
@@ -9,6 +9,7 @@ use ridelab::grid::compare::CompareGrid;
 use ridelab::grid::Shard;
 use ridelab::sweep::SweepAxis;
 use ridelab_app::commands::grid::{self, Grid};
+use ridelab_app::commands::merge::{manifest, GridCommand};
 use ridelab_app::Input;
 use std::path::PathBuf;
 

@@ -2,6 +2,7 @@
 
 use crate::common::ScenarioArgs;
 use anyhow::Result;
+use ridelab_app::commands::config::Config;
 
 /// Print the complete scenario as commented TOML.
 #[derive(clap::Args, Debug)]
@@ -12,5 +13,5 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    crate::common::print_stdout(&args.scenario.load()?.to_commented_toml())
+    crate::common::print_stdout(&Config.run(&args.scenario.input()?)?.to_commented_toml())
 }

@@ -1,14 +1,14 @@
 //! `ridelab hil`: the hardware-in-the-loop run.
 
-use crate::common::{ControlArgs, OutputArgs, RoadArgs, ScenarioArgs, Settings};
+use crate::common::{ControlArgs, OutputArgs, RoadArgs, ScenarioArgs};
 use crate::hil_plots::HilTrace;
 use crate::rig_link::{interrupt_flag, KeyArgs};
 use anyhow::{anyhow, bail, Result};
+use ridelab_app::commands::hil::{named, Hil};
 use ridelab_app::Caller;
-use ridelab_hil::hil::{self, HilOptions, HilReport, RideInput, StateSource, TickLog};
+use ridelab_hil::hil::{HilOptions, HilReport, StateSource, TickLog};
 use ridelab_hil::rig::{damper_quantity, Rig, SimRig, SimRigConfig};
 use ridelab_hil::udp::{LinkOptions, UdpRig};
-use ridelab_hil::{error::HilOption, HilError};
 use std::fmt::Write as _;
 use std::io::Write;
 use std::process::ExitCode;
@@ -71,11 +71,7 @@ pub struct HilArgs {
 }
 
 pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
-    let scenario =
-        args.scenario.load_with(Settings::new(Caller::Cli).with(&args.ride).with(&args.control))?;
-    let kind = scenario.control.controller;
-    let system = crate::common::built(&scenario)?;
-    let opts = HilOptions {
+    let options = HilOptions {
         rate_hz: args.rate,
         as_fast_as_possible: args.as_fast_as_possible,
         watchdog_periods: args.watchdog,
@@ -84,8 +80,11 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         rt_priority: args.rt_priority,
         ..Default::default()
     };
-    opts.validate().map_err(flags)?;
-    let profile = crate::ride_cmd::load_profile(&scenario.ride.road_and_speed(&system.roads)?.0)?;
+    let request = Hil { control: args.control.request(), road: args.ride.request(), options };
+    let setup = request.prepare(&args.scenario.input()?, &|spec| {
+        crate::ride_cmd::load_profile(spec).map_err(|e| format!("{e:#}"))
+    })?;
+    let system = &setup.system;
     let key = args.key.load()?;
     let period = 1.0 / args.rate;
     let dir = args.output.dir()?;
@@ -100,7 +99,7 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
             Some(addr) => {
                 let quantity = ridelab::with_damper!(system.damper, |d| damper_quantity(&d))?;
                 let link = LinkOptions { key, rate_hz: args.rate, quantity, ..Default::default() };
-                let udp = UdpRig::connect(addr, &link).map_err(flags)?;
+                let udp = UdpRig::connect(addr, &link).map_err(|e| named(e, Caller::Cli))?;
                 eprintln!("hil: session {:016x} with the rig at {addr}", udp.session());
                 Box::new(udp)
             }
@@ -113,8 +112,8 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
     };
     // The figures' values, reserved for the run-in, the run and the fail-safe ramp so the loop does not
     // allocate (up to 2^24 ticks, 4.7 h at 1 kHz; longer runs grow the buffers as they go).
-    let ride = &scenario.ride;
-    let ticks = ((ride.warmup_s + ride.duration_s + opts.ramp_s) * args.rate).ceil() as usize + 1;
+    let ride = &setup.scenario.ride;
+    let ticks = setup.ticks();
     let mut trace = dir.map(|_| HilTrace::with_capacity(ticks.min(1 << 24), system.damper.command_signal()));
     eprintln!(
         "hil: {} s run-in + {} s evaluated at {} Hz = {} ticks{}",
@@ -125,14 +124,12 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
         if args.as_fast_as_possible { ", as fast as possible" } else { ", in real time" }
     );
     let interrupt = interrupt_flag();
-    let controller = system.controller(kind)?;
-    let ride = RideInput { cfg: &scenario.ride, profile: profile.as_ref() };
     // The loop only counts its ticks; a thread of its own draws the bar, so no terminal output
     // happens inside the real-time loop.
     let done = Arc::new(AtomicU64::new(0));
-    let total = ((ride.cfg.warmup_s + ride.cfg.duration_s) * args.rate).round() as u64;
+    let total = ((ride.warmup_s + ride.duration_s) * args.rate).round() as u64;
     let watcher = watch_progress(done.clone(), total);
-    let result = hil::run(&system, ride, controller, rig.as_mut(), &opts, &interrupt, &mut |t| {
+    let result = setup.run(rig.as_mut(), &interrupt, &mut |t| {
         done.store(t.tick + 1, Ordering::Relaxed);
         if let Some(l) = log.as_mut() {
             l.row(t);
@@ -144,19 +141,15 @@ pub fn run_hil(args: HilArgs) -> Result<ExitCode> {
     done.store(u64::MAX, Ordering::Relaxed);
     watcher.thread().unpark();
     let _ = watcher.join();
-    let (report, failure) = result.map_err(flags)?;
+    let outcome = result?;
     if let Some(l) = log {
         l.finish()?;
     }
     if let (Some(d), Some(tr)) = (dir, &trace) {
         tr.save(d)?;
     }
-    let mut summary = serde_json::to_value(&report)?;
-    if let Some(r) = &report.ride {
-        summary["cushion"] = serde_json::to_value(r.cushion)?;
-    }
-    args.output.finish(&summary, || table(&report))?;
-    match failure {
+    args.output.finish(&outcome, || table(&outcome.report))?;
+    match outcome.failure {
         None => Ok(ExitCode::SUCCESS),
         Some(ridelab_hil::HilError::Interrupted) => {
             eprintln!("interrupted: fail-safe stop done, log kept");
@@ -182,23 +175,6 @@ fn watch_progress(done: Arc<AtomicU64>, total: u64) -> std::thread::JoinHandle<(
         }
         bar.finish_and_clear();
     })
-}
-
-/// The loop's errors with its options named as this command's flags.
-fn flags(e: HilError) -> anyhow::Error {
-    match e {
-        HilError::InvalidOption { option, problem } => {
-            let flag = match option {
-                HilOption::RateHz => "--rate",
-                HilOption::WatchdogPeriods => "--watchdog",
-                HilOption::RtPriority => "--rt-priority",
-                HilOption::PinCpu => "--pin-cpu",
-                HilOption::RigAddress => "--rig udp://ADDRESS:",
-            };
-            anyhow!("{flag} {problem}")
-        }
-        e => e.into(),
-    }
 }
 
 /// The per-tick CSV, streamed to a pending file and renamed when the run ends (also after a fault

@@ -2,11 +2,9 @@
 
 use crate::common::ScenarioArgs;
 use crate::rig_link::{interrupt_flag, KeyArgs};
-use anyhow::{bail, Context, Result};
-use ridelab_hil::hil;
-use ridelab_hil::rig::{SimRig, SimRigConfig};
-use ridelab_hil::udp::{serve, Injection, ServeEvent, ServeOptions};
-use std::time::Duration;
+use anyhow::{Context, Result};
+use ridelab_app::commands::rig::RigEmulator;
+use ridelab_hil::udp::ServeEvent;
 
 /// Serve the rig protocol with a simulated rig: a stand-in for a real rig's firmware.
 #[derive(clap::Args, Debug)]
@@ -57,63 +55,28 @@ pub struct RigArgs {
     key: KeyArgs,
 }
 
-/// The longest injected answer delay, ms.
-const MAX_DELAY_MS: f64 = 1000.0;
-/// The longest session timeout, s.
-const MAX_SESSION_TIMEOUT_S: f64 = 3600.0;
-
 pub fn run_rig(args: RigArgs) -> Result<()> {
-    let scenario = args.scenario.load()?;
-    for (k, p) in [("--drop", args.drop), ("--duplicate", args.duplicate), ("--corrupt", args.corrupt)] {
-        if !(0.0..=1.0).contains(&p) {
-            bail!("{k} must be a probability in [0, 1], got {p}");
-        }
+    let emulator = RigEmulator {
+        rate_hz: args.rate,
+        ideal: args.ideal,
+        drop: args.drop,
+        delay_ms: args.delay_ms,
+        duplicate: args.duplicate,
+        corrupt: args.corrupt,
+        seed: args.seed,
+        sessions: args.sessions,
+        session_timeout_s: args.session_timeout,
+        key: args.key.load()?,
     }
-    if !(args.delay_ms.is_finite() && (0.0..=MAX_DELAY_MS).contains(&args.delay_ms)) {
-        bail!("--delay-ms must be 0 to {MAX_DELAY_MS} ms, got {:?}", args.delay_ms);
-    }
-    if !(args.rate.is_finite() && args.rate > 0.0 && args.rate <= hil::MAX_RATE_HZ) {
-        bail!("--rate must be > 0 and at most {} Hz, got {:?}", hil::MAX_RATE_HZ, args.rate);
-    }
-    if !(args.session_timeout.is_finite()
-        && args.session_timeout > 0.0
-        && args.session_timeout <= MAX_SESSION_TIMEOUT_S)
-    {
-        bail!(
-            "--session-timeout must be > 0 and at most {MAX_SESSION_TIMEOUT_S} s, got {:?}",
-            args.session_timeout
-        );
-    }
-    if args.sessions == Some(0) {
-        bail!("--sessions must be at least 1, got 0");
-    }
-    let key = args.key.load()?;
-    let cfg = if args.ideal { SimRigConfig::ideal() } else { SimRigConfig::default() };
-    let system = crate::common::built(&scenario)?;
-    let period = 1.0 / args.rate;
-    // Checked before listening: a rig that cannot be built is an error now, not at the first hello.
-    ridelab::with_seat!(system, |seat| SimRig::new(cfg, seat, period).map(|_| ()))?;
+    .prepare(&args.scenario.input()?)?;
     let socket = std::net::UdpSocket::bind(&args.listen)
         .with_context(|| format!("cannot listen on {}", args.listen))?;
     eprintln!(
         "ridelab rig: listening on {} ({})",
         socket.local_addr()?,
-        if key.is_some() { "datagrams sealed with the shared key" } else { "no key: CRC-32 only" }
+        if emulator.keyed() { "datagrams sealed with the shared key" } else { "no key: CRC-32 only" }
     );
     let stop = interrupt_flag();
-    let opts = ServeOptions {
-        inject: Injection {
-            drop: args.drop,
-            delay: Duration::from_secs_f64(args.delay_ms / 1000.0),
-            duplicate: args.duplicate,
-            corrupt: args.corrupt,
-            seed: args.seed,
-        },
-        key,
-        session_timeout: Duration::from_secs_f64(args.session_timeout),
-        sessions: args.sessions,
-        ..Default::default()
-    };
     let mut on_event = |e| match e {
         ServeEvent::Opened { peer, session } => {
             eprintln!("ridelab rig: session {session:016x} opened by {peer}")
@@ -123,10 +86,7 @@ pub fn run_rig(args: RigArgs) -> Result<()> {
             if timed_out { "timed out" } else { "stopped" }
         ),
     };
-    let stats = ridelab::with_seat!(system, |seat| {
-        let mut new_rig = || SimRig::new(cfg, seat, period);
-        serve(&socket, &mut new_rig, &opts, &stop, &mut on_event)
-    })?;
+    let stats = emulator.serve(&socket, &stop, &mut on_event)?;
     eprintln!(
         "ridelab rig: {} sessions ({} timed out), {} commands ({} refused), {} answers dropped; rejected: \
          {} malformed, {} unauthenticated, {} foreign, {} replayed, {} out of window, {} hellos while busy",

@@ -2,9 +2,9 @@
 
 use crate::common::{ModelArgs, OutputArgs};
 use crate::compare_cmd::GridArgs;
-use crate::sweep_output::GridCommand;
 use anyhow::Result;
 use ridelab::sweep::SweepAxis;
+use ridelab_app::commands::merge::GridCommand;
 use ridelab_app::{Caller, Input};
 
 /// Sweep any scenario keys over the compare grid: the cartesian product, run in parallel.

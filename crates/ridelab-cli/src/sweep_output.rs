@@ -9,9 +9,9 @@ use anyhow::{anyhow, bail, Context, Result};
 use ridelab::control::ControllerKind;
 use ridelab::grid::by_command::ByCommand;
 use ridelab::grid::compare::CompareRow;
-use ridelab::grid::Shard;
-use ridelab::sweep::{self, Grouping, SetValues, SweepRow, SweepSummary};
-use serde::{Deserialize, Serialize};
+use ridelab::sweep::{self, SetValues, SweepRow, SweepSummary};
+use ridelab_app::commands::merge::{GridCommand, Merge, ShardManifest, ShardPart};
+use serde::Serialize;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -34,49 +34,6 @@ const ROW_COLUMNS: [&str; 15] = [
     "rms_rel_passive",
     "travel_rel_passive",
 ];
-
-/// The command whose files these are.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum GridCommand {
-    /// `ridelab compare`: groups span the seeds and driver masses.
-    Compare,
-    /// `ridelab sweep`: groups span the seeds.
-    Sweep,
-}
-
-impl GridCommand {
-    fn name(self) -> &'static str {
-        match self {
-            Self::Compare => "compare",
-            Self::Sweep => "sweep",
-        }
-    }
-
-    fn grouping(self) -> Grouping {
-        match self {
-            Self::Compare => Grouping::OverSeedsAndMasses,
-            Self::Sweep => Grouping::OverSeeds,
-        }
-    }
-}
-
-/// What a shard says of itself: which part of which plan it is.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ShardManifest {
-    /// The command.
-    pub command: GridCommand,
-    /// 1..=count.
-    pub index: usize,
-    /// Number of shards.
-    pub count: usize,
-    /// The shard's cells, [start, end) of `cells`.
-    pub cell_range: [usize; 2],
-    /// Cells of the whole plan.
-    pub cells: usize,
-    /// The plan: its axes, grid and scenario, as given; shards of one plan have the same.
-    pub plan: serde_json::Value,
-}
 
 /// A finished grid: its rows and what produced them.
 pub struct GridResult {
@@ -411,26 +368,6 @@ fn summary_table(summary: &[SweepSummary]) -> String {
     o
 }
 
-/// The manifest of `shard` of a plan, or none for the whole.
-pub fn manifest(
-    command: GridCommand,
-    shard: Shard,
-    cells: usize,
-    plan: &serde_json::Value,
-) -> Option<ShardManifest> {
-    (!shard.is_whole()).then(|| {
-        let r = shard.range(cells);
-        ShardManifest {
-            command,
-            index: shard.index,
-            count: shard.count,
-            cell_range: [r.start, r.end],
-            cells,
-            plan: plan.clone(),
-        }
-    })
-}
-
 /// The shard directories' manifests and rows, checked to be the shards of one plan, each once.
 pub fn read_shards(dirs: &[PathBuf]) -> Result<GridResult> {
     let mut parts: Vec<(ShardManifest, Arc<[String]>, Vec<SweepRow>)> = Vec::new();
@@ -452,49 +389,11 @@ pub fn read_shards(dirs: &[PathBuf]) -> Result<GridResult> {
         let (keys, rows) = parse_rows_csv(&read_limited(&csv)?, &csv.display().to_string())?;
         parts.push((m, keys, rows));
     }
-    parts.sort_by_key(|p| p.0.index);
-    let Some(first) = parts.first().map(|p| p.0.clone()) else { bail!("merge: no shard directories given") };
-    for (m, _, _) in &parts {
-        if m.command != first.command
-            || m.plan != first.plan
-            || m.count != first.count
-            || m.cells != first.cells
-        {
-            bail!(
-                "shard {}/{} is of another plan than shard {}/{}",
-                m.index,
-                m.count,
-                first.index,
-                first.count
-            );
-        }
+    let m = Merge {
+        parts: parts.into_iter().map(|(manifest, keys, rows)| ShardPart { manifest, keys, rows }).collect(),
     }
-    let mut next_cell = 0;
-    for (i, (m, _, _)) in parts.iter().enumerate() {
-        if m.index != i + 1 {
-            let missing = (1..=first.count).find(|j| !parts.iter().any(|p| p.0.index == *j));
-            match missing {
-                Some(j) if j <= i + 1 => bail!("shard {j}/{} is missing", first.count),
-                _ => bail!("shard {}/{} is given twice", m.index, m.count),
-            }
-        }
-        if m.cell_range[0] != next_cell {
-            bail!("shard {}/{} does not start where shard {} ends", m.index, m.count, i);
-        }
-        next_cell = m.cell_range[1];
-    }
-    if parts.len() != first.count {
-        bail!("shard {}/{} is missing", parts.len() + 1, first.count);
-    }
-    let (command, plan, keys) = (first.command, first.plan.clone(), parts[0].1.clone());
-    let mut rows = Vec::new();
-    for (_, k, r) in parts {
-        if k != keys {
-            bail!("the shards' CSV columns differ");
-        }
-        rows.extend(r);
-    }
-    Ok(GridResult { command, keys, rows, plan })
+    .run()?;
+    Ok(GridResult { command: m.command, keys: m.keys, rows: m.rows, plan: m.plan })
 }
 
 /// A file of a shard, read up to 2 GiB (a million rows are ≈ 200 MB).

@@ -4,16 +4,21 @@
 //! Python function returns.
 
 pub mod comfort;
+pub mod config;
 pub mod cosim;
 pub mod damper;
 pub mod durability;
+pub mod fmu;
 pub mod grid;
+pub mod hil;
 pub mod identify;
+pub mod merge;
 pub mod modes;
 pub mod occupant;
 pub mod optimize;
 pub mod reproduce;
 pub mod ride;
+pub mod rig;
 pub mod seat_test;
 pub mod sine;
 pub mod spectrum;

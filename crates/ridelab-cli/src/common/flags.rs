@@ -11,7 +11,7 @@ use ridelab::control::ControllerKind;
 use ridelab::damper::DamperModel;
 use ridelab::occupant::OccupantModel;
 use ridelab::scenario::Scenario;
-use ridelab_app::{parse_set, Caller, Input, Params, Settings};
+use ridelab_app::{parse_set, Caller, Input};
 use std::path::PathBuf;
 
 /// `--config FILE`, `--damper NAME`, `--occupant NAME`: the scenario's file and models.
@@ -86,14 +86,7 @@ impl ScenarioArgs {
 
     /// The scenario from `--config`, or the embedded defaults, with `--set` and these flags.
     pub fn load(&self) -> Result<Scenario> {
-        self.load_with(&mut Settings::new(Caller::Cli))
-    }
-
-    /// The scenario with `--set`, these flags and the command's own `settings`, applied at once.
-    pub fn load_with(&self, settings: &mut Settings) -> Result<Scenario> {
-        Ok(self.input()?.scenario(|s| {
-            s.extend(settings);
-        })?)
+        Ok(self.input()?.scenario(|_| {})?)
     }
 }
 
@@ -146,12 +139,6 @@ impl ControlArgs {
     }
 }
 
-impl Params for ControlArgs {
-    fn settings(&self, s: &mut Settings) {
-        s.with(&self.request());
-    }
-}
-
 /// `--road`, `--speed`, `--duration`, `--seed`: the ride of a run.
 #[derive(clap::Args, Debug, Clone)]
 pub struct RoadArgs {
@@ -185,12 +172,6 @@ impl RoadArgs {
     }
 }
 
-impl Params for RoadArgs {
-    fn settings(&self, s: &mut Settings) {
-        s.with(&self.request());
-    }
-}
-
 /// `--weighting-method`: how a ride weights the cushion and floor by Wk.
 #[derive(clap::Args, Debug, Clone)]
 pub struct WeightingArgs {
@@ -199,12 +180,6 @@ pub struct WeightingArgs {
     /// phase from the whole record, which is kept): overrides ride.weighting_method.
     #[arg(long, value_name = "METHOD", value_parser = weighting_method)]
     pub weighting_method: Option<WeightingMethod>,
-}
-
-impl Params for WeightingArgs {
-    fn settings(&self, s: &mut Settings) {
-        s.with(&ridelab_app::Road { weighting_method: self.weighting_method, ..Default::default() });
-    }
 }
 
 fn weighting_method(s: &str) -> Result<WeightingMethod, String> {

@@ -9,4 +9,4 @@ mod output;
 pub use files::{commit, pending_file, read_own_output, writable_file, write_columns, write_csv, write_file};
 pub use flags::{built, list, number, ControlArgs, ModelArgs, RoadArgs, ScenarioArgs, WeightingArgs};
 pub use output::{print_stdout, OutputArgs};
-pub use ridelab_app::{parse_set, progress_bar, Settings};
+pub use ridelab_app::{parse_set, progress_bar};
