@@ -72,14 +72,6 @@ impl Params for Road {
         s.param(&SPEED, self.speed_m_s)
             .param(&RIDE_DURATION, self.duration_s)
             .param(&SEED, self.seed)
-            .param(&WEIGHTING_METHOD, self.weighting_method.map(method_name));
-    }
-}
-
-/// The scenario's name of a weighting method.
-pub fn method_name(m: WeightingMethod) -> &'static str {
-    match m {
-        WeightingMethod::TimeDomain => "time-domain",
-        WeightingMethod::FrequencyDomain => "frequency-domain",
+            .param(&WEIGHTING_METHOD, self.weighting_method.map(WeightingMethod::name));
     }
 }

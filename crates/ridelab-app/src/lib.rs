@@ -19,7 +19,7 @@ mod progress;
 mod settings;
 
 pub use error::{Error, Result};
-pub use groups::{method_name, Control, Models, Road};
+pub use groups::{Control, Models, Road};
 pub use input::{Input, Prepared};
 pub use params::{Arg, Caller, Param};
 pub use progress::{progress_bar, Progress};

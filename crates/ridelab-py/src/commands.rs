@@ -167,20 +167,28 @@ fn how(threads: Option<i64>, kernel: &str) -> PyResult<(usize, Kernel)> {
 }
 
 /// `parquet`, checked before the run.
-fn parquet_target(parquet: Option<String>) -> PyResult<Option<PathBuf>> {
-    parquet.map(|p| table_out::target(&p).map_err(|e| value_error(format!("parquet: {e}")))).transpose()
+/// The file the argument `arg` names, checked as the CLI checks `--parquet` before a run.
+fn target(arg: &str, path: Option<String>) -> PyResult<Option<PathBuf>> {
+    path.map(|p| table_out::target(&p).map_err(|e| value_error(format!("{arg}: {e}")))).transpose()
 }
 
-/// Runs a grid request and hands its rows to Python, writing `parquet` if given.
-fn grid_rows(py: Python<'_>, request: Grid, input: Input, parquet: Option<PathBuf>) -> PyResult<Py<PyAny>> {
-    let report = interruptible(py, move || {
+/// Runs a grid request of `command` and hands its rows to Python; `out` and `parquet` get the
+/// files that `--out` and `--parquet` would (a shard's manifest among them).
+fn grid_rows(
+    py: Python<'_>,
+    command: GridCommand,
+    request: Grid,
+    input: Input,
+    (parquet, out): (Option<PathBuf>, Option<PathBuf>),
+) -> PyResult<Py<PyAny>> {
+    let rows = interruptible(py, move || {
         let r = request.run(&input)?;
-        if let Some(path) = &parquet {
-            table_out::write(path, &r.keys, &r.rows, &r.plan)?;
-        }
-        Ok(r)
+        let manifest = manifest(command, r.shard, r.cells, &r.plan);
+        let result = GridResult { command, keys: r.keys, rows: r.rows, plan: r.plan };
+        result.files(out.as_deref(), parquet.as_deref(), manifest.as_ref())?;
+        Ok(result.rows)
     })?;
-    Ok(pythonize::pythonize(py, &report.rows).map_err(value_error)?.unbind())
+    Ok(pythonize::pythonize(py, &rows).map_err(value_error)?.unbind())
 }
 
 /// `ridelab compare`: the rows, one per ride.
@@ -209,7 +217,7 @@ pub fn compare(
         shard: Shard::default(),
         kernel,
     };
-    grid_rows(py, request, input(scenario, None, None)?, None)
+    grid_rows(py, GridCommand::Compare, request, input(scenario, None, None)?, (None, None))
 }
 
 /// `ridelab sweep`: the rows, one per ride, the swept keys first; with `shard = (i, n)` and
@@ -248,15 +256,8 @@ pub fn sweep(
         shard,
         kernel,
     };
-    let (input, parquet) = (input(scenario, None, None)?, parquet_target(parquet)?);
-    let rows = interruptible(py, move || {
-        let r = request.run(&input)?;
-        let manifest = manifest(GridCommand::Sweep, r.shard, r.cells, &r.plan);
-        let result = GridResult { command: GridCommand::Sweep, keys: r.keys, rows: r.rows, plan: r.plan };
-        result.files(out.as_deref(), parquet.as_deref(), manifest.as_ref())?;
-        Ok(result.rows)
-    })?;
-    Ok(pythonize::pythonize(py, &rows).map_err(value_error)?.unbind())
+    let files = (target("parquet", parquet)?, out);
+    grid_rows(py, GridCommand::Sweep, request, input(scenario, None, None)?, files)
 }
 
 /// `ridelab merge DIRS…`: the shards' rows joined into those of one run, checked to be the
@@ -264,7 +265,7 @@ pub fn sweep(
 #[pyfunction]
 #[pyo3(signature = (dirs, parquet=None))]
 pub fn merge(py: Python<'_>, dirs: Vec<PathBuf>, parquet: Option<String>) -> PyResult<Py<PyAny>> {
-    let parquet = parquet_target(parquet)?;
+    let parquet = target("parquet", parquet)?;
     let rows = interruptible(py, move || {
         let result = read_shards(&dirs)?;
         result.files(None, parquet.as_deref(), None)?;
@@ -320,10 +321,7 @@ pub fn optimize(
         kernel,
         weighting_method: None,
     };
-    let parquet = parquet_target(parquet)?;
-    let emit_toml = emit_toml
-        .map(|p| table_out::target(&p).map_err(|e| value_error(format!("emit_toml: {e}"))))
-        .transpose()?;
+    let (parquet, emit_toml) = (target("parquet", parquet)?, target("emit_toml", emit_toml)?);
     let input = input(scenario, None, None)?;
     let report = interruptible(py, move || {
         let mut r = request.run(&input)?;

@@ -72,7 +72,7 @@ impl Grid {
     /// Runs the request on `input`, with a progress bar on stderr.
     pub fn run(&self, input: &Input) -> Result<GridReport> {
         let p = input.prepare(|s| {
-            s.param(&WEIGHTING_METHOD, self.weighting_method.map(crate::groups::method_name));
+            s.param(&WEIGHTING_METHOD, self.weighting_method.map(WeightingMethod::name));
         })?;
         let plan = SweepPlan { axes: self.axes.clone(), grid: self.grid.clone() };
         let prepared = plan.prepare(&p.scenario, self.shard)?.with_kernel(self.kernel)?;

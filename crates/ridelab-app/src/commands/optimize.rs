@@ -113,7 +113,7 @@ impl Optimize {
     /// Runs the request on `input`, with a progress bar on stderr.
     pub fn run(&self, input: &Input) -> Result<OptimizeReport> {
         let p = input.prepare(|s| {
-            s.param(&WEIGHTING_METHOD, self.weighting_method.map(crate::groups::method_name));
+            s.param(&WEIGHTING_METHOD, self.weighting_method.map(WeightingMethod::name));
         })?;
         let problems = self
             .grid

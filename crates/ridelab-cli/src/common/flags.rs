@@ -183,8 +183,8 @@ pub struct WeightingArgs {
 }
 
 fn weighting_method(s: &str) -> Result<WeightingMethod, String> {
-    [WeightingMethod::TimeDomain, WeightingMethod::FrequencyDomain]
+    WeightingMethod::ALL
         .into_iter()
-        .find(|m| ridelab_app::method_name(*m) == s)
+        .find(|m| m.name() == s)
         .ok_or_else(|| format!("--weighting-method must be time-domain or frequency-domain, got \"{s}\""))
 }

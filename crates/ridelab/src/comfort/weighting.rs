@@ -368,6 +368,19 @@ pub enum WeightingMethod {
     FrequencyDomain,
 }
 
+impl WeightingMethod {
+    /// Every method.
+    pub const ALL: [Self; 2] = [Self::TimeDomain, Self::FrequencyDomain];
+
+    /// The scenario's name (`ride.weighting_method`), as serde writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::TimeDomain => "time-domain",
+            Self::FrequencyDomain => "frequency-domain",
+        }
+    }
+}
+
 /// A process-wide memo: the value for `key` from `cache`, or `compute`d and kept (the oldest
 /// entry makes room once `keep` are kept). A poisoned lock only costs a recomputation.
 fn remembered<K: PartialEq, V: Clone>(
@@ -509,6 +522,14 @@ pub fn nominal_third_octaves() -> Vec<(i32, f64)> {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn a_methods_name_is_the_one_serde_reads_and_writes() {
+        for m in WeightingMethod::ALL {
+            assert_eq!(serde_json::to_value(m).unwrap(), m.name());
+            assert_eq!(serde_json::from_value::<WeightingMethod>(m.name().into()).unwrap(), m);
+        }
+    }
     use super::*;
 
     /// ISO 2631-1:1997 Table 3 weighting factors (×1000) at nominal frequencies. The Wk values at
