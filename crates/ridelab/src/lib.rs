@@ -30,6 +30,7 @@ pub mod identify;
 pub mod lanes;
 pub mod linear;
 mod names;
+#[macro_use]
 pub mod occupant;
 pub mod optimize;
 pub mod registry;

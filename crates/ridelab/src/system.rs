@@ -2,7 +2,7 @@
 //! presets, the controllers' parameters and the integration step. Experiments take a `System`
 //! (or the models in it) and their own configuration; the scenario file builds it.
 
-use crate::control::{AnyController, ControlConfig, ControllerInputs, ControllerKind};
+use crate::control::{AnyController, CommandLimits, ControlConfig, ControllerInputs, ControllerKind};
 use crate::cosim::{Block, HeldSeatBlock};
 use crate::damper::{AnyDamper, Damper, DamperConfig, DamperInputs, DamperModel, ErDamper};
 use crate::error::{require_positive, Error, Result};
@@ -74,15 +74,13 @@ impl System {
         truck.validate("truck")?;
         roads.validate("road")?;
         let inputs = DamperInputs { config: damper, fluid, field_lag_s: control.field_lag_s };
-        let (seat_damper, er_damper) =
-            (AnyDamper::build(damper.model, &inputs)?, crate::damper::builds::er(&inputs)?);
-        control.validate(
-            damper.field_max_kv_mm,
-            seat_damper.command_signal(),
-            seat_damper.command_range(),
-        )?;
-        let occupant =
-            crate::occupant::build(seat.occupant, &seat.fairley_griffin, seat.custom_occupant.as_ref())?;
+        let (seat_damper, er_damper) = (AnyDamper::build(damper.model, &inputs)?, ErDamper::build(&inputs)?);
+        control.validate(&CommandLimits {
+            field_max_kv_mm: damper.field_max_kv_mm,
+            command: seat_damper.command_signal(),
+            range: seat_damper.command_range(),
+        })?;
+        let occupant = seat.occupant_model()?;
         let s = Self {
             damper: seat_damper,
             er_damper,
@@ -168,8 +166,10 @@ impl System {
     pub fn controller(&self, kind: ControllerKind) -> Result<AnyController> {
         let (nominal, actual) = (self.nominal_seat(), self.linear_seat());
         let inputs = ControllerInputs {
-            config: &self.control,
+            sections: &self.control,
             command: self.damper.command_signal(),
+            sample_rate_hz: self.control.sample_rate_hz,
+            field_lag_s: self.control.field_lag_s,
             nominal: &nominal,
             actual: &actual,
         };

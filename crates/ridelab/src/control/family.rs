@@ -2,8 +2,9 @@
 //! them by `match` (no dynamic dispatch per step), both from the list in `models.rs`. A user's
 //! own controller does not need them.
 
-use super::builds::ControllerInputs;
+use super::config::ControlConfig;
 use super::controller::{Controller, Demand, Observation};
+use super::inputs::ControllerInputs;
 use super::kind::ControllerKind;
 
 controller_models!(__built!(
@@ -14,7 +15,7 @@ controller_models!(__built!(
     /// the nominal seat (driver mass m20), the actual one is the plant it reports its poles for.
     /// The laws that give a command take it in the unit of the damper's command (the field keys
     /// for kV/mm, the voltage keys for V; zero for a damper with nothing to command).
-    build from ControllerInputs<'_>;
+    build from ControllerInputs<'_, ControlConfig>;
 ));
 
 impl Controller for AnyController {

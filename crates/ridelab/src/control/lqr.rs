@@ -10,7 +10,9 @@
 //! Aᵀ·P + P·A − P·B·Bᵀ·P/r + Q = 0, found by Newton–Kleinman iteration from the passive seat.
 
 use super::controller::{Controller, Demand, Observation};
+use super::inputs::{CommandLimits, ControllerInputs};
 use crate::error::{require_positive, Error, Result};
+use crate::registry::{HasSection, ModelSection};
 use crate::seat::LinearSeat;
 use nalgebra::{DMatrix, DVector, RowVector4, Vector4};
 use serde::{Deserialize, Serialize};
@@ -36,14 +38,25 @@ impl Default for LqrConfig {
     }
 }
 
-impl LqrConfig {
+impl ModelSection for LqrConfig {
+    type Context = CommandLimits;
+    const DOC: &'static str =
+        "clipped-optimal control: the LQR of the nominal linear seat (Eq. 10), its weights by Bryson's rule, clipped by Eq. 18";
+    const KEYS: &'static [(&'static str, &'static str)] = &[
+        ("accel_ref_m_s2", "m/s²; lqr: cushion acceleration that costs 1 (Bryson's rule)"),
+        ("travel_ref_m", "m; lqr: suspension travel q1 - q0 that costs 1"),
+        ("force_ref_n", "N; lqr: controllable force that costs 1"),
+    ];
+
     /// Checks the section; `p` is its scenario name (`control.lqr`).
-    pub fn validate(&self, p: &str) -> Result<()> {
+    fn validate(&self, p: &str, _: &CommandLimits) -> Result<()> {
         require_positive(&format!("{p}.accel_ref_m_s2"), self.accel_ref_m_s2)?;
         require_positive(&format!("{p}.travel_ref_m"), self.travel_ref_m)?;
         require_positive(&format!("{p}.force_ref_n"), self.force_ref_n)
     }
+}
 
+impl LqrConfig {
     /// The weights of the cost for the seat `nominal`: Q (4 × 4, on z) and r (on u).
     pub fn weights(&self, nominal: &LinearSeat) -> (DMatrix<f64>, f64) {
         let a4 = DVector::from_iterator(4, nominal.a_matrix().row(3).iter().copied());
@@ -123,6 +136,14 @@ pub fn regulator_gain(
 pub struct ClippedLqr {
     /// K, in N/m for the first two entries and N·s/m for the others.
     pub gain: RowVector4<f64>,
+}
+
+impl ClippedLqr {
+    /// The built-in `lqr` of `control.lqr` on the nominal linear seat.
+    pub fn build(inputs: &ControllerInputs<impl HasSection<LqrConfig>>) -> Result<Self> {
+        let cfg: &LqrConfig = inputs.section();
+        Ok(Self { gain: cfg.gain(inputs.nominal)? })
+    }
 }
 
 impl Controller for ClippedLqr {
@@ -232,7 +253,11 @@ mod tests {
 
     #[test]
     fn bad_reference_is_named() {
-        let e = LqrConfig { travel_ref_m: 0.0, ..Default::default() }.validate("control.lqr").unwrap_err();
+        let limits =
+            CommandLimits { field_max_kv_mm: 5.0, command: &crate::signals::FIELD_KV_MM, range: (0.0, 5.0) };
+        let e = LqrConfig { travel_ref_m: 0.0, ..Default::default() }
+            .validate("control.lqr", &limits)
+            .unwrap_err();
         assert_eq!(e.to_string(), "control.lqr.travel_ref_m must be > 0, got 0");
     }
 }

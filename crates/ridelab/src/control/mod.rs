@@ -4,11 +4,11 @@
 
 #[macro_use]
 mod models;
-mod builds;
 pub mod classic;
 mod config;
 mod controller;
 mod family;
+mod inputs;
 mod kind;
 pub mod lqr;
 mod sampler;
@@ -16,11 +16,11 @@ mod semi_active;
 pub mod smc;
 pub mod surface;
 
-pub use builds::ControllerInputs;
 pub use classic::{ConstantConfig, GroundhookConfig, HybridConfig, SkyhookConfig};
 pub use config::ControlConfig;
 pub use controller::{Controller, Demand, Observation};
 pub use family::AnyController;
+pub use inputs::{CommandLimits, ControllerInputs};
 pub use kind::ControllerKind;
 pub use sampler::Sampler;
 pub use semi_active::{actuate, Actuation};

@@ -2,8 +2,10 @@
 //! that the text describes.
 
 use super::controller::{Controller, Demand, Observation};
+use super::inputs::{CommandLimits, ControllerInputs};
 use super::surface::{design_surface, parse_poles, sliding_poles, Pole};
 use crate::error::{require_non_negative, require_positive, Error, Result};
+use crate::registry::{HasSection, ModelSection};
 use crate::seat::LinearSeat;
 use nalgebra::{Matrix4, RowVector4, Vector4};
 use serde::{Deserialize, Serialize};
@@ -108,9 +110,29 @@ pub struct SmcDesign {
     pub k_bound: f64,
 }
 
-impl SmcConfig {
+impl ModelSection for SmcConfig {
+    type Context = CommandLimits;
+    const DOC: &'static str = "sliding-mode controller (Eqs. 14-17)";
+    const KEYS: &'static [(&'static str, &'static str)] = &[
+        ("surface", "\"printed\" (C below, default) or \"designed\" (from poles, Eq. 15)"),
+        ("c", "surface gradient C of Eq. 14 (Section 3: printed)"),
+        ("poles", "1/s; desired sliding poles for \"designed\" (Section 3: -10±10i, -60)"),
+        ("uncertainty", "\"printed\" (Ā, φ below) or \"mass-range\" (from driver_mass_range_kg)"),
+        ("a_bar_row4", "Ā row 4: ā41, ā42, ā43, ā44 (Section 3: printed)"),
+        ("phi", "1; φ of Eqs. 12, 16 (Section 3: 0.53)"),
+        ("driver_mass_range_kg", "kg; [min, max] driver mass for \"mass-range\""),
+        ("k", "K of Eq. 16 (Section 3: 35.0; a tuned value, not the bound)"),
+        ("epsilon", "boundary layer ε of sat(S/ε) (Section 3: 0.18)"),
+        ("psi1_m", "m; ψ1 ≥ |q0| for the K bound of Eq. 16 (smc: report only; smc-designed: its K)"),
+        ("psi2_m_s", "m/s; ψ2 ≥ |q̇0| for the K bound of Eq. 16 (smc: report only; smc-designed: its K)"),
+        (
+            "layer_delays",
+            "smc-designed: boundary layer time constant at gain K, in loop delays (lag + half a sample)",
+        ),
+    ];
+
     /// Checks the section; `p` is its scenario name (`control.smc`).
-    pub fn validate(&self, p: &str) -> Result<()> {
+    fn validate(&self, p: &str, _: &CommandLimits) -> Result<()> {
         for (i, c) in self.c.iter().enumerate() {
             crate::error::require_finite(&format!("{p}.c[{i}]"), *c)?;
         }
@@ -138,7 +160,9 @@ impl SmcConfig {
         parse_poles(&self.poles.join(",")).map_err(|e| Error::Parse(format!("{p}.poles: {e}")))?;
         Ok(())
     }
+}
 
+impl SmcConfig {
     /// The requested poles.
     pub fn requested_poles(&self) -> Result<Vec<Pole>> {
         parse_poles(&self.poles.join(","))
@@ -259,6 +283,23 @@ pub struct SlidingModeController {
 }
 
 impl SlidingModeController {
+    /// The built-in `smc`: the printed design of `control.smc` (or the designed surface when
+    /// `control.smc.surface = "designed"`).
+    pub fn build(inputs: &ControllerInputs<impl HasSection<SmcConfig>>) -> Result<Self> {
+        let cfg: &SmcConfig = inputs.section();
+        let design = cfg.design(inputs.nominal, inputs.actual, None)?;
+        Ok(Self::new(&design, inputs.nominal, cfg.epsilon))
+    }
+
+    /// The built-in `smc-designed`: the surface from the poles, K at the Eq. 16 bound, the
+    /// boundary layer from the loop's delay (the field lag and the sample rate).
+    pub fn build_designed(inputs: &ControllerInputs<impl HasSection<SmcConfig>>) -> Result<Self> {
+        let cfg: &SmcConfig = inputs.section();
+        let (design, epsilon) =
+            cfg.designed(inputs.nominal, inputs.actual, inputs.field_lag_s, inputs.sample_rate_hz)?;
+        Ok(Self::new(&design, inputs.nominal, epsilon))
+    }
+
     /// The controller of a design.
     pub fn new(design: &SmcDesign, nominal: &LinearSeat, epsilon: f64) -> Self {
         let c = design.c_used.transpose();

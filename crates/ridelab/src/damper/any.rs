@@ -2,7 +2,7 @@
 //! once per run: [`with_damper!`](crate::with_damper) hands the concrete damper to generic code,
 //! so that no step matches on the model. Both come from the list in `models.rs` (the names from `kind.rs`).
 
-use super::builds::DamperInputs;
+use super::config::DamperInputs;
 use super::interface::LinearCoefficients;
 use super::kind::DamperModel;
 use crate::signals::Signal;

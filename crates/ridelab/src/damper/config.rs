@@ -1,9 +1,9 @@
 //! The damper's scenario section: geometry, accumulator gas, where k_e and c_e come from.
 
 use super::kind::DamperModel;
-use super::spencer::SpencerConfig;
-use super::tanh::TanhConfig;
 use crate::error::{require_non_negative, require_positive, Error, Result};
+use crate::fluid::BinghamFluid;
+use crate::registry::HasSection;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -112,52 +112,32 @@ impl ParameterMode {
     }
 }
 
-/// Scenario section of the damper.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct DamperConfig {
-    /// The seat's damper: `er` (the paper's, default), `mr-spencer`, `mr-tanh` or `linear` (the
-    /// ER damper with the field off). The ER keys below describe the ER damper whichever runs.
-    pub model: DamperModel,
-    /// `identified` (the paper's Section 4.1 values, default) or `design` (from geometry).
-    pub parameter_mode: ParameterMode,
-    /// k_e, identified gas-spring stiffness, N/m (used in `identified` mode).
-    pub ke_n_m: f64,
-    /// c_e, identified viscous damping at the fluid's reference temperature, N·s/m
-    /// (used in `identified` mode).
-    pub ce_ns_m: f64,
-    /// Upper end of the high-voltage amplifier's range, kV/mm (paper: 5).
-    pub field_max_kv_mm: f64,
-    /// Multiplies the controllable force of Eq. 8 (1 = as printed). For a damper whose measured
-    /// force differs from Eq. 8; never changed by ridelab itself.
-    pub er_force_scale: f64,
-    /// The geometry.
-    pub geometry: DamperGeometry,
-    /// The accumulator gas (design mode).
-    pub gas: GasState,
-    /// The Spencer MR damper's parameters (`damper.model = "mr-spencer"`).
-    pub mr_spencer: SpencerConfig,
-    /// The tanh MR damper's parameters (`damper.model = "mr-tanh"`): no defaults.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub mr_tanh: Option<TanhConfig>,
-}
-
-impl Default for DamperConfig {
-    fn default() -> Self {
-        Self {
-            parameter_mode: ParameterMode::Identified,
-            ke_n_m: 1114.86,
-            ce_ns_m: 1429.84,
-            field_max_kv_mm: 5.0,
-            er_force_scale: 1.0,
-            geometry: DamperGeometry::default(),
-            gas: GasState::default(),
-            model: DamperModel::Er,
-            mr_spencer: SpencerConfig::default(),
-            mr_tanh: None,
-        }
+damper_models!(__sectioned!(__section (
+    /// Scenario section of the damper: the seat's damper, the ER damper's keys (which describe
+    /// it whichever damper runs), and each built-in damper's own section.
+    pub struct DamperConfig ("damper", context ()): Debug, Clone, Copy, PartialEq {
+        /// The seat's damper: `er` (the paper's, default), `mr-spencer`, `mr-tanh` or `linear`
+        /// (the ER damper with the field off). The ER keys below describe the ER damper whichever
+        /// runs.
+        pub model: DamperModel = DamperModel::Er,
+        /// `identified` (the paper's Section 4.1 values, default) or `design` (from geometry).
+        pub parameter_mode: ParameterMode = ParameterMode::Identified,
+        /// k_e, identified gas-spring stiffness, N/m (used in `identified` mode).
+        pub ke_n_m: f64 = 1114.86,
+        /// c_e, identified viscous damping at the fluid's reference temperature, N·s/m
+        /// (used in `identified` mode).
+        pub ce_ns_m: f64 = 1429.84,
+        /// Upper end of the high-voltage amplifier's range, kV/mm (paper: 5).
+        pub field_max_kv_mm: f64 = 5.0,
+        /// Multiplies the controllable force of Eq. 8 (1 = as printed). For a damper whose
+        /// measured force differs from Eq. 8; never changed by ridelab itself.
+        pub er_force_scale: f64 = 1.0,
+        /// The geometry.
+        pub geometry: DamperGeometry = DamperGeometry::default(),
+        /// The accumulator gas (design mode).
+        pub gas: GasState = GasState::default(),
     }
-}
+)));
 
 impl DamperConfig {
     /// Checks every parameter; `p` is the scenario section (`damper`).
@@ -170,18 +150,29 @@ impl DamperConfig {
         require_positive(&format!("{p}.gas.volume_m3"), self.gas.volume_m3)?;
         require_positive(&format!("{p}.gas.pressure_pa"), self.gas.pressure_pa)?;
         require_positive(&format!("{p}.gas.polytropic_index"), self.gas.polytropic_index)?;
-        self.mr_spencer.validate(&format!("{p}.mr_spencer"))?;
-        match (&self.mr_tanh, self.model) {
-            (Some(t), _) => t.validate(&format!("{p}.mr_tanh")),
-            (None, DamperModel::MrTanh) => Err(Error::invalid(
-                format!("{p}.mr_tanh"),
-                format!(
-                    "given for {p}.model = \"mr-tanh\" (no published set: write a [{p}.mr_tanh] section, keys in `ridelab config`)"
-                ),
-                "no section",
-            )),
-            (None, _) => Ok(()),
-        }
+        self.validate_sections(&())
+    }
+}
+
+/// What a built-in damper is built from: the damper section, the fluid, and the field's lag of
+/// the controllers' section. A damper with a section of its own reads it through
+/// [`HasSection`].
+#[derive(Debug, Clone, Copy)]
+pub struct DamperInputs<'a> {
+    /// The damper section.
+    pub config: &'a DamperConfig,
+    /// The ER fluid.
+    pub fluid: &'a BinghamFluid,
+    /// The field's first-order lag, s (`control.field_lag_s`).
+    pub field_lag_s: f64,
+}
+
+impl<S> HasSection<S> for DamperInputs<'_>
+where
+    DamperConfig: HasSection<S>,
+{
+    fn section(&self) -> &S {
+        self.config.section()
     }
 }
 

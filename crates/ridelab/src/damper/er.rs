@@ -1,8 +1,8 @@
 //! The cylindrical ER damper of the paper's Section 2.2 (Eqs. 2–8) and its inverse (Eq. 19),
 //! with the field's first-order lag and, for the durability test, the fluid's temperature.
 
-use super::config::{DamperConfig, DamperGeometry, GasState, ParameterMode};
-use super::interface::{opposing, Damper, LinearCoefficients, Stroke};
+use super::config::{DamperConfig, DamperGeometry, DamperInputs, GasState, ParameterMode};
+use super::interface::{opposing, Damper, LinearCoefficients, LinearDamper, Stroke};
 use super::thermal::ThermalModel;
 use crate::fluid::BinghamFluid;
 use crate::signals::{self, Signal};
@@ -92,6 +92,17 @@ impl ErDamper {
             d.ce_ns_m = d.design_damping_ns_m(fluid.viscosity_pa_s);
         }
         d
+    }
+
+    /// The built-in `er` damper of the damper section, with the controllers' field lag.
+    pub fn build(inputs: &DamperInputs) -> crate::error::Result<Self> {
+        Ok(Self::new(inputs.config, inputs.fluid).with_field_lag(inputs.field_lag_s))
+    }
+
+    /// The built-in `linear` damper: the ER damper of the damper section with the field off,
+    /// its passive linear part k_e·x + c_e·ẋ.
+    pub fn build_passive(inputs: &DamperInputs) -> crate::error::Result<LinearDamper> {
+        Self::build(inputs).map(|d| LinearDamper::of(&d))
     }
 
     /// The same damper with a first-order field lag of `lag_s` seconds.

@@ -6,7 +6,6 @@
 #[macro_use]
 mod models;
 mod any;
-pub(crate) mod builds;
 mod config;
 mod er;
 mod interface;
@@ -16,8 +15,7 @@ mod tanh;
 pub mod thermal;
 
 pub use any::AnyDamper;
-pub use builds::DamperInputs;
-pub use config::{DamperConfig, DamperGeometry, GasState, ParameterMode};
+pub use config::{DamperConfig, DamperGeometry, DamperInputs, GasState, ParameterMode};
 pub use er::{ErDamper, ErState, FieldCommand};
 pub use interface::{opposing, Damper, LinearCoefficients, LinearDamper, PassiveDamper, Stroke};
 pub use kind::DamperModel;

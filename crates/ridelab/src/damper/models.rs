@@ -1,7 +1,7 @@
 //! The built-in dampers, one line each (see [`crate::registry`]): the name in scenario files and
-//! on the command line, the type, and its build (in `builds.rs`) from
-//! [`DamperInputs`](super::DamperInputs). A new built-in damper is its own file (the type, its
-//! config section), its `build` in `builds.rs` and one line here.
+//! on the command line, the type, its build from [`DamperInputs`](super::DamperInputs) and its
+//! own section, if it has one. A new built-in damper is its own file (the type, its section,
+//! its `build`; copy `tanh.rs`) and one line here.
 
 /// The list of built-in dampers, handed to the registry's macro `$callback` with `$args`.
 #[doc(hidden)]
@@ -10,13 +10,15 @@ macro_rules! damper_models {
     ($callback:ident ! $args:tt) => {
         $crate::$callback! { $args
             /// The paper's ER damper (Eqs. 2–8), the default.
-            Er = "er" => $crate::damper::ErDamper, $crate::damper::builds::er;
+            Er = "er" => $crate::damper::ErDamper, $crate::damper::ErDamper::build;
             /// Spencer et al.'s modified Bouc–Wen MR damper (`[damper.mr_spencer]`).
-            MrSpencer = "mr-spencer" => $crate::damper::SpencerDamper, $crate::damper::builds::mr_spencer;
+            MrSpencer = "mr-spencer" => $crate::damper::SpencerDamper, $crate::damper::SpencerDamper::build
+                [mr_spencer: $crate::damper::SpencerConfig];
             /// The hyperbolic-tangent MR damper (`[damper.mr_tanh]`, which has no defaults).
-            MrTanh = "mr-tanh" => $crate::damper::TanhDamper, $crate::damper::builds::mr_tanh;
+            MrTanh = "mr-tanh" => $crate::damper::TanhDamper, $crate::damper::TanhDamper::build
+                [mr_tanh: Option<$crate::damper::TanhConfig>];
             /// A passive linear damper: the ER damper with the field off (k_e, c_e).
-            Linear = "linear" => $crate::damper::LinearDamper, $crate::damper::builds::linear;
+            Linear = "linear" => $crate::damper::LinearDamper, $crate::damper::ErDamper::build_passive;
         }
     };
 }

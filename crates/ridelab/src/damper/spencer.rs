@@ -16,6 +16,7 @@
 
 use super::interface::{Damper, LinearCoefficients, Stroke};
 use crate::error::{require_non_negative, require_positive, Error, Result};
+use crate::registry::{HasSection, ModelSection};
 use crate::signals::{self, Signal};
 use serde::{Deserialize, Serialize};
 
@@ -78,9 +79,31 @@ impl Default for SpencerConfig {
     }
 }
 
-impl SpencerConfig {
+impl ModelSection for SpencerConfig {
+    type Context = ();
+    const DOC: &'static str =
+        "MR damper, Spencer et al. 1997 modified Bouc-Wen (model \"mr-spencer\"); defaults: the 0-2 V dyno \
+calibration of github.com/waqasmbaig/Semi-Active-MR-Damper-Control, not Spencer's 1997 table";
+    const KEYS: &'static [(&'static str, &'static str)] = &[
+        ("c0a_ns_m", "N·s/m; c0 at 0 V (dyno set: 784)"),
+        ("c0b_ns_m_v", "N·s/(m·V); c0 per volt of u (1803)"),
+        ("k0_n_m", "N/m; k0 (3610)"),
+        ("c1a_ns_m", "N·s/m; c1 at 0 V (14649)"),
+        ("c1b_ns_m_v", "N·s/(m·V); c1 per volt of u (34622)"),
+        ("k1_n_m", "N/m; accumulator stiffness k1 (840)"),
+        ("x0_m", "m; accumulator offset x0, preload −k1·x0 balanced at rest (0.0245)"),
+        ("alpha_a_n_m", "N/m; α at 0 V (12441)"),
+        ("alpha_b_n_m_v", "N/(m·V); α per volt of u (38430)"),
+        ("gamma_per_m_n", "m^-n; γ of the Bouc–Wen equation (136320)"),
+        ("beta_per_m_n", "m^-n; β of the Bouc–Wen equation (2059020)"),
+        ("a_ratio", "1; A of the Bouc–Wen equation (58)"),
+        ("n_exponent", "1; n of the Bouc–Wen equation (2)"),
+        ("eta_per_s", "1/s; coil driver filter u̇ = −η(u − v) (190)"),
+        ("voltage_max_v", "V; the driver's largest voltage (2)"),
+    ];
+
     /// Checks every parameter; `p` is the scenario section (`damper.mr_spencer`).
-    pub fn validate(&self, p: &str) -> Result<()> {
+    fn validate(&self, p: &str, _: &()) -> Result<()> {
         for (k, v) in [
             ("c0a_ns_m", self.c0a_ns_m),
             ("c0b_ns_m_v", self.c0b_ns_m_v),
@@ -146,7 +169,12 @@ struct Coefficients {
 }
 
 impl SpencerDamper {
-    /// The damper of `params` (checked by [`SpencerConfig::validate`]).
+    /// The built-in `mr-spencer` of `[damper.mr_spencer]`.
+    pub fn build(inputs: &impl HasSection<SpencerConfig>) -> Result<Self> {
+        Ok(Self::new(inputs.section()))
+    }
+
+    /// The damper of `params` (checked by its [`ModelSection::validate`]).
     pub fn new(params: &SpencerConfig) -> Self {
         let p = params;
         let z_max_m = (p.a_ratio / (p.gamma_per_m_n + p.beta_per_m_n)).powf(1.0 / p.n_exponent);
@@ -473,11 +501,12 @@ mod tests {
     #[test]
     fn bad_parameters_name_their_key() {
         let e = SpencerConfig { n_exponent: 0.5, ..Default::default() }
-            .validate("damper.mr_spencer")
+            .validate("damper.mr_spencer", &())
             .unwrap_err();
         assert_eq!(e.to_string(), "damper.mr_spencer.n_exponent must be in [1, 10], got 0.5");
-        let e =
-            SpencerConfig { eta_per_s: 0.0, ..Default::default() }.validate("damper.mr_spencer").unwrap_err();
+        let e = SpencerConfig { eta_per_s: 0.0, ..Default::default() }
+            .validate("damper.mr_spencer", &())
+            .unwrap_err();
         assert!(e.to_string().starts_with("damper.mr_spencer.eta_per_s must be > 0"), "{e}");
     }
 }

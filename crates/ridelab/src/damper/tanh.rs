@@ -6,7 +6,8 @@
 //! (`[damper.mr_tanh]`).
 
 use super::interface::{Damper, LinearCoefficients, Stroke};
-use crate::error::{require_finite, require_non_negative, require_positive, Result};
+use crate::error::{require_finite, require_non_negative, require_positive, Error, Result};
+use crate::registry::{HasSection, ModelSection};
 use crate::signals::{self, Signal};
 use serde::{Deserialize, Serialize};
 
@@ -36,9 +37,26 @@ pub struct TanhConfig {
     pub voltage_max_v: f64,
 }
 
-impl TanhConfig {
+impl ModelSection for TanhConfig {
+    type Context = ();
+    const DOC: &'static str =
+        "MR damper, hyperbolic-tangent model (model \"mr-tanh\"; no published set, so no defaults): \
+F = c·v + k·x + α·tanh(β·v + δ·sgn x) + f0, c and α linear in the voltage";
+    const KEYS: &'static [(&'static str, &'static str)] = &[
+        ("ca_ns_m", "N·s/m; c at 0 V"),
+        ("cb_ns_m_v", "N·s/(m·V); c's rise per volt"),
+        ("k_n_m", "N/m; k"),
+        ("alpha_a_n", "N; α at 0 V"),
+        ("alpha_b_n_v", "N/V; α's rise per volt"),
+        ("beta_s_m", "s/m; β, the velocity scale of the tanh"),
+        ("delta_ratio", "1; δ, the displacement-sign offset (hysteresis)"),
+        ("f0_n", "N; f0, the force offset (preload)"),
+        ("lag_s", "s; the coil driver's first-order lag (0 = instantaneous)"),
+        ("voltage_max_v", "V; the driver's largest voltage"),
+    ];
+
     /// Checks every parameter; `p` is the scenario section (`damper.mr_tanh`).
-    pub fn validate(&self, p: &str) -> Result<()> {
+    fn validate(&self, p: &str, _: &()) -> Result<()> {
         for (k, v) in [
             ("ca_ns_m", self.ca_ns_m),
             ("cb_ns_m_v", self.cb_ns_m_v),
@@ -73,7 +91,19 @@ pub struct TanhState {
 }
 
 impl TanhDamper {
-    /// The damper of `params` (checked by [`TanhConfig::validate`]).
+    /// The built-in `mr-tanh` of `[damper.mr_tanh]`, which must be given.
+    pub fn build(inputs: &impl HasSection<Option<TanhConfig>>) -> Result<Self> {
+        let params = inputs.section().as_ref().ok_or_else(|| {
+            Error::invalid(
+                "damper.mr_tanh",
+                "given for damper.model = \"mr-tanh\" (no published set: write a [damper.mr_tanh] section, keys in `ridelab config`)",
+                "no section",
+            )
+        })?;
+        Ok(Self::new(params))
+    }
+
+    /// The damper of `params` (checked by its [`ModelSection::validate`]).
     pub fn new(params: &TanhConfig) -> Self {
         Self { params: *params }
     }

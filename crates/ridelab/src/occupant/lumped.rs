@@ -30,6 +30,13 @@ pub struct Link {
     pub c_ns_m: f64,
 }
 
+impl Link {
+    /// A spring of `k_n_m` (N/m) and a damper of `c_ns_m` (N·s/m) between masses `a` and `b`.
+    pub fn new(a: usize, b: usize, k_n_m: f64, c_ns_m: f64) -> Self {
+        Self { a, b, k_n_m, c_ns_m }
+    }
+}
+
 /// A lumped occupant with `S` states (2 per mass, the contact point's included: its velocity
 /// slot stays zero when it has no mass). State `2i` is the displacement of mass i (m), `2i + 1`
 /// its velocity (m/s), i = 0 the contact point.

@@ -1,24 +1,11 @@
-//! The occupants by name (`seat.occupant`, `--occupant`), their published parameters, the
-//! scenario's `[seat.fairley_griffin]` and `[seat.custom_occupant]`, and one enum of the built
-//! ones dispatched once per run ([`with_occupant!`](crate::with_occupant)).
-//!
-//! - Fairley & Griffin (1989), the one-DOF apparent-mass model: natural frequency 5 Hz, damping
-//!   ratio 0.475, a fraction of the mass fixed to the seat (0 by default).
-//! - Wan & Schimmels (1995) and Boileau & Rakheja (1998), four-DOF models with the values as
-//!   commonly reproduced in reviews: **unverified** against the original papers.
+//! The occupants by name (`seat.occupant`, `--occupant`) and one enum of the built ones
+//! dispatched once per run ([`with_occupant!`](crate::with_occupant)), from the list below; each
+//! model is a file of its own (`rigid.rs`, `fairley_griffin.rs`, `published.rs`, `custom.rs`),
+//! its section a field of the seat's (`[seat.fairley_griffin]`, `[seat.custom_occupant]`).
 
-use super::lumped::{Link, LumpedOccupant, MAX_LINKS, MAX_MASSES};
-use crate::error::{require_positive, Error, Result};
+use crate::error::Result;
+use crate::registry::HasSection;
 use serde::{Deserialize, Serialize};
-
-/// What a built-in occupant is built from: the scenario's occupant sections.
-#[derive(Debug, Clone, Copy)]
-pub struct OccupantInputs<'a> {
-    /// `[seat.fairley_griffin]`.
-    pub fairley_griffin: &'a FairleyGriffinConfig,
-    /// `[seat.custom_occupant]`, if given.
-    pub custom: Option<&'a CustomOccupantConfig>,
-}
 
 /// The list of built-in occupants, handed to the registry's macro `$callback` with `$args`
 /// (see [`crate::registry`]). Each is built at its reference mass (the rigid and
@@ -30,10 +17,11 @@ macro_rules! occupant_models {
     ($callback:ident ! $args:tt) => {
         $crate::$callback! { $args
             /// The paper's rigid driver (default).
-            Rigid = "rigid" => $crate::occupant::RigidOccupant, $crate::occupant::rigid_from;
+            Rigid = "rigid" => $crate::occupant::RigidOccupant, $crate::occupant::RigidOccupant::build;
             /// Fairley & Griffin 1989, one DOF on the contact point (`[seat.fairley_griffin]`).
             FairleyGriffin = "fairley-griffin" => $crate::occupant::LumpedOccupant<4>,
-                $crate::occupant::FairleyGriffinConfig::build_from;
+                $crate::occupant::FairleyGriffinConfig::build_from
+                [fairley_griffin: $crate::occupant::FairleyGriffinConfig];
             /// Wan & Schimmels 1995, four DOF (unverified values).
             WanSchimmels = "wan-schimmels" => $crate::occupant::LumpedOccupant<10>,
                 $crate::occupant::wan_schimmels_from;
@@ -42,7 +30,8 @@ macro_rules! occupant_models {
                 $crate::occupant::boileau_rakheja_from;
             /// The masses and links of `[seat.custom_occupant]`, up to eight masses.
             Custom = "custom" => $crate::occupant::LumpedOccupant<{ 2 * $crate::occupant::MAX_MASSES }>,
-                $crate::occupant::CustomOccupantConfig::build_from;
+                $crate::occupant::CustomOccupantConfig::build_from
+                [custom_occupant: Option<$crate::occupant::CustomOccupantConfig>];
         }
     };
 }
@@ -51,6 +40,29 @@ occupant_models!(__names!(
     /// The occupants by name.
     kind OccupantModel ("occupant"), default Rigid;
 ));
+
+occupant_models!(__sectioned!(__bound (
+    /// What holds every built-in occupant's own section (the seat's section): the occupants are
+    /// built from it without importing the seat.
+    pub trait OccupantSections
+)));
+
+/// What a built-in occupant is built from: the section that holds the occupants' own (the
+/// seat's), each read through [`HasSection`].
+#[derive(Clone, Copy)]
+pub struct OccupantInputs<'a> {
+    /// The sections.
+    pub sections: &'a dyn OccupantSections,
+}
+
+impl<'a, S> HasSection<S> for OccupantInputs<'a>
+where
+    dyn OccupantSections + 'a: HasSection<S>,
+{
+    fn section(&self) -> &S {
+        self.sections.section()
+    }
+}
 
 occupant_models!(__built!(
     /// A built occupant of any model. It is not itself an [`Occupant`](super::interface::Occupant): generic
@@ -81,52 +93,6 @@ impl OccupantModel {
     }
 }
 
-/// `seat.fairley_griffin`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct FairleyGriffinConfig {
-    /// Natural frequency of the moving mass on the seat, Hz (Fairley & Griffin 1989: 5).
-    pub natural_freq_hz: f64,
-    /// Its damping ratio, dimensionless (0.475).
-    pub damping_ratio: f64,
-    /// The fraction of the mass fixed to the seat (m0), dimensionless, in [0, 1) (default 0).
-    pub fixed_fraction: f64,
-}
-
-impl Default for FairleyGriffinConfig {
-    fn default() -> Self {
-        Self { natural_freq_hz: 5.0, damping_ratio: 0.475, fixed_fraction: 0.0 }
-    }
-}
-
-/// One link of `seat.custom_occupant.links`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LinkConfig {
-    /// One end (0 = the seat-contact point).
-    pub from: usize,
-    /// The other end.
-    pub to: usize,
-    /// Stiffness, N/m.
-    pub k_n_m: f64,
-    /// Damping, N·s/m.
-    pub c_ns_m: f64,
-}
-
-/// `seat.custom_occupant`: up to eight masses on the contact point, joined as a chain or a tree
-/// (or with loops).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CustomOccupantConfig {
-    /// The masses, kg; the first is the seat-contact point (0 = a massless point).
-    pub masses_kg: Vec<f64>,
-    /// The springs and dampers between them.
-    pub links: Vec<LinkConfig>,
-    /// The index of the head, if the model has one.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub head: Option<usize>,
-}
-
 /// How the occupant's mass is set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
@@ -138,137 +104,6 @@ pub enum OccupantMass {
     /// The model's published masses as they are (the rigid and Fairley–Griffin models have none
     /// of their own: they take the driver mass).
     Published,
-}
-
-fn link(a: usize, b: usize, k_n_m: f64, c_ns_m: f64) -> Link {
-    Link { a, b, k_n_m, c_ns_m }
-}
-
-/// Wan & Schimmels 1995 as reproduced in reviews (unverified): the contact point, then m1 36.0,
-/// m2 5.5, m3 15.0, m4 (head) 4.17 kg; seat–m1 49340/2475, m1–m2 20000/330, m2–m3 10000/200,
-/// m3–m4 134400/250, m1–m3 192000/909.1 (N/m / N·s/m).
-pub fn wan_schimmels() -> LumpedOccupant<10> {
-    LumpedOccupant::new(
-        "wan-schimmels",
-        &[0.0, 36.0, 5.5, 15.0, 4.17],
-        &[
-            link(0, 1, 49340.0, 2475.0),
-            link(1, 2, 20000.0, 330.0),
-            link(2, 3, 10000.0, 200.0),
-            link(3, 4, 134400.0, 250.0),
-            link(1, 3, 192000.0, 909.1),
-        ],
-        Some(4),
-    )
-    .expect("the published set is a valid model")
-}
-
-/// Boileau & Rakheja 1998 as reproduced in reviews (unverified): the contact point, then thighs
-/// and pelvis 12.78, lower torso 8.62, chest and upper torso 28.49, head and neck 5.31 kg;
-/// seat–pelvis 90000/2064, pelvis–lower torso 162800/4585, lower–upper torso 183000/4750, upper
-/// torso–head 310000/400 (N/m / N·s/m).
-pub fn boileau_rakheja() -> LumpedOccupant<10> {
-    LumpedOccupant::new(
-        "boileau-rakheja",
-        &[0.0, 12.78, 8.62, 28.49, 5.31],
-        &[
-            link(0, 1, 90000.0, 2064.0),
-            link(1, 2, 162800.0, 4585.0),
-            link(2, 3, 183000.0, 4750.0),
-            link(3, 4, 310000.0, 400.0),
-        ],
-        Some(4),
-    )
-    .expect("the published set is a valid model")
-}
-
-impl FairleyGriffinConfig {
-    /// Checks the section; `p` is its scenario name.
-    pub fn validate(&self, p: &str) -> Result<()> {
-        require_positive(&format!("{p}.natural_freq_hz"), self.natural_freq_hz)?;
-        crate::error::require_non_negative(&format!("{p}.damping_ratio"), self.damping_ratio)?;
-        if !(0.0..1.0).contains(&self.fixed_fraction) {
-            return Err(Error::invalid(format!("{p}.fixed_fraction"), "in [0, 1)", self.fixed_fraction));
-        }
-        Ok(())
-    }
-
-    /// The model of total mass `mass_kg`: m0 = f·M fixed to the seat, m1 = (1 − f)·M on k = m1·ω²
-    /// and c = 2ζ·m1·ω.
-    pub fn build(&self, mass_kg: f64) -> Result<LumpedOccupant<4>> {
-        let w = 2.0 * std::f64::consts::PI * self.natural_freq_hz;
-        let (m0, m1) = (self.fixed_fraction * mass_kg, (1.0 - self.fixed_fraction) * mass_kg);
-        LumpedOccupant::new(
-            "seat.fairley_griffin",
-            &[m0, m1],
-            &[link(0, 1, m1 * w * w, 2.0 * self.damping_ratio * m1 * w)],
-            None,
-        )
-    }
-}
-
-impl CustomOccupantConfig {
-    /// The model (checked; errors name `seat.custom_occupant`).
-    pub fn build(&self) -> Result<LumpedOccupant<{ 2 * MAX_MASSES }>> {
-        let p = "seat.custom_occupant";
-        if self.links.len() > MAX_LINKS {
-            return Err(Error::invalid(
-                format!("{p}.links"),
-                format!("at most {MAX_LINKS} links"),
-                self.links.len(),
-            ));
-        }
-        let links: Vec<Link> = self.links.iter().map(|l| link(l.from, l.to, l.k_n_m, l.c_ns_m)).collect();
-        LumpedOccupant::new(p, &self.masses_kg, &links, self.head)
-    }
-}
-
-/// The occupant `model` at its reference mass (the rigid and Fairley–Griffin models at 1 kg,
-/// the others as published or given); [`AnyOccupant::for_driver`] scales it.
-pub fn build(
-    model: OccupantModel,
-    fairley_griffin: &FairleyGriffinConfig,
-    custom: Option<&CustomOccupantConfig>,
-) -> Result<AnyOccupant> {
-    fairley_griffin.validate("seat.fairley_griffin")?;
-    AnyOccupant::build(model, &OccupantInputs { fairley_griffin, custom })
-}
-
-impl FairleyGriffinConfig {
-    /// The built-in `fairley-griffin` of `[seat.fairley_griffin]` at 1 kg.
-    pub fn build_from(inputs: &OccupantInputs) -> Result<LumpedOccupant<4>> {
-        inputs.fairley_griffin.build(1.0)
-    }
-}
-
-/// The built-in `rigid` at its reference mass of 1 kg ([`AnyOccupant::for_driver`] gives it
-/// the driver's).
-pub fn rigid_from(_: &OccupantInputs) -> Result<super::rigid::RigidOccupant> {
-    Ok(super::rigid::RigidOccupant::new(1.0))
-}
-
-/// The built-in `wan-schimmels`, as published.
-pub fn wan_schimmels_from(_: &OccupantInputs) -> Result<LumpedOccupant<10>> {
-    Ok(wan_schimmels())
-}
-
-/// The built-in `boileau-rakheja`, as published.
-pub fn boileau_rakheja_from(_: &OccupantInputs) -> Result<LumpedOccupant<10>> {
-    Ok(boileau_rakheja())
-}
-
-impl CustomOccupantConfig {
-    /// The built-in `custom` of `[seat.custom_occupant]`, which must be given.
-    pub fn build_from(inputs: &OccupantInputs) -> Result<LumpedOccupant<{ 2 * MAX_MASSES }>> {
-        let custom = inputs.custom.ok_or_else(|| {
-            Error::invalid(
-                "seat.custom_occupant",
-                "given for seat.occupant = \"custom\" (masses_kg and links)",
-                "no section",
-            )
-        })?;
-        custom.build()
-    }
 }
 
 /// `match $value { AnyOccupant::V(o) => AnyOccupant::V($body), … }`: the same model, changed.

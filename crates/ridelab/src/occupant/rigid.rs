@@ -16,6 +16,12 @@ impl RigidOccupant {
         Self { mass_kg, inverse_mass: 1.0 / mass_kg }
     }
 
+    /// The built-in `rigid` at its reference mass of 1 kg
+    /// ([`AnyOccupant::for_driver`](super::AnyOccupant::for_driver) gives it the driver's).
+    pub fn build<I: ?Sized>(_: &I) -> crate::error::Result<Self> {
+        Ok(Self::new(1.0))
+    }
+
     /// The same occupant with its mass times `factor`.
     pub fn scaled(&self, factor: f64) -> Self {
         Self::new(self.mass_kg * factor)

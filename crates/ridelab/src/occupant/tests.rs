@@ -1,9 +1,10 @@
 //! The lumped occupants against their own time-domain model, on the published models: a test
 //! above both `lumped.rs` and `models.rs`.
 
+use super::fairley_griffin::FairleyGriffinConfig;
 use super::interface::{Cushion, Occupant};
 use super::lumped::*;
-use super::models::{boileau_rakheja, wan_schimmels, FairleyGriffinConfig};
+use super::published::{boileau_rakheja, wan_schimmels};
 use nalgebra::{Complex, DMatrix, DVector, SVector};
 
 /// The response to a harmonic frame motion under the cushion from the occupant's own

@@ -2,6 +2,10 @@
 //! source), and the commented TOML of a scenario.
 
 use super::schema::Scenario;
+use crate::control::ControlConfig;
+use crate::damper::DamperConfig;
+use crate::registry::SectionDoc;
+use crate::seat::SeatConfig;
 
 /// The comment printed after each key of the default scenario: unit, meaning, source.
 pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
@@ -25,21 +29,6 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("damper.gas.volume_m3", "m³; initial gas volume V0 of Eq. 3 (not printed; design mode only)"),
     ("damper.gas.pressure_pa", "Pa; initial gas pressure P0 of Eq. 3 (not printed; design mode only)"),
     ("damper.gas.polytropic_index", "1; n of Eq. 3 (adiabatic nitrogen 1.4; design mode only)"),
-    ("damper.mr_spencer.c0a_ns_m", "N·s/m; c0 at 0 V (dyno set: 784)"),
-    ("damper.mr_spencer.c0b_ns_m_v", "N·s/(m·V); c0 per volt of u (1803)"),
-    ("damper.mr_spencer.k0_n_m", "N/m; k0 (3610)"),
-    ("damper.mr_spencer.c1a_ns_m", "N·s/m; c1 at 0 V (14649)"),
-    ("damper.mr_spencer.c1b_ns_m_v", "N·s/(m·V); c1 per volt of u (34622)"),
-    ("damper.mr_spencer.k1_n_m", "N/m; accumulator stiffness k1 (840)"),
-    ("damper.mr_spencer.x0_m", "m; accumulator offset x0, preload −k1·x0 balanced at rest (0.0245)"),
-    ("damper.mr_spencer.alpha_a_n_m", "N/m; α at 0 V (12441)"),
-    ("damper.mr_spencer.alpha_b_n_m_v", "N/(m·V); α per volt of u (38430)"),
-    ("damper.mr_spencer.gamma_per_m_n", "m^-n; γ of the Bouc–Wen equation (136320)"),
-    ("damper.mr_spencer.beta_per_m_n", "m^-n; β of the Bouc–Wen equation (2059020)"),
-    ("damper.mr_spencer.a_ratio", "1; A of the Bouc–Wen equation (58)"),
-    ("damper.mr_spencer.n_exponent", "1; n of the Bouc–Wen equation (2)"),
-    ("damper.mr_spencer.eta_per_s", "1/s; coil driver filter u̇ = −η(u − v) (190)"),
-    ("damper.mr_spencer.voltage_max_v", "V; the driver's largest voltage (2)"),
     ("seat.m1_kg", "kg; seat frame mass m1 (paper 4.1: 20)"),
     ("seat.driver_mass_kg", "kg; actual driver mass m2 on the seat (paper 4.1: 50)"),
     ("seat.nominal_driver_mass_kg", "kg; nominal driver mass m20 of the controller's model (Eq. 11: 50)"),
@@ -47,9 +36,6 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("seat.k2_n_m", "N/m; cushion stiffness k2 (paper 4.1: 8228.78)"),
     ("seat.c2_ns_m", "N·s/m; cushion damping c2 (paper 4.1: 152.8)"),
     ("seat.occupant_mass", "\"driver-mass\" (a model scaled to driver_mass_kg, frequencies kept) or \"published\""),
-    ("seat.fairley_griffin.natural_freq_hz", "Hz; Fairley & Griffin 1989 one-DOF model (5)"),
-    ("seat.fairley_griffin.damping_ratio", "1; its damping ratio (0.475)"),
-    ("seat.fairley_griffin.fixed_fraction", "1; the fraction of the mass fixed to the seat, m0/M (0)"),
     ("truck.coupling", "\"one-way\" (Eq. 21 as printed) or \"two-way\" (mount and seat reactions)"),
     ("truck.mp1_kg", "kg; front unsprung mass m_p1 (Table 1: 803)"),
     ("truck.mp2_kg", "kg; rear unsprung mass m_p2 (Table 1: 1503)"),
@@ -76,30 +62,6 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("truck.e_m", "m; cabin C.G. to seat e, q0 = z9 − e·z11 (Table 1: 0.01)"),
     ("control.sample_rate_hz", "Hz; controller sample rate, zero-order hold (paper: not given)"),
     ("control.field_lag_s", "s; first-order lag of the field, ER response time (0 = as the paper)"),
-    ("control.smc.surface", "\"printed\" (C below, default) or \"designed\" (from poles, Eq. 15)"),
-    ("control.smc.c", "surface gradient C of Eq. 14 (Section 3: printed)"),
-    ("control.smc.poles", "1/s; desired sliding poles for \"designed\" (Section 3: -10±10i, -60)"),
-    ("control.smc.uncertainty", "\"printed\" (Ā, φ below) or \"mass-range\" (from driver_mass_range_kg)"),
-    ("control.smc.a_bar_row4", "Ā row 4: ā41, ā42, ā43, ā44 (Section 3: printed)"),
-    ("control.smc.phi", "1; φ of Eqs. 12, 16 (Section 3: 0.53)"),
-    ("control.smc.driver_mass_range_kg", "kg; [min, max] driver mass for \"mass-range\""),
-    ("control.smc.k", "K of Eq. 16 (Section 3: 35.0; a tuned value, not the bound)"),
-    ("control.smc.epsilon", "boundary layer ε of sat(S/ε) (Section 3: 0.18)"),
-    ("control.smc.psi1_m", "m; ψ1 ≥ |q0| for the K bound of Eq. 16 (smc: report only; smc-designed: its K)"),
-    ("control.smc.psi2_m_s", "m/s; ψ2 ≥ |q̇0| for the K bound of Eq. 16 (smc: report only; smc-designed: its K)"),
-    ("control.smc.layer_delays", "smc-designed: boundary layer time constant at gain K, in loop delays (lag + half a sample)"),
-    ("control.lqr.accel_ref_m_s2", "m/s²; lqr: cushion acceleration that costs 1 (Bryson's rule)"),
-    ("control.lqr.travel_ref_m", "m; lqr: suspension travel q1 - q0 that costs 1"),
-    ("control.lqr.force_ref_n", "N; lqr: controllable force that costs 1"),
-    ("control.constant.field_kv_mm", "kV/mm; E0 of the constant-field controller"),
-    ("control.constant.voltage_v", "V; the constant coil voltage (MR dampers)"),
-    ("control.skyhook.c_sky_ns_m", "N·s/m; c_sky of continuous skyhook (≈ 0.7 × critical of the seat)"),
-    ("control.skyhook.field_on_kv_mm", "kV/mm; field of on-off skyhook when on"),
-    ("control.skyhook.voltage_on_v", "V; coil voltage of on-off skyhook when on (MR dampers)"),
-    ("control.skyhook.reference", "\"frame\" (q̇1) or \"driver\" (q̇2): the sky velocity, also for hybrid"),
-    ("control.groundhook.c_ground_ns_m", "N·s/m; c_gnd of groundhook, u = -c_gnd·q̇0"),
-    ("control.hybrid.gain_ns_m", "N·s/m; G of the hybrid law"),
-    ("control.hybrid.alpha", "1; α: 1 = skyhook, 0 = groundhook"),
     ("damper_test.amplitude_m", "m; piston displacement amplitude (paper 2.2: 20 mm)"),
     ("damper_test.freqs_hz", "Hz; excitation frequencies (paper 2.2: 0.5 to 3.5)"),
     ("damper_test.fields_kv_mm", "kV/mm; fields of an ER damper (paper 2.2: 0 to 5)"),
@@ -161,22 +123,10 @@ const SECTION_DOCS: &[(&str, &str)] = &[
     ("damper", "the seat's damper (model) and the cylindrical ER damper (Eqs. 2-8, 19)"),
     ("damper.geometry", "damper geometry (Section 2.2)"),
     ("damper.gas", "accumulator gas (Eq. 3), used in design mode"),
-    ("damper.mr_spencer", "MR damper, Spencer et al. 1997 modified Bouc-Wen (model \"mr-spencer\"); defaults: the 0-2 V dyno \
-calibration of github.com/waqasmbaig/Semi-Active-MR-Damper-Control, not Spencer's 1997 table.\n\
-# Model \"mr-tanh\" needs a [damper.mr_tanh] section (no published set): ca_ns_m, cb_ns_m_v, k_n_m, alpha_a_n,\n\
-# alpha_b_n_v, beta_s_m, delta_ratio, f0_n, lag_s, voltage_max_v; F: c·v + k·x + α·tanh(β·v + δ·sgn x) + f0"),
     ("seat", "2-DOF seat suspension (Eqs. 9-13, Section 4.1) and its occupant; on the cushion the occupant's seat-contact \
-point carries the cushion in series with the model's own seat link.\n\
-# seat.occupant \"custom\" needs [seat.custom_occupant]: masses_kg (the first is the contact point, 0 for a massless one; up to 8 more),\n\
-# links (a list of { from, to, k_n_m, c_ns_m }, 0 the contact point) and head (an index, optional)"),
-    ("seat.fairley_griffin", "Fairley & Griffin 1989 apparent-mass model (seat.occupant \"fairley-griffin\")"),
+point carries the cushion in series with the model's own seat link"),
     ("truck", "pitch-plane truck (Eqs. 21-22, Table 1)"),
     ("control", "controllers; every one goes through Eq. 18 and Eq. 19"),
-    ("control.smc", "sliding-mode controller (Eqs. 14-17)"),
-    ("control.constant", "constant field"),
-    ("control.skyhook", "skyhook, continuous and on-off (Karnopp)"),
-    ("control.groundhook", "groundhook"),
-    ("control.hybrid", "hybrid skyhook-groundhook"),
     ("damper_test", "damper characterisation, Fig. 2b (ridelab damper)"),
     ("transmissibility", "stepped-sine transmissibility, Fig. 6 (ridelab transmissibility)"),
     ("sine", "resonance response, Fig. 7 (ridelab sine)"),
@@ -214,8 +164,38 @@ pub fn key_doc(key: &str) -> Option<String> {
         "control.controller" => {
             Some(choice(&ControllerKind::NAMES, ControllerKind::default().name(), "the controller of a run"))
         }
-        _ => KEY_DOCS.iter().find(|(k, _)| *k == key).map(|(_, d)| d.to_string()),
+        _ => KEY_DOCS.iter().find(|(k, _)| *k == key).map(|(_, d)| d.to_string()).or_else(|| {
+            let (section, leaf) = key.rsplit_once('.')?;
+            let section = model_sections().find(|s| s.key == section)?;
+            section.keys.iter().find(|(k, _)| *k == leaf).map(|(_, d)| d.to_string())
+        }),
     }
+}
+
+/// Every built-in model's own section, of every family, from the families' lists.
+fn model_sections() -> impl Iterator<Item = &'static SectionDoc> {
+    DamperConfig::MODEL_SECTIONS.iter().chain(ControlConfig::MODEL_SECTIONS).chain(SeatConfig::MODEL_SECTIONS)
+}
+
+/// The documentation line of a section (`damper.geometry`), if it has one.
+fn section_doc(name: &str) -> Option<&'static str> {
+    let own = SECTION_DOCS.iter().find(|(k, _)| *k == name).map(|(_, d)| *d);
+    own.or_else(|| model_sections().find(|s| s.key == name).map(|s| s.doc))
+}
+
+/// The comment lines on the model sections of the section `name` that `plain` leaves out (an
+/// optional section not given, such as `[damper.mr_tanh]`): what it is and its keys.
+fn absent_sections(name: &str, plain: &str) -> String {
+    let mut out = String::new();
+    for s in model_sections() {
+        let parent = s.key.rsplit_once('.').map_or("", |(p, _)| p);
+        if parent == name && !plain.contains(&format!("[{}]", s.key)) {
+            let keys: Vec<&str> = s.keys.iter().map(|(k, _)| *k).collect();
+            out.push_str(&format!("# [{}], not written (given only when needed): {}\n", s.key, s.doc));
+            out.push_str(&format!("#   its keys: {}\n", keys.join(", ")));
+        }
+    }
+    out
 }
 
 impl Scenario {
@@ -233,9 +213,10 @@ impl Scenario {
             if let Some(name) = trimmed.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
                 section = name.to_string();
                 out.push('\n');
-                if let Some((_, d)) = SECTION_DOCS.iter().find(|(k, _)| *k == name) {
+                if let Some(d) = section_doc(name) {
                     out.push_str(&format!("# {d}\n"));
                 }
+                out.push_str(&absent_sections(name, &plain));
                 out.push_str(line);
                 out.push('\n');
             } else if let Some((key, _)) = trimmed.split_once(" = ") {

@@ -16,7 +16,7 @@ fn every_printed_key_has_a_doc_and_every_doc_a_key() {
     let text = Scenario::default().to_commented_toml();
     let mut section = String::new();
     let mut seen = Vec::new();
-    for line in text.lines() {
+    for line in text.lines().filter(|l| !l.starts_with('#')) {
         if let Some(name) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
             section = name.into();
         } else if let Some((key, _)) = line.split_once(" = ") {
@@ -27,6 +27,26 @@ fn every_printed_key_has_a_doc_and_every_doc_a_key() {
     }
     for (k, _) in KEY_DOCS {
         assert!(seen.iter().any(|s| s == k), "doc for {k} but no such key");
+    }
+    // The built-in models' own sections document themselves: each key of those written, and
+    // those left out (an optional section with no defaults) are named above their family.
+    let sections = crate::damper::DamperConfig::MODEL_SECTIONS
+        .iter()
+        .chain(crate::control::ControlConfig::MODEL_SECTIONS)
+        .chain(crate::seat::SeatConfig::MODEL_SECTIONS);
+    for section in sections {
+        if text.contains(&format!("\n[{}]\n", section.key)) {
+            for (k, _) in section.keys {
+                let full = format!("{}.{k}", section.key);
+                assert!(seen.contains(&full), "doc for {full} but no such key");
+            }
+        } else {
+            assert!(
+                text.contains(&format!("# [{}], not written", section.key)),
+                "{} undocumented",
+                section.key
+            );
+        }
     }
 }
 

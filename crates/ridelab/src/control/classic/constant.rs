@@ -1,7 +1,10 @@
 //! A constant command: the field E0 of an ER damper, the coil voltage of an MR damper.
 
 use crate::control::controller::{Controller, Demand, Observation};
+use crate::control::inputs::{CommandLimits, ControllerInputs};
 use crate::control::kind::ControllerKind;
+use crate::error::Result;
+use crate::registry::{HasSection, ModelSection};
 use serde::{Deserialize, Serialize};
 
 /// `control.constant`.
@@ -20,6 +23,19 @@ impl Default for ConstantConfig {
     }
 }
 
+impl ModelSection for ConstantConfig {
+    type Context = CommandLimits;
+    const DOC: &'static str = "constant field";
+    const KEYS: &'static [(&'static str, &'static str)] = &[
+        ("field_kv_mm", "kV/mm; E0 of the constant-field controller"),
+        ("voltage_v", "V; the constant coil voltage (MR dampers)"),
+    ];
+    fn validate(&self, p: &str, limits: &CommandLimits) -> Result<()> {
+        limits.field(&format!("{p}.field_kv_mm"), self.field_kv_mm)?;
+        limits.voltage(&format!("{p}.voltage_v"), self.voltage_v)
+    }
+}
+
 /// A constant command (a field E0 for the ER damper), or a command set from outside the loop
 /// (a rig's amplifier driven by a host, a damper commanded by another simulator): whatever it
 /// holds, limited by the stage to the damper's range.
@@ -27,6 +43,14 @@ impl Default for ConstantConfig {
 pub struct ConstantField {
     /// The command, in the damper's unit (kV/mm for ER).
     pub command: f64,
+}
+
+impl ConstantField {
+    /// The built-in `constant`: `control.constant`'s key in the damper's unit.
+    pub fn build(inputs: &ControllerInputs<impl HasSection<ConstantConfig>>) -> Result<Self> {
+        let c = inputs.section();
+        Ok(Self { command: inputs.in_command_unit(c.field_kv_mm, c.voltage_v) })
+    }
 }
 
 impl Controller for ConstantField {

@@ -1,7 +1,10 @@
 //! Skyhook, continuous and on–off (Karnopp et al.).
 
 use crate::control::controller::{Controller, Demand, Observation};
+use crate::control::inputs::{CommandLimits, ControllerInputs};
 use crate::control::kind::ControllerKind;
+use crate::error::{require_non_negative, Result};
+use crate::registry::{HasSection, ModelSection};
 use serde::{Deserialize, Serialize};
 
 /// Which absolute velocity the skyhook term uses.
@@ -47,6 +50,22 @@ impl Default for SkyhookConfig {
     }
 }
 
+impl ModelSection for SkyhookConfig {
+    type Context = CommandLimits;
+    const DOC: &'static str = "skyhook, continuous and on-off (Karnopp)";
+    const KEYS: &'static [(&'static str, &'static str)] = &[
+        ("c_sky_ns_m", "N·s/m; c_sky of continuous skyhook (≈ 0.7 × critical of the seat)"),
+        ("field_on_kv_mm", "kV/mm; field of on-off skyhook when on"),
+        ("voltage_on_v", "V; coil voltage of on-off skyhook when on (MR dampers)"),
+        ("reference", "\"frame\" (q̇1) or \"driver\" (q̇2): the sky velocity, also for hybrid"),
+    ];
+    fn validate(&self, p: &str, limits: &CommandLimits) -> Result<()> {
+        limits.field(&format!("{p}.field_on_kv_mm"), self.field_on_kv_mm)?;
+        limits.voltage(&format!("{p}.voltage_on_v"), self.voltage_on_v)?;
+        require_non_negative(&format!("{p}.c_sky_ns_m"), self.c_sky_ns_m)
+    }
+}
+
 /// Continuous skyhook: u = c_sky·v_sky (the stage clips it to what the damper can do).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Skyhook {
@@ -54,6 +73,14 @@ pub struct Skyhook {
     pub c_sky_ns_m: f64,
     /// Whose absolute velocity is v_sky.
     pub reference: SkyReference,
+}
+
+impl Skyhook {
+    /// The built-in `skyhook` of `control.skyhook`.
+    pub fn build(inputs: &ControllerInputs<impl HasSection<SkyhookConfig>>) -> Result<Self> {
+        let c = inputs.section();
+        Ok(Self { c_sky_ns_m: c.c_sky_ns_m, reference: c.reference })
+    }
 }
 
 impl Controller for Skyhook {
@@ -73,6 +100,17 @@ pub struct SkyhookOnOff {
     pub command_on: f64,
     /// Whose absolute velocity is v_sky.
     pub reference: SkyReference,
+}
+
+impl SkyhookOnOff {
+    /// The built-in `skyhook-onoff` of `control.skyhook`: its "on" key in the damper's unit.
+    pub fn build(inputs: &ControllerInputs<impl HasSection<SkyhookConfig>>) -> Result<Self> {
+        let c = inputs.section();
+        Ok(Self {
+            command_on: inputs.in_command_unit(c.field_on_kv_mm, c.voltage_on_v),
+            reference: c.reference,
+        })
+    }
 }
 
 impl Controller for SkyhookOnOff {
