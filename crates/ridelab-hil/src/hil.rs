@@ -285,7 +285,7 @@ fn run_with<C: Controller, R: Rig + ?Sized, D: Damper>(
     let base = TruckOnRoad { truck: system.truck, road: &road };
     let warm = (ride_cfg.warmup_s / dt).round() as u64;
     let n = (ride_cfg.duration_s / dt).round() as u64;
-    let mut metrics = RideMetrics::new(ride::metrics_config(ride_cfg, dt), n as usize)?;
+    let mut metrics = RideMetrics::new(ride::metrics_config(ride_cfg, dt, None), n as usize)?;
     let mut exec = Executive::new(Duration::from_secs_f64(dt), opts.as_fast_as_possible);
     let (mut jitter, mut compute) =
         (Vec::with_capacity((warm + n) as usize), Vec::with_capacity((warm + n) as usize));
@@ -376,8 +376,9 @@ fn run_with<C: Controller, R: Rig + ?Sized, D: Damper>(
                 command: applied,
                 saturated: act.saturated,
                 road_m: inputs[0].front_m,
-                // The rig measures the cushion, not the occupant's head.
+                // The rig measures the cushion, not the occupant's head, nor its buffers' force.
                 head_m_s2: f64::NAN,
+                end_stop_force_n: 0.0,
             });
         }
         z = next;

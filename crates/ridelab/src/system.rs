@@ -10,7 +10,7 @@ use crate::fluid::BinghamFluid;
 use crate::linear;
 use crate::occupant::{AnyOccupant, RigidOccupant};
 use crate::road::{RoadConfig, RoadSignal};
-use crate::seat::{LinearSeat, Seat, SeatConfig};
+use crate::seat::{LinearSeat, Seat, SeatConfig, SuspensionElements};
 use crate::sim::{check_step, SeatOn, TruckOnRoad};
 use crate::truck::{Truck, TruckConfig};
 use nalgebra::DMatrix;
@@ -31,6 +31,9 @@ pub struct System {
     /// The seat's masses, springs and cushion; `driver_mass_kg` is the occupant's mass and
     /// `nominal_driver_mass_kg` the controller's model's.
     pub seat: SeatConfig,
+    /// The suspension's spring, friction and end stops (`seat.spring`, `seat.friction`,
+    /// `seat.end_stops`); each seat carries its own load on them.
+    pub elements: SuspensionElements,
     /// The truck.
     pub truck: Truck,
     /// The road presets and synthesis settings.
@@ -81,10 +84,12 @@ impl System {
             range: seat_damper.command_range(),
         })?;
         let occupant = seat.occupant_model()?;
+        let elements = SuspensionElements::build(&seat)?;
         let s = Self {
             damper: seat_damper,
             er_damper,
             occupant,
+            elements,
             seat,
             truck: Truck::new(truck),
             roads,
@@ -97,8 +102,9 @@ impl System {
     }
 
     /// Rejects a step too large for RK4 on the truck carrying the seat.
+    /// The seat linearised at its stiffest (the friction's slope F_c/v_f as damping) counts.
     pub fn check_step(&self) -> Result<()> {
-        check_step("truck + seat", self.dt_s, &linear::eigenvalues(&self.ride_state_matrix()))
+        check_step("truck + seat", self.dt_s, &linear::eigenvalues(&self.state_matrix(true)))
     }
 
     /// The same system with another driver mass (kg, > 0) on the seat.
@@ -134,7 +140,7 @@ impl System {
 
     /// The seat with `damper` and the paper's rigid driver of `seat.driver_mass_kg`.
     pub fn seat_with<D: Damper>(&self, damper: D) -> Seat<D, RigidOccupant> {
-        Seat::new(&self.seat, damper, RigidOccupant::new(self.seat.driver_mass_kg))
+        Seat::new(&self.seat, &self.elements, damper, RigidOccupant::new(self.seat.driver_mass_kg))
     }
 
     /// The paper's seat: the ER damper of the damper section and the rigid driver, whatever
@@ -145,20 +151,30 @@ impl System {
         self.seat_with(self.er_damper)
     }
 
-    /// Whether the seat is the paper's: the ER damper and the rigid driver.
+    /// Whether the seat is the paper's: the ER damper, the rigid driver, the linear spring, no
+    /// friction and the end stops counted only.
     pub fn is_paper_seat(&self) -> bool {
-        self.damper.kind() == DamperModel::Er && matches!(self.occupant, AnyOccupant::Rigid(_))
+        self.damper.kind() == DamperModel::Er
+            && matches!(self.occupant, AnyOccupant::Rigid(_))
+            && self.elements.is_paper()
     }
 
     /// The paper's linear seat (Eq. 10) with the actual driver mass and the seat's damper's
     /// passive linear part.
     pub fn linear_seat(&self) -> LinearSeat {
-        LinearSeat::new(&self.seat, &self.damper.linear(), self.seat.driver_mass_kg)
+        self.linear_seat_of(self.seat.driver_mass_kg)
     }
 
     /// The controller's model: the linear seat with the nominal driver mass m20.
     pub fn nominal_seat(&self) -> LinearSeat {
-        LinearSeat::new(&self.seat, &self.damper.linear(), self.seat.nominal_driver_mass_kg)
+        self.linear_seat_of(self.seat.nominal_driver_mass_kg)
+    }
+
+    /// The linear seat (Eq. 10) with a rigid driver of `driver_mass_kg`: the spring's
+    /// small-amplitude stiffness carrying m1 and that driver, the damper's passive linear part.
+    fn linear_seat_of(&self, driver_mass_kg: f64) -> LinearSeat {
+        let spring = self.elements.carrying(self.seat.m1_kg + driver_mass_kg).spring.stiffness_n_m();
+        LinearSeat::new(&self.seat, spring, &self.damper.linear(), driver_mass_kg)
     }
 
     /// The built-in controller `kind` with the scenario's parameters, commanding the seat's
@@ -187,9 +203,16 @@ impl System {
     /// The state matrix of the truck carrying the linearised seat (the damper's passive linear
     /// part; 16 × 16 with the paper's driver).
     pub fn ride_state_matrix(&self) -> DMatrix<f64> {
+        self.state_matrix(false)
+    }
+
+    /// The state matrix of the truck carrying the linearised seat, at its stiffest (the
+    /// friction's slope as damping) or not.
+    fn state_matrix(&self, stiffest: bool) -> DMatrix<f64> {
         let still = RoadSignal::new(0.0, 1.0, Vec::new(), None, 0.0);
         crate::with_seat!(self, |seat| {
-            SeatOn { base: TruckOnRoad { truck: self.truck, road: &still }, seat: seat.linearised() }
+            let seat = if stiffest { seat.linearised_stiffest() } else { seat.linearised() };
+            SeatOn { base: TruckOnRoad { truck: self.truck, road: &still }, seat }
                 .state_matrix(&Default::default())
         })
     }
@@ -223,7 +246,7 @@ macro_rules! with_seat {
         let system: &$crate::System = &$system;
         $crate::with_damper!(system.damper, |damper| {
             $crate::with_occupant!(system.occupant(), |occupant| {
-                let $seat = $crate::seat::Seat::new(&system.seat, damper, occupant);
+                let $seat = $crate::seat::Seat::new(&system.seat, &system.elements, damper, occupant);
                 $body
             })
         })

@@ -58,6 +58,9 @@ impl Serialize for SineReport {
         if let Some(h) = c.head_accel_amplitude_m_s2 {
             summary["head_accel_amplitude_m_s2"] = h.into();
         }
+        if let Some(e) = &r.end_stops {
+            summary["end_stops"] = serde_json::json!(e);
+        }
         summary.serialize(s)
     }
 }

@@ -810,3 +810,31 @@ fn set_takes_any_key_and_named_flags_win_and_say_so() {
         assert!(!out.status.success() && stderr.contains(says), "{args:?}: {stderr}");
     }
 }
+
+#[test]
+fn modelled_end_stops_report_their_penetration_and_force_beside_the_hits() {
+    let stops = ["--set", "seat.end_stops.model=hunt-crossley", "--set", "ride.travel_limit_m=0.01"];
+    let with = |args: &[&str]| json(&ridelab(&[args, &stops[..], &["--json"]].concat()));
+    let v = with(&["ride", "--road", "paved", "--duration", "20"]);
+    let t = &v["travel"];
+    let (depth, force) = (
+        t["end_stops"]["max_penetration_m"].as_f64().unwrap(),
+        t["end_stops"]["peak_force_n"].as_f64().unwrap(),
+    );
+    assert!(t["end_stop_hits"].as_u64().unwrap() > 0 && depth > 0.0 && force > 0.0, "{t}");
+    // The buffers hold the travel: beyond the gap by no more than the deepest penetration.
+    assert!((t["max_abs_m"].as_f64().unwrap() - 0.01 - depth).abs() < 1e-3, "{t}");
+    let v = with(&["sine", "--amplitude", "0.02", "--duration", "6"]);
+    assert!(v["end_stops"]["peak_force_n"].as_f64().unwrap() > 0.0, "{v}");
+    let v = with(&["seat-test", "--class", "EM3", "--duration", "10"]);
+    for m in v["masses"].as_array().unwrap() {
+        assert!(
+            m["end_stops"]["max_penetration_m"].is_f64()
+                && m["passive"]["end_stops"]["peak_force_n"].is_f64(),
+            "{m}"
+        );
+    }
+    // Counted only (the default), nothing new is reported.
+    let v = json(&ridelab(&["ride", "--duration", "10", "--json"]));
+    assert!(v["travel"].get("end_stops").is_none(), "{v}");
+}

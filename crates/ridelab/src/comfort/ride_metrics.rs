@@ -3,6 +3,7 @@
 //! statistics and the cushion PSD against the withdrawn FDP boundary. Nothing here knows the
 //! models that made the samples.
 
+use super::end_stops::EndStopMetrics;
 use super::exposure::HoursToValues;
 use super::fdp::{Boundary, FdpLimit, PsdConversion, FDP_SOURCE};
 use super::metrics::evaluate_by;
@@ -20,6 +21,8 @@ pub struct RideMetricsConfig {
     pub dt_s: f64,
     /// |travel| at the end stops, m.
     pub travel_limit_m: f64,
+    /// The gap of modelled end-stop buffers, m (`None` where they are counted only).
+    pub end_stop_gap_m: Option<f64>,
     /// Welch segment of the cushion PSD, samples (a power of two).
     pub psd_segment: usize,
     /// Exposure of the FDP boundary drawn over the PSD, h.
@@ -50,6 +53,8 @@ pub struct RideSample {
     pub road_m: f64,
     /// Head acceleration, m/s² (NaN for an occupant without a head).
     pub head_m_s2: f64,
+    /// The end-stop buffers' force, N (0 where they are not modelled).
+    pub end_stop_force_n: f64,
 }
 
 /// ISO 2631 quantities of the cushion.
@@ -101,6 +106,9 @@ pub struct TravelMetrics {
     pub limit_m: f64,
     /// Times |q1 − q0| went beyond the limit.
     pub end_stop_hits: usize,
+    /// How hard the buffers were met, where they are modelled.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub end_stops: Option<EndStopMetrics>,
 }
 
 /// The command's statistics.
@@ -193,6 +201,7 @@ pub struct RideMetrics {
     travel_sq: f64,
     travel_max: f64,
     hits: usize,
+    end_stops: EndStopMetrics,
     beyond: bool,
     command_sq: f64,
     command_sum: f64,
@@ -233,6 +242,7 @@ impl RideMetrics {
             travel_sq: 0.0,
             travel_max: 0.0,
             hits: 0,
+            end_stops: EndStopMetrics::default(),
             beyond: false,
             command_sq: 0.0,
             command_sum: 0.0,
@@ -263,6 +273,9 @@ impl RideMetrics {
         self.samples += 1;
         self.travel_sq += s.travel_m * s.travel_m;
         self.travel_max = self.travel_max.max(s.travel_m.abs());
+        if let Some(gap) = self.cfg.end_stop_gap_m {
+            self.end_stops.push(gap, s.travel_m, s.end_stop_force_n);
+        }
         let out = s.travel_m.abs() > self.cfg.travel_limit_m;
         self.hits += (out && !self.beyond) as usize;
         self.beyond = out;
@@ -331,6 +344,7 @@ impl RideMetrics {
                 max_abs_m: self.travel_max,
                 limit_m: cfg.travel_limit_m,
                 end_stop_hits: self.hits,
+                end_stops: cfg.end_stop_gap_m.map(|_| self.end_stops),
             },
             command: CommandMetrics {
                 rms: (self.command_sq / nf).sqrt(),
@@ -372,6 +386,7 @@ mod tests {
         let cfg = RideMetricsConfig {
             dt_s: 1e-3,
             travel_limit_m: 0.05,
+            end_stop_gap_m: None,
             psd_segment: 8192,
             fdp_exposure_h: 1.0,
             fdp_psd_conversion: PsdConversion::ThirdOctave,

@@ -29,6 +29,8 @@ pub struct SeatOutputs {
     pub head_accel_m_s2: f64,
     /// [`signals::DAMPER_FORCE_N`].
     pub damper_force_n: f64,
+    /// The end-stop buffers' force on the floor, N (0 where they are not modelled).
+    pub end_stop_force_n: f64,
     /// [`signals::DEMAND_N`].
     pub demand_n: f64,
     /// The damper's command in effect ([`signals::FIELD_KV_MM`] for ER).
@@ -65,6 +67,7 @@ impl SeatOutputs {
             cushion_accel_m_s2: seat.cushion_accel(&s.seat, &ds.seat),
             head_accel_m_s2: seat.occupant.head_accel(&ds.seat.occupant).unwrap_or(f64::NAN),
             damper_force_n: seat.damper.force_n(d, stroke),
+            end_stop_force_n: seat.elements.end_stops.force_n(stroke),
             demand_n: act.demand_n,
             command: act.applied,
             saturated: act.saturated,

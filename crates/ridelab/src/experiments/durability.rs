@@ -92,7 +92,15 @@ pub fn run_one<C: Controller>(
     }
     let damper = system.er_damper.with_thermal(cfg.thermal);
     crate::with_occupant!(system.occupant(), |occupant| {
-        run_seat(Seat::new(&system.seat, damper, occupant), system, cfg, controller, platform, name, progress)
+        run_seat(
+            Seat::new(&system.seat, &system.elements, damper, occupant),
+            system,
+            cfg,
+            controller,
+            platform,
+            name,
+            progress,
+        )
     })
 }
 

@@ -2,6 +2,7 @@
 //! acceleration and field, uncontrolled against controlled.
 
 use super::rig::{sine_response, RigTiming};
+use crate::comfort::EndStopMetrics;
 use crate::control::{Controller, ControllerKind};
 use crate::damper::Damper;
 use crate::error::Result;
@@ -52,6 +53,10 @@ pub struct SineSummary {
     /// The time histories.
     #[serde(skip)]
     pub history: History,
+    /// How hard the run met the end-stop buffers, over the whole run (their gap `None` where
+    /// they are counted only).
+    #[serde(skip)]
+    pub end_stops: Option<EndStopMetrics>,
 }
 
 /// Result of `ridelab sine`.
@@ -67,6 +72,10 @@ pub struct SineResult {
     pub passive: SineSummary,
     /// Under the chosen controller.
     pub controlled: SineSummary,
+    /// How hard the two runs met the end-stop buffers (the worse of them), where the buffers
+    /// are modelled.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub end_stops: Option<EndStopMetrics>,
 }
 
 /// One run of any seat under any controller.
@@ -86,7 +95,12 @@ pub fn one<D: Damper, O: Occupant, C: Controller>(
     let name = controller.name().to_string();
     let signal = seat.damper.command_signal();
     h.command_signal = signal.name;
+    let gap = seat.elements.end_stops.gap_m();
+    let mut stops = EndStopMetrics::default();
     let r = sine_response(seat, controller, timing, platform, settle, periods, |s| {
+        if let Some(gap) = gap {
+            stops.push(gap, s.x[0] - s.platform.q0_m, s.end_stop_force_n);
+        }
         if i.is_multiple_of(every) {
             h.time_s.push(s.t_s);
             h.q0_m.push(s.platform.q0_m);
@@ -104,22 +118,27 @@ pub fn one<D: Damper, O: Occupant, C: Controller>(
         command_rms: ByCommand::new(signal, "rms", r.command_rms),
         saturated_fraction: ByCommand::new(signal, "saturated_fraction", r.saturated_fraction),
         history: h,
+        end_stops: gap.map(|_| stops),
     })
 }
 
 /// Passive against the built-in controller `kind` at the configured frequency and amplitude.
 pub fn run(system: &System, cfg: &SineTestConfig, kind: ControllerKind) -> Result<SineResult> {
     let timing = RigTiming::of(system);
+    let passive = crate::with_seat!(system, |seat| one(
+        seat,
+        system.controller(ControllerKind::Passive)?,
+        timing,
+        cfg
+    ))?;
+    let controlled = crate::with_seat!(system, |seat| one(seat, system.controller(kind)?, timing, cfg))?;
+    let end_stops = passive.end_stops.zip(controlled.end_stops).map(|(a, b)| EndStopMetrics::worst([a, b]));
     Ok(SineResult {
         freq_hz: cfg.freq_hz,
         amplitude_m: cfg.amplitude_m,
         driver_mass_kg: system.seat.driver_mass_kg,
-        passive: crate::with_seat!(system, |seat| one(
-            seat,
-            system.controller(ControllerKind::Passive)?,
-            timing,
-            cfg
-        ))?,
-        controlled: crate::with_seat!(system, |seat| one(seat, system.controller(kind)?, timing, cfg))?,
+        passive,
+        controlled,
+        end_stops,
     })
 }

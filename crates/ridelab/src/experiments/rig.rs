@@ -29,6 +29,8 @@ pub struct RigSample {
     pub platform: PlatformMotion,
     /// What the stage did at the last sample.
     pub actuation: Actuation,
+    /// The end-stop buffers' force on the platform, N (0 where they are not modelled).
+    pub end_stop_force_n: f64,
 }
 
 /// How a rig test is run: the integration step and the controller's rate.
@@ -76,7 +78,9 @@ pub fn run_rig<P: PlatformInput, D: Damper, O: Occupant, C: Controller>(
         let accel = seat.cushion_accel(&rig.lp.state().seat, &slope.seat);
         let head = seat.occupant.head_accel(&slope.seat.occupant).unwrap_or(f64::NAN);
         let x = seat.paper_state(&rig.lp.state().seat);
+        let stroke = seat.stroke(&rig.lp.state().seat, platform.q0_m, platform.v0_m_s);
         on_step(&RigSample {
+            end_stop_force_n: seat.elements.end_stops.force_n(stroke),
             t_s: t1,
             x,
             accel_m_s2: accel,

@@ -3,6 +3,7 @@
 //! and a heavy test person and three runs each, and the damping test at resonance (ISO 7096 5.5,
 //! with the control operating for a semi-active seat, 5.5.3) with an inert mass.
 
+use crate::comfort::EndStopMetrics;
 use crate::comfort::{evaluate, Weighting};
 use crate::control::{Controller, ControllerKind};
 use crate::cosim::SeatBlock;
@@ -54,9 +55,11 @@ pub struct SeatRuns {
     pub runs_within_tolerance: bool,
     /// The largest |q1 − q0| over the runs, m.
     pub max_travel_m: f64,
-    /// Times |q1 − q0| went beyond `ride.travel_limit_m`, over the runs (the end stops are
-    /// counted, not modelled), as a ride counts them.
+    /// Times |q1 − q0| went beyond `ride.travel_limit_m`, over the runs, as a ride counts them.
     pub end_stop_hits: usize,
+    /// How hard the runs met the end-stop buffers (the worst run), where they are modelled.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub end_stops: Option<EndStopMetrics>,
 }
 
 /// SEAT of one test person.
@@ -189,6 +192,7 @@ struct Run {
     seat_value: f64,
     max_travel_m: f64,
     end_stop_hits: usize,
+    end_stops: Option<EndStopMetrics>,
 }
 
 /// One run: the seat on the platform replaying `replay` under `controller`.
@@ -204,8 +208,13 @@ fn one_run<D: Damper, O: Occupant, C: Controller>(
         SeatBlock::new(seat, Prescribed { motion }, controller, timing.dt_s, timing.sample_rate_hz)?;
     let mut cushion = Vec::with_capacity(replay.steps);
     let (mut max_travel, mut hits, mut beyond) = (0.0f64, 0usize, false);
+    let gap = rig.lp.plant.seat.elements.end_stops.gap_m();
+    let mut stops = EndStopMetrics::default();
     run_rig(&mut rig, replay.duration_s, |s| {
         cushion.push(s.accel_m_s2);
+        if let Some(gap) = gap {
+            stops.push(gap, s.x[0] - s.platform.q0_m, s.end_stop_force_n);
+        }
         let travel = (s.x[0] - s.platform.q0_m).abs();
         max_travel = max_travel.max(travel);
         let out = travel > travel_limit_m;
@@ -216,7 +225,12 @@ fn one_run<D: Damper, O: Occupant, C: Controller>(
         return Err(Error::Numerical("the seat-test run diverged".into()));
     }
     let c = evaluate(&cushion, 1.0 / timing.dt_s, Weighting::Wk)?;
-    Ok(Run { seat_value: c.aw_m_s2 / replay.platform_aw_m_s2, max_travel_m: max_travel, end_stop_hits: hits })
+    Ok(Run {
+        seat_value: c.aw_m_s2 / replay.platform_aw_m_s2,
+        max_travel_m: max_travel,
+        end_stop_hits: hits,
+        end_stops: gap.map(|_| stops),
+    })
 }
 
 /// The runs of one controller for one test person.
@@ -242,6 +256,7 @@ fn runs(
         runs: seat,
         max_travel_m: out.iter().map(|r| r.max_travel_m).fold(0.0, f64::max),
         end_stop_hits: out.iter().map(|r| r.end_stop_hits).sum(),
+        end_stops: out.iter().map(|r| r.end_stops).collect::<Option<Vec<_>>>().map(EndStopMetrics::worst),
     })
 }
 

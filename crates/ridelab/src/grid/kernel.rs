@@ -120,7 +120,7 @@ impl<const N: usize> BatchedRides<N> {
         let lane = |f: &dyn Fn(usize) -> f64| Lanes::from_fn(f);
         let coefficients = SeatLanes {
             inverse_frame_mass: lane(&|i| 1.0 / seats[i].frame_mass_kg),
-            spring_n_m: lane(&|i| seats[i].spring_n_m),
+            spring_n_m: lane(&|i| seats[i].elements.spring.stiffness_n_m()),
             ke_n_m: lane(&|i| seats[i].damper.ke_n_m),
             ce_ns_m: lane(&|i| dampers[i].ce_ns_m),
             cushion_n_m: lane(&|i| seats[i].cushion.stiffness_n_m),

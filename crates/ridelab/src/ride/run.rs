@@ -51,7 +51,7 @@ fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile>(
     let base = TruckOnRoad { truck: system.truck, road };
     let mut block = SeatBlock::new(seat, base, controller, dt, system.control.sample_rate_hz)?;
     let (warm, n) = cfg.steps(dt);
-    let mut metrics = RideMetrics::new(metrics_config(cfg, dt), n)?;
+    let mut metrics = RideMetrics::new(metrics_config(cfg, dt, system.elements.end_stops.gap_m()), n)?;
     let mut hist = (cfg.history_decimation > 0)
         .then(|| RideHistory::with_capacity(command.name, n.div_ceil(cfg.history_decimation)));
     if metrics_beside(warm + n) {
@@ -107,6 +107,7 @@ fn ride_steps<R: RoadProfile, D: Damper, O: Occupant, C: Controller>(
             saturated: o.saturated,
             road_m,
             head_m_s2: o.head_accel_m_s2,
+            end_stop_force_n: o.end_stop_force_n,
         });
         if let Some(h) = hist.as_mut() {
             if (i - warm).is_multiple_of(cfg.history_decimation) {

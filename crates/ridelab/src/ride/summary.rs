@@ -161,11 +161,13 @@ pub struct RideResult {
     pub history: Option<RideHistory>,
 }
 
-/// The comfort sink's settings for a ride at step `dt_s`.
-pub fn metrics_config(cfg: &RideConfig, dt_s: f64) -> RideMetricsConfig {
+/// The comfort sink's settings for a ride at step `dt_s` on a seat whose end-stop buffers (if
+/// modelled) begin at `end_stop_gap_m`.
+pub fn metrics_config(cfg: &RideConfig, dt_s: f64, end_stop_gap_m: Option<f64>) -> RideMetricsConfig {
     RideMetricsConfig {
         dt_s,
         travel_limit_m: cfg.travel_limit_m,
+        end_stop_gap_m,
         psd_segment: cfg.psd_segment,
         fdp_exposure_h: cfg.fdp_exposure_h,
         fdp_psd_conversion: cfg.fdp_psd_conversion,

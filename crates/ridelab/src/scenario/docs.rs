@@ -36,6 +36,18 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("seat.k2_n_m", "N/m; cushion stiffness k2 (paper 4.1: 8228.78)"),
     ("seat.c2_ns_m", "N·s/m; cushion damping c2 (paper 4.1: 152.8)"),
     ("seat.occupant_mass", "\"driver-mass\" (a model scaled to driver_mass_kg, frequencies kept) or \"published\""),
+    ("seat.spring.model", "\"linear\" (k_s above, the paper's) or \"air\" (replaces k_s: the polytropic law on an ideal levelling valve)"),
+    ("seat.spring.effective_area_m2", "m²; air spring's effective area A (constant: the bellows' change with height is left out)"),
+    ("seat.spring.volume_m3", "m³; its volume V0 at the ride height, bellows plus reservoir (1.23 L ≈ k_s at 20 + 50 kg)"),
+    ("seat.spring.polytropic_index", "1; n of p·Vⁿ = const, 1.0 (isothermal) to 1.4 (adiabatic)"),
+    ("seat.spring.atmospheric_pa", "Pa; ambient pressure; p_s = p_atm + (m1 + load)·g/A carries the run's load"),
+    ("seat.friction.force_n", "N; linkage Coulomb friction F_c, F = -F_c·tanh(v/v_f) on the frame (paper: none, 0)"),
+    ("seat.friction.velocity_m_s", "m/s; v_f, the velocity that smooths it (its slope F_c/v_f counts in the step check)"),
+    ("seat.end_stops.model", "\"none\" (hits of ride.travel_limit_m counted, the paper's) or \"hunt-crossley\" (buffers)"),
+    ("seat.end_stops.gap_m", "m; |q1 - q0| where the buffers begin (default ride.travel_limit_m)"),
+    ("seat.end_stops.stiffness_n_m", "N/m^n; k of F = k·δⁿ·(1 + λ·δ̇), δ the penetration beyond the gap"),
+    ("seat.end_stops.exponent", "1; n, in [1, 3] (1.5: Hertz contact)"),
+    ("seat.end_stops.damping_s_m", "s/m; λ; restitution e ≈ 1 - (2/3)·λ·v_in (Hunt & Crossley 1975)"),
     ("truck.coupling", "\"one-way\" (Eq. 21 as printed) or \"two-way\" (mount and seat reactions)"),
     ("truck.mp1_kg", "kg; front unsprung mass m_p1 (Table 1: 803)"),
     ("truck.mp2_kg", "kg; rear unsprung mass m_p2 (Table 1: 1503)"),
@@ -118,6 +130,10 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("sim.dt_s", "s; fixed RK4 step, checked against the fastest mode"),
 ];
 
+/// Keys that a scenario may leave out, with no value of their own written (their default is
+/// another key's): `ridelab config` names them in a comment under their section.
+pub(crate) const OPTIONAL_KEYS: &[&str] = &["seat.end_stops.gap_m"];
+
 const SECTION_DOCS: &[(&str, &str)] = &[
     ("fluid", "ER fluid, Bingham model (Eq. 1); E in kV/mm"),
     ("damper", "the seat's damper (model) and the cylindrical ER damper (Eqs. 2-8, 19)"),
@@ -125,6 +141,9 @@ const SECTION_DOCS: &[(&str, &str)] = &[
     ("damper.gas", "accumulator gas (Eq. 3), used in design mode"),
     ("seat", "2-DOF seat suspension (Eqs. 9-13, Section 4.1) and its occupant; on the cushion the occupant's seat-contact \
 point carries the cushion in series with the model's own seat link"),
+    ("seat.spring", "the suspension spring (not in the paper beyond k_s)"),
+    ("seat.friction", "friction in the seat's linkage (not in the paper)"),
+    ("seat.end_stops", "the end stops (the paper counts them; buffers are not in the paper)"),
     ("truck", "pitch-plane truck (Eqs. 21-22, Table 1)"),
     ("control", "controllers; every one goes through Eq. 18 and Eq. 19"),
     ("damper_test", "damper characterisation, Fig. 2b (ridelab damper)"),
@@ -183,6 +202,22 @@ fn section_doc(name: &str) -> Option<&'static str> {
     own.or_else(|| model_sections().find(|s| s.key == name).map(|s| s.doc))
 }
 
+/// The comment lines on the optional keys of the section `name` that the scenario leaves out.
+fn absent_keys(name: &str, plain: &str) -> String {
+    let mut out = String::new();
+    for key in OPTIONAL_KEYS {
+        let (section, leaf) = key.rsplit_once('.').unwrap_or(("", key));
+        let written = plain.split(&format!("[{section}]\n")).nth(1).is_some_and(|rest| {
+            rest.lines().take_while(|l| !l.starts_with('[')).any(|l| l.starts_with(&format!("{leaf} = ")))
+        });
+        if section == name && !written {
+            let doc = key_doc(key).unwrap_or_default();
+            out.push_str(&format!("# {leaf} (not written, optional): {doc}\n"));
+        }
+    }
+    out
+}
+
 /// The comment lines on the model sections of the section `name` that `plain` leaves out (an
 /// optional section not given, such as `[damper.mr_tanh]`): what it is and its keys.
 fn absent_sections(name: &str, plain: &str) -> String {
@@ -219,6 +254,7 @@ impl Scenario {
                 out.push_str(&absent_sections(name, &plain));
                 out.push_str(line);
                 out.push('\n');
+                out.push_str(&absent_keys(name, &plain));
             } else if let Some((key, _)) = trimmed.split_once(" = ") {
                 let full = format!("{section}.{key}");
                 match key_doc(&full) {

@@ -9,7 +9,7 @@ use crate::error::{excerpt, Error, Result};
 use crate::fluid::BinghamFluid;
 use crate::ride::RideConfig;
 use crate::road::RoadConfig;
-use crate::seat::SeatConfig;
+use crate::seat::{SeatConfig, SpringModel};
 use crate::system::System;
 use crate::truck::TruckConfig;
 use serde::{Deserialize, Serialize};
@@ -94,7 +94,7 @@ impl Scenario {
         let system = System::new(
             &self.fluid,
             &self.damper,
-            self.seat.clone(),
+            self.seat_section()?,
             self.truck,
             self.road.clone(),
             self.control.clone(),
@@ -109,6 +109,32 @@ impl Scenario {
         self.seat_test.validate("seat_test")?;
         self.ride.validate("ride", &self.road)?;
         Ok(system)
+    }
+}
+
+impl Scenario {
+    /// The seat section as the models take it: the end stops' gap given (`ride.travel_limit_m`
+    /// where `seat.end_stops.gap_m` is not), checked against the ride's travel, and an air
+    /// spring's volume against the stroke into the stops.
+    fn seat_section(&self) -> Result<SeatConfig> {
+        let mut seat = self.seat.clone();
+        let limit = self.ride.travel_limit_m;
+        crate::error::require_positive("ride.travel_limit_m", limit)?;
+        seat.end_stops.validate("seat.end_stops", limit)?;
+        let gap = seat.end_stops.gap_or(limit);
+        seat.end_stops.gap_m = Some(gap);
+        let spring = &seat.spring;
+        if spring.model == SpringModel::Air && spring.volume_m3 <= spring.effective_area_m2 * gap {
+            return Err(Error::invalid(
+                "seat.spring.volume_m3",
+                format!(
+                    "> seat.spring.effective_area_m2 · the end stops' gap ({} m² · {gap} m): the stroke would empty it",
+                    spring.effective_area_m2
+                ),
+                spring.volume_m3,
+            ));
+        }
+        Ok(seat)
     }
 }
 

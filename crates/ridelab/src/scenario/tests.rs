@@ -26,7 +26,12 @@ fn every_printed_key_has_a_doc_and_every_doc_a_key() {
         }
     }
     for (k, _) in KEY_DOCS {
-        assert!(seen.iter().any(|s| s == k), "doc for {k} but no such key");
+        let optional = |k: &str| {
+            let leaf = k.rsplit('.').next().unwrap();
+            super::docs::OPTIONAL_KEYS.contains(&k)
+                && text.contains(&format!("# {leaf} (not written, optional)"))
+        };
+        assert!(seen.iter().any(|s| s == k) || optional(k), "doc for {k} but no such key");
     }
     // The built-in models' own sections document themselves: each key of those written, and
     // those left out (an optional section with no defaults) are named above their family.

@@ -1,5 +1,6 @@
 //! The seat's scenario section (paper, Section 4.1).
 
+use super::elements::{EndStopsConfig, FrictionConfig, SpringConfig};
 use crate::error::{require_non_negative, require_positive, Result};
 use crate::occupant::{AnyOccupant, OccupantInputs, OccupantMass, OccupantModel};
 
@@ -24,6 +25,12 @@ occupant_models!(__sectioned!(__section (
         pub occupant: OccupantModel = OccupantModel::Rigid,
         /// `driver-mass` (a multi-body model scaled to driver_mass_kg, default) or `published`.
         pub occupant_mass: OccupantMass = OccupantMass::DriverMass,
+        /// The suspension spring: the paper's linear k_s (default) or an air spring.
+        pub spring: SpringConfig = SpringConfig::default(),
+        /// The linkage friction (none by default).
+        pub friction: FrictionConfig = FrictionConfig::default(),
+        /// The end stops: counted only (default) or Hunt–Crossley buffers.
+        pub end_stops: EndStopsConfig = EndStopsConfig::default(),
     }
 )));
 
@@ -36,6 +43,8 @@ impl SeatConfig {
         require_non_negative(&format!("{p}.ks_n_m"), self.ks_n_m)?;
         require_positive(&format!("{p}.k2_n_m"), self.k2_n_m)?;
         require_non_negative(&format!("{p}.c2_ns_m"), self.c2_ns_m)?;
+        self.spring.validate(&format!("{p}.spring"))?;
+        self.friction.validate(&format!("{p}.friction"))?;
         self.validate_sections(&())
     }
 

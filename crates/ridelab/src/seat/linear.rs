@@ -44,13 +44,14 @@ impl LinearSeat {
         q1 * z2 / d2
     }
 
-    /// The seat of `cfg` with the driver mass `driver_mass_kg`, its suspension made of k_s and
-    /// the damper's passive linear part (k_e, c_e for the ER damper).
-    pub fn new(cfg: &SeatConfig, damper: &LinearCoefficients, driver_mass_kg: f64) -> Self {
+    /// The seat of `cfg` with the driver mass `driver_mass_kg`, its suspension made of the
+    /// spring `spring_n_m` (k_s, or an air spring's small-amplitude stiffness) and the damper's
+    /// passive linear part (k_e, c_e for the ER damper).
+    pub fn new(cfg: &SeatConfig, spring_n_m: f64, damper: &LinearCoefficients, driver_mass_kg: f64) -> Self {
         Self {
             m1: cfg.m1_kg,
             m2: driver_mass_kg,
-            k1: cfg.ks_n_m + damper.stiffness_n_m,
+            k1: spring_n_m + damper.stiffness_n_m,
             c1: damper.damping_ns_m,
             k2: cfg.k2_n_m,
             c2: cfg.c2_ns_m,
@@ -152,7 +153,7 @@ mod tests {
 
     fn paper_seat() -> LinearSeat {
         let d = ErDamper::new(&DamperConfig::default(), &BinghamFluid::default());
-        LinearSeat::new(&SeatConfig::default(), &d.linear(), 50.0)
+        LinearSeat::new(&SeatConfig::default(), 6300.0, &d.linear(), 50.0)
     }
 
     #[test]

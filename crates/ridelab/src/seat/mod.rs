@@ -18,9 +18,11 @@
 //! `ridelab modes` prints all of these; nothing is tuned.
 
 mod config;
+mod elements;
 mod linear;
 mod suspension;
 
 pub use config::SeatConfig;
+pub use elements::*;
 pub use linear::{LinearSeat, MassUncertainty, PaperState};
 pub use suspension::{Seat, SeatState};

@@ -2,6 +2,7 @@
 //! frame m1 on the suspension spring k_s and the damper, the cushion k2, c2, and the occupant.
 
 use super::config::SeatConfig;
+use super::elements::SuspensionElements;
 use super::linear::{LinearSeat, PaperState};
 use crate::damper::{Damper, LinearDamper, Stroke};
 use crate::occupant::{Cushion, Occupant};
@@ -52,8 +53,8 @@ pub struct Seat<D, O> {
     /// m1, the seat frame's mass, kg.
     pub frame_mass_kg: f64,
     inverse_frame_mass: f64,
-    /// k_s, the suspension spring, N/m.
-    pub spring_n_m: f64,
+    /// The spring, the linkage friction and the end stops beside the damper.
+    pub elements: SuspensionElements,
     /// The damper between the floor and the frame.
     pub damper: D,
     /// The cushion between the frame and the occupant.
@@ -63,12 +64,13 @@ pub struct Seat<D, O> {
 }
 
 impl<D: Damper, O: Occupant> Seat<D, O> {
-    /// The seat of `cfg` (m1, k_s, k2, c2) with `damper` and `occupant`.
-    pub fn new(cfg: &SeatConfig, damper: D, occupant: O) -> Self {
+    /// The seat of `cfg` (m1, k2, c2) on the suspension `elements` with `damper` and
+    /// `occupant`; the spring carries the frame and the occupant (an air spring's pressure).
+    pub fn new(cfg: &SeatConfig, elements: &SuspensionElements, damper: D, occupant: O) -> Self {
         Self {
             frame_mass_kg: cfg.m1_kg,
             inverse_frame_mass: 1.0 / cfg.m1_kg,
-            spring_n_m: cfg.ks_n_m,
+            elements: elements.carrying(cfg.m1_kg + occupant.mass_kg()),
             damper,
             cushion: Cushion { stiffness_n_m: cfg.k2_n_m, damping_ns_m: cfg.c2_ns_m },
             occupant,
@@ -80,19 +82,19 @@ impl<D: Damper, O: Occupant> Seat<D, O> {
         Seat {
             frame_mass_kg: self.frame_mass_kg,
             inverse_frame_mass: self.inverse_frame_mass,
-            spring_n_m: self.spring_n_m,
+            elements: self.elements,
             damper,
             cushion: self.cushion,
             occupant: self.occupant,
         }
     }
 
-    /// The same seat with another occupant.
+    /// The same seat with another occupant, the spring carrying it.
     pub fn with_occupant<O2: Occupant>(self, occupant: O2) -> Seat<D, O2> {
         Seat {
             frame_mass_kg: self.frame_mass_kg,
             inverse_frame_mass: self.inverse_frame_mass,
-            spring_n_m: self.spring_n_m,
+            elements: self.elements.carrying(self.frame_mass_kg + occupant.mass_kg()),
             damper: self.damper,
             cushion: self.cushion,
             occupant,
@@ -110,12 +112,12 @@ impl<D: Damper, O: Occupant> Seat<D, O> {
         Stroke { x_m: s.q1_m - q0, v_m_s: s.v1_m_s - v0 }
     }
 
-    /// The suspension's force on the floor at `q0` (m), `v0` (m/s), N: k_s·(q1 − q0) plus the
-    /// damper's force in state `d`.
+    /// The suspension's force on the floor at `q0` (m), `v0` (m/s), N: the spring's (k_s·(q1 −
+    /// q0) for the paper's), the damper's in state `d`, the friction's and the buffers'.
     #[inline(always)]
     pub fn suspension_force_n(&self, s: &SeatState<O::State>, q0: f64, v0: f64, d: &D::State) -> f64 {
         let stroke = self.stroke(s, q0, v0);
-        self.spring_n_m * stroke.x_m + self.damper.force_n(d, stroke)
+        self.elements.force_n(stroke, self.damper.force_n(d, stroke))
     }
 
     /// The seat's state derivative on the floor at `q0` (m), `v0` (m/s) with the damper in state
@@ -155,22 +157,24 @@ impl<D: Damper, O: Occupant> Seat<D, O> {
         PaperState::new(s.q1_m, q2, s.v1_m_s, v2)
     }
 
-    /// The paper's linear model of this seat (Eq. 10): the damper's passive linear part in k1
-    /// and c1, the occupant as a rigid mass of its total mass.
+    /// The paper's linear model of this seat (Eq. 10): the spring's small-amplitude stiffness
+    /// and the damper's passive linear part in k1 and c1 (no friction, no buffers), the
+    /// occupant as a rigid mass of its total mass.
     pub fn linear_model(&self) -> LinearSeat {
         let lin = self.damper.linear();
         LinearSeat {
             m1: self.frame_mass_kg,
             m2: self.occupant.mass_kg(),
-            k1: self.spring_n_m + lin.stiffness_n_m,
+            k1: self.elements.spring.stiffness_n_m() + lin.stiffness_n_m,
             c1: lin.damping_ns_m,
             k2: self.cushion.stiffness_n_m,
             c2: self.cushion.damping_ns_m,
         }
     }
 
-    /// The same seat with the damper replaced by its passive linear part: the seat's
-    /// linearisation for modes, frequency responses and the step-size check.
+    /// The same seat with the damper replaced by its passive linear part and the elements by
+    /// theirs (the spring's small-amplitude stiffness, no friction, no buffers): the seat's
+    /// linearisation for modes and frequency responses.
     pub fn linearised(&self) -> Seat<LinearDamper, O>
     where
         O: Clone,
@@ -178,7 +182,7 @@ impl<D: Damper, O: Occupant> Seat<D, O> {
         Seat {
             frame_mass_kg: self.frame_mass_kg,
             inverse_frame_mass: self.inverse_frame_mass,
-            spring_n_m: self.spring_n_m,
+            elements: self.elements.linearised(),
             damper: LinearDamper::of(&self.damper),
             cushion: self.cushion,
             occupant: self.occupant.clone(),
@@ -187,6 +191,14 @@ impl<D: Damper, O: Occupant> Seat<D, O> {
 }
 
 impl<D: Damper, O: Occupant + Clone> Seat<D, O> {
+    /// The linearised seat at its stiffest, for the step-size check: as [`Seat::linearised`],
+    /// the friction's largest slope F_c/v_f added to the damping.
+    pub fn linearised_stiffest(&self) -> Seat<LinearDamper, O> {
+        let mut lin = self.linearised();
+        lin.damper.coefficients.damping_ns_m += self.elements.friction.max_slope_ns_m();
+        lin
+    }
+
     /// q2/q0 of the linearised seat (the damper's passive linear part) on a floor moving
     /// harmonically at `freq_hz`: X = (jω·I − A)⁻¹·(B_q + jω·B_v) with A and B probed from the
     /// seat's own derivative, for any occupant.
@@ -233,7 +245,12 @@ mod tests {
     #[test]
     fn the_seat_with_the_er_damper_at_zero_field_is_the_linear_seat_of_eq10() {
         let d = ErDamper::new(&DamperConfig::default(), &BinghamFluid::default());
-        let seat = Seat::new(&SeatConfig::default(), d, RigidOccupant::new(50.0));
+        let seat = Seat::new(
+            &SeatConfig::default(),
+            &SuspensionElements::paper(6300.0),
+            d,
+            RigidOccupant::new(50.0),
+        );
         let lin = seat.linear_model();
         let s = SeatState { q1_m: 0.01, v1_m_s: 0.3, occupant: nalgebra::Vector2::new(-0.02, -0.1) };
         let (q0, v0) = (0.005, -0.2);
@@ -249,7 +266,12 @@ mod tests {
     #[test]
     fn the_probed_floor_transmissibility_is_the_closed_form_of_eq10() {
         let d = ErDamper::new(&DamperConfig::default(), &BinghamFluid::default());
-        let seat = Seat::new(&SeatConfig::default(), d, RigidOccupant::new(50.0));
+        let seat = Seat::new(
+            &SeatConfig::default(),
+            &SuspensionElements::paper(6300.0),
+            d,
+            RigidOccupant::new(50.0),
+        );
         for f in [0.5, 1.6, 3.0, 10.0] {
             let (a, b) = (seat.floor_transmissibility(f), seat.linear_model().transmissibility(f));
             assert!((a - b).norm() < 1e-12 * b.norm(), "{f} Hz: {a} vs {b}");

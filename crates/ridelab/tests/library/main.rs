@@ -5,5 +5,6 @@
 mod damper_models;
 mod examples;
 mod occupants;
+mod seat_elements;
 mod semi_active;
 mod sine_response;
