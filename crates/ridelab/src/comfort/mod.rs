@@ -14,7 +14,7 @@ pub mod spine;
 pub mod weighting;
 
 pub use assess::{assess, AssessOptions, Assessment, Axis};
-pub use end_stops::EndStopMetrics;
+pub use end_stops::{EndStopMetrics, EndStopTally};
 pub use exposure::{
     daily_exposure_a8, EuExposure, HoursToValues, PartialExposure, Zone, EU_ACTION_AW_M_S2, EU_ACTION_VDV,
     EU_LIMIT_AW_M_S2, EU_LIMIT_VDV,

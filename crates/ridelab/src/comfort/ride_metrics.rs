@@ -3,7 +3,7 @@
 //! statistics and the cushion PSD against the withdrawn FDP boundary. Nothing here knows the
 //! models that made the samples.
 
-use super::end_stops::EndStopMetrics;
+use super::end_stops::{EndStopMetrics, EndStopTally};
 use super::exposure::HoursToValues;
 use super::fdp::{Boundary, FdpLimit, PsdConversion, FDP_SOURCE};
 use super::metrics::evaluate_by;
@@ -201,7 +201,7 @@ pub struct RideMetrics {
     travel_sq: f64,
     travel_max: f64,
     hits: usize,
-    end_stops: EndStopMetrics,
+    end_stops: EndStopTally,
     beyond: bool,
     command_sq: f64,
     command_sum: f64,
@@ -242,7 +242,7 @@ impl RideMetrics {
             travel_sq: 0.0,
             travel_max: 0.0,
             hits: 0,
-            end_stops: EndStopMetrics::default(),
+            end_stops: EndStopTally::new(cfg.end_stop_gap_m),
             beyond: false,
             command_sq: 0.0,
             command_sum: 0.0,
@@ -273,9 +273,7 @@ impl RideMetrics {
         self.samples += 1;
         self.travel_sq += s.travel_m * s.travel_m;
         self.travel_max = self.travel_max.max(s.travel_m.abs());
-        if let Some(gap) = self.cfg.end_stop_gap_m {
-            self.end_stops.push(gap, s.travel_m, s.end_stop_force_n);
-        }
+        self.end_stops.push(s.travel_m, s.end_stop_force_n);
         let out = s.travel_m.abs() > self.cfg.travel_limit_m;
         self.hits += (out && !self.beyond) as usize;
         self.beyond = out;
@@ -344,7 +342,7 @@ impl RideMetrics {
                 max_abs_m: self.travel_max,
                 limit_m: cfg.travel_limit_m,
                 end_stop_hits: self.hits,
-                end_stops: cfg.end_stop_gap_m.map(|_| self.end_stops),
+                end_stops: self.end_stops.metrics(),
             },
             command: CommandMetrics {
                 rms: (self.command_sq / nf).sqrt(),

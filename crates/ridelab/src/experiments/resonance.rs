@@ -2,7 +2,7 @@
 //! acceleration and field, uncontrolled against controlled.
 
 use super::rig::{sine_response, RigTiming};
-use crate::comfort::EndStopMetrics;
+use crate::comfort::{EndStopMetrics, EndStopTally};
 use crate::control::{Controller, ControllerKind};
 use crate::damper::Damper;
 use crate::error::Result;
@@ -95,12 +95,9 @@ pub fn one<D: Damper, O: Occupant, C: Controller>(
     let name = controller.name().to_string();
     let signal = seat.damper.command_signal();
     h.command_signal = signal.name;
-    let gap = seat.elements.end_stops.gap_m();
-    let mut stops = EndStopMetrics::default();
+    let mut stops = EndStopTally::new(seat.elements.end_stops.gap_m());
     let r = sine_response(seat, controller, timing, platform, settle, periods, |s| {
-        if let Some(gap) = gap {
-            stops.push(gap, s.x[0] - s.platform.q0_m, s.end_stop_force_n);
-        }
+        stops.push(s.x[0] - s.platform.q0_m, s.end_stop_force_n);
         if i.is_multiple_of(every) {
             h.time_s.push(s.t_s);
             h.q0_m.push(s.platform.q0_m);
@@ -118,7 +115,7 @@ pub fn one<D: Damper, O: Occupant, C: Controller>(
         command_rms: ByCommand::new(signal, "rms", r.command_rms),
         saturated_fraction: ByCommand::new(signal, "saturated_fraction", r.saturated_fraction),
         history: h,
-        end_stops: gap.map(|_| stops),
+        end_stops: stops.metrics(),
     })
 }
 

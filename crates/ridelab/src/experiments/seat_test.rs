@@ -3,8 +3,8 @@
 //! and a heavy test person and three runs each, and the damping test at resonance (ISO 7096 5.5,
 //! with the control operating for a semi-active seat, 5.5.3) with an inert mass.
 
-use crate::comfort::EndStopMetrics;
 use crate::comfort::{evaluate, Weighting};
+use crate::comfort::{EndStopMetrics, EndStopTally};
 use crate::control::{Controller, ControllerKind};
 use crate::cosim::SeatBlock;
 use crate::damper::Damper;
@@ -208,13 +208,10 @@ fn one_run<D: Damper, O: Occupant, C: Controller>(
         SeatBlock::new(seat, Prescribed { motion }, controller, timing.dt_s, timing.sample_rate_hz)?;
     let mut cushion = Vec::with_capacity(replay.steps);
     let (mut max_travel, mut hits, mut beyond) = (0.0f64, 0usize, false);
-    let gap = rig.lp.plant.seat.elements.end_stops.gap_m();
-    let mut stops = EndStopMetrics::default();
+    let mut stops = EndStopTally::new(rig.lp.plant.seat.elements.end_stops.gap_m());
     run_rig(&mut rig, replay.duration_s, |s| {
         cushion.push(s.accel_m_s2);
-        if let Some(gap) = gap {
-            stops.push(gap, s.x[0] - s.platform.q0_m, s.end_stop_force_n);
-        }
+        stops.push(s.x[0] - s.platform.q0_m, s.end_stop_force_n);
         let travel = (s.x[0] - s.platform.q0_m).abs();
         max_travel = max_travel.max(travel);
         let out = travel > travel_limit_m;
@@ -229,7 +226,7 @@ fn one_run<D: Damper, O: Occupant, C: Controller>(
         seat_value: c.aw_m_s2 / replay.platform_aw_m_s2,
         max_travel_m: max_travel,
         end_stop_hits: hits,
-        end_stops: gap.map(|_| stops),
+        end_stops: stops.metrics(),
     })
 }
 

@@ -192,7 +192,7 @@ pub fn key_doc(key: &str) -> Option<String> {
 }
 
 /// Every built-in model's own section, of every family, from the families' lists.
-fn model_sections() -> impl Iterator<Item = &'static SectionDoc> {
+pub(crate) fn model_sections() -> impl Iterator<Item = &'static SectionDoc> {
     DamperConfig::MODEL_SECTIONS.iter().chain(ControlConfig::MODEL_SECTIONS).chain(SeatConfig::MODEL_SECTIONS)
 }
 
@@ -202,33 +202,27 @@ fn section_doc(name: &str) -> Option<&'static str> {
     own.or_else(|| model_sections().find(|s| s.key == name).map(|s| s.doc))
 }
 
-/// The comment lines on the optional keys of the section `name` that the scenario leaves out.
-fn absent_keys(name: &str, plain: &str) -> String {
-    let mut out = String::new();
-    for key in OPTIONAL_KEYS {
-        let (section, leaf) = key.rsplit_once('.').unwrap_or(("", key));
-        let written = plain.split(&format!("[{section}]\n")).nth(1).is_some_and(|rest| {
-            rest.lines().take_while(|l| !l.starts_with('[')).any(|l| l.starts_with(&format!("{leaf} = ")))
-        });
-        if section == name && !written {
-            let doc = key_doc(key).unwrap_or_default();
-            out.push_str(&format!("# {leaf} (not written, optional): {doc}\n"));
-        }
-    }
-    out
+/// Whether the scenario's tree holds the dotted `key` (a value or a section).
+fn written(tree: &toml::Value, key: &str) -> bool {
+    key.split('.').try_fold(tree, |node, part| node.get(part)).is_some()
 }
 
-/// The comment lines on the model sections of the section `name` that `plain` leaves out (an
-/// optional section not given, such as `[damper.mr_tanh]`): what it is and its keys.
-fn absent_sections(name: &str, plain: &str) -> String {
+/// The comment lines on what the section `name` may hold and the scenario leaves out: the
+/// optional keys (`seat.end_stops.gap_m`) and the models' optional sections (`[damper.mr_tanh]`,
+/// with their keys).
+fn absent(name: &str, tree: &toml::Value) -> String {
+    fn parent(key: &str) -> &str {
+        key.rsplit_once('.').map_or("", |(p, _)| p)
+    }
     let mut out = String::new();
-    for s in model_sections() {
-        let parent = s.key.rsplit_once('.').map_or("", |(p, _)| p);
-        if parent == name && !plain.contains(&format!("[{}]", s.key)) {
-            let keys: Vec<&str> = s.keys.iter().map(|(k, _)| *k).collect();
-            out.push_str(&format!("# [{}], not written (given only when needed): {}\n", s.key, s.doc));
-            out.push_str(&format!("#   its keys: {}\n", keys.join(", ")));
-        }
+    for s in model_sections().filter(|s| parent(s.key) == name && !written(tree, s.key)) {
+        let keys: Vec<&str> = s.keys.iter().map(|(k, _)| *k).collect();
+        out.push_str(&format!("# [{}], not written (given only when needed): {}\n", s.key, s.doc));
+        out.push_str(&format!("#   its keys: {}\n", keys.join(", ")));
+    }
+    for key in OPTIONAL_KEYS.iter().filter(|k| parent(k) == name && !written(tree, k)) {
+        let leaf = key.rsplit('.').next().unwrap_or(key);
+        out.push_str(&format!("# {leaf} (not written, optional): {}\n", key_doc(key).unwrap_or_default()));
     }
     out
 }
@@ -238,6 +232,7 @@ impl Scenario {
     /// every key. Parsing it gives back `self`.
     pub fn to_commented_toml(&self) -> String {
         let plain = toml::to_string(self).expect("a scenario always serialises");
+        let tree = toml::Value::try_from(self).expect("a scenario always serialises");
         let mut out = String::from(
             "# ridelab scenario. Defaults: Choi & Han, ASME JDSMC 125 (2003), as printed.\n\
              # SI units (m, s, kg, N) except the field E in kV/mm. Omitted keys take these defaults.\n",
@@ -251,10 +246,9 @@ impl Scenario {
                 if let Some(d) = section_doc(name) {
                     out.push_str(&format!("# {d}\n"));
                 }
-                out.push_str(&absent_sections(name, &plain));
+                out.push_str(&absent(name, &tree));
                 out.push_str(line);
                 out.push('\n');
-                out.push_str(&absent_keys(name, &plain));
             } else if let Some((key, _)) = trimmed.split_once(" = ") {
                 let full = format!("{section}.{key}");
                 match key_doc(&full) {

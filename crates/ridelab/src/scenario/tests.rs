@@ -35,11 +35,7 @@ fn every_printed_key_has_a_doc_and_every_doc_a_key() {
     }
     // The built-in models' own sections document themselves: each key of those written, and
     // those left out (an optional section with no defaults) are named above their family.
-    let sections = crate::damper::DamperConfig::MODEL_SECTIONS
-        .iter()
-        .chain(crate::control::ControlConfig::MODEL_SECTIONS)
-        .chain(crate::seat::SeatConfig::MODEL_SECTIONS);
-    for section in sections {
+    for section in super::docs::model_sections() {
         if text.contains(&format!("\n[{}]\n", section.key)) {
             for (k, _) in section.keys {
                 let full = format!("{}.{k}", section.key);

@@ -140,18 +140,31 @@ fn the_air_spring_enters_the_linear_analyses_by_its_small_amplitude_stiffness() 
 
 #[test]
 fn the_step_check_counts_the_frictions_slope_and_bad_elements_are_named() {
+    // The friction's slope F_c/v_f = 1.5e7 N·s/m on the 20 kg frame is a real mode of about
+    // −F_c/(v_f·m1), whose RK4 limit is 2.785/|λ| (the negative real axis' bound).
     let e =
         scenario(&[]).set_many(&[("seat.friction.force_n", "150"), ("seat.friction.velocity_m_s", "1e-5")]);
-    let e = e.unwrap_err().to_string();
-    assert!(e.contains("sim.dt_s") || e.contains("step"), "{e}");
+    let e = e.unwrap_err();
+    assert!(e.to_string().contains("step size 0.001 s is unstable"), "{e}");
+    let ridelab::Error::UnstableStep { max_dt_s, .. } = e else { panic!("{e}") };
+    let expected = 2.7853 * 20.0 / (150.0 / 1e-5);
+    assert!((max_dt_s / expected - 1.0).abs() < 0.02, "{max_dt_s} s vs {expected} s");
     for (key, value, named) in [
-        ("seat.spring.polytropic_index", "1.6", "seat.spring.polytropic_index"),
-        ("seat.end_stops.exponent", "4", "seat.end_stops.exponent"),
-        ("seat.end_stops.gap_m", "0.08", "seat.end_stops.gap_m"),
-        ("seat.friction.velocity_m_s", "0", "seat.friction.velocity_m_s"),
+        (
+            "seat.spring.polytropic_index",
+            "1.6",
+            "seat.spring.polytropic_index must be in [1.0, 1.4], got 1.6",
+        ),
+        ("seat.end_stops.exponent", "4", "seat.end_stops.exponent must be in [1, 3], got 4"),
+        (
+            "seat.end_stops.gap_m",
+            "0.08",
+            "seat.end_stops.gap_m must be <= ride.travel_limit_m (0.05), got 0.08",
+        ),
+        ("seat.friction.velocity_m_s", "0", "seat.friction.velocity_m_s must be > 0, got 0"),
     ] {
         let e = Scenario::default().set_many(&[(key, value)]).unwrap_err().to_string();
-        assert!(e.contains(named) && e.contains(value.trim_start_matches('0')), "{key}: {e}");
+        assert!(e.contains(named), "{key}: {e}");
     }
     let mut air = Scenario::default();
     let e = air.set_many(&[("seat.spring.model", "air"), ("seat.spring.volume_m3", "1e-4")]).unwrap_err();

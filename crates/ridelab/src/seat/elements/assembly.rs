@@ -2,7 +2,7 @@
 //! act beside the damper between the floor and the seat frame.
 
 use super::super::config::SeatConfig;
-use super::end_stops::{AnyEndStops, EndStops};
+use super::end_stops::{AnyEndStops, CountedStops};
 use super::friction::Friction;
 use super::linear_spring::LinearSpring;
 use super::spring::{AnySpring, SpringInputs};
@@ -26,15 +26,14 @@ impl SuspensionElements {
         Self {
             spring: AnySpring::Linear(LinearSpring { stiffness_n_m: ks_n_m }),
             friction: Friction::none(),
-            end_stops: AnyEndStops::Counted(super::end_stops::CountedStops),
+            end_stops: AnyEndStops::Counted(CountedStops),
         }
     }
 
-    /// The elements of `cfg` (`seat.spring`, `seat.friction`, `seat.end_stops`, whose gap must
-    /// be given: the scenario gives `ride.travel_limit_m`), the spring carrying m1 and the driver.
+    /// The elements of the checked section `cfg` ([`SeatConfig::validate`]: `seat.spring`,
+    /// `seat.friction`; `seat.end_stops`, whose gap must be given: the scenario gives
+    /// `ride.travel_limit_m`), the spring carrying m1 and the driver.
     pub fn build(cfg: &SeatConfig) -> Result<Self> {
-        cfg.spring.validate("seat.spring")?;
-        cfg.friction.validate("seat.friction")?;
         let inputs = SpringInputs {
             config: &cfg.spring,
             ks_n_m: cfg.ks_n_m,
@@ -51,7 +50,7 @@ impl SuspensionElements {
     pub fn is_paper(&self) -> bool {
         matches!(self.spring, AnySpring::Linear(_))
             && !self.friction.is_on()
-            && matches!(self.end_stops, AnyEndStops::Counted(_))
+            && self.end_stops.gap_m().is_none()
     }
 
     /// The same elements, the spring carrying `mass_kg` (the frame and its load).
@@ -66,10 +65,7 @@ impl SuspensionElements {
     pub fn force_n(&self, s: Stroke, damper_n: f64) -> f64 {
         let f = self.spring.force_n(s.x_m) + damper_n;
         let f = if self.friction.is_on() { f + self.friction.force_n(s.v_m_s) } else { f };
-        match &self.end_stops {
-            AnyEndStops::Counted(_) => f,
-            AnyEndStops::HuntCrossley(h) => f + h.force_n(s),
-        }
+        self.end_stops.add_to(f, s)
     }
 
     /// The linear part: the spring's small-amplitude stiffness, no friction, no buffers (what

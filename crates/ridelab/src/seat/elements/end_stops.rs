@@ -91,6 +91,14 @@ impl EndStopsConfig {
 pub trait EndStops {
     /// The buffers' force on the floor at `s` (the frame feels −F), N.
     fn force_n(&self, s: Stroke) -> f64;
+    /// `f` (N) with the buffers' force at `s` added: stops with no force leave `f` as it is
+    /// (not `f + 0.0`), so that the paper's seat sums exactly what it summed before.
+    #[inline(always)]
+    fn add_to(&self, f: f64, s: Stroke) -> f64 {
+        f + self.force_n(s)
+    }
+    /// The gap where the buffers begin, m; `None` where none are modelled.
+    fn gap_m(&self) -> Option<f64>;
 }
 
 /// No buffers: the hits are counted by the ride, no force.
@@ -108,6 +116,13 @@ impl EndStops for CountedStops {
     fn force_n(&self, _: Stroke) -> f64 {
         0.0
     }
+    #[inline(always)]
+    fn add_to(&self, f: f64, _: Stroke) -> f64 {
+        f
+    }
+    fn gap_m(&self) -> Option<f64> {
+        None
+    }
 }
 
 impl AnyEndStops {
@@ -117,11 +132,14 @@ impl AnyEndStops {
         end_stop_models!(__dispatch!(self, seat::AnyEndStops, |e| e.force_n(s)))
     }
 
+    /// `f` (N) with the buffers' force at `s` added ([`EndStops::add_to`]).
+    #[inline(always)]
+    pub fn add_to(&self, f: f64, s: Stroke) -> f64 {
+        end_stop_models!(__dispatch!(self, seat::AnyEndStops, |e| e.add_to(f, s)))
+    }
+
     /// The gap of modelled buffers, m; `None` for counted ones.
     pub fn gap_m(&self) -> Option<f64> {
-        match self {
-            AnyEndStops::Counted(_) => None,
-            AnyEndStops::HuntCrossley(h) => Some(h.gap_m),
-        }
+        end_stop_models!(__dispatch!(self, seat::AnyEndStops, |e| e.gap_m()))
     }
 }

@@ -59,6 +59,9 @@ impl EndStops for HuntCrossley {
         let rate = sign * s.v_m_s;
         sign * (self.stiffness_n_m * delta.powf(self.exponent) * (1.0 + self.damping_s_m * rate)).max(0.0)
     }
+    fn gap_m(&self) -> Option<f64> {
+        Some(self.gap_m)
+    }
 }
 
 #[cfg(test)]
