@@ -1,6 +1,7 @@
 //! Speed of the hot paths: `cargo bench -p ridelab`.
 //! - one RK4 step of the coupled truck + seat + SMC (with the semi-active stage), with the ER
-//!   damper, with the Spencer MR damper and with the Wan–Schimmels occupant;
+//!   damper, with the Spencer MR damper, with the Wan–Schimmels occupant and with the seat's
+//!   elements modelled (air spring, friction, end stops);
 //! - a 100 s asphalt ride at a 1 ms step with its comfort metrics;
 //! - a Welch PSD of 2^20 samples;
 //! - the seat test: a 120 s EM3 test signal, and SEAT of one test person (three 120 s runs);
@@ -54,7 +55,22 @@ fn coupled_step(c: &mut Criterion) {
     let mut ws = ridelab::scenario::Scenario::default();
     ws.seat.occupant = ridelab::occupant::OccupantModel::WanSchimmels;
     bench_seat_step(&mut g, "truck+seat(wan-schimmels)+smc, 10k steps", &ws.system().unwrap());
+    bench_seat_step(
+        &mut g,
+        "truck+seat(air spring, friction, end stops)+smc, 10k steps",
+        &real_seat().system().unwrap(),
+    );
     g.finish();
+}
+
+/// The paper's scenario with the seat's elements modelled: an air spring, 60 N of linkage
+/// friction, Hunt–Crossley end stops.
+fn real_seat() -> ridelab::scenario::Scenario {
+    let mut s = ridelab::scenario::Scenario::default();
+    s.seat.spring.model = ridelab::seat::SpringModel::Air;
+    s.seat.friction.force_n = 60.0;
+    s.seat.end_stops.model = ridelab::seat::EndStopModel::HuntCrossley;
+    s
 }
 
 fn ride_100s(c: &mut Criterion) {

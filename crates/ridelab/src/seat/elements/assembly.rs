@@ -59,10 +59,23 @@ impl SuspensionElements {
     }
 
     /// The suspension's force on the floor at the stroke `s` with the damper's `damper_n`, N:
-    /// spring, damper, then the friction and the buffers where there are any (so that the
-    /// paper's seat adds exactly k_s·x + F_d, as before they existed).
+    /// spring, damper, then the friction and the buffers where there are any.
+    ///
+    /// The paper's elements take one predictable test and sum exactly k_s·x + F_d, as before
+    /// the elements existed; the others' code is kept out of line, so that it does not weigh on
+    /// the paper's step (inlined, it made the coupled step 20–25 % slower: `cargo bench`,
+    /// `coupled_rk4_step`).
     #[inline(always)]
     pub fn force_n(&self, s: Stroke, damper_n: f64) -> f64 {
+        match (self.spring, self.friction.is_on(), self.end_stops) {
+            (AnySpring::Linear(k), false, AnyEndStops::Counted(_)) => k.stiffness_n_m * s.x_m + damper_n,
+            _ => self.modelled_force_n(s, damper_n),
+        }
+    }
+
+    /// [`force_n`](Self::force_n) of any elements.
+    #[inline(never)]
+    fn modelled_force_n(&self, s: Stroke, damper_n: f64) -> f64 {
         let f = self.spring.force_n(s.x_m) + damper_n;
         let f = if self.friction.is_on() { f + self.friction.force_n(s.v_m_s) } else { f };
         self.end_stops.add_to(f, s)
