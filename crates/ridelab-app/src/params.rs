@@ -86,6 +86,7 @@ table! {
     args {
         DAMPER_FIELDS = "--fields", "fields";
         DAMPER_VOLTAGES = "--voltages", "voltages";
+        DAMPER_CURRENTS = "--currents", "currents";
         DAMPER_FREQS = "--freq", "freq";
         DAMPER_AMPLITUDE = "--amplitude", "amplitude";
         CLASS = "--class", "cls";

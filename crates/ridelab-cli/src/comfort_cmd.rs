@@ -2,11 +2,11 @@
 
 use crate::common::{write_csv, OutputArgs};
 use crate::plot::{Figure, Series};
-use crate::table_input::Table;
 use anyhow::{anyhow, bail, Result};
 use ridelab::comfort::assess::{Assessment, Axis};
 use ridelab::comfort::fdp::Boundary;
 use ridelab::comfort::{EuExposure, Sex, SpineDose, SpinePerson, Weighting};
+use ridelab::table_file::Table;
 use ridelab_app::commands::comfort::{Comfort, ComfortRecord};
 use ridelab_app::commands::weighting::WeightingTable;
 use std::fmt::Write;

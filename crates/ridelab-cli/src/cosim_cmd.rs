@@ -2,8 +2,8 @@
 //! per row with the inputs held over it, as a co-simulation master (or the FMU's importer) would.
 
 use crate::common::{write_columns, ControlArgs, OutputArgs, ScenarioArgs};
-use crate::table_input::Table;
 use anyhow::Result;
+use ridelab::table_file::Table;
 use ridelab_app::commands::cosim::{Cosim, FloorMotion};
 use std::path::PathBuf;
 

@@ -15,7 +15,8 @@ use std::fmt::Write;
 Each level is driven for damper_test.cycles cycles through the damper's own dynamics; the last cycle is the \
 loop, the last two give force_min_n and force_max_n. Forces include a damper's preload (what a dyno measures).\n\n\
 Examples:\n  ridelab damper\n  ridelab damper --fields 0,2.5,5 --freq 1,2 --out results/damper\n  \
-ridelab damper --damper mr-spencer --voltages 0,1,2 --freq 2.5 --amplitude 0.015 --json"
+ridelab damper --damper mr-spencer --voltages 0,1,2 --freq 2.5 --amplitude 0.015 --json
+  ridelab damper --config my-damper.toml --currents 0,0.5,1 --out results/table   # [damper.table]"
 )]
 pub struct Args {
     #[command(flatten)]
@@ -26,6 +27,10 @@ pub struct Args {
     /// Coil voltages of the levels for an MR damper, V, comma-separated.
     #[arg(long, value_name = "LIST")]
     voltages: Option<String>,
+    /// Coil currents of the levels for a damper commanded in A (a dyno table's current_a), A,
+    /// comma-separated (default: its smallest, middle and largest).
+    #[arg(long, value_name = "LIST")]
+    currents: Option<String>,
     /// Excitation frequencies, Hz, comma-separated.
     #[arg(long, value_name = "LIST")]
     freq: Option<String>,
@@ -41,6 +46,7 @@ pub fn run(args: Args) -> Result<()> {
     let report = DamperTest {
         fields_kv_mm: levels(&args.fields, "fields")?,
         voltages_v: levels(&args.voltages, "voltages")?,
+        currents_a: levels(&args.currents, "currents")?,
         freqs_hz: levels(&args.freq, "freq")?,
         amplitude_m: args.amplitude,
     }

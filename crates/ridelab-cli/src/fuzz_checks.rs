@@ -2,8 +2,8 @@
 //! with the test that replays their saved corpora on stable (`tests/all/fuzz_corpus.rs`). Each one
 //! panics only on a defect: an input may be rejected, never crash or break an invariant.
 
-use crate::table_input::Table;
 use ridelab::scenario::Scenario;
+use ridelab::table_file::Table;
 use ridelab_hil::protocol::{auth, Key, Message, Payload, MAX_LEN};
 use ridelab_hil::rig::{SimRig, SimRigConfig};
 use ridelab_hil::udp::{Emulator, ReplyFilter, ServeOptions};

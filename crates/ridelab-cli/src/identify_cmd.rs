@@ -2,9 +2,9 @@
 
 use crate::common::{OutputArgs, ScenarioArgs};
 use crate::plot::{Figure, Series};
-use crate::table_input::Table;
 use anyhow::{bail, Result};
 use ridelab::identify::{examples, Identification};
+use ridelab::table_file::Table;
 use ridelab_app::commands::identify::Identify;
 use std::fmt::Write;
 use std::path::PathBuf;

@@ -35,7 +35,6 @@ mod study_out;
 mod surface_cmd;
 mod sweep_cmd;
 pub mod sweep_output;
-pub mod table_input;
 pub mod table_out;
 mod transmissibility_cmd;
 

@@ -2,12 +2,12 @@
 
 use crate::common::{write_columns, ControlArgs, OutputArgs, RoadArgs, ScenarioArgs};
 use crate::plot::{Figure, Series};
-use crate::table_input::Table;
 use anyhow::{bail, Result};
 use ridelab::comfort::fdp::{Boundary, FdpLimit};
 use ridelab::control::ControllerKind;
 use ridelab::ride::{RideConfig, RideResult, RideSummary};
 use ridelab::road::{MeasuredProfile, RoadSpec};
+use ridelab::table_file::Table;
 use ridelab_app::commands::ride::Ride;
 use std::fmt::Write;
 use std::path::Path;

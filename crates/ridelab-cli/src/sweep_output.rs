@@ -400,6 +400,6 @@ pub fn read_shards(dirs: &[PathBuf]) -> Result<GridResult> {
 fn read_limited(path: &Path) -> Result<String> {
     use std::io::Read;
     let mut text = String::new();
-    crate::table_input::open_capped(path, 2 << 30, "shard file")?.read_to_string(&mut text)?;
+    ridelab::table_file::open_capped(path, 2 << 30, "shard file")?.read_to_string(&mut text)?;
     Ok(text)
 }

@@ -131,9 +131,7 @@ fn load_scenario(resources: Option<String>) -> Result<(Scenario, Option<String>)
     };
     let path = dir.join("scenario.toml");
     match Scenario::read_file(&path) {
-        Ok(t) => Scenario::from_toml_str(&t, &path.display().to_string())
-            .map(|s| (s, None))
-            .map_err(|e| e.to_string()),
+        Ok(t) => Scenario::from_file_text(&t, &path).map(|s| (s, None)).map_err(|e| e.to_string()),
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(format!("{}: {e}", path.display())),
         Err(_) => Ok((
             Scenario::default(),

@@ -66,13 +66,7 @@ impl Instance {
     fn build(&self) -> Result<SeatFmuBlock, String> {
         let s = self.scenario()?;
         let system = s.system().map_err(|e| e.to_string())?;
-        if !system.is_paper_seat() {
-            return Err(format!(
-                "damper.model = \"{}\", seat.occupant = \"{}\": the FMU's variables are the paper's seat's (its command output is field_kv_mm); use \"er\" and \"rigid\"",
-                system.damper.kind(),
-                system.seat.occupant
-            ));
-        }
+        paper_seat_only(&system)?;
         let controller = system.controller(s.control.controller).map_err(|e| e.to_string())?;
         let mut b =
             HeldSeatBlock::held(system.er_seat(), controller, system.dt_s, system.control.sample_rate_hz)
@@ -191,6 +185,23 @@ impl Instance {
     pub fn reset(&mut self) {
         *self = Instance::new(self.base.clone());
     }
+}
+
+/// Refuses a system whose seat is not the paper's: the FMU's variables are the paper's seat's
+/// (its command output is `field_kv_mm`, its model the ER damper, the rigid driver and the
+/// linear spring without friction or buffers).
+pub fn paper_seat_only(system: &ridelab::System) -> Result<(), String> {
+    if system.is_paper_seat() {
+        return Ok(());
+    }
+    Err(format!(
+        "damper.model = \"{}\", seat.occupant = \"{}\", seat.spring.model = \"{}\", seat.friction.force_n = {}, seat.end_stops.model = \"{}\": the FMU's variables are the paper's seat's (its command output is field_kv_mm); use \"er\", \"rigid\", \"linear\", 0 and \"none\"",
+        system.damper.kind(),
+        system.seat.occupant,
+        system.seat.spring.model,
+        system.seat.friction.force_n,
+        system.seat.end_stops.model
+    ))
 }
 
 #[cfg(test)]

@@ -11,5 +11,5 @@ pub mod abi;
 pub mod instance;
 pub mod vars;
 
-pub use instance::Instance;
+pub use instance::{paper_seat_only, Instance};
 pub use vars::{model_description_xml, Causality, Var, MODEL_IDENTIFIER};

@@ -497,7 +497,8 @@ pub fn occupant(
 
 /// `ridelab damper`.
 #[pyfunction]
-#[pyo3(signature = (scenario, damper=None, fields=None, voltages=None, freq=None, amplitude=None))]
+#[pyo3(signature = (scenario, damper=None, fields=None, voltages=None, freq=None, amplitude=None, currents=None))]
+#[allow(clippy::too_many_arguments)]
 pub fn damper_test(
     py: Python<'_>,
     scenario: &PyScenario,
@@ -506,9 +507,15 @@ pub fn damper_test(
     voltages: Option<Vec<f64>>,
     freq: Option<Vec<f64>>,
     amplitude: Option<f64>,
+    currents: Option<Vec<f64>>,
 ) -> PyResult<Py<PyAny>> {
-    let request =
-        DamperTest { fields_kv_mm: fields, voltages_v: voltages, freqs_hz: freq, amplitude_m: amplitude };
+    let request = DamperTest {
+        fields_kv_mm: fields,
+        voltages_v: voltages,
+        currents_a: currents,
+        freqs_hz: freq,
+        amplitude_m: amplitude,
+    };
     let input = input(scenario, damper, None)?;
     report(py, move || request.run(&input))
 }

@@ -33,14 +33,18 @@ fn tree_of(s: &Scenario) -> PyResult<toml::Value> {
 
 #[pymethods]
 impl PyScenario {
-    /// The paper's scenario, or the one in the TOML text `toml`.
+    /// The paper's scenario, or the one in the TOML text `toml` (read from the file `path`,
+    /// beside which the files it names are found; without it, from the working directory).
     #[new]
-    #[pyo3(signature = (toml=None))]
-    fn new(toml: Option<&str>) -> PyResult<Self> {
+    #[pyo3(signature = (toml=None, path=None))]
+    fn new(toml: Option<&str>, path: Option<&str>) -> PyResult<Self> {
         Ok(Self {
-            inner: match toml {
-                Some(t) => parse(t)?,
-                None => Scenario::default(),
+            inner: match (toml, path) {
+                (Some(t), Some(p)) => {
+                    Scenario::from_file_text(t, std::path::Path::new(p)).map_err(value_error)?
+                }
+                (Some(t), None) => parse(t)?,
+                (None, _) => Scenario::default(),
             },
         })
     }

@@ -95,6 +95,27 @@ def test_mr_dampers_and_occupants_are_the_command_lines():
     assert r.summary["coil_voltage"]["rms_v"] > 0 and r.summary["head"]["rms_m_s2"] > 0
 
 
+def test_the_users_seat_keys_and_a_table_damper_are_the_command_lines(tmp_path):
+    # The seat's elements by key, and a dyno table found beside its scenario file.
+    data = ROOT / "crates" / "ridelab" / "tests" / "data"
+    for f in ("damper_table_mr.toml", "damper_table_mr.csv"):
+        (tmp_path / f).write_text((data / f).read_text())
+    config = tmp_path / "damper_table_mr.toml"
+    s = ridelab.Scenario.from_toml(config)
+    s["seat.friction.force_n"] = 60.0
+    s["seat.end_stops.model"] = "hunt-crossley"
+    s["seat.spring.model"] = "air"
+    r = ridelab.ride(scenario=s, road="paved", duration_s=10, history=False)
+    sets = ["--set", "seat.friction.force_n=60", "--set", "seat.end_stops.model=hunt-crossley",
+            "--set", "seat.spring.model=air"]
+    assert plain(r.summary) == cli("ride", "--config", config, *sets, "--road", "paved", "--duration", 10)
+    assert r.summary["current"]["rms_a"] > 0 and "end_stops" in r.summary["travel"]
+    v = ridelab.damper_test(scenario=ridelab.Scenario.from_toml(config), currents=[0, 1], freq=[2])
+    assert [l["command"] for l in v["levels"]] == [0.0, 1.0]
+    with pytest.raises(ValueError, match="damper.table.file"):
+        ridelab.Scenario((data / "damper_table_mr.toml").read_text().replace("damper_table_mr.csv", "nowhere.csv"))
+
+
 def test_the_seat_test_standards_are_the_command_lines():
     sp = ridelab.spectrum("EM7", duration_s=60, seed=2)
     assert plain(sp) == cli("spectrum", "EM7", "--duration", 60, "--seed", 2)

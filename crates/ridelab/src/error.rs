@@ -31,6 +31,10 @@ pub enum Error {
         /// |λ| of the fastest mode, rad/s.
         fastest_rad_s: f64,
     },
+    /// A data file (a CSV of measurements, a damper's table) could not be read, or holds what
+    /// it must not; the message names the file and the line.
+    #[error("{0}")]
+    Data(String),
     /// A numerical operation failed (singular matrix and the like).
     #[error("numerical failure: {0}")]
     Numerical(String),

@@ -44,6 +44,7 @@ pub mod sim;
 pub mod state;
 pub mod sweep;
 pub mod system;
+pub mod table_file;
 pub mod test_input;
 pub mod truck;
 

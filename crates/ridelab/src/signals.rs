@@ -73,6 +73,8 @@ signals! {
     FIELD_KV_MM = ("field_kv_mm", "kV/mm", "electric field applied to the ER fluid");
     /// An MR damper's command: the coil voltage.
     COIL_VOLTAGE_V = ("coil_voltage_v", "V", "voltage applied to the MR damper's coil driver");
+    /// An MR damper's command as a dyno table gives it: the coil current.
+    COIL_CURRENT_A = ("current_a", "A", "current through the MR damper's coil");
 }
 
 /// The signal of `name`, if the table has it.

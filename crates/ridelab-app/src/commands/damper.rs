@@ -2,10 +2,10 @@
 
 use crate::error::{Error, Result};
 use crate::input::Input;
-use crate::params::{DAMPER_FIELDS, DAMPER_VOLTAGES};
+use crate::params::{DAMPER_CURRENTS, DAMPER_FIELDS, DAMPER_VOLTAGES};
 use ridelab::damper::DamperModel;
 use ridelab::experiments::damper_test::{self, DamperTestResult};
-use ridelab::signals::{COIL_VOLTAGE_V, FIELD_KV_MM};
+use ridelab::signals::{COIL_CURRENT_A, COIL_VOLTAGE_V, FIELD_KV_MM};
 use serde::Serialize;
 
 /// Sinusoidal piston displacement at several frequencies and command levels; `None` keeps the
@@ -16,6 +16,8 @@ pub struct DamperTest {
     pub fields_kv_mm: Option<Vec<f64>>,
     /// The levels' coil voltages for an MR damper, V.
     pub voltages_v: Option<Vec<f64>>,
+    /// The levels' coil currents for a damper commanded in A (a dyno table's), A.
+    pub currents_a: Option<Vec<f64>>,
     /// The excitation frequencies, Hz.
     pub freqs_hz: Option<Vec<f64>>,
     /// The piston displacement amplitude, m.
@@ -40,20 +42,27 @@ impl DamperTest {
         let damper = p.system.damper;
         let mut cfg = p.scenario.damper_test.clone();
         let unit = damper.command_signal().unit;
-        for (arg, given, wants, other, levels) in [
-            (&DAMPER_FIELDS, &self.fields_kv_mm, FIELD_KV_MM.unit, &DAMPER_VOLTAGES, &mut cfg.fields_kv_mm),
-            (&DAMPER_VOLTAGES, &self.voltages_v, COIL_VOLTAGE_V.unit, &DAMPER_FIELDS, &mut cfg.voltages_v),
-        ] {
-            if let Some(given) = given {
-                if unit != wants {
-                    let (name, other) = (arg.name(input.caller()), other.name(input.caller()));
-                    return Err(Error::Input(format!(
-                        "{name} is for a damper commanded in {wants}; the {} damper is commanded in {unit} (use {other})",
-                        damper.kind()
-                    )));
-                }
-                levels.clone_from(given);
+        let flags = [
+            (&DAMPER_FIELDS, FIELD_KV_MM.unit),
+            (&DAMPER_VOLTAGES, COIL_VOLTAGE_V.unit),
+            (&DAMPER_CURRENTS, COIL_CURRENT_A.unit),
+        ];
+        let given = [&self.fields_kv_mm, &self.voltages_v, &self.currents_a];
+        let levels = [&mut cfg.fields_kv_mm, &mut cfg.voltages_v, &mut cfg.currents_a];
+        for (((arg, wants), given), levels) in flags.iter().zip(given).zip(levels) {
+            let Some(given) = given else { continue };
+            if unit != *wants {
+                let other = flags.iter().find(|(_, u)| *u == unit).map_or_else(
+                    || "no levels: it has one command".to_string(),
+                    |(a, _)| format!("use {}", a.name(input.caller())),
+                );
+                return Err(Error::Input(format!(
+                    "{} is for a damper commanded in {wants}; the {} damper is commanded in {unit} ({other})",
+                    arg.name(input.caller()),
+                    damper.kind()
+                )));
             }
+            levels.clone_from(given);
         }
         if let Some(f) = &self.freqs_hz {
             cfg.freqs_hz.clone_from(f);

@@ -45,6 +45,7 @@ impl Fmu {
         let scenario = input.scenario(|s| {
             s.with(&self.control);
         })?;
+        ridelab_fmu::paper_seat_only(&scenario.system()?).map_err(Error::Input)?;
         let (dir, _, ext) = platform()?;
         let xml = model_description_xml(&scenario);
         let bytes = pack(

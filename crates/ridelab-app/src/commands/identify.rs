@@ -57,6 +57,11 @@ impl Identify {
                     col("force_n")?,
                     scenario.damper.mr_tanh.as_ref(),
                 ),
+                DamperModel::Table => return Err(Error::Input(
+                    "identify damper: a table damper is its measurements already (damper.model = \"table\" \
+                         reads them from damper.table.file); identify fits a model's parameters"
+                        .into(),
+                )),
             },
             other => {
                 return Err(Error::Input(format!(
@@ -66,5 +71,20 @@ impl Identify {
             }
         };
         id.map_err(|error| Error::By { by: data.source().to_string(), error })
+    }
+}
+
+impl Columns for ridelab::table_file::Table {
+    fn column(&self, name: &str) -> Result<&[f64]> {
+        ridelab::table_file::Table::column(self, name).map_err(|e| Error::Input(e.to_string()))
+    }
+
+    fn uniform_rate(&self, name: &str) -> Result<()> {
+        let rate = ridelab::table_file::Table::uniform_rate(self, name);
+        rate.map(|_| ()).map_err(|e| Error::Input(e.to_string()))
+    }
+
+    fn source(&self) -> &str {
+        &self.path
     }
 }

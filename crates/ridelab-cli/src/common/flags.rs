@@ -55,7 +55,7 @@ impl ModelArgs {
             Some(path) => {
                 let text = Scenario::read_file(path)
                     .with_context(|| format!("cannot read scenario file {}", path.display()))?;
-                Scenario::from_toml_str(&text, &path.display().to_string())?
+                Scenario::from_file_text(&text, path)?
             }
         })
     }

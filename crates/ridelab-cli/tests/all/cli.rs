@@ -138,7 +138,43 @@ fn the_mr_damper_levels_rise_with_the_voltage_and_the_wrong_unit_is_refused() {
         String::from_utf8_lossy(&out.stderr).contains("damper_test.voltages_v[0] must be in [0, 2], got 3")
     );
     let out = ridelab(&["ride", "--damper", "mr-magic"]);
-    assert!(String::from_utf8_lossy(&out.stderr).contains("one of er, mr-spencer, mr-tanh, linear"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("one of er, mr-spencer, mr-tanh, table, linear"));
+}
+
+#[test]
+fn a_damper_from_a_dyno_table_is_characterised_and_rides_from_its_scenario() {
+    // The scenario names its table relative to itself; the commands run from elsewhere.
+    let dir = temp_dir("table-damper");
+    let data = concat!(env!("CARGO_MANIFEST_DIR"), "/../ridelab/tests/data/");
+    for f in ["damper_table_mr.toml", "damper_table_mr.csv"] {
+        std::fs::copy(format!("{data}{f}"), dir.join(f)).unwrap();
+    }
+    let config = dir.join("damper_table_mr.toml");
+    let (c, out) = (config.to_str().unwrap(), dir.join("out"));
+    let v = json(&ridelab(&[
+        "damper",
+        "--config",
+        c,
+        "--currents",
+        "0,0.5,1",
+        "--freq",
+        "2",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    assert_eq!((v["command_signal"].as_str(), v["command_unit"].as_str()), (Some("current_a"), Some("A")));
+    let max: Vec<f64> =
+        v["levels"].as_array().unwrap().iter().map(|l| l["force_max_n"].as_f64().unwrap()).collect();
+    assert!(max.len() == 3 && max.windows(2).all(|w| w[1] > w[0]), "{max:?}");
+    let csv = std::fs::read_to_string(out.join("damper_levels.csv")).unwrap();
+    assert!(csv.starts_with("current_a,freq_hz,force_min_n,force_max_n"), "{csv}");
+    assert!(out.join("damper_force_velocity.svg").exists());
+    let err =
+        String::from_utf8_lossy(&ridelab(&["damper", "--config", c, "--voltages", "1"]).stderr).to_string();
+    assert!(err.contains("commanded in A (use --currents)"), "{err}");
+    let ride = json(&ridelab(&["ride", "--config", c, "--duration", "5", "--json"]));
+    assert!(ride["current"]["rms_a"].as_f64().unwrap() > 0.0, "{ride}");
 }
 
 #[test]

@@ -80,9 +80,12 @@ class Scenario:
 
     @classmethod
     def from_toml(cls, path) -> "Scenario":
-        """A scenario file (keys left out take the paper's values)."""
+        """A scenario file (keys left out take the paper's values); the files it names
+        (``damper.table.file``) are found beside it when relative."""
         with open(path, encoding="utf-8") as f:
-            return cls(f.read())
+            s = cls.__new__(cls)
+            s._s = _core.Scenario(f.read(), str(path))
+            return s
 
     @classmethod
     def from_dict(cls, d: Dict[str, Any]) -> "Scenario":
@@ -190,12 +193,15 @@ def sine(scenario=None, controller=None, driver_mass=None, freq=None, amplitude=
     return _arrays(_core.sine(_scenario(scenario)._s, controller, driver_mass, freq, amplitude, duration))
 
 
-def damper_test(scenario=None, damper=None, fields=None, voltages=None, freq=None, amplitude=None):
+def damper_test(scenario=None, damper=None, fields=None, voltages=None, freq=None, amplitude=None,
+                currents=None):
     """The damper's characterisation: force against displacement and velocity (Fig. 2b), and the
     force range of each command level (``levels``). ``damper`` names the model; ``fields``
-    (kV/mm, ER) or ``voltages`` (V, MR) and ``freq`` (Hz) are lists, ``amplitude`` in m."""
+    (kV/mm, ER), ``voltages`` (V, MR) or ``currents`` (A, a dyno table's ``current_a``) and
+    ``freq`` (Hz) are lists, ``amplitude`` in m."""
     lists = [None if v is None else [float(x) for x in v] for v in (fields, voltages, freq)]
-    return _arrays(_core.damper_test(_scenario(scenario)._s, damper, *lists, amplitude))
+    currents = None if currents is None else [float(x) for x in currents]
+    return _arrays(_core.damper_test(_scenario(scenario)._s, damper, *lists, amplitude, currents))
 
 
 def occupant(model=None, scenario=None, mass=None, points=None):

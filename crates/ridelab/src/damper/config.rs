@@ -115,9 +115,9 @@ impl ParameterMode {
 damper_models!(__sectioned!(__section (
     /// Scenario section of the damper: the seat's damper, the ER damper's keys (which describe
     /// it whichever damper runs), and each built-in damper's own section.
-    pub struct DamperConfig ("damper", context ()): Debug, Clone, Copy, PartialEq {
-        /// The seat's damper: `er` (the paper's, default), `mr-spencer`, `mr-tanh` or `linear`
-        /// (the ER damper with the field off). The ER keys below describe the ER damper whichever
+    pub struct DamperConfig ("damper", context ()): Debug, Clone, PartialEq {
+        /// The seat's damper: `er` (the paper's, default), `mr-spencer`, `mr-tanh`, `table` (a
+        /// dyno table) or `linear` (the ER damper with the field off). The ER keys below describe the ER damper whichever
         /// runs.
         pub model: DamperModel = DamperModel::Er,
         /// `identified` (the paper's Section 4.1 values, default) or `design` (from geometry).

@@ -124,6 +124,11 @@ pub trait Damper {
     fn end_step(&self, _state: &mut Self::State, _from: Stroke, _to: Stroke, _dt_s: f64) {}
     /// The passive linear part at the reference state.
     fn linear(&self) -> LinearCoefficients;
+    /// The steepest dF/dv the damper has anywhere, N·s/m, for the step-size check: its linear
+    /// damping, unless it is steeper somewhere (a table's steepest cubic).
+    fn stiffest_damping_ns_m(&self) -> f64 {
+        self.linear().damping_ns_m
+    }
 }
 
 /// A passive linear damper with the given coefficients: the linearisation of any damper.

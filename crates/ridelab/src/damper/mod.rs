@@ -1,7 +1,7 @@
 //! Dampers of the seat suspension behind one trait ([`Damper`]): the paper's ER damper
 //! (Section 2.2, Eqs. 2–8 and the inverse of Eq. 19), two MR dampers (Spencer's modified
-//! Bouc–Wen model and the hyperbolic-tangent model) and the passive linear damper, selected by
-//! name through [`DamperModel`].
+//! Bouc–Wen model and the hyperbolic-tangent model), a damper from a dyno table and the passive
+//! linear damper, selected by name through [`DamperModel`].
 
 #[macro_use]
 mod models;
@@ -11,6 +11,7 @@ mod er;
 mod interface;
 mod kind;
 mod spencer;
+mod table;
 mod tanh;
 pub mod thermal;
 
@@ -20,4 +21,5 @@ pub use er::{ErDamper, ErState, FieldCommand};
 pub use interface::{opposing, Damper, LinearCoefficients, LinearDamper, PassiveDamper, Stroke};
 pub use kind::DamperModel;
 pub use spencer::{SpencerConfig, SpencerDamper, SpencerState};
+pub use table::{DamperTable, TableConfig, TableDamper, TablePoint, COMMAND_SIGNALS};
 pub use tanh::{TanhConfig, TanhDamper, TanhState};

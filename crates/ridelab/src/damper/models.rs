@@ -17,6 +17,9 @@ macro_rules! damper_models {
             /// The hyperbolic-tangent MR damper (`[damper.mr_tanh]`, which has no defaults).
             MrTanh = "mr-tanh" => $crate::damper::TanhDamper, $crate::damper::TanhDamper::build
                 [mr_tanh: Option<$crate::damper::TanhConfig>];
+            /// A damper from a dyno table (`[damper.table]`, whose file the scenario reads).
+            Table = "table" => $crate::damper::TableDamper, $crate::damper::TableDamper::build
+                [table: Option<$crate::damper::TableConfig>];
             /// A passive linear damper: the ER damper with the field off (k_e, c_e).
             Linear = "linear" => $crate::damper::LinearDamper, $crate::damper::ErDamper::build_passive;
         }

@@ -78,6 +78,7 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("damper_test.freqs_hz", "Hz; excitation frequencies (paper 2.2: 0.5 to 3.5)"),
     ("damper_test.fields_kv_mm", "kV/mm; fields of an ER damper (paper 2.2: 0 to 5)"),
     ("damper_test.voltages_v", "V; coil voltages of an MR damper"),
+    ("damper_test.currents_a", "A; coil currents of a damper commanded in A (a dyno table's; [] = its smallest, middle and largest)"),
     ("damper_test.samples_per_cycle", "samples of each force loop (one integration step each)"),
     ("damper_test.cycles", "cycles at each level (>= 2): the last is the loop, the last two the force range"),
     ("transmissibility.f_min_hz", "Hz; lowest frequency of the stepped sine"),
@@ -173,7 +174,7 @@ pub fn key_doc(key: &str) -> Option<String> {
         "damper.model" => Some(choice(
             &DamperModel::NAMES,
             DamperModel::default().name(),
-            "mr-tanh needs [damper.mr_tanh], linear is k_e and c_e with the field off",
+            "mr-tanh needs [damper.mr_tanh], table needs [damper.table], linear is k_e and c_e with the field off",
         )),
         "seat.occupant" => Some(choice(
             &OccupantModel::NAMES,

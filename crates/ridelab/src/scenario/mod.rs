@@ -7,12 +7,14 @@
 
 mod diff;
 mod docs;
+mod files;
 mod keys;
 mod schema;
 pub mod sections;
 mod warnings;
 
 pub use docs::key_doc;
+pub use files::{read_damper_table, MAX_DAMPER_TABLE_BYTES};
 pub use keys::KeyValue;
 pub use schema::{Scenario, SimConfig};
 

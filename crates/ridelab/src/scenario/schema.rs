@@ -76,9 +76,20 @@ impl Scenario {
         Ok(text)
     }
 
-    /// Parses and validates a scenario; `source` names the file in errors.
+    /// Parses and validates a scenario; `source` names the file in errors. The files it names
+    /// (`damper.table.file`) are found from the working directory when relative.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self> {
         let s: Scenario = toml::from_str(text).map_err(|e| parse_error(text, source, &e))?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Parses and validates the text of the scenario file `path`: the files it names are found
+    /// beside it when relative.
+    pub fn from_file_text(text: &str, path: &std::path::Path) -> Result<Self> {
+        let source = path.display().to_string();
+        let mut s: Scenario = toml::from_str(text).map_err(|e| parse_error(text, &source, &e))?;
+        s.resolve_files(path.parent().unwrap_or(std::path::Path::new("")));
         s.validate()?;
         Ok(s)
     }
@@ -93,7 +104,7 @@ impl Scenario {
     pub fn system(&self) -> Result<System> {
         let system = System::new(
             &self.fluid,
-            &self.damper,
+            &self.damper_section()?,
             self.seat_section()?,
             self.truck,
             self.road.clone(),

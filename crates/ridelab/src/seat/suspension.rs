@@ -192,10 +192,12 @@ impl<D: Damper, O: Occupant> Seat<D, O> {
 
 impl<D: Damper, O: Occupant + Clone> Seat<D, O> {
     /// The linearised seat at its stiffest, for the step-size check: as [`Seat::linearised`],
-    /// the friction's largest slope F_c/v_f added to the damping.
+    /// with the damper's steepest slope ([`Damper::stiffest_damping_ns_m`]: a table's largest
+    /// dF/dv) and the friction's largest slope F_c/v_f as its damping.
     pub fn linearised_stiffest(&self) -> Seat<LinearDamper, O> {
         let mut lin = self.linearised();
-        lin.damper.coefficients.damping_ns_m += self.elements.friction.max_slope_ns_m();
+        lin.damper.coefficients.damping_ns_m =
+            self.damper.stiffest_damping_ns_m() + self.elements.friction.max_slope_ns_m();
         lin
     }
 

@@ -3,7 +3,7 @@
 //! every controller running through the semi-active stage on every damper.
 
 use ridelab::control::ControllerKind;
-use ridelab::damper::{DamperModel, TanhConfig};
+use ridelab::damper::{DamperModel, TableConfig, TanhConfig};
 use ridelab::experiments::damper_test;
 use ridelab::scenario::sections::DamperTestConfig;
 use ridelab::scenario::Scenario;
@@ -13,10 +13,21 @@ fn tanh_set() -> TanhConfig {
     toml::from_str(include_str!("../data/mr_tanh_test.toml")).unwrap()
 }
 
+/// The made-up MR damper's dyno table of tests/data (currents 0, 0.5 and 1 A).
+pub fn table_set() -> TableConfig {
+    TableConfig {
+        file: concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/damper_table_mr.csv").into(),
+        command_signal: Some("current_a".into()),
+        command_unit: Some("A".into()),
+        table: None,
+    }
+}
+
 fn scenario(model: DamperModel) -> Scenario {
     let mut s = Scenario::default();
     s.damper.model = model;
     s.damper.mr_tanh = Some(tanh_set());
+    s.damper.table = Some(table_set());
     s
 }
 
@@ -27,6 +38,7 @@ fn every_model_absorbs_net_work_over_every_cycle_at_every_constant_command() {
         freqs_hz: vec![0.5, 2.0, 6.0],
         fields_kv_mm: vec![0.0, 1.0, 2.5, 5.0],
         voltages_v: vec![0.0, 0.5, 1.0, 2.0],
+        currents_a: vec![0.0, 0.25, 0.5, 1.0],
         samples_per_cycle: 1000,
         cycles: 3,
     };

@@ -16,6 +16,9 @@ pub struct DamperTestConfig {
     pub fields_kv_mm: Vec<f64>,
     /// Coil voltages for an MR damper, V.
     pub voltages_v: Vec<f64>,
+    /// Coil currents for a damper commanded in A (a dyno table's `current_a`), A; empty: its
+    /// smallest, middle and largest.
+    pub currents_a: Vec<f64>,
     /// Samples per cycle of each loop (the integration step is one sample).
     pub samples_per_cycle: usize,
     /// Cycles driven at each level (≥ 2): the last is the loop, the last two the force range.
@@ -29,6 +32,7 @@ impl Default for DamperTestConfig {
             freqs_hz: vec![0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5],
             fields_kv_mm: vec![0.0, 1.0, 2.0, 3.0, 4.0, 5.0],
             voltages_v: vec![0.0, 0.5, 1.0, 1.5, 2.0],
+            currents_a: Vec::new(),
             samples_per_cycle: 400,
             cycles: 3,
         }
@@ -37,7 +41,7 @@ impl Default for DamperTestConfig {
 
 impl DamperTestConfig {
     /// The commands of the levels, and their key, for a damper commanded in `unit` within
-    /// `range` (kV/mm: the fields, V: the voltages; a damper with one command: that one).
+    /// `range` (kV/mm: the fields, V: the voltages, A: the currents; a damper with one command: that one).
     pub fn commands(&self, unit: &str, range: (f64, f64)) -> (&'static str, Vec<f64>) {
         if range.0 == range.1 {
             ("commands", vec![range.0])
@@ -45,6 +49,10 @@ impl DamperTestConfig {
             ("fields_kv_mm", self.fields_kv_mm.clone())
         } else if unit == signals::COIL_VOLTAGE_V.unit {
             ("voltages_v", self.voltages_v.clone())
+        } else if unit == signals::COIL_CURRENT_A.unit && !self.currents_a.is_empty() {
+            ("currents_a", self.currents_a.clone())
+        } else if unit == signals::COIL_CURRENT_A.unit {
+            ("currents_a", vec![range.0, 0.5 * (range.0 + range.1), range.1])
         } else {
             ("commands", vec![range.0])
         }

@@ -1,19 +1,27 @@
-//! Reading measured data: CSV files of numbers with a header row, with errors that name the
+//! Reading data files: CSV files of numbers with a header row, with errors that name the
 //! file, the line (counting comment lines, as an editor does) and the problem, quoting at most a
-//! short excerpt of what was found.
+//! short excerpt of what was found. The command line's measured signals and the scenario's damper
+//! tables are read here.
 
-use anyhow::{anyhow, bail, Context, Result};
-use ridelab::error::excerpt;
+use crate::error::{excerpt, Error, Result};
 use std::io::Read;
 use std::path::Path;
+
+/// An [`Error::Data`] of a format string.
+macro_rules! data {
+    ($($arg:tt)*) => { Error::Data(format!($($arg)*)) };
+}
 
 /// The largest CSV read, bytes (1 GiB: 8 h at 1 kHz in a few columns).
 pub const MAX_TABLE_BYTES: u64 = 1 << 30;
 
 /// A CSV file read into columns.
 pub struct Table {
+    /// The file, as errors name it.
     pub path: String,
+    /// The header row's names.
     pub headers: Vec<String>,
+    /// The columns, in the header's order.
     pub columns: Vec<Vec<f64>>,
     /// The file's line number of each data row.
     lines: Vec<u64>,
@@ -40,8 +48,8 @@ impl Table {
         let mut lines = Vec::new();
         for rec in rdr.records() {
             let rec = rec.map_err(|e| match e.position() {
-                Some(p) => anyhow!("{name}:{}: {e}", p.line()),
-                None => anyhow!("{name}: {e}"),
+                Some(p) => data!("{name}:{}: {e}", p.line()),
+                None => data!("{name}: {e}"),
             })?;
             let line = rec.position().map(|p| p.line()).unwrap_or(0);
             if rec.get(0).is_some_and(|c| c.starts_with('#')) || rec.iter().all(str::is_empty) {
@@ -53,15 +61,18 @@ impl Table {
                 continue;
             };
             if rec.len() != hdr.len() {
-                bail!("{name}:{line}: {} fields where the header has {}", rec.len(), hdr.len());
+                return Err(data!("{name}:{line}: {} fields where the header has {}", rec.len(), hdr.len()));
             }
             for (i, cell) in rec.iter().enumerate() {
                 let col = excerpt(&hdr[i]);
                 let v: f64 = cell
                     .parse()
-                    .map_err(|_| anyhow!("{name}:{line}: column {col}: {} is not a number", excerpt(cell)))?;
+                    .map_err(|_| data!("{name}:{line}: column {col}: {} is not a number", excerpt(cell)))?;
                 if !v.is_finite() {
-                    bail!("{name}:{line}: column {col}: {} is not a finite number", excerpt(cell));
+                    return Err(data!(
+                        "{name}:{line}: column {col}: {} is not a finite number",
+                        excerpt(cell)
+                    ));
                 }
                 columns[i].push(v);
             }
@@ -69,7 +80,7 @@ impl Table {
         }
         let headers = headers.unwrap_or_default();
         if headers.iter().all(|h| h.is_empty()) {
-            bail!("{name}: the file is empty (a header row is needed)");
+            return Err(data!("{name}: the file is empty (a header row is needed)"));
         }
         Ok(Self { path: name, headers, columns, lines })
     }
@@ -84,7 +95,7 @@ impl Table {
         self.headers.iter().position(|h| h == name).map(|i| self.columns[i].as_slice()).ok_or_else(|| {
             let there: Vec<String> = self.headers.iter().take(12).map(|h| excerpt(h)).collect();
             let more = if self.headers.len() > 12 { ", …" } else { "" };
-            anyhow!("{}: no column '{name}' (columns: {}{more})", self.path, there.join(", "))
+            data!("{}: no column '{name}' (columns: {}{more})", self.path, there.join(", "))
         })
     }
 
@@ -97,28 +108,28 @@ impl Table {
     pub fn uniform_rate(&self, time_col: &str) -> Result<f64> {
         let t = self.column(time_col)?;
         if t.len() < 2 {
-            bail!("{}: too few rows ({}) for a time series", self.path, t.len());
+            return Err(data!("{}: too few rows ({}) for a time series", self.path, t.len()));
         }
         for i in 1..t.len() {
             if t[i] <= t[i - 1] {
-                bail!(
+                return Err(data!(
                     "{}:{}: {time_col} does not increase ({} after {})",
                     self.path,
                     self.line_of(i),
                     t[i],
                     t[i - 1]
-                );
+                ));
             }
         }
         let first = t[1] - t[0];
         for i in 2..t.len() {
             let step = t[i] - t[i - 1];
             if (step - first).abs() > 0.01 * first {
-                bail!(
+                return Err(data!(
                     "{}:{}: {time_col} is not uniformly sampled (step {step} s after steps of {first} s)",
                     self.path,
                     self.line_of(i)
-                );
+                ));
             }
         }
         Ok((t.len() - 1) as f64 / (t[t.len() - 1] - t[0]))
@@ -129,7 +140,7 @@ impl Table {
 /// the cap (a runaway input such as /dev/zero, or a file far beyond any scenario or measurement,
 /// stops there instead of filling memory).
 pub fn open_capped(path: &Path, cap: u64, what: &str) -> Result<impl Read> {
-    let f = std::fs::File::open(path).with_context(|| format!("cannot read {what} {}", path.display()))?;
+    let f = std::fs::File::open(path).map_err(|e| data!("cannot read {what} {}: {e}", path.display()))?;
     Ok(Capped { inner: f.take(cap + 1), read: 0, cap, name: format!("{what} {}", path.display()) })
 }
 
@@ -151,19 +162,5 @@ impl<R: Read> Read for Capped<R> {
             )));
         }
         Ok(n)
-    }
-}
-
-impl ridelab_app::commands::identify::Columns for Table {
-    fn column(&self, name: &str) -> ridelab_app::Result<&[f64]> {
-        Table::column(self, name).map_err(|e| ridelab_app::Error::Input(format!("{e:#}")))
-    }
-
-    fn uniform_rate(&self, name: &str) -> ridelab_app::Result<()> {
-        Table::uniform_rate(self, name).map(|_| ()).map_err(|e| ridelab_app::Error::Input(format!("{e:#}")))
-    }
-
-    fn source(&self) -> &str {
-        &self.path
     }
 }
