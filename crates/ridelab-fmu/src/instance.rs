@@ -2,14 +2,14 @@
 //! scenario keys applied at the end of initialisation, the block stepped in communication steps.
 
 use crate::vars::{by_vr, Causality};
-use ridelab::control::AnyController;
+use ridelab::control::{AnyController, Guarded};
 use ridelab::cosim::{Block, HeldSeatBlock};
 use ridelab::damper::ErDamper;
 use ridelab::occupant::RigidOccupant;
 use ridelab::scenario::Scenario;
 
 /// The seat block of the FMU: the ER seat (the FMU's variables are its signals).
-pub type SeatFmuBlock = HeldSeatBlock<ErDamper, RigidOccupant, AnyController>;
+pub type SeatFmuBlock = HeldSeatBlock<ErDamper, RigidOccupant, Guarded<AnyController>>;
 
 /// Where an instance is in its life (FMI 2.0, section 4.2.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -1,7 +1,7 @@
 //! Speed of the hot paths: `cargo bench -p ridelab`.
 //! - one RK4 step of the coupled truck + seat + SMC (with the semi-active stage), with the ER
 //!   damper, with the Spencer MR damper, with the Wan–Schimmels occupant and with the seat's
-//!   elements modelled (air spring, friction, end stops);
+//!   elements modelled (air spring, friction, end stops), and with those and a dyno-table damper;
 //! - a 100 s asphalt ride at a 1 ms step with its comfort metrics;
 //! - a Welch PSD of 2^20 samples;
 //! - the seat test: a 120 s EM3 test signal, and SEAT of one test person (three 120 s runs);

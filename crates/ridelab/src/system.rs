@@ -2,7 +2,9 @@
 //! presets, the controllers' parameters and the integration step. Experiments take a `System`
 //! (or the models in it) and their own configuration; the scenario file builds it.
 
-use crate::control::{AnyController, CommandLimits, ControlConfig, ControllerInputs, ControllerKind};
+use crate::control::{
+    AnyController, CommandLimits, ControlConfig, ControllerInputs, ControllerKind, EndStopGuard, Guarded,
+};
 use crate::cosim::{Block, HeldSeatBlock};
 use crate::damper::{AnyDamper, Damper, DamperConfig, DamperInputs, DamperModel, ErDamper};
 use crate::error::{require_positive, Error, Result};
@@ -97,6 +99,7 @@ impl System {
             dt_s,
         };
         s.check_contact()?;
+        s.end_stop_guard()?;
         s.check_step()?;
         Ok(s)
     }
@@ -178,8 +181,25 @@ impl System {
     }
 
     /// The built-in controller `kind` with the scenario's parameters, commanding the seat's
-    /// damper in its own unit.
-    pub fn controller(&self, kind: ControllerKind) -> Result<AnyController> {
+    /// damper in its own unit, inside the end-stop guard of `control.end_stop_guard` (off by
+    /// default: then the controller's demand passes as it is).
+    pub fn controller(&self, kind: ControllerKind) -> Result<Guarded<AnyController>> {
+        Ok(Guarded { inner: self.bare_controller(kind)?, guard: self.end_stop_guard()? })
+    }
+
+    /// The end-stop guard of `control.end_stop_guard` for the seat's end stops and damper.
+    pub fn end_stop_guard(&self) -> Result<EndStopGuard> {
+        let largest = self.damper.command_range().1;
+        EndStopGuard::new(
+            "control.end_stop_guard",
+            &self.control.end_stop_guard,
+            self.seat.end_stops.gap_m,
+            largest,
+        )
+    }
+
+    /// The built-in controller `kind` without the guard.
+    pub fn bare_controller(&self, kind: ControllerKind) -> Result<AnyController> {
         let (nominal, actual) = (self.nominal_seat(), self.linear_seat());
         let inputs = ControllerInputs {
             sections: &self.control,

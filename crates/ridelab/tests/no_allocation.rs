@@ -31,6 +31,15 @@ fn allocations() -> usize {
     ALLOCATIONS.with(|c| c.get())
 }
 
+/// The heap allocations of 1000 calls of `step`.
+fn allocations_in(mut step: impl FnMut()) -> usize {
+    let before = allocations();
+    for _ in 0..1000 {
+        step();
+    }
+    allocations() - before
+}
+
 #[test]
 fn coupled_steps_do_not_allocate() {
     for kind in [ControllerKind::Smc, ControllerKind::Skyhook, ControllerKind::Passive] {
@@ -39,15 +48,44 @@ fn coupled_steps_do_not_allocate() {
         let (_, road) = ride::RideRoad::sample(&s, &RideConfig::default(), None).unwrap();
         let controller = s.controller(kind).unwrap();
         let mut lp = ClosedLoop::new(s.ride_plant(&road), controller, 1e-3, 500.0).unwrap();
-        let before = allocations();
-        for _ in 0..1000 {
+        let during = allocations_in(|| {
             lp.step();
-        }
-        let during = allocations() - before;
+        });
         assert!(lp.is_finite());
         assert_eq!(during, 0, "{kind:?}: {during} heap allocations in 1000 steps");
         // The counter does see allocations.
-        let v = std::hint::black_box(vec![0u8; 16]);
-        assert!(allocations() > before && v.len() == 16);
+        let v = allocations_in(|| {
+            std::hint::black_box(vec![0u8; 16]);
+        });
+        assert_eq!(v, 1000);
     }
+}
+
+#[test]
+fn steps_of_a_users_seat_do_not_allocate() {
+    // An air spring, friction, buffers, a dyno-table damper and the end-stop guard.
+    let mut sc = ridelab::scenario::Scenario::default();
+    sc.set_many(&[
+        ("seat.spring.model", "air"),
+        ("seat.friction.force_n", "60"),
+        ("seat.end_stops.model", "hunt-crossley"),
+        ("control.end_stop_guard.margin_m", "0.01"),
+        ("damper.model", "table"),
+        ("damper.table.file", concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/damper_table_mr.csv")),
+        ("damper.table.command_signal", "current_a"),
+    ])
+    .unwrap();
+    let s = sc.system().unwrap();
+    let (_, road) = ride::RideRoad::sample(&s, &RideConfig::default(), None).unwrap();
+    let controller = s.controller(ControllerKind::Smc).unwrap();
+    ridelab::with_seat!(s, |seat| {
+        let plant =
+            ridelab::sim::SeatOn { base: ridelab::sim::TruckOnRoad { truck: s.truck, road: &road }, seat };
+        let mut lp = ClosedLoop::new(plant, controller, 1e-3, 1000.0).unwrap();
+        let during = allocations_in(|| {
+            lp.step();
+        });
+        assert!(lp.is_finite());
+        assert_eq!(during, 0, "{during} heap allocations in 1000 steps");
+    });
 }

@@ -14,6 +14,8 @@ controller_models!(__sectioned!(__section (
         pub sample_rate_hz: f64 = 1000.0,
         /// Time constant of the field's first-order lag, s (0 = instantaneous, as the paper).
         pub field_lag_s: f64 = 0.0,
+        /// The end-stop guard around every controller (off by default).
+        pub end_stop_guard: super::guard::EndStopGuardConfig = Default::default(),
     }
 )));
 

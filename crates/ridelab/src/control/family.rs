@@ -63,7 +63,7 @@ mod tests {
         let system = crate::System::default();
         for kind in ControllerKind::ALL {
             let c = system.controller(kind).unwrap();
-            assert_eq!((c.kind(), c.name()), (kind, kind.name()));
+            assert_eq!((c.inner.kind(), c.name()), (kind, kind.name()));
         }
     }
 }

@@ -1,6 +1,7 @@
 //! Control of the seat: controllers behind one trait ([`Controller`]) — the sliding-mode
 //! controller of the paper (Section 3) and the semi-active family it is compared with — and one
-//! semi-active stage ([`actuate`]) that works for every damper.
+//! semi-active stage ([`actuate`]) that works for every damper; the end-stop guard
+//! ([`Guarded`]) around any of them.
 
 #[macro_use]
 mod models;
@@ -8,6 +9,7 @@ pub mod classic;
 mod config;
 mod controller;
 mod family;
+mod guard;
 mod inputs;
 mod kind;
 pub mod lqr;
@@ -20,6 +22,7 @@ pub use classic::{ConstantConfig, GroundhookConfig, HybridConfig, SkyhookConfig}
 pub use config::ControlConfig;
 pub use controller::{Controller, Demand, Observation};
 pub use family::AnyController;
+pub use guard::{EndStopGuard, EndStopGuardConfig, Guarded};
 pub use inputs::{CommandLimits, ControllerInputs};
 pub use kind::ControllerKind;
 pub use sampler::Sampler;

@@ -164,7 +164,7 @@ impl std::fmt::Display for KernelUse {
             (b, 0) => write!(f, "batched kernel ({path}, {LANES} lanes) for all {b} rides stepped"),
             (b, s) => write!(
                 f,
-                "batched kernel ({path}, {LANES} lanes) for {b} rides, scalar for {s} (not covered: another damper, occupant, weighting or a shock road)"
+                "batched kernel ({path}, {LANES} lanes) for {b} rides, scalar for {s} (not covered: another damper, occupant, seat element, weighting, a shock road or the end-stop guard)"
             ),
         }?;
         match self.shared_rides {
@@ -194,6 +194,7 @@ fn batch_key(job: &Job<'_>, grid: &CompareGrid) -> Option<BatchKey> {
     let (warm, steps) = cfg.steps(s.dt_s);
     let covered = s.is_paper_seat()
         && s.er_damper.thermal.is_none()
+        && s.control.end_stop_guard.margin_m == 0.0
         && cfg.weighting_method == WeightingMethod::TimeDomain
         && !shock
         // The scalar sink's PSD needs a segment of 64 samples; shorter rides take its error.
@@ -368,7 +369,7 @@ fn step_batch(
     let mut batches = Vec::with_capacity(kinds.len());
     for (k, &kind) in kinds.iter().enumerate().filter(|&(k, _)| stepped[k]) {
         let controllers: Vec<_> =
-            (0..LANES).map(|i| lane(i).system.controller(kind)).collect::<Result<_>>().ok()?;
+            (0..LANES).map(|i| lane(i).system.bare_controller(kind)).collect::<Result<_>>().ok()?;
         let controllers: [_; LANES] = std::array::from_fn(|i| controllers[i]);
         let seats = std::array::from_fn(|i| lane(i).system.er_seat());
         let rides =

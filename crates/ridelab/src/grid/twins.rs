@@ -7,7 +7,7 @@
 
 use super::cells::Job;
 use crate::comfort::RideScore;
-use crate::control::{AnyController, ControlConfig, ControllerKind};
+use crate::control::{AnyController, ControlConfig, ControllerKind, Guarded};
 use crate::error::{Error, Result};
 use crate::ride::RideConfig;
 use crate::system::System;
@@ -26,8 +26,8 @@ struct RideInputs {
     system: System,
     /// The ride settings the cell's are made from.
     base: RideConfig,
-    /// The controller as built for this driver.
-    controller: AnyController,
+    /// The controller as built for this driver, in its end-stop guard.
+    controller: Guarded<AnyController>,
 }
 
 impl RideInputs {

@@ -41,6 +41,7 @@ pub(crate) const KEY_DOCS: &[(&str, &str)] = &[
     ("seat.spring.volume_m3", "m³; its volume V0 at the ride height, bellows plus reservoir (1.23 L ≈ k_s at 20 + 50 kg)"),
     ("seat.spring.polytropic_index", "1; n of p·Vⁿ = const, 1.0 (isothermal) to 1.4 (adiabatic)"),
     ("seat.spring.atmospheric_pa", "Pa; ambient pressure; p_s = p_atm + (m1 + load)·g/A carries the run's load"),
+    ("control.end_stop_guard.margin_m", "m; within this of the end stops' gap, moving outward, the damper gets its largest command (Wu & Griffin 1997; 0 = off, the paper's)"),
     ("seat.friction.force_n", "N; linkage Coulomb friction F_c, F = -F_c·tanh(v/v_f) on the frame (paper: none, 0)"),
     ("seat.friction.velocity_m_s", "m/s; v_f, the velocity that smooths it (its slope F_c/v_f counts in the step check)"),
     ("seat.end_stops.model", "\"none\" (hits of ride.travel_limit_m counted, the paper's) or \"hunt-crossley\" (buffers)"),

@@ -202,3 +202,31 @@ fn with_friction_and_buffers_the_ride_converges_with_the_step() {
     assert!(errors[0] > errors[1] && errors[1] > errors[2], "{errors:?}");
     assert!(errors[2] < 1e-5, "{errors:?}");
 }
+
+#[test]
+fn the_end_stop_guard_slows_the_seat_before_it_meets_its_buffers() {
+    // A rough road drives the passive seat deep into buffers at 20 mm; with a 10 mm guard the
+    // damper is at its largest field near them, moving outward, and the impacts are softer.
+    let ride = |margin: &str| {
+        let s = scenario(&[
+            ("seat.end_stops.model", "hunt-crossley"),
+            ("seat.end_stops.gap_m", "0.02"),
+            ("control.end_stop_guard.margin_m", margin),
+            ("ride.road", "iso8608:E"),
+            ("ride.speed_m_s", "15"),
+            ("ride.duration_s", "20"),
+        ]);
+        let system = s.system().unwrap();
+        let (spec, road) = ridelab::ride::RideRoad::plan(&system, &s.ride, None).unwrap();
+        let c = system.controller(ridelab::control::ControllerKind::Passive).unwrap();
+        let r = ridelab::ride::run(&system, &s.ride, c, &spec, &road).unwrap();
+        (r.summary.travel.end_stops.unwrap(), r.summary.command.rms)
+    };
+    let ((bare, no_field), (guarded, field)) = (ride("0"), ride("0.01"));
+    assert!(bare.max_penetration_m > 0.02, "the ride meets the buffers: {bare:?}");
+    assert_eq!(no_field, 0.0);
+    assert!(field > 0.0, "the guard commands the field of a passive seat near the stops");
+    assert!(guarded.max_penetration_m < bare.max_penetration_m && guarded.peak_force_n < bare.peak_force_n);
+    let e = scenario(&[]).set_many(&[("control.end_stop_guard.margin_m", "0.06")]).unwrap_err().to_string();
+    assert_eq!(e, "control.end_stop_guard.margin_m must be <= the end stops' gap (0.05 m), got 0.06");
+}
