@@ -5,6 +5,7 @@ use crate::common::{OutputArgs, ScenarioArgs};
 use crate::html::escape;
 use crate::plot::{Figure, Series};
 use anyhow::{Context, Result};
+use ridelab::experiments::real_seat::{RealSeatRow, VARIANTS};
 use ridelab::experiments::reproduce::{AuditRow, Reproduction};
 use ridelab::experiments::seat_test::SeatCell;
 use ridelab::optimize::study::Study;
@@ -17,7 +18,7 @@ use std::path::{Path, PathBuf};
 #[derive(clap::Args, Debug)]
 #[command(
     after_help = "Writes into DIR (default results/): one folder per figure (fig2b, fig4, fig6_*, fig7, \
-fig8, fig11_*, seat_test, study) with CSV data and SVG/PNG plots, audit.json, summary.json and report.html \
+fig8, fig11_*, seat_test, real_seat, study) with CSV data and SVG/PNG plots, audit.json, summary.json and report.html \
 (figures inline, opens offline). study/ holds the design study: study_table.csv, a scenario file per design \
 (NAME.toml; the compare command in its header gives its a_w), every search's evaluations and the Pareto plot.\n\nExamples:\n  ridelab reproduce\n  ridelab reproduce --quick --out /tmp/r --json"
 )]
@@ -60,6 +61,7 @@ pub fn files(dir: &Path, report: &ReproduceReport) -> Result<serde_json::Value> 
         "figures": figures.iter().map(|(_, p)| p.display().to_string()).collect::<Vec<_>>(),
         "audit": rep.audit,
         "differs_from_print": rep.differs_from_print,
+        "real_seat": rep.real_seat,
         "study": crate::study_out::summary(study),
     }))
 }
@@ -93,6 +95,7 @@ fn write_all(
         crate::ride_cmd::write_outputs(&d, &scenario.ride, &f.smc, Some(&f.passive), None)?;
     }
     write_seat_table(&sub("seat_test")?, &rep.seat_table)?;
+    write_real_seat(&sub("real_seat")?, &rep.real_seat)?;
     crate::study_out::write(&sub("study")?, study)?;
     let mut figs = Vec::new();
     for entry in walk(dir)? {
@@ -165,6 +168,88 @@ fn write_seat_table(dir: &Path, cells: &[SeatCell]) -> Result<()> {
         }
     }
     fig.save(dir, "seat_table")
+}
+
+/// `real_seat/real_seat.csv` (one row per seat and controller) and its figure.
+fn write_real_seat(dir: &Path, rows: &[RealSeatRow]) -> Result<()> {
+    let mut csv = String::from(
+        "seat,controller,em3_seat_value,em3_vdv_m_s175,em3_dz_m_s2,em3_max_travel_m,em3_max_penetration_m,\
+paved_aw_m_s2,paved_vdv_m_s175,paved_max_travel_m,paved_max_penetration_m\n",
+    );
+    let depth = |e: Option<ridelab::comfort::EndStopMetrics>| e.map_or(f64::NAN, |e| e.max_penetration_m);
+    for r in rows {
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{},{},{},{},{},{},{}",
+            r.seat,
+            r.controller,
+            r.em3.seat_value,
+            r.em3.vdv_m_s175,
+            r.em3.dz_m_s2,
+            r.em3.max_travel_m,
+            depth(r.em3.end_stops),
+            r.paved_cushion.aw_m_s2,
+            r.paved_cushion.vdv_m_s175,
+            r.paved_travel.max_abs_m,
+            depth(r.paved_travel.end_stops)
+        );
+    }
+    crate::common::write_file(&dir.join("real_seat.csv"), csv.as_bytes())?;
+    let seats: Vec<&str> = VARIANTS.iter().map(|v| v.name).collect();
+    let mut fig = Figure::new(
+        format!("The paper's seat made real: EM3 SEAT of each seat (1–6: {})", seats.join(", ")),
+        "seat",
+        "SEAT = a_w(cushion)/a_w(platform), EM3",
+    );
+    for controller in ["passive", "smc"] {
+        let pts: Vec<(f64, f64)> = rows
+            .iter()
+            .filter(|r| r.controller == controller)
+            .map(|r| {
+                (
+                    seats.iter().position(|s| *s == r.seat).map_or(f64::NAN, |i| i as f64 + 1.0),
+                    r.em3.seat_value,
+                )
+            })
+            .collect();
+        fig = fig.with(Series::line(controller, pts));
+    }
+    fig.save(dir, "real_seat")
+}
+
+/// The real seat's table as HTML: one row per seat, passive and SMC side by side.
+fn real_seat_html(rows: &[RealSeatRow]) -> String {
+    let mut h = String::from(
+        "<table><tr><th rowspan=\"2\">seat</th><th colspan=\"3\">EM3, passive</th><th colspan=\"3\">EM3, SMC</th>\
+<th colspan=\"3\">paved, passive</th><th colspan=\"3\">paved, SMC</th></tr><tr><th>SEAT</th><th>VDV (m/s^1.75)</th>\
+<th>D_z (m/s²)</th><th>SEAT</th><th>VDV</th><th>D_z</th><th>a_w (m/s²)</th><th>VDV</th><th>travel (mm)</th><th>a_w</th>\
+<th>VDV</th><th>travel (mm)</th></tr>",
+    );
+    for pair in rows.chunks(2) {
+        let _ = write!(h, "<tr><td>{}</td>", escape(pair[0].seat));
+        for r in pair {
+            let _ = write!(
+                h,
+                "<td>{:.3}</td><td>{:.3}</td><td>{:.3}</td>",
+                r.em3.seat_value, r.em3.vdv_m_s175, r.em3.dz_m_s2
+            );
+        }
+        for r in pair {
+            let (c, travel_mm) = (&r.paved_cushion, 1e3 * r.paved_travel.max_abs_m);
+            let _ = write!(h, "<td>{:.3}</td><td>{:.3}</td><td>{travel_mm:.1}</td>", c.aw_m_s2, c.vdv_m_s175);
+        }
+        h.push_str("</tr>");
+    }
+    let deepest = |f: fn(&RealSeatRow) -> f64| 1e3 * rows.iter().map(f).fold(0.0, f64::max);
+    let limit_mm = rows.first().map_or(f64::NAN, |r| 1e3 * r.paved_travel.limit_m);
+    let _ = write!(
+        h,
+        "</table><p>The deepest travel: {:.1} mm on EM3 (the runs), {:.1} mm on the paved road, against end stops \
+at {limit_mm:.1} mm: the buffers and the guard act only where the travel reaches them.</p>",
+        deepest(|r| r.em3.max_travel_m),
+        deepest(|r| r.paved_travel.max_abs_m)
+    );
+    h
 }
 
 /// The seat table as HTML: one row per class and test person, one column per controller, the
@@ -277,6 +362,9 @@ fn report_html(
         if id == "seat_test" {
             h.push_str(&seat_table_html(&rep.seat_table));
         }
+        if id == "real_seat" {
+            h.push_str(&real_seat_html(&rep.real_seat));
+        }
         if id == "study" {
             h.push_str(&crate::study_out::html(study));
         }
@@ -307,6 +395,7 @@ const FIGURES: &[(&str, &str, &str)] = &[
     ("fig8", "Fig. 8: durability", "30 min at 1.6 Hz ±20 mm while the fluid warms (lumped thermal model, documented estimates): the q2 amplitude per cycle and the fluid's temperature."),
     ("fig11", "Fig. 11: the truck ride", "Cushion acceleration PSD on the paper's asphalt and paved roads, passive and with the sliding-mode controller, against the withdrawn ISO 2631 FDP 1 h boundary (commonly quoted values)."),
     ("seat_test", "Beyond the paper: the seat by the standards' test", "SEAT (ISO 10326-1, Wk) of the paper's seat on the platform inputs EM1–EM9 of EN ISO 7096 (HVLab's class definitions; EM7's G0 misses its own r.m.s. target by 4.7 %, the signal follows the target), for the standards' light and heavy test persons, passive and with every controller, beside the linear passive seat's prediction from the PSD. The standards' acceptance values are not public here."),
+    ("real_seat", "Beyond the paper: a real seat", "The paper's seat is an ideal one. Here it gains, one at a time and then together, what real seats are dominated by: Hunt–Crossley end stops at ride.travel_limit_m ([seat.end_stops]' defaults), 60 N of linkage friction (tanh over 0.01 m/s), an air spring of A = 0.005 m² with the paper's k_s as its small-amplitude stiffness for the nominal driver (V0 = n·p_s·A²/k_s, so the linear analyses and the controller's model are unchanged), and all three with the end-stop guard of 10 mm (Wu & Griffin 1997). Each on the EM3 seat test (SEAT, VDV and ISO 2631-5 D_z of the cushion, the nominal driver, the runs' mean) and on the paved road (a_w, VDV), passive and under the sliding-mode controller. Stated choices, not a calibration."),
     ("study", "Beyond the paper: what damper and control design buy", "The question the paper leaves open. On both of its roads and both driver masses, with the same random roads for every candidate: the paper's seat passive and under its SMC; the best passive damping c_e for the same seat; the best skyhook and clipped-optimal LQR designs with the paper's ER geometry, and with the electrode gap and length free (F_ER through Eq. 8); skyhook on Spencer's MR damper. Each found by a particle swarm, then ridden on more seeds than it was searched on. The plot: each search's Pareto front of a_w against travel, each design marked."),
 ];
 

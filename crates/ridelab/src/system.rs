@@ -119,6 +119,20 @@ impl System {
         Ok(s)
     }
 
+    /// The same system with the seat section `seat`: its occupant and elements built and
+    /// checked, the guard and the step checked again.
+    pub fn with_seat_section(&self, seat: SeatConfig) -> Result<Self> {
+        seat.validate("seat")?;
+        let mut s = self.clone();
+        s.occupant = seat.occupant_model()?;
+        s.elements = SuspensionElements::build(&seat)?;
+        s.seat = seat;
+        s.check_contact()?;
+        s.end_stop_guard()?;
+        s.check_step()?;
+        Ok(s)
+    }
+
     /// A massless contact point needs damping beside it: its velocity is the balance of the
     /// cushion's and its links' forces.
     fn check_contact(&self) -> Result<()> {

@@ -6,6 +6,7 @@ pub mod damper_test;
 pub mod durability;
 pub mod modes;
 pub mod occupant;
+pub mod real_seat;
 pub mod reproduce;
 pub mod resonance;
 pub mod rig;

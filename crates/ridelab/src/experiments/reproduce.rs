@@ -1,6 +1,7 @@
 //! The whole paper redone from its models (`ridelab reproduce`), with an audit that sets each
 //! statement of the paper beside what the models give.
 
+use super::real_seat::RealSeatRow;
 use super::seat_test::{self, SeatCell, SeatTestPlan};
 use super::{damper_test, durability, resonance, transmissibility};
 use super::{modes, surface};
@@ -67,6 +68,9 @@ pub struct Reproduction {
     /// Beyond the paper: SEAT of the paper's seat on EM1–EM9 for the standards' light and heavy
     /// test persons, passive and with every controller.
     pub seat_table: Vec<SeatCell>,
+    /// Beyond the paper: the paper's seat with end stops, friction and an air spring, on EM3 and
+    /// the paved road ([`real_seat`](super::real_seat)).
+    pub real_seat: Vec<RealSeatRow>,
     /// The paper's statements against the models.
     pub audit: Vec<AuditRow>,
     /// Scenario keys whose value differs from the paper's print.
@@ -74,7 +78,7 @@ pub struct Reproduction {
 }
 
 /// The number of progress steps of [`run`].
-pub const STEPS: u64 = 17;
+pub const STEPS: u64 = 18;
 
 /// The classes of the report's seat-test table: the earth-moving machinery classes of ISO 7096.
 pub const SEAT_TABLE_CLASSES: [&str; 9] = ["EM1", "EM2", "EM3", "EM4", "EM5", "EM6", "EM7", "EM8", "EM9"];
@@ -188,6 +192,8 @@ pub fn run(
     let masses = [st.light_mass_kg, st.heavy_mass_kg];
     let seat_table = seat_test::seat_table(system, &classes, ControllerKind::TABLE, &masses, &plan, &|| {})?;
     progress("seat tests (beyond the paper)");
+    let real_seat = super::real_seat::run(system, &plan, &cfg.ride, &|| {})?;
+    progress("a real seat (beyond the paper)");
     let mut rep = Reproduction {
         quick,
         modes,
@@ -199,6 +205,7 @@ pub fn run(
         durability,
         rides,
         seat_table,
+        real_seat,
         audit: Vec::new(),
         differs_from_print,
     };

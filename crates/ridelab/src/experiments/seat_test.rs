@@ -3,6 +3,7 @@
 //! and a heavy test person and three runs each, and the damping test at resonance (ISO 7096 5.5,
 //! with the control operating for a semi-active seat, 5.5.3) with an inert mass.
 
+use crate::comfort::spine::record_dose;
 use crate::comfort::{evaluate, Weighting};
 use crate::comfort::{EndStopMetrics, EndStopTally};
 use crate::control::{Controller, ControllerKind};
@@ -53,6 +54,11 @@ pub struct SeatRuns {
     pub seat_value: f64,
     /// Whether every run is within `run_tolerance` of the mean.
     pub runs_within_tolerance: bool,
+    /// The cushion's VDV (Wk), the mean of the runs, m/s^1.75.
+    pub vdv_m_s175: f64,
+    /// The cushion's ISO 2631-5 D_z (the spine's response to its record), the mean of the
+    /// runs, m/s².
+    pub dz_m_s2: f64,
     /// The largest |q1 − q0| over the runs, m.
     pub max_travel_m: f64,
     /// Times |q1 − q0| went beyond `ride.travel_limit_m`, over the runs, as a ride counts them.
@@ -190,6 +196,8 @@ impl Replay {
 /// What one run gives.
 struct Run {
     seat_value: f64,
+    vdv_m_s175: f64,
+    dz_m_s2: f64,
     max_travel_m: f64,
     end_stop_hits: usize,
     end_stops: Option<EndStopMetrics>,
@@ -224,6 +232,8 @@ fn one_run<D: Damper, O: Occupant, C: Controller>(
     let c = evaluate(&cushion, 1.0 / timing.dt_s, Weighting::Wk)?;
     Ok(Run {
         seat_value: c.aw_m_s2 / replay.platform_aw_m_s2,
+        vdv_m_s175: c.vdv_m_s175,
+        dz_m_s2: record_dose(&cushion, 1.0 / timing.dt_s)?.dz_m_s2,
         max_travel_m: max_travel,
         end_stop_hits: hits,
         end_stops: stops.metrics(),
@@ -247,7 +257,10 @@ fn runs(
     }
     let seat: Vec<f64> = out.iter().map(|r| r.seat_value).collect();
     let mean = seat.iter().sum::<f64>() / seat.len() as f64;
+    let mean_of = |f: fn(&Run) -> f64| out.iter().map(f).sum::<f64>() / out.len() as f64;
     Ok(SeatRuns {
+        vdv_m_s175: mean_of(|r| r.vdv_m_s175),
+        dz_m_s2: mean_of(|r| r.dz_m_s2),
         runs_within_tolerance: seat.iter().all(|v| (v / mean - 1.0).abs() <= plan.cfg.run_tolerance),
         seat_value: mean,
         runs: seat,

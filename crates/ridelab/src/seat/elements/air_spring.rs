@@ -49,6 +49,14 @@ impl AirSpring {
         Ok(Self::new(inputs.config, inputs.carried_mass_kg))
     }
 
+    /// The volume V0 (m³) that gives the air spring of `cfg` the small-amplitude stiffness
+    /// `stiffness_n_m` (N/m) while it carries `mass_kg`: V0 = n·p_s·A²/k, p_s = p_atm + m·g/A.
+    pub fn volume_for_stiffness_m3(cfg: &SpringConfig, mass_kg: f64, stiffness_n_m: f64) -> f64 {
+        let a = cfg.effective_area_m2;
+        let static_pa = cfg.atmospheric_pa + mass_kg * STANDARD_GRAVITY_M_S2 / a;
+        cfg.polytropic_index * static_pa * a * a / stiffness_n_m
+    }
+
     /// The absolute pressure at the travel `x_m`, Pa: p_s·(V0/(V0 + A·x))ⁿ.
     pub fn pressure_pa(&self, x_m: f64) -> f64 {
         let v = self.volume_m3 + self.effective_area_m2 * x_m;
@@ -106,5 +114,15 @@ mod tests {
         // About the paper's k_s at 20 + 50 kg with the defaults, and stiffer under a heavier load.
         assert!((k / 6300.0 - 1.0).abs() < 0.01, "{k}");
         assert!(s.carrying(120.0).stiffness_n_m() > k);
+    }
+
+    #[test]
+    fn the_volume_for_a_stiffness_gives_that_stiffness_by_the_slope_of_the_force() {
+        let cfg = SpringConfig { model: super::super::SpringModel::Air, ..SpringConfig::default() };
+        let v0 = AirSpring::volume_for_stiffness_m3(&cfg, 70.0, 6300.0);
+        let s = AirSpring::new(&SpringConfig { volume_m3: v0, ..cfg }, 70.0);
+        let h = 1e-6;
+        let slope = (s.force_n(h) - s.force_n(-h)) / (2.0 * h);
+        assert!((slope / 6300.0 - 1.0).abs() < 1e-8, "{slope}");
     }
 }
