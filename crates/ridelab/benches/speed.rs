@@ -60,6 +60,16 @@ fn coupled_step(c: &mut Criterion) {
         "truck+seat(air spring, friction, end stops)+smc, 10k steps",
         &real_seat().system().unwrap(),
     );
+    let mut table = real_seat();
+    table.damper.model = ridelab::damper::DamperModel::Table;
+    table.damper.table = Some(ridelab::damper::TableConfig {
+        file: concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/damper_table_mr.csv").into(),
+        command_signal: Some("current_a".into()),
+        command_unit: Some("A".into()),
+        table: None,
+    });
+    let name = "truck+seat(air spring, friction, end stops, table damper)+smc, 10k steps";
+    bench_seat_step(&mut g, name, &table.system().unwrap());
     g.finish();
 }
 
