@@ -197,7 +197,8 @@ impl DamperTable {
         }
         let (a, b) = (&levels[j - 1], &levels[j]);
         let w = (command - a.command) / (b.command - a.command);
-        a.force_n(v_m_s) + w * (b.force_n(v_m_s) - a.force_n(v_m_s))
+        let below = a.force_n(v_m_s);
+        below + w * (b.force_n(v_m_s) - below)
     }
 
     /// The command whose force less the smallest command's is `force_n` at `v_m_s`: the

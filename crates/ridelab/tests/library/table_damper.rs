@@ -96,7 +96,8 @@ fn the_interpolant_passes_through_the_points_keeps_their_order_and_is_straight_b
 #[test]
 fn no_command_of_a_table_can_push_so_the_semi_active_stage_never_adds_energy() {
     // The stage only picks a command in the range; at every command and velocity, beyond the
-    // table too, F·v ≥ 0 but for the force at rest the table may have (≤ 0.1 % of its range).
+    // table too, F·v ≥ 0 (this table's force at rest is exactly 0; a table may have up to 0.1 %
+    // of its range there, which `DamperTable::new` bounds).
     let (t, d) = (mr_table(), ridelab::damper::TableDamper { table: mr_table() });
     let (lo, hi) = d.command_range();
     assert_eq!((lo, hi), (0.0, 1.0));
