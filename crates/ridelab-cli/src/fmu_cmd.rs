@@ -2,7 +2,7 @@
 
 use crate::common::{print_stdout, write_file, ControlArgs, ScenarioArgs};
 use anyhow::{bail, Context, Result};
-use ridelab_app::commands::fmu::{platform, Fmu, FmuReport};
+use ridelab_app::commands::fmu::{platform, Fmu};
 use ridelab_fmu::vars::Causality;
 use std::path::PathBuf;
 
@@ -11,9 +11,11 @@ use std::path::PathBuf;
 #[command(
     after_help = "The FMU steps the seat at the scenario's sim.dt_s and accepts any communication step that is a \
 whole multiple of it; its inputs floor_m and floor_velocity_m_s are held over each step; its outputs are q1_m, q2_m, \
-travel_m, cushion_accel_m_s2, damper_force_n, demand_n and field_kv_mm. The controller is chosen here; the driver mass, \
-the damper's and the controllers' parameters, the field limit and the sample rate are parameters (scenario keys, fixed \
-after initialisation). The binary is this machine's (binaries/linux64 here, needing this glibc or newer); build on \
+travel_m, cushion_accel_m_s2, damper_force_n, demand_n and the damper's command (field_kv_mm of the ER damper, \
+coil_voltage_v or current_a of the others; head_accel_m_s2 too for an occupant with a head). The seat is the scenario's: \
+its damper (a table damper's file goes into the FMU's resources), occupant, spring, friction and end stops. The \
+controller is chosen here; the numeric keys its models read are parameters (the driver mass, the damper's, the \
+elements', the controllers', the sample rate; scenario keys, fixed after initialisation; --json lists them). The binary is this machine's (binaries/linux64 here, needing this glibc or newer); build on \
 Windows or macOS for those platforms.\n\nExamples:\n  ridelab fmu results/seat.fmu --controller smc\n  \
 ridelab fmu results/seat_skyhook.fmu --controller skyhook --config my.toml --json"
 )]
@@ -56,16 +58,17 @@ pub fn run(args: Args) -> Result<()> {
         serde_json::to_string(&summary)? + "\n"
     } else {
         format!(
-            "FMU {} ({} bytes): FMI 2.0 co-simulation, {} controller, step {} s, binary {}\n\
+            "FMU {} ({} bytes): FMI 2.0 co-simulation, {} damper, {} controller, step {} s, binary {}\n\
              inputs: {}\noutputs: {}\nparameters: {} scenario keys (fixed after initialisation)\n",
             args.file.display(),
             report.bytes.len(),
+            report.damper,
             report.controller.name(),
             report.step_s,
             report.platform,
-            FmuReport::names(Causality::Input).join(", "),
-            FmuReport::names(Causality::Output).join(", "),
-            FmuReport::names(Causality::Parameter).len()
+            report.names(Causality::Input).join(", "),
+            report.names(Causality::Output).join(", "),
+            report.names(Causality::Parameter).len()
         )
     };
     print_stdout(&text)

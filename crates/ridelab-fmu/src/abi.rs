@@ -6,7 +6,6 @@
 #![allow(non_snake_case, clippy::missing_safety_doc, non_camel_case_types)]
 
 use crate::instance::Instance;
-use crate::vars::guid;
 use ridelab::scenario::Scenario;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -45,16 +44,15 @@ pub struct CallbackFunctions {
     pub component_environment: *mut c_void,
 }
 
-/// An instance with what it needs to talk back to its importer.
-pub struct Component {
-    instance: Instance,
+/// What an instance needs to talk back to its importer.
+#[derive(Clone)]
+struct Voice {
     logger: Logger,
     environment: *mut c_void,
     name: CString,
-    logging: bool,
 }
 
-impl Component {
+impl Voice {
     fn log(&self, status: fmi2Status, message: &str) {
         if let Some(f) = self.logger {
             let text = CString::new(message.replace('\0', " ")).unwrap_or_default();
@@ -71,6 +69,19 @@ impl Component {
                 )
             };
         }
+    }
+}
+
+/// An instance with what it needs to talk back to its importer.
+pub struct Component {
+    instance: Instance,
+    voice: Voice,
+    logging: bool,
+}
+
+impl Component {
+    fn log(&self, status: fmi2Status, message: &str) {
+        self.voice.log(status, message)
     }
 
     fn check(&self, r: Result<(), String>) -> fmi2Status {
@@ -171,33 +182,33 @@ pub unsafe extern "C" fn fmi2Instantiate(
             (f.logger, f.component_environment)
         };
         let name = unsafe { text(instance_name) }.unwrap_or_else(|| "ridelab_seat".into());
-        let mut comp = Component {
-            instance: Instance::new(Scenario::default()),
-            logger,
-            environment,
-            name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
-            logging: logging_on != 0,
-        };
+        let voice =
+            Voice { logger, environment, name: CString::new(name.replace('\0', " ")).unwrap_or_default() };
+        let say = |status: fmi2Status, message: &str| voice.log(status, message);
         if fmu_type != 1 {
-            comp.log(ERROR, "this FMU is Co-Simulation only (fmuType must be fmi2CoSimulation)");
+            say(ERROR, "this FMU is Co-Simulation only (fmuType must be fmi2CoSimulation)");
             return std::ptr::null_mut();
         }
-        if unsafe { text(fmu_guid) }.as_deref() != Some(guid().as_str()) {
-            comp.log(ERROR, &format!("GUID does not match this binary's {}", guid()));
-            return std::ptr::null_mut();
-        }
-        match load_scenario(unsafe { text(resource_location) }) {
-            Ok((s, note)) => {
-                if let Some(n) = note {
-                    comp.log(WARNING, &n);
-                }
-                comp.instance = Instance::new(s);
+        let instance = match load_scenario(unsafe { text(resource_location) }).and_then(|(s, note)| {
+            if let Some(n) = note {
+                say(WARNING, &n);
             }
+            Instance::new(s)
+        }) {
+            Ok(i) => i,
             Err(e) => {
-                comp.log(ERROR, &e);
+                say(ERROR, &e);
                 return std::ptr::null_mut();
             }
+        };
+        if unsafe { text(fmu_guid) }.as_deref() != Some(instance.guid().as_str()) {
+            say(
+                ERROR,
+                &format!("GUID does not match the {} of this binary and its resources", instance.guid()),
+            );
+            return std::ptr::null_mut();
         }
+        let comp = Component { instance, voice, logging: logging_on != 0 };
         Box::into_raw(Box::new(comp)) as fmi2Component
     });
     r.unwrap_or(std::ptr::null_mut())
@@ -613,7 +624,7 @@ mod tests {
                 0,
             );
             assert!(c.is_null());
-            let g = CString::new(guid()).unwrap();
+            let g = CString::new(Instance::new(Scenario::default()).unwrap().guid()).unwrap();
             let c = fmi2Instantiate(c"x".as_ptr(), 1, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0);
             assert!(!c.is_null());
             assert_eq!(fmi2GetReal(c, std::ptr::null(), 1, std::ptr::null_mut()), ERROR);

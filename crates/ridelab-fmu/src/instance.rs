@@ -1,15 +1,10 @@
 //! One instance of the FMU as safe Rust: the phases of FMI 2.0 Co-Simulation, the parameters as
 //! scenario keys applied at the end of initialisation, the block stepped in communication steps.
 
-use crate::vars::{by_vr, Causality};
-use ridelab::control::{AnyController, Guarded};
-use ridelab::cosim::{Block, HeldSeatBlock};
-use ridelab::damper::ErDamper;
-use ridelab::occupant::RigidOccupant;
+use crate::vars::{guid, variables, Causality, Var, FIRST_INPUT, FIRST_OUTPUT};
+use ridelab::cosim::BoxedBlock;
 use ridelab::scenario::Scenario;
-
-/// The seat block of the FMU: the ER seat (the FMU's variables are its signals).
-pub type SeatFmuBlock = HeldSeatBlock<ErDamper, RigidOccupant, Guarded<AnyController>>;
+use std::sync::Arc;
 
 /// Where an instance is in its life (FMI 2.0, section 4.2.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -24,31 +19,50 @@ pub enum Phase {
     Terminated,
 }
 
-/// An instance: the scenario it was made with, the parameters set since, the block.
+/// An instance: the scenario it was made with, its variables, the parameters set since, the
+/// block (the seat of the scenario's models, whichever they are).
 #[derive(Debug, Clone)]
 pub struct Instance {
     /// The scenario in the FMU's resources.
     base: Scenario,
+    /// Its variables (shared by the instance's saved states).
+    vars: Arc<[Var]>,
     /// Parameters set since instantiation, by scenario key.
-    pending: Vec<(&'static str, f64)>,
+    pending: Vec<(String, f64)>,
     /// The held inputs: floor_m, floor_velocity_m_s.
     inputs: [f64; 2],
-    block: Option<SeatFmuBlock>,
+    block: Option<Box<dyn BoxedBlock>>,
     phase: Phase,
     start_s: f64,
 }
 
 impl Instance {
-    /// An instance of the seat under `scenario` (its controller is `control.controller`).
-    pub fn new(scenario: Scenario) -> Self {
+    /// An instance of the seat under `scenario` (its controller is `control.controller`); an
+    /// error when the scenario's models cannot be built.
+    pub fn new(scenario: Scenario) -> Result<Self, String> {
+        let vars = variables(&scenario)?.into();
+        Ok(Self::fresh(scenario, vars))
+    }
+
+    fn fresh(base: Scenario, vars: Arc<[Var]>) -> Self {
         Self {
-            base: scenario,
+            base,
+            vars,
             pending: Vec::new(),
             inputs: [0.0; 2],
             block: None,
             phase: Phase::Instantiated,
             start_s: 0.0,
         }
+    }
+
+    /// The GUID of the instance's variables: the one its `modelDescription.xml` states.
+    pub fn guid(&self) -> String {
+        guid(&self.vars)
+    }
+
+    fn var(&self, vr: u32) -> Result<&Var, String> {
+        self.vars.iter().find(|v| v.vr == vr).ok_or_else(|| format!("no variable with value reference {vr}"))
     }
 
     /// The phase.
@@ -59,18 +73,15 @@ impl Instance {
     /// The scenario with the parameters set so far.
     pub fn scenario(&self) -> Result<Scenario, String> {
         let mut s = self.base.clone();
-        s.set_many(&self.pending).map_err(|e| e.to_string())?;
+        let pending: Vec<(&str, f64)> = self.pending.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+        s.set_many(&pending).map_err(|e| e.to_string())?;
         Ok(s)
     }
 
-    fn build(&self) -> Result<SeatFmuBlock, String> {
+    fn build(&self) -> Result<Box<dyn BoxedBlock>, String> {
         let s = self.scenario()?;
         let system = s.system().map_err(|e| e.to_string())?;
-        paper_seat_only(&system)?;
-        let controller = system.controller(s.control.controller).map_err(|e| e.to_string())?;
-        let mut b =
-            HeldSeatBlock::held(system.er_seat(), controller, system.dt_s, system.control.sample_rate_hz)
-                .map_err(|e| e.to_string())?;
+        let mut b = system.seat_block(s.control.controller).map_err(|e| e.to_string())?;
         for (i, v) in self.inputs.iter().enumerate() {
             b.set_input(i, *v);
         }
@@ -109,13 +120,13 @@ impl Instance {
 
     /// `fmi2SetReal` of one variable.
     pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        let var = by_vr(vr).ok_or_else(|| format!("no variable with value reference {vr}"))?;
+        let var = self.var(vr)?;
         if !value.is_finite() {
             return Err(format!("{} must be finite, got {value}", var.name));
         }
         match var.causality {
             Causality::Input => {
-                let i = (vr - 1) as usize;
+                let i = (vr - FIRST_INPUT) as usize;
                 self.inputs[i] = value;
                 if let Some(b) = self.block.as_mut() {
                     b.set_input(i, value);
@@ -125,8 +136,9 @@ impl Instance {
             Causality::Output => Err(format!("{} is an output: it cannot be set", var.name)),
             Causality::Parameter => match self.phase {
                 Phase::Instantiated | Phase::Initializing => {
-                    self.pending.retain(|(k, _)| *k != var.name);
-                    self.pending.push((var.name, value));
+                    let key = var.name.clone();
+                    self.pending.retain(|(k, _)| *k != key);
+                    self.pending.push((key, value));
                     Ok(())
                 }
                 _ => Err(format!(
@@ -139,14 +151,14 @@ impl Instance {
 
     /// `fmi2GetReal` of one variable.
     pub fn get_real(&self, vr: u32) -> Result<f64, String> {
-        let var = by_vr(vr).ok_or_else(|| format!("no variable with value reference {vr}"))?;
+        let var = self.var(vr)?;
         match var.causality {
-            Causality::Input => Ok(self.inputs[(vr - 1) as usize]),
+            Causality::Input => Ok(self.inputs[(vr - FIRST_INPUT) as usize]),
             Causality::Parameter => {
                 let set = self.pending.iter().rev().find(|(k, _)| *k == var.name).map(|(_, v)| *v);
                 match set {
                     Some(v) => Ok(v),
-                    None => self.base.get_f64(var.name).map_err(|e| e.to_string()),
+                    None => self.base.get_f64(&var.name).map_err(|e| e.to_string()),
                 }
             }
             Causality::Output => {
@@ -158,7 +170,7 @@ impl Instance {
                         &fresh
                     }
                 };
-                block.get(var.name).map_err(|e| e.to_string())
+                Ok(block.output((vr - FIRST_OUTPUT) as usize))
             }
         }
     }
@@ -183,25 +195,8 @@ impl Instance {
 
     /// `fmi2Reset`: back to the state after instantiation (parameters and inputs as in the FMU).
     pub fn reset(&mut self) {
-        *self = Instance::new(self.base.clone());
+        *self = Self::fresh(self.base.clone(), self.vars.clone());
     }
-}
-
-/// Refuses a system whose seat is not the paper's: the FMU's variables are the paper's seat's
-/// (its command output is `field_kv_mm`, its model the ER damper, the rigid driver and the
-/// linear spring without friction or buffers).
-pub fn paper_seat_only(system: &ridelab::System) -> Result<(), String> {
-    if system.is_paper_seat() {
-        return Ok(());
-    }
-    Err(format!(
-        "damper.model = \"{}\", seat.occupant = \"{}\", seat.spring.model = \"{}\", seat.friction.force_n = {}, seat.end_stops.model = \"{}\": the FMU's variables are the paper's seat's (its command output is field_kv_mm); use \"er\", \"rigid\", \"linear\", 0 and \"none\"",
-        system.damper.kind(),
-        system.seat.occupant,
-        system.seat.spring.model,
-        system.seat.friction.force_n,
-        system.seat.end_stops.model
-    ))
 }
 
 #[cfg(test)]
@@ -210,7 +205,7 @@ mod tests {
 
     #[test]
     fn the_phases_parameters_and_steps_of_fmi2() {
-        let mut i = Instance::new(Scenario::default());
+        let mut i = Instance::new(Scenario::default()).unwrap();
         i.set_real(100, 65.0).unwrap();
         assert_eq!(i.get_real(100).unwrap(), 65.0);
         assert!(i.do_step(0.0, 1e-3).is_err(), "no step before initialisation");
@@ -232,7 +227,7 @@ mod tests {
 
     #[test]
     fn an_invalid_parameter_is_refused_at_initialisation_naming_it() {
-        let mut i = Instance::new(Scenario::default());
+        let mut i = Instance::new(Scenario::default()).unwrap();
         i.set_real(100, -5.0).unwrap();
         i.enter_initialization().unwrap();
         assert_eq!(i.exit_initialization().unwrap_err(), "seat.driver_mass_kg must be > 0, got -5");

@@ -2,7 +2,7 @@
 //!
 //! The seat of ridelab (damper, occupant, controller, semi-active stage) as an FMI 2.0
 //! Co-Simulation FMU: a hand-written C ABI ([`abi`]) over the co-simulation block, one variable
-//! table ([`vars`]) that drives both `fmi2GetReal`/`fmi2SetReal` and `modelDescription.xml`.
+//! table per scenario ([`vars`]) that drives both `fmi2GetReal`/`fmi2SetReal` and `modelDescription.xml`.
 //! `ridelab fmu FILE.fmu` packs the shared library of this crate with the XML and the scenario.
 
 #![warn(missing_docs)]
@@ -11,5 +11,5 @@ pub mod abi;
 pub mod instance;
 pub mod vars;
 
-pub use instance::{paper_seat_only, Instance};
-pub use vars::{model_description_xml, Causality, Var, MODEL_IDENTIFIER};
+pub use instance::Instance;
+pub use vars::{model_description_xml, variables, Causality, Var, MODEL_IDENTIFIER};

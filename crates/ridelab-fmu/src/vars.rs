@@ -1,11 +1,23 @@
-//! The FMU's variables: the block's signals as inputs and outputs (names from
-//! [`ridelab::signals`]), scenario keys as parameters, and `modelDescription.xml` made from them.
+//! The FMU's variables, made from the scenario it packs: the seat block's signals as inputs and
+//! outputs (names from [`ridelab::signals`]; the command output is the damper's own signal,
+//! `field_kv_mm` of the ER damper, `current_a` of a table in amperes), and as parameters the
+//! scenario keys that the scenario's models read. `modelDescription.xml` is made from them, and
+//! the binary makes the same list from the scenario in its resources, so that the two cannot
+//! disagree (the GUID hashes the list).
 
-use ridelab::scenario::Scenario;
-use ridelab::signals::{self, Signal};
+use ridelab::damper::DamperModel;
+use ridelab::scenario::{key_doc, Scenario};
+use ridelab::seat::{EndStopModel, SpringModel};
 
 /// The model identifier: the name of the binary in the FMU and of the model.
 pub const MODEL_IDENTIFIER: &str = "ridelab_seat";
+
+/// The value reference of the first input; input `i` of the block is `FIRST_INPUT + i`.
+pub const FIRST_INPUT: u32 = 1;
+/// The value reference of the first output; output `i` of the block is `FIRST_OUTPUT + i`.
+pub const FIRST_OUTPUT: u32 = 10;
+/// The value reference of the first key of the damper's and the occupant's own sections.
+const FIRST_MODEL_KEY: u32 = 200;
 
 /// What a variable is to the importer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -19,75 +31,140 @@ pub enum Causality {
 }
 
 /// One variable.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Var {
     /// Its name (a signal name or a scenario key).
-    pub name: &'static str,
+    pub name: String,
     /// Its value reference.
     pub vr: u32,
     /// Input, output or parameter.
     pub causality: Causality,
-    /// SI unit (kV/mm for the field).
-    pub unit: &'static str,
+    /// SI unit (kV/mm for the field); empty when the key's documentation states none.
+    pub unit: String,
     /// What it is.
-    pub description: &'static str,
+    pub description: String,
 }
 
-const fn signal(s: Signal, vr: u32, causality: Causality) -> Var {
-    Var { name: s.name, vr, causality, unit: s.unit, description: s.description }
+/// Whether a scenario's models read a parameter.
+type Reads = fn(&Scenario) -> bool;
+
+fn always(_: &Scenario) -> bool {
+    true
+}
+fn er(s: &Scenario) -> bool {
+    s.damper.model == DamperModel::Er
+}
+fn er_or_linear(s: &Scenario) -> bool {
+    matches!(s.damper.model, DamperModel::Er | DamperModel::Linear)
+}
+fn linear_spring(s: &Scenario) -> bool {
+    s.seat.spring.model == SpringModel::Linear
+}
+fn air_spring(s: &Scenario) -> bool {
+    s.seat.spring.model == SpringModel::Air
+}
+fn buffers(s: &Scenario) -> bool {
+    s.seat.end_stops.model != EndStopModel::Counted
 }
 
-const fn param(name: &'static str, vr: u32, unit: &'static str, description: &'static str) -> Var {
-    Var { name, vr, causality: Causality::Parameter, unit, description }
-}
-
-/// Every variable, in `<ModelVariables>` order.
-pub const VARS: &[Var] = &[
-    signal(signals::FLOOR_M, 1, Causality::Input),
-    signal(signals::FLOOR_VELOCITY_M_S, 2, Causality::Input),
-    signal(signals::Q1_M, 10, Causality::Output),
-    signal(signals::Q2_M, 11, Causality::Output),
-    signal(signals::TRAVEL_M, 12, Causality::Output),
-    signal(signals::CUSHION_ACCEL_M_S2, 13, Causality::Output),
-    signal(signals::DAMPER_FORCE_N, 14, Causality::Output),
-    signal(signals::DEMAND_N, 15, Causality::Output),
-    signal(signals::FIELD_KV_MM, 16, Causality::Output),
-    param("seat.driver_mass_kg", 100, "kg", "actual driver mass m2 on the seat (paper 4.1: 50)"),
-    param("seat.nominal_driver_mass_kg", 101, "kg", "nominal driver mass m20 of the controller's model"),
-    param("seat.m1_kg", 102, "kg", "seat frame mass m1 (paper 4.1: 20)"),
-    param("seat.ks_n_m", 103, "N/m", "suspension spring k_s (paper 4.1: 6300)"),
-    param("seat.k2_n_m", 104, "N/m", "cushion stiffness k2 (paper 4.1: 8228.78)"),
-    param("seat.c2_ns_m", 105, "N.s/m", "cushion damping c2 (paper 4.1: 152.8)"),
-    param("damper.ke_n_m", 110, "N/m", "gas-spring stiffness k_e of Eq. 7 (paper 4.1: 1114.86)"),
-    param("damper.ce_ns_m", 111, "N.s/m", "viscous damping c_e of Eq. 7 (paper 4.1: 1429.84)"),
-    param("damper.field_max_kv_mm", 112, "kV/mm", "amplifier's maximum field (paper 2.2: 5)"),
-    param("damper.er_force_scale", 113, "1", "multiplies F_ER of Eq. 8 (1 = as printed)"),
-    param("fluid.alpha_pa", 114, "Pa", "alpha of Eq. 1 (paper 2.1: 35.19)"),
-    param("fluid.chi", 115, "1", "chi of Eq. 1 (paper 2.1: 1.5)"),
-    param("control.sample_rate_hz", 120, "Hz", "controller sample rate (zero-order hold)"),
-    param("control.field_lag_s", 121, "s", "first-order lag of the field (0 = as the paper)"),
-    param("control.smc.k", 122, "1", "K of Eq. 16 (paper: 35)"),
-    param("control.smc.epsilon", 123, "1", "boundary layer epsilon of sat(S/epsilon) (paper: 0.18)"),
-    param("control.smc.phi", 124, "1", "phi of Eqs. 12, 16 (paper: 0.53)"),
-    param("control.skyhook.c_sky_ns_m", 125, "N.s/m", "c_sky of continuous skyhook"),
-    param("control.skyhook.field_on_kv_mm", 126, "kV/mm", "field of on-off skyhook when on"),
-    param("control.groundhook.c_ground_ns_m", 127, "N.s/m", "c_gnd of groundhook"),
-    param("control.hybrid.gain_ns_m", 128, "N.s/m", "G of the hybrid law"),
-    param("control.hybrid.alpha", 129, "1", "alpha of the hybrid law: 1 skyhook, 0 groundhook"),
-    param("control.constant.field_kv_mm", 130, "kV/mm", "E0 of the constant-field controller"),
-    param("sim.dt_s", 140, "s", "the internal RK4 step; communication steps are whole multiples of it"),
+/// The parameters: scenario key, value reference, unit, and when the models read it (an
+/// optional key the scenario leaves out, such as `seat.end_stops.gap_m`, is not a parameter).
+const PARAMS: &[(&str, u32, &str, Reads)] = &[
+    ("seat.driver_mass_kg", 100, "kg", always),
+    ("seat.nominal_driver_mass_kg", 101, "kg", always),
+    ("seat.m1_kg", 102, "kg", always),
+    ("seat.ks_n_m", 103, "N/m", linear_spring),
+    ("seat.k2_n_m", 104, "N/m", always),
+    ("seat.c2_ns_m", 105, "N.s/m", always),
+    ("damper.ke_n_m", 110, "N/m", er_or_linear),
+    ("damper.ce_ns_m", 111, "N.s/m", er_or_linear),
+    ("damper.field_max_kv_mm", 112, "kV/mm", er),
+    ("damper.er_force_scale", 113, "1", er),
+    ("fluid.alpha_pa", 114, "Pa", er),
+    ("fluid.chi", 115, "1", er),
+    ("control.sample_rate_hz", 120, "Hz", always),
+    ("control.field_lag_s", 121, "s", always),
+    ("control.smc.k", 122, "1", always),
+    ("control.smc.epsilon", 123, "1", always),
+    ("control.smc.phi", 124, "1", always),
+    ("control.skyhook.c_sky_ns_m", 125, "N.s/m", always),
+    ("control.skyhook.field_on_kv_mm", 126, "kV/mm", er),
+    ("control.groundhook.c_ground_ns_m", 127, "N.s/m", always),
+    ("control.hybrid.gain_ns_m", 128, "N.s/m", always),
+    ("control.hybrid.alpha", 129, "1", always),
+    ("control.constant.field_kv_mm", 130, "kV/mm", er),
+    ("sim.dt_s", 140, "s", always),
+    ("seat.friction.force_n", 150, "N", always),
+    ("seat.friction.velocity_m_s", 151, "m/s", always),
+    ("seat.end_stops.gap_m", 152, "m", buffers),
+    ("seat.end_stops.stiffness_n_m", 153, "N/m^n", buffers),
+    ("seat.end_stops.exponent", 154, "1", buffers),
+    ("seat.end_stops.damping_s_m", 155, "s/m", buffers),
+    ("seat.spring.effective_area_m2", 156, "m2", air_spring),
+    ("seat.spring.volume_m3", 157, "m3", air_spring),
+    ("seat.spring.polytropic_index", 158, "1", air_spring),
+    ("seat.spring.atmospheric_pa", 159, "Pa", air_spring),
+    ("control.end_stop_guard.margin_m", 160, "m", always),
 ];
 
-/// The variable with value reference `vr`.
-pub fn by_vr(vr: u32) -> Option<&'static Var> {
-    VARS.iter().find(|v| v.vr == vr)
+/// The variables of the FMU of the seat under `scenario` (its controller is
+/// `scenario.control.controller`): the block's inputs and outputs, the parameters of
+/// [`PARAMS`] that its models read, then the numeric keys of its damper's and its occupant's
+/// own sections (`[damper.mr_spencer]`, `[seat.fairley_griffin]`), unit and description from
+/// their documentation.
+pub fn variables(scenario: &Scenario) -> Result<Vec<Var>, String> {
+    let system = scenario.system().map_err(|e| e.to_string())?;
+    let block = system.seat_block(scenario.control.controller).map_err(|e| e.to_string())?;
+    let signal = |s: &ridelab::signals::Signal, vr: u32, causality: Causality| Var {
+        name: s.name.into(),
+        vr,
+        causality,
+        unit: s.unit.into(),
+        description: s.description.into(),
+    };
+    let mut vars: Vec<Var> = Vec::new();
+    vars.extend(block.inputs().iter().zip(FIRST_INPUT..).map(|(s, vr)| signal(s, vr, Causality::Input)));
+    vars.extend(block.outputs().iter().zip(FIRST_OUTPUT..).map(|(s, vr)| signal(s, vr, Causality::Output)));
+    let parameter = |key: &str, vr: u32, unit: &str| Var {
+        name: key.into(),
+        vr,
+        causality: Causality::Parameter,
+        unit: unit.into(),
+        description: key_doc(key).unwrap_or_default(),
+    };
+    for &(key, vr, unit, reads) in PARAMS {
+        if reads(scenario) && scenario.get_f64(key).is_ok() {
+            vars.push(parameter(key, vr, unit));
+        }
+    }
+    let numeric = model_keys(scenario).filter(|k| scenario.get_f64(k).is_ok());
+    for (vr, key) in (FIRST_MODEL_KEY..).zip(numeric) {
+        let doc = key_doc(&key).unwrap_or_default();
+        let unit = doc.split_once(';').map_or("", |(u, _)| u.trim());
+        vars.push(parameter(&key, vr, unit));
+    }
+    Ok(vars)
 }
 
-/// The GUID of this variable table: a hash of every name, value reference and causality, so that
+/// The keys of the scenario's damper's and occupant's own sections (none for the ER damper and
+/// the rigid driver, whose keys are in [`PARAMS`]).
+fn model_keys(scenario: &Scenario) -> impl Iterator<Item = String> + '_ {
+    let own = [
+        format!("damper.{}", scenario.damper.model.name().replace('-', "_")),
+        format!("seat.{}", scenario.seat.occupant.name().replace('-', "_")),
+    ];
+    ridelab::damper::DamperConfig::MODEL_SECTIONS
+        .iter()
+        .chain(ridelab::seat::SeatConfig::MODEL_SECTIONS)
+        .filter(move |s| own.iter().any(|o| o == s.key))
+        .flat_map(|s| s.keys.iter().map(move |(leaf, _)| format!("{}.{leaf}", s.key)))
+}
+
+/// The GUID of a variable table: a hash of every name, value reference and causality, so that
 /// the XML and the binary cannot disagree.
-pub fn guid() -> String {
+pub fn guid(vars: &[Var]) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for v in VARS {
+    for v in vars {
         for b in v.name.bytes().chain(v.vr.to_le_bytes()).chain([v.causality as u8]) {
             h = (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3);
         }
@@ -100,10 +177,10 @@ fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
-/// `modelDescription.xml` for the seat under `scenario` (its controller is
-/// `scenario.control.controller`; the parameters' start values are the scenario's).
-pub fn model_description_xml(scenario: &Scenario) -> String {
-    let mut units: Vec<&str> = VARS.iter().map(|v| v.unit).collect();
+/// `modelDescription.xml` for the seat under `scenario` with its variables `vars` (from
+/// [`variables`]; the parameters' start values are the scenario's).
+pub fn model_description_xml(scenario: &Scenario, vars: &[Var]) -> String {
+    let mut units: Vec<&str> = vars.iter().map(|v| v.unit.as_str()).filter(|u| !u.is_empty()).collect();
     units.sort_unstable();
     units.dedup();
     let mut x = String::new();
@@ -112,9 +189,10 @@ pub fn model_description_xml(scenario: &Scenario) -> String {
         "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{MODEL_IDENTIFIER}\" guid=\"{}\" \
          description=\"{}\" generationTool=\"ridelab {}\" variableNamingConvention=\"flat\" \
          numberOfEventIndicators=\"0\">\n",
-        guid(),
+        guid(vars),
         escape(&format!(
-            "ER seat suspension of Choi & Han (2003) with the {} controller: floor motion in, seat motion, damper force and field out",
+            "Seat suspension of Choi & Han (2003) with the {} damper and the {} controller: floor motion in, seat motion, damper force and command out",
+            scenario.damper.model.name(),
             scenario.control.controller
         )),
         env!("CARGO_PKG_VERSION"),
@@ -133,31 +211,26 @@ pub fn model_description_xml(scenario: &Scenario) -> String {
         scenario.sim.dt_s
     ));
     x.push_str("  <ModelVariables>\n");
-    for v in VARS {
-        let (causality, variability, rest) = match v.causality {
-            Causality::Input => ("input", "continuous", " start=\"0\"".to_string()),
-            Causality::Output => ("output", "continuous", String::new()),
+    for v in vars {
+        let (causality, variability, initial, start) = match v.causality {
+            Causality::Input => ("input", "continuous", "", " start=\"0\"".to_string()),
+            Causality::Output => ("output", "continuous", " initial=\"calculated\"", String::new()),
             Causality::Parameter => {
-                let start = scenario.get_f64(v.name).unwrap_or(f64::NAN);
-                ("parameter", "fixed", format!(" start=\"{start:?}\""))
+                let start = scenario.get_f64(&v.name).unwrap_or(f64::NAN);
+                ("parameter", "fixed", " initial=\"exact\"", format!(" start=\"{start:?}\""))
             }
         };
-        let initial = match v.causality {
-            Causality::Output => " initial=\"calculated\"",
-            Causality::Parameter => " initial=\"exact\"",
-            Causality::Input => "",
-        };
+        let unit = if v.unit.is_empty() { String::new() } else { format!(" unit=\"{}\"", escape(&v.unit)) };
         x.push_str(&format!(
             "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{causality}\" \
-             variability=\"{variability}\"{initial}>\n      <Real unit=\"{}\"{rest}/>\n    </ScalarVariable>\n",
-            escape(v.name),
+             variability=\"{variability}\"{initial}>\n      <Real{unit}{start}/>\n    </ScalarVariable>\n",
+            escape(&v.name),
             v.vr,
-            escape(v.description),
-            escape(v.unit),
+            escape(&v.description),
         ));
     }
     x.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
-    let outputs: Vec<usize> = VARS
+    let outputs: Vec<usize> = vars
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
@@ -178,18 +251,59 @@ pub fn model_description_xml(scenario: &Scenario) -> String {
 mod tests {
     use super::*;
 
+    fn names(vars: &[Var], causality: Causality) -> Vec<&str> {
+        vars.iter().filter(|v| v.causality == causality).map(|v| v.name.as_str()).collect()
+    }
+
     #[test]
     fn the_table_is_consistent_with_the_scenario_and_the_signals() {
         let s = Scenario::default();
-        for (i, v) in VARS.iter().enumerate() {
-            assert!(VARS[i + 1..].iter().all(|w| w.vr != v.vr && w.name != v.name), "{} twice", v.name);
+        let vars = variables(&s).unwrap();
+        for (i, v) in vars.iter().enumerate() {
+            assert!(vars[i + 1..].iter().all(|w| w.vr != v.vr && w.name != v.name), "{} twice", v.name);
             match v.causality {
-                Causality::Parameter => assert!(s.get_f64(v.name).is_ok(), "{} is no scenario key", v.name),
-                _ => assert!(signals::by_name(v.name).is_some(), "{} is no signal", v.name),
+                Causality::Parameter => assert!(!v.description.is_empty(), "{} has no documentation", v.name),
+                _ => assert!(ridelab::signals::by_name(&v.name).is_some(), "{} is no signal", v.name),
             }
         }
-        let xml = model_description_xml(&s);
-        assert!(xml.contains(&guid()) && xml.contains("start=\"50.0\""));
-        assert_eq!(xml.matches("<ScalarVariable").count(), VARS.len());
+        assert_eq!(names(&vars, Causality::Output).last(), Some(&"field_kv_mm"));
+        assert!(names(&vars, Causality::Parameter).contains(&"seat.friction.force_n"));
+        assert!(!names(&vars, Causality::Parameter).contains(&"seat.spring.volume_m3"), "a linear spring");
+        let xml = model_description_xml(&s, &vars);
+        assert!(xml.contains(&guid(&vars)) && xml.contains("start=\"50.0\""));
+        assert_eq!(xml.matches("<ScalarVariable").count(), vars.len());
+    }
+
+    #[test]
+    fn the_variables_follow_the_scenarios_models() {
+        let mut s = Scenario::default();
+        s.set_many(&[
+            ("damper.model", "mr-spencer"),
+            ("seat.spring.model", "air"),
+            ("seat.end_stops.model", "hunt-crossley"),
+            ("seat.occupant", "fairley-griffin"),
+        ])
+        .unwrap();
+        let vars = variables(&s).unwrap();
+        let outputs = names(&vars, Causality::Output);
+        assert_eq!(outputs[6..], ["coil_voltage_v"], "the damper's command, no head");
+        let params = names(&vars, Causality::Parameter);
+        for key in [
+            "seat.spring.volume_m3",
+            "seat.end_stops.stiffness_n_m",
+            "damper.mr_spencer.c0a_ns_m",
+            "seat.fairley_griffin.natural_freq_hz",
+        ] {
+            assert!(params.contains(&key), "{key} missing from {params:?}");
+        }
+        for key in ["seat.ks_n_m", "fluid.alpha_pa", "damper.ke_n_m"] {
+            assert!(!params.contains(&key), "{key}: the models do not read it");
+        }
+        let c0 = vars.iter().find(|v| v.name == "damper.mr_spencer.c0a_ns_m").unwrap();
+        assert_eq!(c0.unit, "N·s/m");
+        assert_ne!(guid(&vars), guid(&variables(&Scenario::default()).unwrap()));
+        s.set_many(&[("seat.occupant", "boileau-rakheja")]).unwrap();
+        let vars = variables(&s).unwrap();
+        assert_eq!(names(&vars, Causality::Output)[6..], ["coil_voltage_v", "head_accel_m_s2"]);
     }
 }

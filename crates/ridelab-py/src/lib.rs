@@ -13,7 +13,7 @@ use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use ridelab::control::ControllerKind;
-use ridelab::cosim::Block;
+use ridelab::cosim::BoxedBlock;
 use ridelab::scenario::Scenario;
 
 fn parse(toml: &str) -> PyResult<Scenario> {
@@ -128,7 +128,7 @@ fn weighting_factors<'py>(
 /// The seat as a co-simulation block for a Python driver: inputs held over each step.
 #[pyclass(unsendable)]
 struct SeatBlock {
-    block: Box<dyn Block + Send>,
+    block: Box<dyn BoxedBlock>,
 }
 
 #[pymethods]

@@ -5,7 +5,7 @@
 use crate::control::{
     AnyController, CommandLimits, ControlConfig, ControllerInputs, ControllerKind, EndStopGuard, Guarded,
 };
-use crate::cosim::{Block, HeldSeatBlock};
+use crate::cosim::{BoxedBlock, HeldSeatBlock};
 use crate::damper::{AnyDamper, Damper, DamperConfig, DamperInputs, DamperModel, ErDamper};
 use crate::error::{require_positive, Error, Result};
 use crate::fluid::BinghamFluid;
@@ -253,11 +253,11 @@ impl System {
 
     /// The seat under the built-in controller `kind` as a co-simulation block driven by a floor
     /// motion held over each step.
-    pub fn seat_block(&self, kind: ControllerKind) -> Result<Box<dyn Block + Send>> {
+    pub fn seat_block(&self, kind: ControllerKind) -> Result<Box<dyn BoxedBlock>> {
         let controller = self.controller(kind)?;
         crate::with_seat!(self, |seat| {
             let b = HeldSeatBlock::held(seat, controller, self.dt_s, self.control.sample_rate_hz)?;
-            Ok(Box::new(b) as Box<dyn Block + Send>)
+            Ok(Box::new(b) as Box<dyn BoxedBlock>)
         })
     }
 }

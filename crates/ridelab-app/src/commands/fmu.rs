@@ -1,11 +1,12 @@
 //! `fmu`: the seat as an FMI 2.0 Co-Simulation FMU (modelDescription.xml, the binary, the
-//! scenario in resources/), for another simulator's vehicle model.
+//! scenario in resources/ with the files it names), for another simulator's vehicle model.
 
 use crate::error::{Error, Result};
 use crate::groups::Control;
 use crate::input::Input;
 use ridelab::control::ControllerKind;
-use ridelab_fmu::vars::{guid, Causality, VARS};
+use ridelab::scenario::{Scenario, MAX_DAMPER_TABLE_BYTES};
+use ridelab_fmu::vars::{guid, variables, Causality, Var};
 use ridelab_fmu::{model_description_xml, MODEL_IDENTIFIER};
 use serde::{Serialize, Serializer};
 use std::io::Write;
@@ -27,6 +28,9 @@ pub struct Fmu {
     pub control: Control,
 }
 
+/// The name in the FMU's resources of a table damper's file (`damper.table.file`).
+pub const TABLE_RESOURCE: &str = "damper_table.csv";
+
 /// The archive and what it holds.
 pub struct FmuReport {
     /// The FMU's bytes (a zip).
@@ -37,6 +41,10 @@ pub struct FmuReport {
     pub controller: ControllerKind,
     /// The FMU's internal step, s (`sim.dt_s`).
     pub step_s: f64,
+    /// Its variables.
+    pub vars: Vec<Var>,
+    /// The damper's model.
+    pub damper: &'static str,
 }
 
 impl Fmu {
@@ -45,14 +53,16 @@ impl Fmu {
         let scenario = input.scenario(|s| {
             s.with(&self.control);
         })?;
-        ridelab_fmu::paper_seat_only(&scenario.system()?).map_err(Error::Input)?;
         let (dir, _, ext) = platform()?;
-        let xml = model_description_xml(&scenario);
+        let vars = variables(&scenario).map_err(Error::Input)?;
+        let xml = model_description_xml(&scenario, &vars);
+        let (packed, resources) = with_files_in_resources(&scenario)?;
         let bytes = pack(
             &xml,
             library,
             &format!("binaries/{dir}/{MODEL_IDENTIFIER}.{ext}"),
-            &scenario.to_commented_toml(),
+            &packed.to_commented_toml(),
+            &resources,
         )
         .map_err(|e| Error::Input(format!("cannot pack the FMU: {e}")))?;
         Ok(FmuReport {
@@ -60,14 +70,16 @@ impl Fmu {
             platform: dir,
             controller: scenario.control.controller,
             step_s: scenario.sim.dt_s,
+            vars,
+            damper: scenario.damper.model.name(),
         })
     }
 }
 
 impl FmuReport {
     /// The names of the variables of `causality`.
-    pub fn names(causality: Causality) -> Vec<&'static str> {
-        VARS.iter().filter(|v| v.causality == causality).map(|v| v.name).collect()
+    pub fn names(&self, causality: Causality) -> Vec<&str> {
+        self.vars.iter().filter(|v| v.causality == causality).map(|v| v.name.as_str()).collect()
     }
 
     /// The summary, naming the FMU's file `file`.
@@ -77,13 +89,14 @@ impl FmuReport {
             "fmi_version": "2.0",
             "kind": "co-simulation",
             "model_identifier": MODEL_IDENTIFIER,
-            "guid": guid(),
+            "guid": guid(&self.vars),
             "platform": self.platform,
             "controller": self.controller.name(),
+            "damper": self.damper,
             "step_s": self.step_s,
-            "inputs": Self::names(Causality::Input),
-            "outputs": Self::names(Causality::Output),
-            "parameters": Self::names(Causality::Parameter),
+            "inputs": self.names(Causality::Input),
+            "outputs": self.names(Causality::Output),
+            "parameters": self.names(Causality::Parameter),
             "bytes": self.bytes.len(),
         })
     }
@@ -95,8 +108,39 @@ impl Serialize for FmuReport {
     }
 }
 
-/// The zip of an FMU: modelDescription.xml, the binary, the scenario in resources/.
-fn pack(xml: &str, binary: &[u8], binary_path: &str, scenario_toml: &str) -> std::io::Result<Vec<u8>> {
+/// A file in the FMU's resources: its name there and its bytes.
+type Resource = (&'static str, Vec<u8>);
+
+/// The scenario as the FMU packs it, and the files it names as resources (name, bytes): a table
+/// damper's file becomes [`TABLE_RESOURCE`] beside `scenario.toml`, which names it so (the
+/// binary reads it from there, as a scenario file's neighbour).
+fn with_files_in_resources(scenario: &Scenario) -> Result<(Scenario, Vec<Resource>)> {
+    let mut packed = scenario.clone();
+    let mut files = Vec::new();
+    if let (ridelab::damper::DamperModel::Table, Some(table)) =
+        (scenario.damper.model, packed.damper.table.as_mut())
+    {
+        let path = std::path::Path::new(&table.file);
+        let mut bytes = Vec::new();
+        use std::io::Read;
+        ridelab::table_file::open_capped(path, MAX_DAMPER_TABLE_BYTES, "damper.table.file")?
+            .read_to_end(&mut bytes)
+            .map_err(|e| Error::Input(format!("damper.table.file {}: {e}", path.display())))?;
+        table.file = TABLE_RESOURCE.into();
+        files.push((TABLE_RESOURCE, bytes));
+    }
+    Ok((packed, files))
+}
+
+/// The zip of an FMU: modelDescription.xml, the binary, the scenario and the files it names in
+/// resources/.
+fn pack(
+    xml: &str,
+    binary: &[u8],
+    binary_path: &str,
+    scenario_toml: &str,
+    resources: &[Resource],
+) -> std::io::Result<Vec<u8>> {
     let mut buf = std::io::Cursor::new(Vec::new());
     {
         let mut z = zip::ZipWriter::new(&mut buf);
@@ -109,6 +153,10 @@ fn pack(xml: &str, binary: &[u8], binary_path: &str, scenario_toml: &str) -> std
         z.write_all(binary)?;
         z.start_file("resources/scenario.toml", opts)?;
         z.write_all(scenario_toml.as_bytes())?;
+        for (name, bytes) in resources {
+            z.start_file(format!("resources/{name}"), opts)?;
+            z.write_all(bytes)?;
+        }
         z.finish()?;
     }
     Ok(buf.into_inner())

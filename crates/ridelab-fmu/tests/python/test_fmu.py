@@ -1,10 +1,14 @@
 """The seat FMU in a real importer (FMPy): it validates, it simulates, and it equals the Rust
-block driven with the same held inputs (`ridelab cosim`) and the stepped sine of `ridelab sine`."""
+block driven with the same held inputs (`ridelab cosim`) and the stepped sine of `ridelab sine`;
+so does the FMU of a user's seat (a dyno-table damper packed into its resources, friction, end
+stops), whose parameters include the elements' keys."""
 
 import csv
 import json
 import os
+import shutil
 import subprocess
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -50,26 +54,76 @@ def test_the_fmu_validates(fmu):
     assert validate_fmu(str(path)) == []
 
 
-def test_fmpy_equals_the_rust_block_with_the_same_held_inputs(fmu, tmp_path):
-    controller, path = fmu
-    result = simulate(path)
-    signal = floor_sine()
+def assert_equals_cosim(result, tmp_path, outputs, *args):
+    """The FMU's outputs equal `ridelab cosim ARGS` driven with the same held floor sine."""
     inp = tmp_path / "floor.csv"
     with open(inp, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["time_s", "floor_m", "floor_velocity_m_s"])
-        for row in signal:
+        for row in floor_sine():
             w.writerow([repr(float(x)) for x in row])
-    ridelab("cosim", str(inp), "--controller", controller, "--out", str(tmp_path / "ref"))
+    ridelab("cosim", str(inp), *args, "--out", str(tmp_path / "ref"))
     ref = np.genfromtxt(tmp_path / "ref" / "cosim.csv", delimiter=",", names=True)
     # FMPy records the start as well; the block's rows begin after the first step.
     got = result[1:]
     assert len(got) == len(ref)
     assert np.allclose(got["time"], ref["time_s"], rtol=0, atol=1e-9)
-    for name in OUTPUTS:
+    for name in outputs:
         scale = max(np.abs(ref[name]).max(), 1e-300)
         err = np.abs(got[name] - ref[name]).max() / scale
-        assert err <= 1e-12, f"{controller} {name}: {err:.2e}"
+        assert err <= 1e-12, f"{args} {name}: {err:.2e}"
+
+
+def test_fmpy_equals_the_rust_block_with_the_same_held_inputs(fmu, tmp_path):
+    controller, path = fmu
+    assert_equals_cosim(simulate(path), tmp_path, OUTPUTS, "--controller", controller)
+
+
+USERS_SEAT = """[damper]
+model = "table"
+
+[damper.table]
+file = "dyno.csv"
+command_signal = "current_a"
+command_unit = "A"
+
+[seat.friction]
+force_n = 60.0
+
+[seat.end_stops]
+model = "hunt-crossley"
+gap_m = 0.006
+
+[control]
+controller = "skyhook"
+"""
+
+
+def test_the_fmu_of_a_users_seat_carries_its_table_and_its_elements_keys(tmp_path):
+    shutil.copy(ROOT / "crates/ridelab/tests/data/damper_table_mr.csv", tmp_path / "dyno.csv")
+    (tmp_path / "seat.toml").write_text(USERS_SEAT)
+    path = tmp_path / "users_seat.fmu"
+    summary = json.loads(ridelab("fmu", str(path), "--config", str(tmp_path / "seat.toml"), "--json"))
+    outputs = OUTPUTS[:-1] + ["current_a"]
+    assert summary["outputs"] == outputs and summary["damper"] == "table"
+    for key in ["seat.friction.force_n", "seat.end_stops.gap_m", "seat.end_stops.stiffness_n_m"]:
+        assert key in summary["parameters"], key
+    assert "fluid.alpha_pa" not in summary["parameters"], "the table damper reads no ER fluid"
+    with zipfile.ZipFile(path) as z:
+        assert z.read("resources/damper_table.csv") == (tmp_path / "dyno.csv").read_bytes()
+        assert 'file = "damper_table.csv"' in z.read("resources/scenario.toml").decode()
+    assert validate_fmu(str(path)) == []
+    # The packed FMU needs nothing beside it: the scenario's own directory is gone.
+    (tmp_path / "dyno.csv").rename(tmp_path / "moved.csv")
+    result = simulate_fmu(str(path), start_time=0.0, stop_time=T_END, output_interval=DT, input=floor_sine(),
+                          output=outputs)
+    assert np.abs(result["travel_m"]).max() > 0.006, "the seat reaches its buffers"
+    assert np.abs(result["current_a"]).max() > 0.0
+    (tmp_path / "moved.csv").rename(tmp_path / "dyno.csv")
+    assert_equals_cosim(result, tmp_path, outputs, "--config", str(tmp_path / "seat.toml"))
+    free = simulate_fmu(str(path), start_time=0.0, stop_time=T_END, output_interval=DT, input=floor_sine(),
+                        output=outputs, start_values={"seat.friction.force_n": 0.0})
+    assert np.abs(free["q1_m"] - result["q1_m"]).max() > 1e-3, "the friction parameter changed nothing"
 
 
 def fitted_amplitude(t, y):

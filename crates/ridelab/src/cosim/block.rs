@@ -65,6 +65,33 @@ pub trait Block {
     }
 }
 
+/// A [`Block`] that can be sent to another thread and copied behind its box: what
+/// [`System::seat_block`](crate::System::seat_block) returns for any seat of the scenario, so
+/// that the FMU can save and restore its state (`fmi2GetFMUstate`) whatever the models are.
+pub trait BoxedBlock: Block + Send {
+    /// A copy of the block, state and inputs included.
+    fn boxed_clone(&self) -> Box<dyn BoxedBlock>;
+}
+
+impl<T: Block + Clone + Send + 'static> BoxedBlock for T {
+    fn boxed_clone(&self) -> Box<dyn BoxedBlock> {
+        Box::new(self.clone())
+    }
+}
+
+impl Clone for Box<dyn BoxedBlock> {
+    fn clone(&self) -> Self {
+        self.boxed_clone()
+    }
+}
+
+impl std::fmt::Debug for dyn BoxedBlock {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let names: Vec<&str> = self.outputs().iter().map(|s| s.name).collect();
+        write!(f, "Block {{ t: {} s, outputs: {} }}", self.time_s(), names.join(", "))
+    }
+}
+
 fn index_of(signals: &[Signal], name: &str, what: &str) -> Result<usize> {
     signals.iter().position(|s| s.name == name).ok_or_else(|| {
         let names: Vec<&str> = signals.iter().map(|s| s.name).collect();

@@ -8,6 +8,6 @@ mod block;
 mod outputs;
 mod seat_block;
 
-pub use block::Block;
+pub use block::{Block, BoxedBlock};
 pub use outputs::SeatOutputs;
 pub use seat_block::{HeldSeatBlock, SeatBlock};
