@@ -10,6 +10,7 @@
 //! The command line keeps its flags, files, plots and tables; Python its arguments and arrays.
 
 pub mod cancel;
+mod columns;
 pub mod commands;
 mod error;
 mod groups;
@@ -18,6 +19,7 @@ pub mod params;
 mod progress;
 mod settings;
 
+pub use columns::Columns;
 pub use error::{Error, Result};
 pub use groups::{Control, Models, Road};
 pub use input::{Input, Prepared};

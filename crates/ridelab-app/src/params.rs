@@ -82,6 +82,9 @@ table! {
         DURABILITY_DURATION = "--duration", "duration" => "durability.duration_s";
         POLES = "--poles", "poles" => "control.smc.poles";
         SEAT_TEST_DURATION = "--duration", "duration_s" => "seat_test.duration_s";
+        HIGHPASS = "--highpass-hz", "highpass_hz" => "validate.highpass_hz";
+        SEGMENT = "--segment-s", "segment_s" => "validate.segment_s";
+        MIN_COHERENCE = "--min-coherence", "min_coherence" => "validate.min_coherence";
     }
     args {
         DAMPER_FIELDS = "--fields", "fields";

@@ -11,6 +11,7 @@ mod config_cmd;
 mod cosim_cmd;
 mod damper_cmd;
 mod durability_cmd;
+mod fit_cmd;
 mod fmu_cmd;
 #[doc(hidden)]
 pub mod fuzz_checks;
@@ -37,6 +38,7 @@ mod sweep_cmd;
 pub mod sweep_output;
 pub mod table_out;
 mod transmissibility_cmd;
+mod validate_cmd;
 
 pub use reproduce_cmd::files as reproduce_files;
 
@@ -102,6 +104,10 @@ enum Command {
     Ride(ride_cmd::Args),
     /// Model parameters from measured data: fluid, spring, cushion or damper (Sections 2.1, 4.1).
     Identify(identify_cmd::Args),
+    /// The model against a measured seat test: transmissibility and coherence, SEAT, PSDs, error in time.
+    Validate(validate_cmd::Args),
+    /// Fit scenario keys to a measured seat test (bounded Levenberg-Marquardt), with standard errors.
+    Fit(fit_cmd::Args),
     /// Hardware-in-the-loop: the truck in real time against a seat rig, simulated or over UDP.
     Hil(hil_cmd::HilArgs),
     /// Drive the seat block with a floor motion from a CSV, held over each step (as an FMI importer).
@@ -131,6 +137,8 @@ fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Rig(a) => rig_cmd::run_rig(a),
         Command::Fmu(a) => fmu_cmd::run(a),
         Command::Cosim(a) => cosim_cmd::run(a),
+        Command::Validate(a) => validate_cmd::run(a),
+        Command::Fit(a) => fit_cmd::run(a),
         Command::Reproduce(a) => reproduce_cmd::run(a),
         Command::Compare(a) => compare_cmd::run(a),
         Command::Sweep(a) => sweep_cmd::run(a),

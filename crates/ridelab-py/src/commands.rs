@@ -16,8 +16,9 @@ use ridelab::sweep::SweepAxis;
 use ridelab::test_input::SpectralClass;
 use ridelab_app::commands::damper::DamperTest;
 use ridelab_app::commands::durability::Durability;
+use ridelab_app::commands::fit::Fit;
 use ridelab_app::commands::grid::{self, Grid};
-use ridelab_app::commands::identify::{Columns, Identify};
+use ridelab_app::commands::identify::Identify;
 use ridelab_app::commands::merge::{manifest, GridCommand};
 use ridelab_app::commands::modes::Modes;
 use ridelab_app::commands::occupant::{Occupant, DEFAULT_POINTS};
@@ -29,7 +30,9 @@ use ridelab_app::commands::sine::Sine;
 use ridelab_app::commands::spectrum::Spectrum;
 use ridelab_app::commands::surface::Surface;
 use ridelab_app::commands::transmissibility::Transmissibility;
+use ridelab_app::commands::validate::Validate;
 use ridelab_app::params::{self, Arg};
+use ridelab_app::Columns;
 use ridelab_app::{Caller, Control, Input, Models, Road};
 use ridelab_cli::sweep_output::{read_shards, GridResult};
 use ridelab_cli::{optimize_out, table_out};
@@ -370,13 +373,22 @@ impl Columns for Arrays {
             .ok_or_else(|| ridelab_app::Error::Input(format!("{} data needs a column {name}", self.kind)))
     }
 
-    fn uniform_rate(&self, _: &str) -> ridelab_app::Result<()> {
-        // As before: the fit itself judges the samples' times.
-        Ok(())
+    fn has(&self, name: &str) -> bool {
+        self.columns.contains_key(name)
+    }
+
+    fn uniform_rate(&self, name: &str) -> ridelab_app::Result<f64> {
+        let t = self.column(name)?;
+        ridelab::table_file::uniform_rate(self.source(), name, t, &|i| self.line_of(i))
+            .map_err(|e| ridelab_app::Error::Input(e.to_string()))
     }
 
     fn source(&self) -> &str {
-        "data"
+        "data (row)"
+    }
+
+    fn line_of(&self, row: usize) -> u64 {
+        row as u64
     }
 }
 
@@ -397,6 +409,77 @@ pub fn identify(
     let mut v = serde_json::to_value(&id).map_err(value_error)?;
     v["toml"] = serde_json::json!(id.to_toml());
     Ok(pythonize::pythonize(py, &v).map_err(value_error)?.unbind())
+}
+
+/// `ridelab validate MEASURED.csv` of the named columns: the summary of `--json`, with the
+/// cushion PSDs under `psd` and the signals compared under `time`.
+#[pyfunction]
+#[pyo3(signature = (scenario, columns, controller=None, driver_mass=None, highpass_hz=None, segment_s=None, min_coherence=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn validate(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    columns: HashMap<String, Vec<f64>>,
+    controller: Option<&str>,
+    driver_mass: Option<f64>,
+    highpass_hz: Option<f64>,
+    segment_s: Option<f64>,
+    min_coherence: Option<f64>,
+) -> PyResult<Py<PyAny>> {
+    let input = input(scenario, None, None)?;
+    let request =
+        Validate { control: control(controller, driver_mass)?, highpass_hz, segment_s, min_coherence };
+    let data = Arrays { columns, kind: "validate".into() };
+    let r = interruptible(py, move || Ok(request.run(&input, &data)?))?;
+    let mut v = r.summary();
+    let c = &r.comparison;
+    v["psd"] = serde_json::json!({"freq_hz": c.psd.freq_hz, "measured": c.psd.measured, "predicted": c.psd.predicted});
+    let time: Vec<f64> = (0..r.measured.len()).map(|k| k as f64 * r.measured.dt_s).collect();
+    v["time"] = serde_json::json!({
+        "time_s": time,
+        "floor_accel_m_s2": r.driven.accel_m_s2,
+        "measured_cushion_accel_m_s2": r.driven.cushion_m_s2,
+        "predicted_cushion_accel_m_s2": c.predicted_band_m_s2,
+    });
+    Ok(pythonize::pythonize(py, &v).map_err(value_error)?.unbind())
+}
+
+/// `ridelab fit MEASURED.csv --fit KEY=LO:HI …` of the named columns: the summary of `--json`
+/// and the fitted scenario.
+#[pyfunction]
+#[pyo3(signature = (scenario, columns, keys, controller=None, driver_mass=None, highpass_hz=None, segment_s=None, min_coherence=None, objective="transmissibility", starts=0, seed=1))]
+#[allow(clippy::too_many_arguments)]
+pub fn fit(
+    py: Python<'_>,
+    scenario: &PyScenario,
+    columns: HashMap<String, Vec<f64>>,
+    keys: Vec<(String, f64, f64)>,
+    controller: Option<&str>,
+    driver_mass: Option<f64>,
+    highpass_hz: Option<f64>,
+    segment_s: Option<f64>,
+    min_coherence: Option<f64>,
+    objective: &str,
+    starts: usize,
+    seed: u64,
+) -> PyResult<(Py<PyAny>, PyScenario)> {
+    let input = input(scenario, None, None)?;
+    let request = Fit {
+        validate: Validate {
+            control: control(controller, driver_mass)?,
+            highpass_hz,
+            segment_s,
+            min_coherence,
+        },
+        keys: keys.into_iter().map(|(key, lo, hi)| ridelab::optimize::DesignVar { key, lo, hi }).collect(),
+        objective: objective.parse().map_err(value_error)?,
+        starts,
+        seed,
+    };
+    let data = Arrays { columns, kind: "fit".into() };
+    let r = interruptible(py, move || Ok(request.run(&input, &data)?))?;
+    let summary = pythonize::pythonize(py, &r).map_err(value_error)?.unbind();
+    Ok((summary, PyScenario { inner: r.fitted }))
 }
 
 /// `ridelab sine`.

@@ -71,31 +71,25 @@ impl PyScenario {
         pythonize::pythonize(py, node).map_err(value_error)
     }
 
-    /// Sets `key` to `value` (a number, string, bool or list); the scenario is validated (the
-    /// error names key and value) and left unchanged when it fails.
+    /// Sets `key` to `value` (a number, string, bool or list) as `--set KEY=VALUE` does
+    /// ([`Scenario::set_many`]: an optional key left out is created); the scenario is validated
+    /// (the error names key and value) and left unchanged when it fails.
     fn set(&mut self, key: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
-        let mut tree = tree_of(&self.inner)?;
-        let new: toml::Value = pythonize::depythonize::<serde_json::Value>(value)
-            .map_err(|e| value_error(format!("{key}: {e}")))
-            .and_then(|v| toml::Value::try_from(v).map_err(|e| value_error(format!("{key}: {e}"))))?;
-        let mut node = &mut tree;
-        for part in key.split('.') {
-            node = node
-                .get_mut(part)
-                .ok_or_else(|| value_error(format!("no scenario key \"{key}\" (see `ridelab config`)")))?;
-        }
-        *node = match (&*node, new) {
-            (toml::Value::Float(_), toml::Value::Integer(i)) => toml::Value::Float(i as f64),
-            (toml::Value::Integer(_), toml::Value::Float(f)) if f.fract() == 0.0 => {
-                toml::Value::Integer(f as i64)
+        use ridelab::scenario::KeyValue;
+        let v: serde_json::Value =
+            pythonize::depythonize(value).map_err(|e| value_error(format!("{key}: {e}")))?;
+        let text = match &v {
+            serde_json::Value::String(t) => t.clone(),
+            serde_json::Value::Number(_) => String::new(),
+            other => {
+                toml::Value::try_from(other).map_err(|e| value_error(format!("{key}: {e}")))?.to_string()
             }
-            (_, v) => v,
         };
-        let next: Scenario =
-            tree.try_into().map_err(|e: toml::de::Error| value_error(format!("{key}: {e}")))?;
-        next.validate().map_err(value_error)?;
-        self.inner = next;
-        Ok(())
+        let value = match v.as_f64() {
+            Some(n) => KeyValue::Number(n),
+            None => KeyValue::Text(&text),
+        };
+        self.inner.set_many(&[(key, value)]).map_err(value_error)
     }
 }
 
@@ -204,6 +198,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(commands::merge, m)?,
         wrap_pyfunction!(commands::reproduce, m)?,
         wrap_pyfunction!(commands::identify, m)?,
+        wrap_pyfunction!(commands::validate, m)?,
+        wrap_pyfunction!(commands::fit, m)?,
         wrap_pyfunction!(commands::optimize, m)?,
         wrap_pyfunction!(commands::sine, m)?,
         wrap_pyfunction!(commands::transmissibility, m)?,

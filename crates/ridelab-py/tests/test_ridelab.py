@@ -138,6 +138,44 @@ def test_identify_gives_back_the_examples_parameters():
         ridelab.identify("cushion", {"time_s": [0, 1]})
 
 
+def test_validate_takes_a_dataframe_and_gives_the_command_lines_numbers():
+    path = ROOT / "examples" / "data" / "seat_test_measured.csv"
+    data = pd.read_csv(path, comment="#")
+    truth = {"seat.friction.force_n": 45, "damper.ce_ns_m": 1100, "seat.end_stops.model": "hunt-crossley",
+             "seat.end_stops.gap_m": 0.02}
+    s = ridelab.Scenario()
+    for k, v in truth.items():
+        s[k] = v
+    r = ridelab.validate(data, scenario=s, controller="passive")
+    sets = [a for k, v in truth.items() for a in ("--set", f"{k}={v}")]
+    c = cli("validate", path, "--controller", "passive", *sets)
+    assert r["nrmse"] == c["nrmse"] and r["seat_value"] == c["seat_value"]
+    assert np.array_equal(r["transmissibility"]["coherence"], np.asarray(c["transmissibility"]["coherence"]))
+    assert r["nrmse"] < 0.04
+    assert list(r["psd"].columns) == ["freq_hz", "measured", "predicted"]
+    assert len(r["time"]) == len(data)
+    with pytest.raises(ValueError, match="cushion_accel_m_s2"):
+        ridelab.validate({"time_s": data["time_s"], "floor_accel_m_s2": data["floor_accel_m_s2"]})
+
+
+def test_fit_finds_the_examples_friction_and_its_scenario_validates():
+    path = ROOT / "examples" / "data" / "seat_test_measured.csv"
+    data = pd.read_csv(path, comment="#")
+    s = ridelab.Scenario()
+    s["seat.end_stops.model"] = "hunt-crossley"
+    s["seat.end_stops.gap_m"] = 0.02
+    r = ridelab.fit(data, {"seat.friction.force_n": (0, 150), "damper.ce_ns_m": (500, 2500)}, scenario=s,
+                    controller="passive")
+    c = cli("fit", path, "--controller", "passive", "--set", "seat.end_stops.model=hunt-crossley", "--set",
+            "seat.end_stops.gap_m=0.02", "--fit", "seat.friction.force_n=0:150", "--fit", "damper.ce_ns_m=500:2500")
+    assert [p["value"] for p in r["params"]] == [p["value"] for p in c["params"]]
+    friction = r["table"].set_index("key").loc["seat.friction.force_n"]
+    assert abs(friction["value"] - 45) < 3 * friction["stderr"]
+    assert ridelab.validate(data, scenario=r["scenario"], controller="passive")["nrmse"] < 0.03
+    with pytest.raises(ValueError, match="control.controller"):
+        ridelab.fit(data, {"control.controller": (0, 1)})
+
+
 def test_comfort_and_weighting_have_their_closed_forms():
     fs, f0, a = 1000.0, 4.0, 1.5
     t = np.arange(0, 60, 1 / fs)

@@ -106,34 +106,38 @@ impl Table {
 
     /// The sample rate of a `time_s` column that increases uniformly (every step within 1 % of the first).
     pub fn uniform_rate(&self, time_col: &str) -> Result<f64> {
-        let t = self.column(time_col)?;
-        if t.len() < 2 {
-            return Err(data!("{}: too few rows ({}) for a time series", self.path, t.len()));
-        }
-        for i in 1..t.len() {
-            if t[i] <= t[i - 1] {
-                return Err(data!(
-                    "{}:{}: {time_col} does not increase ({} after {})",
-                    self.path,
-                    self.line_of(i),
-                    t[i],
-                    t[i - 1]
-                ));
-            }
-        }
-        let first = t[1] - t[0];
-        for i in 2..t.len() {
-            let step = t[i] - t[i - 1];
-            if (step - first).abs() > 0.01 * first {
-                return Err(data!(
-                    "{}:{}: {time_col} is not uniformly sampled (step {step} s after steps of {first} s)",
-                    self.path,
-                    self.line_of(i)
-                ));
-            }
-        }
-        Ok((t.len() - 1) as f64 / (t[t.len() - 1] - t[0]))
+        uniform_rate(&self.path, time_col, self.column(time_col)?, &|i| self.line_of(i))
     }
+}
+
+/// The sample rate, Hz, of the times `t` (s) of the column `time_col` of `source`: increasing,
+/// every step within 1 % of the first; an error names `source` and the line (`line_of` of the
+/// row) where they are not.
+pub fn uniform_rate(source: &str, time_col: &str, t: &[f64], line_of: &dyn Fn(usize) -> u64) -> Result<f64> {
+    if t.len() < 2 {
+        return Err(data!("{source}: too few rows ({}) for a time series", t.len()));
+    }
+    for i in 1..t.len() {
+        if t[i] <= t[i - 1] {
+            return Err(data!(
+                "{source}:{}: {time_col} does not increase ({} after {})",
+                line_of(i),
+                t[i],
+                t[i - 1]
+            ));
+        }
+    }
+    let first = t[1] - t[0];
+    for i in 2..t.len() {
+        let step = t[i] - t[i - 1];
+        if (step - first).abs() > 0.01 * first {
+            return Err(data!(
+                "{source}:{}: {time_col} is not uniformly sampled (step {step} s after steps of {first} s)",
+                line_of(i)
+            ));
+        }
+    }
+    Ok((t.len() - 1) as f64 / (t[t.len() - 1] - t[0]))
 }
 
 /// An input file that reads at most `cap` bytes: reading past it is an error naming the file and

@@ -1,19 +1,10 @@
 //! `identify`: model parameters from measured data (Sections 2.1 and 4.1).
 
+use crate::columns::Columns;
 use crate::error::{Error, Result};
 use crate::input::{Input, Prepared};
 use ridelab::damper::DamperModel;
 use ridelab::identify::{self, examples, Identification};
-
-/// Named columns of measured data: a CSV read by the command line, Python's arrays.
-pub trait Columns {
-    /// The column `name`; the error names the data and the column.
-    fn column(&self, name: &str) -> Result<&[f64]>;
-    /// Checks that the column `name` (time, s) is uniformly sampled.
-    fn uniform_rate(&self, name: &str) -> Result<()>;
-    /// Where the data came from, for errors (`cushion.csv`).
-    fn source(&self) -> &str;
-}
 
 /// The identification `kind` of measured data.
 #[derive(Debug, Clone)]
@@ -71,20 +62,5 @@ impl Identify {
             }
         };
         id.map_err(|error| Error::By { by: data.source().to_string(), error })
-    }
-}
-
-impl Columns for ridelab::table_file::Table {
-    fn column(&self, name: &str) -> Result<&[f64]> {
-        ridelab::table_file::Table::column(self, name).map_err(|e| Error::Input(e.to_string()))
-    }
-
-    fn uniform_rate(&self, name: &str) -> Result<()> {
-        let rate = ridelab::table_file::Table::uniform_rate(self, name);
-        rate.map(|_| ()).map_err(|e| Error::Input(e.to_string()))
-    }
-
-    fn source(&self) -> &str {
-        &self.path
     }
 }

@@ -11,3 +11,4 @@ mod hardening;
 mod optimize;
 mod standards;
 mod sweep;
+mod validate;

@@ -42,6 +42,8 @@ __all__ = [
     "modes",
     "surface",
     "identify",
+    "validate",
+    "fit",
     "comfort",
     "weighting",
     "reproduce",
@@ -254,6 +256,57 @@ def identify(kind: str, data, scenario=None, freq_hz=None):
     ``ridelab identify`` (``time_s``, ``displacement_m``, ``force_n``, …)."""
     columns = {str(k): _np.asarray(data[k], dtype=float).tolist() for k in data}
     return _arrays(_core.identify(_scenario(scenario)._s, kind, columns, freq_hz))
+
+
+def validate(data, scenario=None, controller=None, driver_mass=None, highpass_hz=None, segment_s=None,
+             min_coherence=None):
+    """The scenario's seat against a measured seat test, as ``ridelab validate MEASURED.csv``.
+
+    ``data`` is a dict of arrays or a DataFrame with ``time_s`` (uniform, s), ``floor_accel_m_s2`` and
+    ``cushion_accel_m_s2`` (m/s²), and optionally ``floor_m`` (used instead of integrating the floor
+    acceleration), ``travel_m`` and the damper's command column (``field_kv_mm``, ``current_a``, …),
+    which is then replayed instead of the controller. Returns the command's ``--json`` summary
+    (``transmissibility`` with ``freq_hz``, ``measured``, ``predicted``, their phases, ``coherence``
+    and ``scored``; ``seat_value``; ``cushion``; ``nrmse``; ``correlation``), numbers as numpy
+    arrays, with ``psd`` (the cushion PSDs) and ``time`` (the signals compared, in the band) beside
+    it as pandas DataFrames when pandas is installed (dicts of arrays otherwise)."""
+    columns = {str(k): _np.asarray(data[k], dtype=float).tolist() for k in data}
+    r = _arrays(_core.validate(_scenario(scenario)._s, columns, controller, driver_mass, highpass_hz, segment_s,
+                               min_coherence))
+    try:
+        import pandas as pd
+    except ImportError:
+        return r
+    for k in ("psd", "time"):
+        r[k] = pd.DataFrame(r[k])
+    return r
+
+
+def fit(data, fit, scenario=None, controller=None, driver_mass=None, objective="transmissibility", starts=0, seed=1,
+        highpass_hz=None, segment_s=None, min_coherence=None):
+    """Scenario keys fitted to a measured seat test, as ``ridelab fit MEASURED.csv --fit KEY=LO:HI …``.
+
+    ``data`` as for :func:`validate`; ``fit`` maps each key to its bounds, ``{"seat.friction.force_n":
+    (0, 150), "damper.ce_ns_m": (500, 2500)}``, each started from the scenario's value. ``objective`` is
+    ``"transmissibility"`` (the complex H1 at the coherent bins, inverse-variance weighted) or ``"time"``;
+    ``starts`` more starts from a Latin hypercube seeded by ``seed``. Returns the command's ``--json``
+    summary (``params``: key, value, stderr, start, lo, hi, at_bound, identifiable; ``correlation``;
+    ``residual_before``, ``residual_after``; …) with ``scenario``, the fitted :class:`Scenario`, and
+    ``table``, the params as a pandas DataFrame when pandas is installed."""
+    columns = {str(k): _np.asarray(data[k], dtype=float).tolist() for k in data}
+    keys = [(str(k), float(lo), float(hi)) for k, (lo, hi) in fit.items()]
+    summary, fitted = _core.fit(_scenario(scenario)._s, columns, keys, controller, driver_mass, highpass_hz,
+                                segment_s, min_coherence, objective, int(starts), int(seed))
+    r = _arrays(summary)
+    s = Scenario.__new__(Scenario)
+    s._s = fitted
+    r["scenario"] = s
+    try:
+        import pandas as pd
+    except ImportError:
+        return r
+    r["table"] = pd.DataFrame(r["params"])
+    return r
 
 
 def comfort(accel, fs, weighting: str = "Wk"):

@@ -13,3 +13,4 @@ pub mod rig;
 pub mod seat_test;
 pub mod surface;
 pub mod transmissibility;
+pub mod validation;

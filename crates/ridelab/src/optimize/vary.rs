@@ -1,4 +1,5 @@
-//! One decision variable of a design search: a numeric scenario key and its bounds.
+//! One decision variable of a design search (`--vary`), or one key of a fit (`--fit`): a numeric
+//! scenario key and its bounds.
 
 use crate::error::{Error, Result};
 use crate::scenario::Scenario;
@@ -16,9 +17,14 @@ pub struct DesignVar {
 }
 
 impl DesignVar {
-    /// Parses `KEY=LO:HI`.
+    /// Parses `KEY=LO:HI` of `--vary`.
     pub fn parse(spec: &str) -> Result<Self> {
-        let wrong = || Error::invalid("--vary", "KEY=LO:HI with LO < HI", format!("\"{spec}\""));
+        Self::parse_for("--vary", spec)
+    }
+
+    /// Parses `KEY=LO:HI` of the flag `flag`.
+    pub fn parse_for(flag: &str, spec: &str) -> Result<Self> {
+        let wrong = || Error::invalid(flag, "KEY=LO:HI with LO < HI", format!("\"{spec}\""));
         let (key, bounds) = spec.split_once('=').ok_or_else(wrong)?;
         let (lo, hi) = bounds.split_once(':').ok_or_else(wrong)?;
         let bound = |x: &str| x.trim().parse::<f64>().ok().filter(|v| v.is_finite());
@@ -45,13 +51,17 @@ impl DesignVar {
     /// Checks the key as a sweep axis does (a numeric key the grid does not set itself, both
     /// bounds valid alone) and that it takes values between whole numbers, which a search asks for.
     pub fn validate(&self, scenario: &Scenario) -> Result<()> {
+        self.validate_for("--vary", scenario)
+    }
+
+    /// [`DesignVar::validate`] with errors naming the flag `flag`.
+    pub fn validate_for(&self, flag: &str, scenario: &Scenario) -> Result<()> {
         let mid = self.at(0.5);
         let inner = if mid.fract() == 0.0 { mid + (0.25 * (self.hi - self.lo)).min(0.5) } else { mid };
-        SweepAxis { key: self.key.clone(), values: vec![self.lo, self.hi] }
-            .validate_as("--vary", scenario)?;
+        SweepAxis { key: self.key.clone(), values: vec![self.lo, self.hi] }.validate_as(flag, scenario)?;
         let mut s = scenario.clone();
         s.set_f64(&self.key, inner).map_err(|e| {
-            Error::invalid(format!("--vary {}", self.key), "a key with real values (not a whole number)", e)
+            Error::invalid(format!("{flag} {}", self.key), "a key with real values (not a whole number)", e)
         })
     }
 }

@@ -101,6 +101,8 @@ fn set_node(tree: &mut toml::Value, key: &str, value: KeyValue<'_>) -> Result<()
     }
     let table = node.as_table_mut().ok_or_else(|| unknown(key))?;
     let next = match (table.get(leaf), value) {
+        // An optional number the scenario leaves out (`seat.end_stops.gap_m`).
+        (None, KeyValue::Number(v)) if super::docs::OPTIONAL_KEYS.contains(&key) => toml::Value::Float(v),
         (None, KeyValue::Number(_)) => return Err(unknown(key)),
         (None, KeyValue::Text(t)) => literal(t).unwrap_or_else(|| toml::Value::String(t.to_string())),
         (Some(old), value) => typed(key, old, value)?,
@@ -174,6 +176,10 @@ mod tests {
         s.set_f64("transmissibility.points", 12.0).unwrap();
         assert!(s.set_f64("transmissibility.points", 1.5).is_err());
         assert!(s.get_f64("control.controller").is_err());
+        assert!(s.get_f64("seat.end_stops.gap_m").is_err(), "optional, left out");
+        s.set_f64("seat.end_stops.gap_m", 0.03).unwrap();
+        assert_eq!(s.seat.end_stops.gap_m, Some(0.03), "a number may set an optional key");
+        assert!(s.set_f64("seat.end_stops.nope_m", 0.03).is_err());
     }
 
     #[test]

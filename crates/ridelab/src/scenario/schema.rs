@@ -2,6 +2,7 @@
 
 use super::sections::{
     DamperTestConfig, DurabilityConfig, SeatTestConfig, SineTestConfig, TransmissibilityConfig,
+    ValidationConfig,
 };
 use crate::control::ControlConfig;
 use crate::damper::DamperConfig;
@@ -52,6 +53,8 @@ pub struct Scenario {
     pub durability: DurabilityConfig,
     /// The seat tests of the standards (not in the paper).
     pub seat_test: SeatTestConfig,
+    /// The comparison with a measured seat test (not in the paper).
+    pub validate: ValidationConfig,
     /// The roads (Section 5.2).
     pub road: RoadConfig,
     /// The ride (Fig. 11).
@@ -118,6 +121,7 @@ impl Scenario {
         self.sine.validate("sine")?;
         self.durability.validate("durability")?;
         self.seat_test.validate("seat_test")?;
+        self.validate.validate("validate")?;
         self.ride.validate("ride", &self.road)?;
         Ok(system)
     }

@@ -75,8 +75,7 @@ impl WelchStream {
             return Err(Error::invalid("sample rate (Hz)", "> 0", fs_hz));
         }
         let n = segment_len;
-        let window: Vec<f64> =
-            (0..n).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()).collect();
+        let window = hann(n);
         let fft = super::fft::forward_fft(n);
         Ok(Self {
             fs_hz,
@@ -129,22 +128,26 @@ impl WelchStream {
                 n,
             ));
         }
-        let u: f64 = self.window.iter().map(|w| w * w).sum();
-        let scale = 1.0 / (self.fs_hz * u * self.segments as f64);
         let last = n / 2;
-        let density = self
-            .acc
-            .iter()
-            .enumerate()
-            .map(|(k, &p)| {
-                // One-sided: double every bin but DC and (for even n) Nyquist.
-                let one_sided = if k == 0 || (n.is_multiple_of(2) && k == last) { 1.0 } else { 2.0 };
-                p * scale * one_sided
-            })
-            .collect();
+        let scale = density_scales(&self.window, self.fs_hz, self.segments);
+        let density = self.acc.iter().enumerate().map(|(k, &p)| p * scale(k)).collect();
         let freq_hz = (0..=last).map(|k| k as f64 * self.fs_hz / n as f64).collect();
         Ok(Psd { freq_hz, density })
     }
+}
+
+/// The periodic Hann window of `n` samples.
+pub(super) fn hann(n: usize) -> Vec<f64> {
+    (0..n).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()).collect()
+}
+
+/// What turns the sum over `segments` segments of |X_k|² (windowed by `window`, at `fs_hz`) into
+/// the one-sided density, bin by bin: every bin doubled but DC and (for an even length) Nyquist.
+pub(super) fn density_scales(window: &[f64], fs_hz: f64, segments: usize) -> impl Fn(usize) -> f64 {
+    let n = window.len();
+    let u: f64 = window.iter().map(|w| w * w).sum();
+    let scale = 1.0 / (fs_hz * u * segments as f64);
+    move |k| if k == 0 || (n.is_multiple_of(2) && k == n / 2) { scale } else { 2.0 * scale }
 }
 
 #[cfg(test)]

@@ -4,8 +4,10 @@
 
 pub mod damper_models;
 mod examples;
+mod fit;
 mod occupants;
 mod seat_elements;
 mod semi_active;
 mod sine_response;
 mod table_damper;
+mod validation;

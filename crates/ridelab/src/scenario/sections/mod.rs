@@ -7,9 +7,11 @@ mod durability;
 mod seat_test;
 mod sine;
 mod transmissibility;
+mod validation;
 
 pub use damper_test::DamperTestConfig;
 pub use durability::DurabilityConfig;
 pub use seat_test::SeatTestConfig;
 pub use sine::SineTestConfig;
 pub use transmissibility::TransmissibilityConfig;
+pub use validation::ValidationConfig;
