@@ -71,14 +71,14 @@ pub fn run(args: Args) -> Result<()> {
         seed: args.seed,
     };
     let report = request.run(&input, &table)?;
-    let source = args.measured.input.display().to_string();
+    let fitted_toml = report.to_toml(&args.measured.input.display().to_string());
     if let Some(path) = &args.emit_toml {
-        write_file(path, report.to_toml(&source).as_bytes())?;
+        write_file(path, fitted_toml.as_bytes())?;
     }
     if let Some(dir) = args.output.dir()? {
         let fitted = Input::new(report.fitted.clone(), ridelab_app::Caller::Cli);
         crate::validate_cmd::write(dir, &args.measured.request().run(&fitted, &table)?)?;
-        write_file(&dir.join("fitted.toml"), report.to_toml(&source).as_bytes())?;
+        write_file(&dir.join("fitted.toml"), fitted_toml.as_bytes())?;
     }
     if args.output.json || args.output.out.is_some() {
         return args.output.finish(&report, || text(&report));

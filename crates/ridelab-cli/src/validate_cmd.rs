@@ -91,7 +91,7 @@ fn text(r: &ValidateReport) -> String {
          time: nrmse {:.3}, correlation {:.3}{}\n",
         c.samples,
         r.measured.fs_hz(),
-        r.controller,
+        r.controller(),
         r.floor,
         t.freq_hz.len(),
         r.cfg.min_coherence,

@@ -1,7 +1,7 @@
 //! `fit`: scenario keys fitted to a measured seat test, by
 //! [`ridelab::experiments::validation::fit`].
 
-use super::validate::{measured_test, Validate};
+use super::validate::{driven_by, measured_test, Validate};
 use crate::columns::Columns;
 use crate::error::{Error, Result};
 use crate::input::Input;
@@ -55,11 +55,7 @@ impl Fit {
         let mut fitted = p.scenario.clone();
         let values: Vec<(&str, f64)> = result.params.iter().map(|k| (k.key.as_str(), k.value)).collect();
         fitted.set_many(&values)?;
-        let controller = match &measured.command {
-            Some((c, _)) => format!("the measured {c}, replayed"),
-            None => kind.name().to_string(),
-        };
-        Ok(FitReport { controller, result, fitted })
+        Ok(FitReport { controller: driven_by(&measured, kind), result, fitted })
     }
 }
 

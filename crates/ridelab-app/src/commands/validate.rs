@@ -6,6 +6,7 @@ use crate::error::{Error, Result};
 use crate::groups::Control;
 use crate::input::Input;
 use crate::params::{HIGHPASS, MIN_COHERENCE, SEGMENT};
+use ridelab::control::ControllerKind;
 use ridelab::experiments::validation::{self, Comparison, DrivenFloor, MeasuredTest, Prediction};
 use ridelab::scenario::sections::ValidationConfig;
 use serde::{Serialize, Serializer};
@@ -34,10 +35,8 @@ pub struct Validate {
 
 /// What `validate` found, with the signals behind it.
 pub struct ValidateReport {
-    /// What drove the damper: the controller's name, or the logged command's column.
-    pub controller: String,
-    /// Whether the damper's command was replayed from the measurement.
-    pub command_replayed: Option<String>,
+    /// The scenario's controller (not run where the measurement's command is replayed).
+    pub kind: ControllerKind,
     /// Where the model's floor came from.
     pub floor: &'static str,
     /// The section used.
@@ -93,13 +92,8 @@ impl Validate {
         let prediction =
             validation::predict(system, system.controller(kind)?, &measured, &driven).map_err(by)?;
         let comparison = validation::compare(&measured, &driven, &prediction, &cfg).map_err(by)?;
-        let command_replayed = measured.command.as_ref().map(|(c, _)| c.clone());
         Ok(ValidateReport {
-            controller: match &command_replayed {
-                Some(c) => format!("the measured {c}, replayed"),
-                None => kind.name().to_string(),
-            },
-            command_replayed,
+            kind,
             floor: if measured.floor_m.is_some() { FLOOR_M } else { FLOOR_ACCEL },
             cfg,
             measured,
@@ -110,12 +104,26 @@ impl Validate {
     }
 }
 
+/// What drove the damper in a replay of `measured`: the controller `kind`, or the measured
+/// command where it has one.
+pub fn driven_by(measured: &MeasuredTest, kind: ControllerKind) -> String {
+    match &measured.command {
+        Some((c, _)) => format!("the measured {c}, replayed"),
+        None => kind.name().to_string(),
+    }
+}
+
 impl ValidateReport {
+    /// What drove the damper: the controller's name, or the logged command's column.
+    pub fn controller(&self) -> String {
+        driven_by(&self.measured, self.kind)
+    }
+
     /// The summary (`--json`).
     pub fn summary(&self) -> serde_json::Value {
         let mut v = serde_json::to_value(&self.comparison).unwrap_or_default();
-        v["controller"] = self.controller.clone().into();
-        v["command_replayed"] = self.command_replayed.clone().into();
+        v["controller"] = self.controller().into();
+        v["command_replayed"] = self.measured.command.as_ref().map(|(c, _)| c.clone()).into();
         v["floor_from"] = self.floor.into();
         v["sample_rate_hz"] = self.measured.fs_hz().into();
         v["duration_s"] = (self.measured.len() as f64 * self.measured.dt_s).into();

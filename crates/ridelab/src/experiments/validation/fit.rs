@@ -179,7 +179,8 @@ impl Problem<'_> {
     }
 }
 
-/// θ of p within [lo, hi] (the transform of the module's doc).
+/// θ of p within [lo, hi] (the transform of the module's doc; every start is checked within the
+/// bounds, so the clamp only absorbs rounding at a bound).
 fn theta(p: f64, k: &FitKey) -> f64 {
     (2.0 * (p - k.lo) / (k.hi - k.lo) - 1.0).clamp(-1.0, 1.0).asin()
 }

@@ -1,14 +1,11 @@
 //! The model's prediction of a measured test (step 2 of [`super`]).
 
 use super::measured::{DrivenFloor, MeasuredTest};
-use crate::control::{Controller, ReplayedCommand};
+use crate::control::{Actuation, Controller, ReplayedCommand};
 use crate::cosim::SeatBlock;
-use crate::damper::Damper;
 use crate::error::{Error, Result};
-use crate::experiments::rig::run_rig;
-use crate::occupant::Occupant;
-use crate::seat::Seat;
-use crate::sim::Prescribed;
+use crate::experiments::rig::{run_rig, RigSample};
+use crate::sim::{PlatformInput, Prescribed};
 use crate::system::System;
 
 /// What the model predicts at the measurement's samples.
@@ -60,23 +57,6 @@ pub fn predict<C: Controller>(
         }
         None => None,
     };
-    let out = crate::with_seat!(system, |seat| match replay {
-        Some(r) => run(seat, r, system, m, floor, per),
-        None => run(seat, controller, system, m, floor, per),
-    })?;
-    Ok(out)
-}
-
-fn run<D: Damper, O: Occupant, C: Controller>(
-    seat: Seat<D, O>,
-    controller: C,
-    system: &System,
-    m: &MeasuredTest,
-    floor: &DrivenFloor,
-    per: usize,
-) -> Result<Prediction> {
-    let base = Prescribed { motion: floor.platform.clone() };
-    let mut rig = SeatBlock::new(seat, base, controller, system.dt_s, system.control.sample_rate_hz)?;
     let n = m.len();
     let mut p = Prediction {
         cushion_accel_m_s2: Vec::with_capacity(n),
@@ -84,23 +64,53 @@ fn run<D: Damper, O: Occupant, C: Controller>(
         command: Vec::with_capacity(n),
         model_step_s: system.dt_s,
     };
+    // At rest at t = 0, the command the closed loop starts from.
     p.cushion_accel_m_s2.push(0.0);
     p.travel_m.push(0.0);
-    p.command.push(rig.lp.actuation().applied);
-    let mut step = 0;
-    run_rig(&mut rig, (n - 1) as f64 * m.dt_s, |s| {
-        step += 1;
-        if step % per == 0 {
-            p.cushion_accel_m_s2.push(s.accel_m_s2);
-            p.travel_m.push(s.x[0] - s.platform.q0_m);
-            p.command.push(s.actuation.applied);
-        }
-    });
-    if !rig.lp.is_finite() {
-        return Err(Error::Numerical("the model diverged on the measured floor".into()));
+    p.command.push(Actuation::default().applied);
+    let mut record = |s: &RigSample| {
+        p.cushion_accel_m_s2.push(s.accel_m_s2);
+        p.travel_m.push(s.x[0] - s.platform.q0_m);
+        p.command.push(s.actuation.applied);
+    };
+    let (samples, diverged) = (n - 1, "the model diverged on the measured floor");
+    match replay {
+        Some(r) => sampled_run(system, r, &floor.platform, per, samples, diverged, &mut record)?,
+        None => sampled_run(system, controller, &floor.platform, per, samples, diverged, &mut record)?,
     }
     p.cushion_accel_m_s2.resize(n, 0.0);
     p.travel_m.resize(n, 0.0);
     p.command.resize(n, 0.0);
     Ok(p)
+}
+
+/// The seat of `system` (its damper, occupant and elements) under `controller` on the platform
+/// `motion`, from rest at t = 0, for `samples` sample intervals of `per` integration steps:
+/// `on_sample` sees the rig at the end of each interval. A run that diverges is the error
+/// `diverged`. The prediction of a measured test and the making of a synthetic one both run so.
+pub(super) fn sampled_run<P: PlatformInput + Clone, C: Controller>(
+    system: &System,
+    controller: C,
+    motion: &P,
+    per: usize,
+    samples: usize,
+    diverged: &str,
+    mut on_sample: impl FnMut(&RigSample),
+) -> Result<()> {
+    let (dt_s, rate_hz) = (system.dt_s, system.control.sample_rate_hz);
+    crate::with_seat!(system, |seat| {
+        let mut rig = SeatBlock::new(seat, Prescribed { motion: motion.clone() }, controller, dt_s, rate_hz)?;
+        let mut step = 0;
+        run_rig(&mut rig, (samples * per) as f64 * dt_s, |s| {
+            step += 1;
+            if step % per == 0 {
+                on_sample(s);
+            }
+        });
+        if rig.lp.is_finite() {
+            Ok(())
+        } else {
+            Err(Error::Numerical(diverged.into()))
+        }
+    })
 }

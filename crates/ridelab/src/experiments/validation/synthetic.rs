@@ -4,12 +4,9 @@
 //! seat_test_measured` makes with this).
 
 use super::measured::MeasuredTest;
-use super::predict::steps_per_sample;
+use super::predict::{sampled_run, steps_per_sample};
 use crate::control::Controller;
-use crate::cosim::SeatBlock;
 use crate::error::{Error, Result};
-use crate::experiments::rig::run_rig;
-use crate::sim::Prescribed;
 use crate::system::System;
 use crate::test_input::{SpectralClass, TestSignal};
 use rand::SeedableRng;
@@ -49,26 +46,12 @@ pub fn synthetic_test<C: Controller>(
     m.floor_accel_m_s2.push(crate::sim::PlatformInput::at(&platform, 0.0).a0_m_s2);
     m.cushion_accel_m_s2.push(0.0);
     let (mut travel, mut command) = (vec![0.0], vec![0.0]);
-    let ran: Result<()> = crate::with_seat!(system, |seat| {
-        let base = Prescribed { motion: platform.clone() };
-        let mut rig = SeatBlock::new(seat, base, controller, system.dt_s, system.control.sample_rate_hz)?;
-        let mut step = 0;
-        run_rig(&mut rig, samples as f64 * t.sample_interval_s, |s| {
-            step += 1;
-            if step % per == 0 {
-                m.floor_accel_m_s2.push(s.platform.a0_m_s2);
-                m.cushion_accel_m_s2.push(s.accel_m_s2);
-                travel.push(s.x[0] - s.platform.q0_m);
-                command.push(s.actuation.applied);
-            }
-        });
-        if rig.lp.is_finite() {
-            Ok(())
-        } else {
-            Err(Error::Numerical("the synthetic test diverged".into()))
-        }
-    });
-    ran?;
+    sampled_run(system, controller, &platform, per, samples, "the synthetic test diverged", |s| {
+        m.floor_accel_m_s2.push(s.platform.a0_m_s2);
+        m.cushion_accel_m_s2.push(s.accel_m_s2);
+        travel.push(s.x[0] - s.platform.q0_m);
+        command.push(s.actuation.applied);
+    })?;
     for v in m.floor_accel_m_s2.iter_mut().chain(m.cushion_accel_m_s2.iter_mut()) {
         *v += noise.sample(&mut rng);
     }
