@@ -9,7 +9,6 @@
 //!
 //! The command line keeps its flags, files, plots and tables; Python its arguments and arrays.
 
-pub mod cancel;
 mod columns;
 pub mod commands;
 mod error;
@@ -25,4 +24,5 @@ pub use groups::{Control, Models, Road};
 pub use input::{Input, Prepared};
 pub use params::{Arg, Caller, Param};
 pub use progress::{progress_bar, Progress};
+pub use ridelab::cancel;
 pub use settings::{parse_set, Params, Settings};

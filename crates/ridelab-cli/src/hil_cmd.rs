@@ -181,7 +181,7 @@ fn watch_progress(done: Arc<AtomicU64>, total: u64) -> std::thread::JoinHandle<(
 /// or a signal: the log up to it is complete).
 struct LogFile {
     path: std::path::PathBuf,
-    w: std::io::BufWriter<tempfile::NamedTempFile>,
+    w: std::io::BufWriter<crate::common::Pending>,
     error: Option<std::io::Error>,
 }
 

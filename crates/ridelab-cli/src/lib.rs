@@ -42,7 +42,8 @@ mod validate_cmd;
 
 pub use reproduce_cmd::files as reproduce_files;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Simulate, control and test semi-active ER seat suspensions (Choi & Han, ASME JDSMC 2003).
@@ -124,6 +125,21 @@ enum Command {
     Comfort(comfort_cmd::ComfortArgs),
     /// An ISO 2631-1 frequency weighting at the one-third-octave frequencies, with a plot.
     Weighting(comfort_cmd::WeightingArgs),
+}
+
+pub use common::{OutLock, LOCK_FILE};
+
+/// Runs the process's command line, its `--out` directory locked for the run ([`OutLock`]: a
+/// second run into the same directory is refused before it computes anything).
+pub fn main() -> ExitCode {
+    let matches = Cli::command().get_matches();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    let out = matches.subcommand().and_then(|(_, m)| m.try_get_one::<PathBuf>("out").ok().flatten());
+    let _lock = match out.map(|dir| OutLock::take(dir)).transpose() {
+        Ok(lock) => lock,
+        Err(e) => return finish(Err(e)),
+    };
+    main_with(cli)
 }
 
 /// Runs the command line `cli`; errors are printed on stderr.

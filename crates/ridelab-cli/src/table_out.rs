@@ -155,10 +155,17 @@ pub fn write_table(path: &Path, columns: Vec<(String, Column)>, meta: (&str, Str
         .collect();
     let schema = Arc::new(Schema::new(fields).with_metadata(HashMap::from([(meta.0.to_string(), meta.1)])));
     let batch = RecordBatch::try_new(schema.clone(), arrays)?;
-    let tmp = crate::common::pending_file(path)?;
-    let mut w = parquet::arrow::ArrowWriter::try_new(tmp.reopen()?, schema, None)?;
-    w.write(&batch)?;
-    w.close()?;
+    let mut tmp = crate::common::pending_file(path)?;
+    let not_written = |e: parquet::errors::ParquetError| {
+        let e = match e {
+            parquet::errors::ParquetError::External(inner) => inner.to_string(),
+            e => e.to_string(),
+        };
+        anyhow::anyhow!("cannot write {}: {e}; the file was not written", path.display())
+    };
+    let mut w = parquet::arrow::ArrowWriter::try_new(&mut tmp, schema, None).map_err(not_written)?;
+    w.write(&batch).map_err(not_written)?;
+    w.close().map_err(not_written)?;
     crate::common::commit(tmp, path)
 }
 

@@ -83,7 +83,7 @@ impl Instance {
         let system = s.system().map_err(|e| e.to_string())?;
         let mut b = system.seat_block(s.control.controller).map_err(|e| e.to_string())?;
         for (i, v) in self.inputs.iter().enumerate() {
-            b.set_input(i, *v);
+            b.set_input(i, *v).map_err(|e| e.to_string())?;
         }
         Ok(b)
     }
@@ -122,15 +122,22 @@ impl Instance {
     pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
         let var = self.var(vr)?;
         if !value.is_finite() {
-            return Err(format!("{} must be finite, got {value}", var.name));
+            return Err(format!("{} must be finite, got {value:?}", var.name));
         }
         match var.causality {
             Causality::Input => {
-                let i = (vr - FIRST_INPUT) as usize;
-                self.inputs[i] = value;
-                if let Some(b) = self.block.as_mut() {
-                    b.set_input(i, value);
+                let bound = var.bound.unwrap_or(f64::INFINITY);
+                if value.abs() > bound {
+                    return Err(format!(
+                        "{} must be within ±{bound:?} {} (the model description's min and max), got {value:?}",
+                        var.name, var.unit
+                    ));
                 }
+                let i = (vr - FIRST_INPUT) as usize;
+                if let Some(b) = self.block.as_mut() {
+                    b.set_input(i, value).map_err(|e| e.to_string())?;
+                }
+                self.inputs[i] = value;
                 Ok(())
             }
             Causality::Output => Err(format!("{} is an output: it cannot be set", var.name)),
@@ -215,11 +222,16 @@ mod tests {
         assert!(e.contains("fixed parameter"), "{e}");
         assert!(i.set_real(999, 1.0).unwrap_err().contains("999"));
         assert!(i.set_real(1, f64::NAN).is_err());
+        let e = i.set_real(1, 1e300).unwrap_err();
+        assert_eq!(e, "floor_m must be within ±1.0 m (the model description's min and max), got 1e300");
+        assert!(i.set_real(2, -10.5).unwrap_err().contains("floor_velocity_m_s"));
         i.set_real(1, 0.01).unwrap();
         i.do_step(0.0, 1e-3).unwrap();
         assert!(i.do_step(0.0, 1e-3).unwrap_err().contains("currentCommunicationPoint"));
         assert!(i.do_step(1e-3, 1.5e-3).unwrap_err().contains("whole multiple"));
         i.do_step(1e-3, 4e-3).unwrap();
+        let e = i.do_step(5e-3, 1e9).unwrap_err();
+        assert!(e.contains("at most 1000000 internal steps") && e.contains("≤ 1000 s"), "{e}");
         assert!(i.get_real(11).unwrap() > 0.0, "the seat rises with the floor");
         i.reset();
         assert_eq!((i.phase(), i.get_real(100).unwrap()), (Phase::Instantiated, 50.0));

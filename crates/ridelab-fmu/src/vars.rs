@@ -43,6 +43,9 @@ pub struct Var {
     pub unit: String,
     /// What it is.
     pub description: String,
+    /// For an input, the largest magnitude it accepts (the model description's min and max);
+    /// beyond it `fmi2SetReal` is an error.
+    pub bound: Option<f64>,
 }
 
 /// Whether a scenario's models read a parameter.
@@ -115,22 +118,28 @@ const PARAMS: &[(&str, u32, &str, Reads)] = &[
 pub fn variables(scenario: &Scenario) -> Result<Vec<Var>, String> {
     let system = scenario.system().map_err(|e| e.to_string())?;
     let block = system.seat_block(scenario.control.controller).map_err(|e| e.to_string())?;
-    let signal = |s: &ridelab::signals::Signal, vr: u32, causality: Causality| Var {
+    let signal = |s: &ridelab::signals::Signal, vr: u32, causality: Causality, bound: Option<f64>| Var {
         name: s.name.into(),
         vr,
         causality,
         unit: s.unit.into(),
         description: s.description.into(),
+        bound,
     };
     let mut vars: Vec<Var> = Vec::new();
-    vars.extend(block.inputs().iter().zip(FIRST_INPUT..).map(|(s, vr)| signal(s, vr, Causality::Input)));
-    vars.extend(block.outputs().iter().zip(FIRST_OUTPUT..).map(|(s, vr)| signal(s, vr, Causality::Output)));
+    for (i, (s, vr)) in block.inputs().iter().zip(FIRST_INPUT..).enumerate() {
+        vars.push(signal(s, vr, Causality::Input, Some(block.input_bound(i))));
+    }
+    vars.extend(
+        block.outputs().iter().zip(FIRST_OUTPUT..).map(|(s, vr)| signal(s, vr, Causality::Output, None)),
+    );
     let parameter = |key: &str, vr: u32, unit: &str| Var {
         name: key.into(),
         vr,
         causality: Causality::Parameter,
         unit: unit.into(),
         description: key_doc(key).unwrap_or_default(),
+        bound: None,
     };
     for &(key, vr, unit, reads) in PARAMS {
         if reads(scenario) && scenario.get_f64(key).is_ok() {
@@ -177,6 +186,12 @@ fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
+/// The longest communication step one `fmi2DoStep` takes ([`ridelab::cosim::MAX_STEPS_PER_CALL`]
+/// internal steps of `sim.dt_s`).
+pub fn max_step_s(scenario: &Scenario) -> f64 {
+    ridelab::cosim::MAX_STEPS_PER_CALL as f64 * scenario.sim.dt_s
+}
+
 /// `modelDescription.xml` for the seat under `scenario` with its variables `vars` (from
 /// [`variables`]; the parameters' start values are the scenario's).
 pub fn model_description_xml(scenario: &Scenario, vars: &[Var]) -> String {
@@ -191,9 +206,12 @@ pub fn model_description_xml(scenario: &Scenario, vars: &[Var]) -> String {
          numberOfEventIndicators=\"0\">\n",
         guid(vars),
         escape(&format!(
-            "Seat suspension of Choi & Han (2003) with the {} damper and the {} controller: floor motion in, seat motion, damper force and command out",
+            "Seat suspension of Choi & Han (2003) with the {} damper and the {} controller: floor motion in, seat motion, damper force and command out. \
+             Inputs beyond their min/max and communication steps longer than {:?} s ({} internal steps) are refused with fmi2Error",
             scenario.damper.model.name(),
-            scenario.control.controller
+            scenario.control.controller,
+            max_step_s(scenario),
+            ridelab::cosim::MAX_STEPS_PER_CALL,
         )),
         env!("CARGO_PKG_VERSION"),
     ));
@@ -210,10 +228,20 @@ pub fn model_description_xml(scenario: &Scenario, vars: &[Var]) -> String {
         "  <DefaultExperiment startTime=\"0\" stopTime=\"10\" stepSize=\"{}\"/>\n",
         scenario.sim.dt_s
     ));
+    // The schema's order: VendorAnnotations before ModelVariables.
+    x.push_str(&format!(
+        "  <VendorAnnotations>\n    <Tool name=\"ridelab\">\n      <Limits maxCommunicationStepSize=\"{:?}\" \
+         maxInternalStepsPerDoStep=\"{}\"/>\n    </Tool>\n  </VendorAnnotations>\n",
+        max_step_s(scenario),
+        ridelab::cosim::MAX_STEPS_PER_CALL
+    ));
     x.push_str("  <ModelVariables>\n");
     for v in vars {
         let (causality, variability, initial, start) = match v.causality {
-            Causality::Input => ("input", "continuous", "", " start=\"0\"".to_string()),
+            Causality::Input => {
+                let b = v.bound.unwrap_or(f64::INFINITY);
+                ("input", "continuous", "", format!(" start=\"0\" min=\"{:?}\" max=\"{b:?}\"", -b))
+            }
             Causality::Output => ("output", "continuous", " initial=\"calculated\"", String::new()),
             Causality::Parameter => {
                 let start = scenario.get_f64(&v.name).unwrap_or(f64::NAN);
@@ -272,6 +300,10 @@ mod tests {
         let xml = model_description_xml(&s, &vars);
         assert!(xml.contains(&guid(&vars)) && xml.contains("start=\"50.0\""));
         assert_eq!(xml.matches("<ScalarVariable").count(), vars.len());
+        assert!(xml.contains("name=\"floor_m\"") && xml.contains("min=\"-1.0\" max=\"1.0\""), "{xml}");
+        assert!(
+            xml.contains("min=\"-10.0\" max=\"10.0\"") && xml.contains("maxCommunicationStepSize=\"1000.0\"")
+        );
     }
 
     #[test]

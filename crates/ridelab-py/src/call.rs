@@ -13,7 +13,8 @@ pub fn value_error(e: impl std::fmt::Display) -> PyErr {
 }
 
 /// Runs `f` on a worker thread with the GIL released, checking for Ctrl-C every 50 ms; on an
-/// interrupt the worker is told to stop at its next ride or frequency.
+/// interrupt the worker is told to stop ([`cancel`]: at its next ride or frequency, or within
+/// a ride every [`cancel::RIDE_CHECK_STEPS`] steps) and `KeyboardInterrupt` is raised.
 pub fn interruptible<T: Send + 'static>(
     py: Python<'_>,
     f: impl FnOnce() -> anyhow::Result<T> + Send + 'static,
@@ -31,6 +32,9 @@ pub fn interruptible<T: Send + 'static>(
         match got {
             Ok(r) => {
                 let _ = worker.join();
+                // A Ctrl-C that came as the work ended is the caller's still: raised here, before
+                // the result meets numpy (whose first import fails with an interrupt pending).
+                py.check_signals()?;
                 return match r {
                     Some(r) => r.map_err(value_error),
                     None => Err(PyKeyboardInterrupt::new_err("interrupted")),

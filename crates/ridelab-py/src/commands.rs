@@ -185,6 +185,7 @@ fn grid_rows(
     (parquet, out): (Option<PathBuf>, Option<PathBuf>),
 ) -> PyResult<Py<PyAny>> {
     let rows = interruptible(py, move || {
+        let _lock = out.as_deref().map(ridelab_cli::OutLock::take).transpose()?;
         let r = request.run(&input)?;
         let manifest = manifest(command, r.shard, r.cells, &r.plan);
         let result = GridResult { command, keys: r.keys, rows: r.rows, plan: r.plan };
@@ -350,10 +351,8 @@ pub fn reproduce(
 ) -> PyResult<Py<PyAny>> {
     let input = input(scenario, None, None)?;
     let summary = interruptible(py, move || {
+        let _lock = ridelab_cli::OutLock::take(&out_dir).map_err(|e| anyhow::anyhow!("out_dir: {e:#}"))?;
         let report = Reproduce { quick }.run(&input)?;
-        std::fs::create_dir_all(&out_dir).map_err(|e| {
-            anyhow::anyhow!("out_dir: cannot create output directory {}: {e}", out_dir.display())
-        })?;
         ridelab_cli::reproduce_files(&out_dir, &report)
     })?;
     Ok(pythonize::pythonize(py, &summary).map_err(value_error)?.unbind())

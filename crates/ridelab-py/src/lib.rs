@@ -11,7 +11,7 @@ mod commands;
 use call::value_error;
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyFloat};
 use ridelab::control::ControllerKind;
 use ridelab::cosim::BoxedBlock;
 use ridelab::scenario::Scenario;
@@ -76,6 +76,12 @@ impl PyScenario {
     /// (the error names key and value) and left unchanged when it fails.
     fn set(&mut self, key: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
         use ridelab::scenario::KeyValue;
+        if value.is_instance_of::<PyFloat>() {
+            let f: f64 = value.extract()?;
+            if !f.is_finite() {
+                return Err(value_error(format!("{key} must be a finite number, got {f:?}")));
+            }
+        }
         let v: serde_json::Value =
             pythonize::depythonize(value).map_err(|e| value_error(format!("{key}: {e}")))?;
         let text = match &v {
@@ -160,12 +166,19 @@ impl SeatBlock {
         dt_s: f64,
         inputs: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        if let Some(d) = inputs {
-            for (k, v) in d.iter() {
-                let name: String = k.extract()?;
-                let value: f64 = v.extract()?;
-                self.block.set(&name, value).map_err(value_error)?;
-            }
+        // Everything checked before anything changes: a refused call leaves the block as it was.
+        let mut set = Vec::new();
+        for (k, v) in inputs.iter().flat_map(|d| d.iter()) {
+            let name: String = k.extract()?;
+            let value: f64 =
+                v.extract().map_err(|_| value_error(format!("{name} must be a number, got {v}")))?;
+            let i = self.block.input_index(&name).map_err(value_error)?;
+            self.block.check_input(i, value).map_err(value_error)?;
+            set.push((i, value));
+        }
+        self.block.steps_in(dt_s).map_err(value_error)?;
+        for (i, value) in set {
+            self.block.set_input(i, value).map_err(value_error)?;
         }
         self.block.step(dt_s).map_err(value_error)?;
         let out = PyDict::new(py);

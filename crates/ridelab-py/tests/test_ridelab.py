@@ -241,7 +241,9 @@ def test_the_docstrings_list_the_registries_names():
 def test_bad_arguments_raise_value_error_naming_the_argument():
     # The experiments are the application layer's requests: an argument is named as Python
     # names it, not as the command line's flag, and a NaN is judged as a value.
-    with pytest.raises(ValueError, match=r"^driver_mass: seat\.driver_mass_kg must be > 0, got NaN"):
+    with pytest.raises(ValueError, match=r"^driver_mass: seat\.driver_mass_kg must be > 0, got -1"):
+        ridelab.sine(driver_mass=-1)
+    with pytest.raises(ValueError, match=r"^driver_mass must be a finite number, got nan"):
         ridelab.sine(driver_mass=float("nan"))
     with pytest.raises(ValueError, match=r"^controller: "):
         ridelab.transmissibility(controller="nope")
@@ -255,10 +257,69 @@ def test_bad_arguments_raise_value_error_naming_the_argument():
         ridelab.damper_test(damper="mr-spencer", fields=[0, 1])
     with pytest.raises(ValueError, match=r"^seat_limit must be > 0, got -1"):
         ridelab.seat_test("EM3", seat_limit=-1)
-    with pytest.raises(ValueError, match=r"^seeds must be >= 1, got -1"):
+    with pytest.raises(ValueError, match=r"^seeds must be a whole number from 1 to 9223372036854775807, got -1"):
         ridelab.compare(seeds=-1)
     with pytest.raises(ValueError, match=r"^vary: damper\.ce_ns_m needs bounds"):
         ridelab.optimize(vary={"damper.ce_ns_m": (5.0, 1.0)})
+
+
+def test_arguments_that_are_not_finite_or_out_of_range_are_value_errors_naming_them():
+    with pytest.raises(ValueError, match=r"^duration_s must be a finite number, got nan$"):
+        ridelab.ride(duration_s=float("nan"))
+    s = ridelab.Scenario()
+    with pytest.raises(ValueError, match=r"^seat\.driver_mass_kg must be a finite number, got inf$"):
+        s["seat.driver_mass_kg"] = float("inf")
+    assert s["seat.driver_mass_kg"] == 50.0, "left unchanged"
+    with pytest.raises(ValueError, match=r"^seed must be a whole number from 0 to 9223372036854775807, got 1180591620717411303424$"):
+        ridelab.ride(duration_s=2, seed=2**70)
+    with pytest.raises(ValueError, match=r"^seed must be .* got 18446744073709551615$"):
+        ridelab.ride(duration_s=2, seed=2**64 - 1)
+    assert ridelab.ride(duration_s=2, seed=2**63 - 2, history=False).summary["seed"] == 2**63 - 2, "exact, not rounded"
+    with pytest.raises(ValueError, match=r"^seeds must be a whole number from 1 to .*, got -1$"):
+        ridelab.sweep(grid={"damper.ce_ns_m": [400, 800]}, seeds=-1)
+    with pytest.raises(ValueError, match=r"^controller must be a string, got 5$"):
+        ridelab.ride(duration_s=2, controller=5)
+    with pytest.raises(ValueError, match=r"^driver_masses must be a finite number, got inf$"):
+        ridelab.compare(driver_masses=[50, float("inf")])
+    assert ridelab.Scenario({"seat": {"driver_mass_kg": 60}})["seat.driver_mass_kg"] == 60
+
+
+def test_a_refused_seat_block_step_leaves_the_block_as_it_was():
+    block, twin = ridelab.SeatBlock(controller="smc"), ridelab.SeatBlock(controller="smc")
+    for b in (block, twin):
+        b.step(0.1, floor_m=0.01, floor_velocity_m_s=0.0)
+    bad = [dict(floor_m=float("nan")), dict(floor_m=1e300), dict(floor_m=0.02, floor_velocity_m_s=float("inf")),
+           dict(floor_velocity_m_s=-10.5)]
+    for inputs in bad:
+        with pytest.raises(ValueError, match="floor_"):
+            block.step(1e-3, **inputs)
+    with pytest.raises(ValueError, match=r"at most 1000000 internal steps"):
+        block.step(1e9, floor_m=0.02)
+    assert block.time_s == twin.time_s
+    assert block.step(0.1) == twin.step(0.1), "the same state and held inputs as the twin that was never refused"
+
+
+def test_ctrl_c_stops_one_long_ride_in_a_fresh_interpreter():
+    script = (
+        "import time, ridelab\n"
+        "print('ready', flush=True)\n"
+        "t0 = time.perf_counter()\n"
+        "try:\n"
+        "    ridelab.ride(duration_s=30000, history=False)\n"
+        "    print('finished', flush=True)\n"
+        "except KeyboardInterrupt:\n"
+        "    print(f'interrupted {time.perf_counter() - t0:.3f}', flush=True)\n"
+    )
+    import sys
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert child.stdout.readline().strip() == "ready"
+    time.sleep(0.5)
+    child.send_signal(signal.SIGINT)
+    t_signal = time.perf_counter()
+    out, err = child.communicate(timeout=60)
+    assert out.startswith("interrupted"), f"stdout {out!r}, stderr {err[-2000:]!r}"
+    assert time.perf_counter() - t_signal < 3.0, "stopped within about a second, not at the ride's end"
+    assert "PanicException" not in err
 
 
 def test_a_long_call_releases_the_gil():

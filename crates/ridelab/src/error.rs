@@ -18,8 +18,10 @@ pub enum Error {
     Parse(String),
     /// An integration step is too large for the fastest mode of the model.
     #[error(
-        "step size {dt_s} s is unstable for the fastest mode of the {model} model \
-         (|λ| = {fastest_rad_s:.1} rad/s); the largest stable RK4 step is {max_dt_s:.3e} s"
+        "step size {} s is unstable for the fastest mode of the {model} model \
+         (|λ| = {} rad/s); the largest stable RK4 step is {max_dt_s:.3e} s",
+        Num(*dt_s),
+        Num((fastest_rad_s * 10.0).round() / 10.0)
     )]
     UnstableStep {
         /// The model whose step it is.
@@ -45,8 +47,58 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
     /// Shorthand for [`Error::InvalidParameter`].
-    pub fn invalid(key: impl Into<String>, requirement: impl Into<String>, value: impl ToString) -> Self {
-        Error::InvalidParameter { key: key.into(), requirement: requirement.into(), value: value.to_string() }
+    pub fn invalid(key: impl Into<String>, requirement: impl Into<String>, value: impl Shown) -> Self {
+        Error::InvalidParameter { key: key.into(), requirement: requirement.into(), value: value.shown() }
+    }
+}
+
+/// A number as an error message shows it: the shortest text that reads back as the same `f64`,
+/// in scientific notation when very large or small (`1e300`, `1e-7`, not 300 digits), otherwise
+/// as Rust's `Display` (`-5`, `0.25`). CSV and JSON keep their own formats.
+#[derive(Debug, Clone, Copy)]
+pub struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let debug = format!("{:?}", self.0);
+        if debug.contains('e') {
+            f.write_str(&debug)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
+
+/// A value as [`Error::invalid`] shows it: numbers as [`Num`], text as it is.
+pub trait Shown {
+    /// The text of the value.
+    fn shown(&self) -> String;
+}
+
+impl Shown for f64 {
+    fn shown(&self) -> String {
+        Num(*self).to_string()
+    }
+}
+
+impl Shown for f32 {
+    fn shown(&self) -> String {
+        Num(f64::from(*self)).to_string()
+    }
+}
+
+macro_rules! shown_as_display {
+    ($($t:ty),*) => { $(impl Shown for $t {
+        fn shown(&self) -> String {
+            self.to_string()
+        }
+    })* };
+}
+shown_as_display!(str, String, char, bool, u8, u16, u32, u64, u128, usize, i8, i16, i32, i64, i128, isize);
+
+impl<T: Shown + ?Sized> Shown for &T {
+    fn shown(&self) -> String {
+        (**self).shown()
     }
 }
 
@@ -86,5 +138,34 @@ pub fn excerpt(s: &str) -> String {
         format!("\"{cut}…\" ({} characters)", s.chars().count())
     } else {
         format!("\"{cut}\"")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Error, Num};
+
+    #[test]
+    fn numbers_in_errors_are_short_and_read_back_exactly() {
+        for (v, text) in [
+            (1e300, "1e300"),
+            (-5.0, "-5"),
+            (0.25, "0.25"),
+            (1e-7, "1e-7"),
+            (1e9, "1000000000"),
+            (0.1 + 0.2, "0.30000000000000004"),
+        ] {
+            assert_eq!(Num(v).to_string(), text);
+            assert_eq!(text.parse::<f64>().unwrap(), v, "round trip");
+        }
+        let e = Error::invalid("seat.driver_mass_kg", "> 0", -1e300).to_string();
+        assert_eq!(e, "seat.driver_mass_kg must be > 0, got -1e300");
+        let e = Error::UnstableStep {
+            model: "seat".into(),
+            dt_s: 1e-3,
+            max_dt_s: 5.6e-299,
+            fastest_rad_s: 5e298,
+        };
+        assert!(e.to_string().len() < 200, "{e}");
     }
 }

@@ -18,6 +18,7 @@
 #![warn(missing_docs)]
 
 pub mod budget;
+pub mod cancel;
 pub mod comfort;
 pub mod control;
 pub mod cosim;

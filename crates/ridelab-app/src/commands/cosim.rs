@@ -63,13 +63,11 @@ impl Cosim {
         let mut time_s = Vec::with_capacity(time.len());
         let (mut lo, mut hi) = (f64::MAX, f64::MIN);
         let q2 = block.output_index("q2_m")?;
+        let (source, line_of) = (&floor.source, &floor.line_of);
+        let row = |k: usize| move |error| Error::By { by: format!("{source}:{}", line_of(k)), error };
         for k in 0..time.len() - 1 {
-            block.set_input(0, q0[k]);
-            block.set_input(1, v0[k]);
-            block.step(time[k + 1] - time[k]).map_err(|error| Error::By {
-                by: format!("{}:{}", floor.source, (floor.line_of)(k + 1)),
-                error,
-            })?;
+            block.set_input(0, q0[k]).and_then(|()| block.set_input(1, v0[k])).map_err(row(k))?;
+            block.step(time[k + 1] - time[k]).map_err(row(k + 1))?;
             time_s.push(time[k + 1]);
             for (i, c) in columns.iter_mut().enumerate() {
                 c.push(block.output(i));

@@ -4,9 +4,13 @@
 
 mod files;
 mod flags;
+mod out_lock;
 mod output;
 
-pub use files::{commit, pending_file, read_own_output, writable_file, write_columns, write_csv, write_file};
+pub use files::{
+    commit, pending_file, read_own_output, writable_file, write_columns, write_csv, write_file, Pending,
+};
 pub use flags::{built, list, number, ControlArgs, ModelArgs, RoadArgs, ScenarioArgs, WeightingArgs};
+pub use out_lock::{OutLock, LOCK_FILE};
 pub use output::{print_stdout, OutputArgs};
 pub use ridelab_app::{parse_set, progress_bar};

@@ -11,4 +11,5 @@ mod hardening;
 mod optimize;
 mod standards;
 mod sweep;
+mod targets;
 mod validate;

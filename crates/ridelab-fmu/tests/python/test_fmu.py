@@ -153,3 +153,45 @@ def test_parameters_arrive_and_bad_use_is_an_error(fmu):
         simulate(path, start_values={"seat.driver_mass_kg": -5.0})
     with pytest.raises(Exception):
         simulate_fmu(str(path), stop_time=1.0, output_interval=1.5e-3, input=floor_sine(), output=OUTPUTS)
+
+
+def test_implausible_inputs_and_overlong_steps_are_fmi2error_and_stated_in_the_model_description(fmu):
+    import time
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    _, path = fmu
+    md = read_model_description(str(path))
+    inputs = {v.name: v for v in md.modelVariables if v.causality == "input"}
+    assert (float(inputs["floor_m"].min), float(inputs["floor_m"].max)) == (-1.0, 1.0)
+    assert (float(inputs["floor_velocity_m_s"].min), float(inputs["floor_velocity_m_s"].max)) == (-10.0, 10.0)
+    assert "longer than 1000.0 s" in md.description
+    unzipped = extract(str(path))
+    slaves = []
+    for name in ("refused", "twin"):
+        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                          instanceName=name)
+        slave.instantiate()
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+        slaves.append(slave)
+    refused, twin = slaves
+    vr = inputs["floor_m"].valueReference
+    q2 = [v.valueReference for v in md.modelVariables if v.name == "q2_m"]
+    for s in slaves:
+        s.setReal([vr], [0.01])
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
+    for bad in (1e300, -1.5, float("inf")):
+        with pytest.raises(Exception):
+            refused.setReal([vr], [bad])
+    t0 = time.monotonic()
+    with pytest.raises(Exception):
+        refused.doStep(currentCommunicationPoint=0.1, communicationStepSize=1e9)
+    assert time.monotonic() - t0 < 5.0, "refused at once, not run"
+    for s in slaves:
+        s.doStep(currentCommunicationPoint=0.1, communicationStepSize=1.0)
+    assert refused.getReal(q2) == twin.getReal(q2), "the refused calls changed nothing"
+    for s in slaves:
+        s.terminate()
+        s.freeInstance()

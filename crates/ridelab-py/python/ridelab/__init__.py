@@ -26,6 +26,7 @@ from typing import Any, Dict, Iterable, Optional
 import numpy as _np
 
 from . import _core
+from ._args import checked as _checked, check as _check, _number
 
 __all__ = [
     "Scenario",
@@ -77,8 +78,13 @@ class Scenario:
     the key and the value, and the scenario is left unchanged.
     """
 
-    def __init__(self, toml: Optional[str] = None):
-        self._s = _core.Scenario(toml)
+    def __init__(self, toml=None):
+        if isinstance(toml, dict):
+            self._s = Scenario.from_dict(toml)._s
+        elif toml is None or isinstance(toml, str):
+            self._s = _core.Scenario(toml)
+        else:
+            raise ValueError(f"Scenario() takes TOML text, a dict or nothing, got {type(toml).__name__}")
 
     @classmethod
     def from_toml(cls, path) -> "Scenario":
@@ -167,6 +173,7 @@ def _names(f):
 
 
 @_names
+@_checked
 def ride(scenario=None, controller=None, road=None, speed=None, duration_s=None, seed=None,
          driver_mass=None, history=True, prediction=False, damper=None, occupant=None) -> RideResult:
     """The truck with the seat over a road, judged by ISO 2631 (the paper's Fig. 11).
@@ -185,16 +192,19 @@ def ride(scenario=None, controller=None, road=None, speed=None, duration_s=None,
     return RideResult(summary, dict(hist) if history else {}, dict(psd))
 
 
+@_checked
 def transmissibility(scenario=None, controller=None, driver_mass=None, amplitude=None):
     """Stepped-sine transmissibility, passive and ``controller`` (Fig. 6); ``amplitude`` in m."""
     return _arrays(_core.transmissibility(_scenario(scenario)._s, controller, driver_mass, amplitude))
 
 
+@_checked
 def sine(scenario=None, controller=None, driver_mass=None, freq=None, amplitude=None, duration=None):
     """The response to a platform sine (Fig. 7): ``freq`` Hz, ``amplitude`` m, ``duration`` s."""
     return _arrays(_core.sine(_scenario(scenario)._s, controller, driver_mass, freq, amplitude, duration))
 
 
+@_checked
 def damper_test(scenario=None, damper=None, fields=None, voltages=None, freq=None, amplitude=None,
                 currents=None):
     """The damper's characterisation: force against displacement and velocity (Fig. 2b), and the
@@ -206,6 +216,7 @@ def damper_test(scenario=None, damper=None, fields=None, voltages=None, freq=Non
     return _arrays(_core.damper_test(_scenario(scenario)._s, damper, *lists, amplitude, currents))
 
 
+@_checked
 def occupant(model=None, scenario=None, mass=None, points=None):
     """An occupant model alone on a rigid seat: apparent mass and seat-to-head transmissibility over
     0.2-20 Hz (``points`` arrays under ``points``), with its published masses unless ``mass`` (kg)
@@ -213,6 +224,7 @@ def occupant(model=None, scenario=None, mass=None, points=None):
     return _arrays(_core.occupant(_scenario(scenario)._s, model, mass, points))
 
 
+@_checked
 def spectrum(cls: str, duration_s=None, seed=None, sample_rate_hz=None, stroke_m=None):
     """An input class of the seat-test standards (``"EM1"``..``"EM9"`` of EN ISO 7096, ``"IT1"``..``"IT4"``
     of EN 13490, ``"AG1"``..``"AG3"`` of BS ISO 5007): the target PSD's peak, the band r.m.s. target,
@@ -221,6 +233,7 @@ def spectrum(cls: str, duration_s=None, seed=None, sample_rate_hz=None, stroke_m
     return _arrays(_core.spectrum(cls, duration_s, seed, sample_rate_hz, stroke_m))
 
 
+@_checked
 def seat_test(cls: str, scenario=None, controller=None, occupant=None, damper=None, driver_mass=None,
               duration_s=None, seed=None, seat_limit=None, damping_limit=None):
     """The laboratory seat test: SEAT (ISO 10326-1) on the class's input for the light and heavy test
@@ -231,16 +244,19 @@ def seat_test(cls: str, scenario=None, controller=None, occupant=None, damper=No
                                    duration_s, seed, seat_limit, damping_limit))
 
 
+@_checked
 def durability(scenario=None, controller=None, driver_mass=None, duration=None):
     """The long resonance excitation while the fluid heats (Fig. 8); ``duration`` in s."""
     return _arrays(_core.durability(_scenario(scenario)._s, controller, driver_mass, duration))
 
 
+@_checked
 def modes(scenario=None, driver_mass=None):
     """Natural frequencies, damping ratios and the passive transmissibility peak."""
     return _arrays(_core.modes(_scenario(scenario)._s, driver_mass))
 
 
+@_checked
 def surface(scenario=None, poles=None, c=None, design_surface=False, driver_mass=None):
     """The sliding surface: designed C against the printed one and their poles (Eqs. 14-17).
 
@@ -250,6 +266,7 @@ def surface(scenario=None, poles=None, c=None, design_surface=False, driver_mass
     return _arrays(_core.surface(_scenario(scenario)._s, poles, c, bool(design_surface), driver_mass))
 
 
+@_checked
 def identify(kind: str, data, scenario=None, freq_hz=None):
     """Model parameters from measurements (Sections 2.1, 4.1): ``kind`` is ``fluid``, ``spring``,
     ``cushion`` or ``damper``; ``data`` a dict of arrays or a DataFrame with the columns of
@@ -258,6 +275,7 @@ def identify(kind: str, data, scenario=None, freq_hz=None):
     return _arrays(_core.identify(_scenario(scenario)._s, kind, columns, freq_hz))
 
 
+@_checked
 def validate(data, scenario=None, controller=None, driver_mass=None, highpass_hz=None, segment_s=None,
              min_coherence=None):
     """The scenario's seat against a measured seat test, as ``ridelab validate MEASURED.csv``.
@@ -282,6 +300,7 @@ def validate(data, scenario=None, controller=None, driver_mass=None, highpass_hz
     return r
 
 
+@_checked
 def fit(data, fit, scenario=None, controller=None, driver_mass=None, objective="transmissibility", starts=0, seed=1,
         highpass_hz=None, segment_s=None, min_coherence=None):
     """Scenario keys fitted to a measured seat test, as ``ridelab fit MEASURED.csv --fit KEY=LO:HI …``.
@@ -309,18 +328,21 @@ def fit(data, fit, scenario=None, controller=None, driver_mass=None, objective="
     return r
 
 
+@_checked
 def comfort(accel, fs, weighting: str = "Wk"):
     """ISO 2631-1 of one acceleration (m/s²) sampled at ``fs`` Hz: a_w, MTVV, VDV, crest factor."""
     a = _np.require(_np.asarray(accel, dtype=_np.float64), _np.float64, ["C", "A"])
     return _core.comfort_eval(a, float(fs), weighting)
 
 
+@_checked
 def weighting(name: str, freqs):
     """|W(f)| of the ISO 2631 weighting ``name`` (Wk, Wd, Wf, Wc, We, Wj, Wb) at ``freqs`` Hz."""
     f = _np.require(_np.asarray(freqs, dtype=_np.float64), _np.float64, ["C", "A"])
     return _core.weighting_factors(name, f)
 
 
+@_checked
 def reproduce(out_dir, quick: bool = True, scenario=None):
     """The whole paper into ``out_dir`` (every figure, the audit, report.html); returns the summary."""
     return _arrays(_core.reproduce(_scenario(scenario)._s, str(out_dir), bool(quick)))
@@ -347,6 +369,7 @@ def _grid(controllers, roads, speeds, driver_masses):
     return strings(controllers), strings(roads), numbers(speeds), numbers(driver_masses)
 
 
+@_checked
 def compare(scenario=None, controllers: Optional[Iterable[str]] = None, roads: Optional[Iterable[str]] = None,
             speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0, threads: Optional[int] = None,
             kernel: str = "auto"):
@@ -363,6 +386,7 @@ def compare(scenario=None, controllers: Optional[Iterable[str]] = None, roads: O
     return pd.DataFrame(rows)
 
 
+@_checked
 def sweep(scenario=None, grid: Optional[Dict[str, Iterable[float]]] = None, controllers=None, roads=None,
           speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0,
           threads: Optional[int] = None, parquet=None, shard=None, kernel: str = "auto"):
@@ -408,6 +432,7 @@ _OPTIMIZE_METRICS = ["aw_m_s2", "travel_rms_m", "end_stop_hits", "aw_rel_passive
                      "error", "search", "travel_limit_m"]
 
 
+@_checked
 def optimize(scenario=None, vary: Optional[Dict[str, Any]] = None, controllers=None, roads=None, speeds=None,
              driver_masses=None, seeds: int = 1, duration_s: float = 30.0,
              max_travel_rms_m: Optional[float] = None, particles: int = 16, generations: int = 10,
@@ -447,6 +472,7 @@ class SeatBlock:
     ``field_kv_mm``) at the step's end; ``dt`` must be a whole multiple of ``sim.dt_s``."""
 
     def __init__(self, scenario=None, controller: str = "smc"):
+        _check("controller", controller)
         self._block = _core.SeatBlock(_scenario(scenario)._s, controller)
 
     @property
@@ -465,7 +491,12 @@ class SeatBlock:
         return self._block.time_s
 
     def step(self, dt: float, **inputs) -> Dict[str, float]:
-        """Sets ``inputs`` (held from now), advances ``dt`` s, returns the outputs."""
+        """Sets ``inputs`` (held from now), advances ``dt`` s, returns the outputs. An input that
+        is not finite or beyond its bound (|floor_m| ≤ 1 m, |floor_velocity_m_s| ≤ 10 m/s) or a
+        ``dt`` beyond 10⁶ internal steps raises ``ValueError`` and leaves the block as it was."""
+        _check("dt", dt)
+        for k, v in inputs.items():
+            _number(k, v)
         return self._block.step(float(dt), **{k: float(v) for k, v in inputs.items()})
 
     def reset(self) -> None:

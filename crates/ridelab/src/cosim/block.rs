@@ -1,6 +1,6 @@
 //! A co-simulation block: named inputs held over each step, named outputs, `step(dt)`.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Num, Result};
 use crate::signals::Signal;
 
 /// A system with named inputs and outputs advanced by communication steps, for an external
@@ -32,8 +32,12 @@ pub trait Block {
     fn inputs(&self) -> &[Signal];
     /// The output signals.
     fn outputs(&self) -> &[Signal];
+    /// The largest magnitude input `index` accepts, in its unit (a bound on what a driver may
+    /// plausibly send, not a model limit: beyond it the inputs are a driver's fault, not a ride).
+    fn input_bound(&self, index: usize) -> f64;
     /// Sets input `index` (of [`inputs`](Block::inputs)), held from now until it is set again.
-    fn set_input(&mut self, index: usize, value: f64);
+    /// A value refused by [`check_input`](Block::check_input) is an error and changes nothing.
+    fn set_input(&mut self, index: usize, value: f64) -> Result<()>;
     /// Output `index` (of [`outputs`](Block::outputs)) at the current time.
     fn output(&self, index: usize) -> f64;
     /// Advances by `dt_s`, a whole number of internal steps.
@@ -44,6 +48,42 @@ pub trait Block {
     fn time_s(&self) -> f64;
     /// The internal integration step, s.
     fn internal_step_s(&self) -> f64;
+
+    /// Whether input `index` accepts `value`: finite and within [`input_bound`](Block::input_bound).
+    fn check_input(&self, index: usize, value: f64) -> Result<()> {
+        let Some(signal) = self.inputs().get(index) else {
+            return Err(Error::invalid("input index", format!("< {}", self.inputs().len()), index));
+        };
+        let bound = self.input_bound(index);
+        if value.is_finite() && value.abs() <= bound {
+            Ok(())
+        } else {
+            Err(Error::invalid(
+                signal.name,
+                format!("finite, |value| ≤ {} {}", Num(bound), signal.unit),
+                value,
+            ))
+        }
+    }
+    /// The internal steps of a communication step `dt_s`: a whole number ≥ 1 of
+    /// [`internal_step_s`](Block::internal_step_s), at most [`MAX_STEPS_PER_CALL`] (so that one call
+    /// cannot run for hours: the longest communication step is that many internal steps).
+    fn steps_in(&self, dt_s: f64) -> Result<u64> {
+        let internal_s = self.internal_step_s();
+        let n = whole_steps(dt_s, internal_s)?;
+        if n > MAX_STEPS_PER_CALL {
+            return Err(Error::invalid(
+                "communication step (s)",
+                format!(
+                    "at most {MAX_STEPS_PER_CALL} internal steps of sim.dt_s = {} s, i.e. ≤ {} s (step in several calls)",
+                    Num(internal_s),
+                    Num(MAX_STEPS_PER_CALL as f64 * internal_s)
+                ),
+                dt_s,
+            ));
+        }
+        Ok(n)
+    }
 
     /// The index of the input `name`.
     fn input_index(&self, name: &str) -> Result<usize> {
@@ -56,8 +96,7 @@ pub trait Block {
     /// Sets the input `name`.
     fn set(&mut self, name: &str, value: f64) -> Result<()> {
         let i = self.input_index(name)?;
-        self.set_input(i, value);
-        Ok(())
+        self.set_input(i, value)
     }
     /// The output `name` at the current time.
     fn get(&self, name: &str) -> Result<f64> {
@@ -99,9 +138,13 @@ fn index_of(signals: &[Signal], name: &str, what: &str) -> Result<usize> {
     })
 }
 
+/// The most internal steps one [`Block::step`] takes (10⁶: 1000 s at the paper's 1 ms, well under
+/// a second of work), stated in the FMU's model description as its longest communication step.
+pub const MAX_STEPS_PER_CALL: u64 = 1_000_000;
+
 /// The number of internal steps of `internal_s` in a communication step `dt_s`: an error unless
 /// it is a whole number ≥ 1.
-pub(crate) fn whole_steps(dt_s: f64, internal_s: f64) -> Result<u64> {
+fn whole_steps(dt_s: f64, internal_s: f64) -> Result<u64> {
     let n = (dt_s / internal_s).round();
     if !(dt_s.is_finite() && n >= 1.0 && (n * internal_s - dt_s).abs() <= 1e-9 * dt_s) {
         return Err(Error::invalid(

@@ -8,6 +8,6 @@ mod block;
 mod outputs;
 mod seat_block;
 
-pub use block::{Block, BoxedBlock};
+pub use block::{Block, BoxedBlock, MAX_STEPS_PER_CALL};
 pub use outputs::SeatOutputs;
 pub use seat_block::{HeldSeatBlock, SeatBlock};

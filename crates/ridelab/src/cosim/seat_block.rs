@@ -1,6 +1,6 @@
 //! The seat as a block: the closed loop of the seat on a base, with its named outputs.
 
-use super::block::{whole_steps, Block};
+use super::block::Block;
 use super::outputs::SeatOutputs;
 use crate::control::Controller;
 use crate::damper::Damper;
@@ -25,6 +25,10 @@ pub type HeldSeatBlock<D, O, C> = SeatBlock<Prescribed<Held>, D, O, C>;
 
 /// The inputs of a held seat block.
 const HELD_INPUTS: [Signal; 2] = [signals::FLOOR_M, signals::FLOOR_VELOCITY_M_S];
+
+/// The bounds of the held inputs: a cabin floor moves centimetres at under a metre a second; a
+/// metre or 10 m/s is a driver sending the wrong unit or a diverged model, not a road.
+const HELD_BOUNDS: [f64; 2] = [1.0, 10.0];
 
 impl<B: Base, D: Damper, O: Occupant, C: Controller> SeatBlock<B, D, O, C> {
     /// The block of `seat` on `base` under `controller`, integrated at `dt_s`, the controller
@@ -108,15 +112,21 @@ impl<D: Damper, O: Occupant, C: Controller> Block for HeldSeatBlock<D, O, C> {
         &self.ports
     }
 
-    fn set_input(&mut self, index: usize, value: f64) {
+    fn input_bound(&self, index: usize) -> f64 {
+        HELD_BOUNDS.get(index).copied().unwrap_or(0.0)
+    }
+
+    fn set_input(&mut self, index: usize, value: f64) -> Result<()> {
+        self.check_input(index, value)?;
         let floor = &mut self.lp.plant.base.motion.0;
-        match index {
-            0 => floor.q0_m = value,
-            1 => floor.v0_m_s = value,
-            _ => return,
+        if index == 0 {
+            floor.q0_m = value;
+        } else {
+            floor.v0_m_s = value;
         }
         // The floor feeds the travel and the damper's force through at once.
         self.now = self.current_outputs();
+        Ok(())
     }
 
     fn output(&self, index: usize) -> f64 {
@@ -125,7 +135,7 @@ impl<D: Damper, O: Occupant, C: Controller> Block for HeldSeatBlock<D, O, C> {
     }
 
     fn step(&mut self, dt_s: f64) -> Result<()> {
-        let n = whole_steps(dt_s, self.lp.dt_s())?;
+        let n = self.steps_in(dt_s)?;
         for _ in 0..n {
             self.lp.step();
         }
@@ -164,6 +174,34 @@ mod tests {
         assert!(b.get("head_accel_m_s2").is_err(), "a rigid driver has no head");
         b.step(5e-3).unwrap();
         assert!((b.time_s() - 5e-3).abs() < 1e-15);
+    }
+
+    #[test]
+    fn inputs_beyond_their_bounds_and_steps_beyond_the_maximum_are_refused_and_change_nothing() {
+        use crate::cosim::block::MAX_STEPS_PER_CALL;
+        let mut b = System::default().seat_block(ControllerKind::Smc).unwrap();
+        b.set("floor_m", 0.01).unwrap();
+        b.step(0.1).unwrap();
+        let before = (b.get("q2_m").unwrap(), b.get("travel_m").unwrap(), b.time_s());
+        for (name, v) in [
+            ("floor_m", 1e300),
+            ("floor_m", -1.5),
+            ("floor_velocity_m_s", f64::INFINITY),
+            ("floor_velocity_m_s", f64::NAN),
+        ] {
+            let e = b.set(name, v).unwrap_err().to_string();
+            assert!(e.contains(name) && e.contains(&crate::error::Num(v).to_string()), "{e}");
+        }
+        assert_eq!(b.set_input(2, 0.0).unwrap_err().to_string(), "input index must be < 2, got 2");
+        let e = b.step(1e9).unwrap_err().to_string();
+        assert!(
+            e.contains(&format!("at most {MAX_STEPS_PER_CALL} internal steps"))
+                && e.ends_with("got 1000000000"),
+            "{e}"
+        );
+        assert_eq!((b.get("q2_m").unwrap(), b.get("travel_m").unwrap(), b.time_s()), before, "unchanged");
+        b.set("floor_m", 1.0).unwrap();
+        b.step(MAX_STEPS_PER_CALL as f64 * 1e-3).unwrap();
     }
 
     #[test]

@@ -61,7 +61,11 @@ impl DesignVar {
         SweepAxis { key: self.key.clone(), values: vec![self.lo, self.hi] }.validate_as(flag, scenario)?;
         let mut s = scenario.clone();
         s.set_f64(&self.key, inner).map_err(|e| {
-            Error::invalid(format!("{flag} {}", self.key), "a key with real values (not a whole number)", e)
+            Error::invalid(
+                format!("{flag} {}", self.key),
+                "a key with real values (not a whole number)",
+                e.to_string(),
+            )
         })
     }
 }

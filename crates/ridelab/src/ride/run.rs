@@ -93,6 +93,9 @@ fn ride_steps<R: RoadProfile, D: Damper, O: Occupant, C: Controller>(
     mut sink: impl FnMut(RideSample),
 ) {
     for i in 0..warm + n {
+        if i % crate::cancel::RIDE_CHECK_STEPS == 0 {
+            crate::cancel::check();
+        }
         let start = block.advance();
         if i < warm {
             continue;

@@ -2,6 +2,7 @@
 //! them, and the tool says so on stderr (a typo of 500 for 50 kg should not pass unseen).
 
 use super::schema::Scenario;
+use crate::error::Num;
 
 /// The seated adult masses a suspension seat is built for, kg (ISO 7096 tests with 52 and 98 kg).
 const DRIVER_MASS_KG: (f64, f64) = (30.0, 200.0);
@@ -23,8 +24,10 @@ impl Scenario {
         ] {
             if !(DRIVER_MASS_KG.0..=DRIVER_MASS_KG.1).contains(&m) {
                 w.push(format!(
-                    "{key} = {m} kg is outside {}–{} kg, the seated adults a suspension seat is built for",
-                    DRIVER_MASS_KG.0, DRIVER_MASS_KG.1
+                    "{key} = {} kg is outside {}–{} kg, the seated adults a suspension seat is built for",
+                    Num(m),
+                    DRIVER_MASS_KG.0,
+                    DRIVER_MASS_KG.1
                 ));
             }
         }
@@ -32,12 +35,16 @@ impl Scenario {
             let per_period = 1.0 / (f * dt);
             if per_period < MIN_STEPS_PER_PERIOD {
                 w.push(format!(
-                    "{key} = {f} Hz at sim.dt_s = {dt} s is {per_period:.1} steps per period: the response is not \
-                     resolved (at least {MIN_STEPS_PER_PERIOD} are needed; lower sim.dt_s)"
+                    "{key} = {} Hz at sim.dt_s = {} s is {} steps per period: the response is not \
+                     resolved (at least {MIN_STEPS_PER_PERIOD} are needed; lower sim.dt_s)",
+                    Num(f),
+                    Num(dt),
+                    Num((per_period * 10.0).round() / 10.0)
                 ));
             } else if f > ISO_2631_TOP_HZ {
                 w.push(format!(
-                    "{key} = {f} Hz is above the {ISO_2631_TOP_HZ} Hz top of the ISO 2631-1 weightings"
+                    "{key} = {} Hz is above the {ISO_2631_TOP_HZ} Hz top of the ISO 2631-1 weightings",
+                    Num(f)
                 ));
             }
         };
@@ -49,9 +56,9 @@ impl Scenario {
         }
         if self.ride.speed_m_s > MAX_SPEED_M_S {
             w.push(format!(
-                "ride.speed_m_s = {} m/s ({:.0} km/h) is beyond a truck's top speed",
-                self.ride.speed_m_s,
-                self.ride.speed_m_s * 3.6
+                "ride.speed_m_s = {} m/s ({} km/h) is beyond a truck's top speed",
+                Num(self.ride.speed_m_s),
+                Num((self.ride.speed_m_s * 3.6).round())
             ));
         }
         let shock = self.ride.road.parse::<crate::road::RoadSpec>().is_ok_and(|r| r.is_shock());

@@ -21,7 +21,7 @@ use super::compare::window;
 use super::measured::{driven_floor, DrivenFloor, MeasuredTest};
 use super::predict::predict;
 use crate::control::ControllerKind;
-use crate::error::{Error, Result};
+use crate::error::{Error, Num, Result};
 use crate::scenario::sections::ValidationConfig;
 use crate::scenario::Scenario;
 use crate::signal::{highpass, CrossSpectra};
@@ -260,13 +260,17 @@ pub fn fit(
             return Err(Error::invalid(&k.key, "one --fit per key", "twice"));
         }
         if !(k.lo.is_finite() && k.hi.is_finite() && k.lo < k.hi) {
-            return Err(Error::invalid(&k.key, "finite bounds LO < HI", format!("{}:{}", k.lo, k.hi)));
+            return Err(Error::invalid(
+                &k.key,
+                "finite bounds LO < HI",
+                format!("{}:{}", Num(k.lo), Num(k.hi)),
+            ));
         }
         let v = scenario.get_f64(&k.key)?;
         if !(k.lo..=k.hi).contains(&v) {
             return Err(Error::invalid(
                 &k.key,
-                format!("a scenario value within its bounds {}:{}", k.lo, k.hi),
+                format!("a scenario value within its bounds {}:{}", Num(k.lo), Num(k.hi)),
                 v,
             ));
         }

@@ -1,10 +1,16 @@
-//! Stopping a long command from outside (Ctrl-C in a Python session): progress bars check a
-//! process-wide flag and unwind the work at its next ride or frequency.
+//! Stopping a long computation from outside (Ctrl-C in a Python session): a process-wide flag,
+//! checked by the application's progress bars at each ride or frequency and by a ride itself
+//! every [`RIDE_CHECK_STEPS`] steps, unwinds the work to [`run`]. Nothing in the library requests
+//! it; a caller that never does pays one relaxed load per check.
 
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 static REQUESTED: AtomicBool = AtomicBool::new(false);
+
+/// How often a ride checks the flag: every 2¹⁶ steps (65 s of ride at 1 ms, a few milliseconds
+/// of work), so that one long ride stops within far less than a second.
+pub const RIDE_CHECK_STEPS: usize = 1 << 16;
 
 /// The payload of the unwinding that a cancellation starts.
 struct Cancelled;
