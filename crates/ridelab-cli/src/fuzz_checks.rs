@@ -21,6 +21,7 @@ pub const TARGETS: &[(&str, Check)] = &[
     ("protocol_decode", protocol_decode),
     ("emulator_datagram", emulator_datagram),
     ("client_reply", client_reply),
+    ("merge_manifest", merge_manifest),
 ];
 
 /// The scenario loader on any text: an error or a scenario that prints back into the same one.
@@ -132,4 +133,15 @@ pub fn client_reply(data: &[u8]) {
         let took = f.take(&datagram, awaited).is_some();
         assert!(took != (f.faults != before), "a reply is either used or counted");
     }
+}
+
+/// `merge` of any shard manifest (as the first of two shards, the second its copy as shard 2):
+/// an error or a merge, never a panic or an allocation the manifest's numbers ask for.
+pub fn merge_manifest(data: &[u8]) {
+    use ridelab_app::commands::merge::{Merge, ShardManifest, ShardPart};
+    let Ok(m) = serde_json::from_slice::<ShardManifest>(data) else { return };
+    let second = ShardManifest { index: m.index.saturating_add(1), ..m.clone() };
+    let part =
+        |manifest| ShardPart { manifest, keys: Vec::new().into(), rows: Vec::new(), files: Vec::new() };
+    let _ = Merge { parts: vec![part(m), part(second)] }.run();
 }

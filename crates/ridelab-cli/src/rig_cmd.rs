@@ -89,7 +89,8 @@ pub fn run_rig(args: RigArgs) -> Result<()> {
     let stats = emulator.serve(&socket, &stop, &mut on_event)?;
     eprintln!(
         "ridelab rig: {} sessions ({} timed out), {} commands ({} refused), {} answers dropped; rejected: \
-         {} malformed, {} unauthenticated, {} foreign, {} replayed, {} out of window, {} hellos while busy",
+         {} malformed, {} unauthenticated, {} foreign, {} replayed, {} out of window, {} hellos while busy; \
+         half-open sessions: {} replaced, {} expired",
         stats.sessions,
         stats.timed_out,
         stats.commands,
@@ -100,7 +101,9 @@ pub fn run_rig(args: RigArgs) -> Result<()> {
         stats.foreign,
         stats.replayed,
         stats.out_of_window,
-        stats.busy
+        stats.busy,
+        stats.replaced,
+        stats.half_open_expired
     );
     Ok(())
 }

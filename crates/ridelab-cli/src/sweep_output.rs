@@ -10,7 +10,7 @@ use ridelab::control::ControllerKind;
 use ridelab::grid::by_command::ByCommand;
 use ridelab::grid::compare::CompareRow;
 use ridelab::sweep::{self, SetValues, SweepRow, SweepSummary};
-use ridelab_app::commands::merge::{GridCommand, Merge, ShardManifest, ShardPart};
+use ridelab_app::commands::merge::{FileDigest, GridCommand, Merge, ShardManifest, ShardPart};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -82,23 +82,32 @@ impl GridResult {
             crate::table_out::write(path, &self.keys, &self.rows, &self.plan)?;
         }
         if let Some(dir) = dir {
-            self.write(dir, &summary)?;
+            let files = self.write(dir, &summary)?;
             if let Some(m) = manifest {
+                let m = ShardManifest { files, ..m.clone() };
                 let name = format!("{}.shard.json", self.command.name());
-                write_file(&dir.join(name), serde_json::to_string_pretty(m)?.as_bytes())?;
+                write_file(&dir.join(name), serde_json::to_string_pretty(&m)?.as_bytes())?;
             }
         }
         Ok(summary)
     }
 
-    fn write(&self, dir: &Path, summary: &[SweepSummary]) -> Result<()> {
+    /// Writes the CSVs and the plot into `dir`; returns the CSVs' digests (a shard's manifest).
+    fn write(&self, dir: &Path, summary: &[SweepSummary]) -> Result<Vec<FileDigest>> {
         let name = self.command.name();
-        write_file(&dir.join(format!("{name}.csv")), rows_csv(&self.keys, &self.rows).as_bytes())?;
-        write_file(&dir.join(format!("{name}_summary.csv")), summary_csv(&self.keys, summary).as_bytes())?;
-        match self.keys.first() {
-            Some(key) => self.line_plot(dir, key, summary),
-            None => self.bar_plot(dir),
+        let mut files = Vec::new();
+        for (file, text) in [
+            (format!("{name}.csv"), rows_csv(&self.keys, &self.rows)),
+            (format!("{name}_summary.csv"), summary_csv(&self.keys, summary)),
+        ] {
+            write_file(&dir.join(&file), text.as_bytes())?;
+            files.push(digest(file, text.as_bytes()));
         }
+        match self.keys.first() {
+            Some(key) => self.line_plot(dir, key, summary)?,
+            None => self.bar_plot(dir)?,
+        }
+        Ok(files)
     }
 
     /// Mean a_w against the first swept key, a line per controller and road.
@@ -368,9 +377,18 @@ fn summary_table(summary: &[SweepSummary]) -> String {
     o
 }
 
-/// The shard directories' manifests and rows, checked to be the shards of one plan, each once.
+/// A CSV file's digest: SHA-256 of its bytes and its rows after the header.
+fn digest(name: String, bytes: &[u8]) -> FileDigest {
+    use sha2::Digest;
+    let sha256 = sha2::Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect();
+    let rows = bytes.split(|&b| b == b'\n').filter(|l| !l.is_empty()).count().saturating_sub(1);
+    FileDigest { name, sha256, rows }
+}
+
+/// The shard directories' manifests and rows, checked to be the shards of one plan, each once,
+/// their files those the shards wrote.
 pub fn read_shards(dirs: &[PathBuf]) -> Result<GridResult> {
-    let mut parts: Vec<(ShardManifest, Arc<[String]>, Vec<SweepRow>)> = Vec::new();
+    let mut parts: Vec<ShardPart> = Vec::new();
     for dir in dirs {
         let found: Vec<PathBuf> = [GridCommand::Compare, GridCommand::Sweep]
             .iter()
@@ -385,14 +403,36 @@ pub fn read_shards(dirs: &[PathBuf]) -> Result<GridResult> {
         };
         let m: ShardManifest = serde_json::from_str(&read_limited(path)?)
             .with_context(|| format!("{}: not a shard manifest", path.display()))?;
-        let csv = dir.join(format!("{}.csv", m.command.name()));
-        let (keys, rows) = parse_rows_csv(&read_limited(&csv)?, &csv.display().to_string())?;
-        parts.push((m, keys, rows));
+        let data = format!("{}.csv", m.command.name());
+        let mut files = Vec::new();
+        let mut csv_text = None;
+        for f in &m.files {
+            if f.name.contains(['/', '\\']) || f.name.starts_with('.') {
+                bail!(
+                    "{}: a file name that is not a plain name in its directory: \"{}\"",
+                    path.display(),
+                    f.name
+                );
+            }
+            let file = dir.join(&f.name);
+            if !file.is_file() {
+                continue; // named as missing by the merge
+            }
+            let text = read_limited(&file)?;
+            files.push(digest(f.name.clone(), text.as_bytes()));
+            if f.name == data {
+                csv_text = Some(text);
+            }
+        }
+        let csv = dir.join(&data);
+        let text = match csv_text {
+            Some(t) => t,
+            None => read_limited(&csv)?,
+        };
+        let (keys, rows) = parse_rows_csv(&text, &csv.display().to_string())?;
+        parts.push(ShardPart { manifest: m, keys, rows, files });
     }
-    let m = Merge {
-        parts: parts.into_iter().map(|(manifest, keys, rows)| ShardPart { manifest, keys, rows }).collect(),
-    }
-    .run()?;
+    let m = Merge { parts }.run()?;
     Ok(GridResult { command: m.command, keys: m.keys, rows: m.rows, plan: m.plan })
 }
 

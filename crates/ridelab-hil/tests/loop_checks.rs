@@ -329,21 +329,33 @@ fn with_a_key_spoofed_datagrams_from_anywhere_are_rejected() {
     assert_eq!(stats.commands, rep.ticks, "{stats:?}");
 }
 
+/// A session of a raw host, established: its Hello accepted and its first command answered.
+fn established(host: &Raw) -> u64 {
+    let id = host.hello(0).unwrap();
+    host.send(id, 0, field(0.0, 0.0));
+    assert!(sample(host.recv()).is_some(), "the first command is answered");
+    id
+}
+
 #[test]
 fn one_session_at_a_time_then_the_next() {
     let mut s = scenario(1.0);
     s.ride.warmup_s = 0.0;
-    let (addr, stop, h) = emulator_with(&s, ServeOptions { sessions: Some(2), ..Default::default() });
+    let (addr, stop, h) = emulator_with(&s, ServeOptions { sessions: Some(3), ..Default::default() });
     let mut first = connect(&addr);
-    let e = UdpRig::connect(&addr, &LinkOptions::default()).unwrap_err();
-    assert!(e.to_string().contains("serves another session"), "{e}");
     let (r1, _) = run_loop(&s, ControllerKind::Passive, &mut first, &afap());
     // The loop sent Stop: the rig takes the next host, a fresh rig at rest.
     let mut second = connect(&addr);
     let (r2, _) = run_loop(&s, ControllerKind::Passive, &mut second, &afap());
+    // While a session is established, another host is refused.
+    let raw = Raw::to(&addr, None);
+    let id = established(&raw);
+    let e = UdpRig::connect(&addr, &LinkOptions::default()).unwrap_err();
+    assert!(e.to_string().contains("serves another session"), "{e}");
+    raw.send(id, 1, Payload::Stop);
     let stats = h.join().unwrap();
     stop.store(true, std::sync::atomic::Ordering::Relaxed);
-    assert_eq!((stats.sessions, stats.busy, stats.timed_out), (2, 1, 0), "{stats:?}");
+    assert_eq!((stats.sessions, stats.busy, stats.timed_out), (3, 1, 0), "{stats:?}");
     assert_eq!(r1.ride.unwrap().cushion.aw_m_s2, r2.ride.unwrap().cushion.aw_m_s2);
 }
 
@@ -352,7 +364,8 @@ fn a_silent_session_times_out_and_frees_the_rig() {
     let s = scenario(1.0);
     let opts = ServeOptions { session_timeout: Duration::from_millis(100), ..Default::default() };
     let (addr, stop, h) = emulator_with(&s, opts);
-    let _silent = connect(&addr);
+    let silent = Raw::to(&addr, None);
+    established(&silent);
     assert!(UdpRig::connect(
         &addr,
         &LinkOptions { handshake_timeout: Duration::from_millis(50), ..Default::default() }
@@ -361,7 +374,114 @@ fn a_silent_session_times_out_and_frees_the_rig() {
     std::thread::sleep(Duration::from_millis(150));
     let _next = connect(&addr);
     let stats = finish(&stop, h);
-    assert_eq!((stats.sessions, stats.timed_out), (2, 1), "{stats:?}");
+    // The next host's session is half-open (no command yet): not counted as a session.
+    assert_eq!((stats.sessions, stats.timed_out), (1, 1), "{stats:?}");
+}
+
+#[test]
+fn a_replayed_hello_cannot_hold_a_keyed_rig() {
+    let s = scenario(1.0);
+    let key = Key::new(b"lab rig key, 16+ bytes long".to_vec()).unwrap();
+    let (addr, stop, h) = emulator_with(&s, ServeOptions { key: Some(key.clone()), ..Default::default() });
+    // The Hello of a finished keyed session, as captured on the wire (the replayer has its bytes,
+    // not the key), re-sent from the replayer's own port.
+    let mut captured = [0u8; MAX_LEN];
+    let hello = ridelab_hil::protocol::Hello { nonce: 42, rate_hz: 1000.0, quantity: Quantity::FieldKvMm };
+    let n = Message { session: 0, seq: 0, timestamp_us: 0, payload: Payload::Hello(hello) }
+        .encode(Some(&key), &mut captured);
+    let replayer = Raw::to(&addr, None);
+    let replay = || {
+        replayer.socket.send(&captured[..n]).unwrap();
+        let mut buf = [0u8; 256];
+        let got = replayer.socket.recv(&mut buf).unwrap();
+        match Message::decode(&buf[..got], Some(&key)).unwrap() {
+            Message { session, payload: Payload::Accept(_), .. } => session,
+            m => panic!("expected an Accept, got {m:?}"),
+        }
+    };
+    let id = replay();
+    // It reads the session id from the Accept but cannot answer the challenge without the key.
+    replayer.send(id, 0, field(0.01, 5.0));
+    Raw { socket: replayer.socket.try_clone().unwrap(), key: Some(Key::new(vec![7; 32]).unwrap()) }.send(
+        id,
+        0,
+        field(0.01, 5.0),
+    );
+    // The legitimate host is accepted at once (its Hello replaces the half-open session) and runs.
+    let link = LinkOptions { key: Some(key.clone()), ..Default::default() };
+    let mut udp = UdpRig::connect(&addr, &link).unwrap();
+    let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut udp, &afap());
+    assert!(err.is_none() && rep.ride.is_some(), "{err:?}");
+    // Replayed again after the run: half-open, gone within 200 ms, then the host is taken again.
+    replay();
+    std::thread::sleep(ridelab_hil::udp::HALF_OPEN_TIMEOUT + Duration::from_millis(100));
+    let mut again = UdpRig::connect(&addr, &link).unwrap();
+    let (_, err) = run_loop(&s, ControllerKind::Passive, &mut again, &afap());
+    assert!(err.is_none(), "{err:?}");
+    let stats = finish(&stop, h);
+    assert_eq!(
+        (stats.sessions, stats.busy, stats.replaced, stats.half_open_expired),
+        (2, 0, 1, 1),
+        "{stats:?}"
+    );
+    assert!(stats.unauthenticated >= 2, "{stats:?}");
+}
+
+#[test]
+fn a_half_open_session_expires_after_200_ms_and_the_newest_hello_replaces_it() {
+    use ridelab_hil::protocol::Hello;
+    use ridelab_hil::udp::{Emulator, HALF_OPEN_TIMEOUT};
+    use std::net::SocketAddr;
+    use std::time::Instant;
+    let system = ridelab::System::default();
+    let mut new_rig = || SimRig::new(SimRigConfig::ideal(), system.er_seat(), 1e-3);
+    let mut emu = Emulator::new(&mut new_rig, &ServeOptions::default());
+    let (a, b) = (SocketAddr::from(([127, 0, 0, 1], 4000)), SocketAddr::from(([127, 0, 0, 1], 4001)));
+    let encode = |session: u64, seq: u32, payload: Payload| {
+        let mut buf = [0u8; MAX_LEN];
+        let n = Message { session, seq, timestamp_us: 0, payload }.encode(None, &mut buf);
+        buf[..n].to_vec()
+    };
+    let hello =
+        |nonce| encode(0, 0, Payload::Hello(Hello { nonce, rate_hz: 1000.0, quantity: Quantity::FieldKvMm }));
+    let mut answers: Vec<Message> = Vec::new();
+    let on = |emu: &mut Emulator<_, _>, bytes: &[u8], from, at| {
+        let mut out = Vec::new();
+        emu.expire(at, &mut |_| {});
+        emu.handle(
+            bytes,
+            from,
+            at,
+            &mut |b: &[u8], _, _| out.push(Message::decode(b, None).unwrap()),
+            &mut |_| {},
+        )
+        .unwrap();
+        out
+    };
+    let t0 = Instant::now();
+    let ms = |k: u64| t0 + Duration::from_millis(k);
+    answers.extend(on(&mut emu, &hello(1), a, t0));
+    answers.extend(on(&mut emu, &hello(2), b, ms(150)));
+    let ids: Vec<u64> = answers
+        .iter()
+        .map(|m| match m.payload {
+            Payload::Accept(_) => m.session,
+            _ => panic!("{m:?}"),
+        })
+        .collect();
+    assert_eq!(emu.stats().replaced, 1, "b's hello replaced a's half-open session");
+    // a's session is gone: its first command is foreign; b's half-open one expires unanswered.
+    assert!(on(&mut emu, &encode(ids[0], 0, field(0.0, 0.0)), a, ms(160)).is_empty());
+    emu.expire(ms(150) + HALF_OPEN_TIMEOUT + Duration::from_millis(1), &mut |_| {});
+    assert!(on(&mut emu, &encode(ids[1], 0, field(0.0, 0.0)), b, ms(400)).is_empty());
+    let st = emu.stats();
+    assert_eq!((st.sessions, st.half_open_expired, st.foreign), (0, 1, 2), "{st:?}");
+    // Answered within 200 ms, a session is established: then a newer hello is refused as busy.
+    let accept = on(&mut emu, &hello(3), a, ms(500));
+    assert!(!on(&mut emu, &encode(accept[0].session, 0, field(0.0, 0.0)), a, ms(690)).is_empty());
+    let busy = on(&mut emu, &hello(4), b, ms(700));
+    assert!(matches!(busy[0].payload, Payload::Reject(_)), "{busy:?}");
+    assert_eq!((emu.stats().sessions, emu.stats().busy), (1, 1));
 }
 
 #[test]

@@ -321,3 +321,34 @@ fn absurd_but_valid_values_are_run_with_a_warning() {
     let quiet = ridelab(&["sine", "--json"]);
     assert!(!stderr(&quiet).contains("warning"), "the paper's values warn of nothing");
 }
+
+#[test]
+fn sigterm_and_sigint_end_the_rig_with_its_statistics_not_an_error() {
+    use std::io::BufRead;
+    // A signal that lands in the rig's receive interrupts it (EINTR); that is how it stops, not
+    // a network error. Ten rounds: the old behaviour failed 2 in 5.
+    for round in 0..10 {
+        let signal = if round % 2 == 0 { "TERM" } else { "INT" };
+        let port = free_port();
+        let mut child = Command::new(env!("CARGO_BIN_EXE_ridelab"))
+            .args(["rig", "--listen", &format!("127.0.0.1:{port}"), "--ideal"])
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut reader = std::io::BufReader::new(child.stderr.take().unwrap());
+        let mut line = String::new();
+        reader.read_line(&mut line).unwrap();
+        assert!(line.contains("listening"), "{line}");
+        std::thread::sleep(Duration::from_millis(20 + 7 * round));
+        assert!(Command::new("kill")
+            .args([&format!("-{signal}"), &child.id().to_string()])
+            .status()
+            .unwrap()
+            .success());
+        let mut rest = String::new();
+        std::io::Read::read_to_string(&mut reader, &mut rest).unwrap();
+        let status = child.wait().unwrap();
+        assert!(status.success() && !rest.contains("error"), "SIG{signal}, round {round}: {rest}");
+        assert!(rest.contains("ridelab rig: 0 sessions"), "the statistics line: {rest}");
+    }
+}

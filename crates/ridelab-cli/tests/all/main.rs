@@ -8,6 +8,7 @@ mod common;
 mod fuzz_corpus;
 mod golden;
 mod hardening;
+mod merge;
 mod optimize;
 mod standards;
 mod sweep;

@@ -1,4 +1,4 @@
-//! The messages of the rig protocol, version 2 (`docs/rig-protocol.md`): a 28-byte header, a
+//! The messages of the rig protocol, version 3 (`docs/rig-protocol.md`): a 28-byte header, a
 //! payload, a trailer (CRC-32, or HMAC-SHA256 with a shared key). Little-endian throughout.
 //!
 //! | offset | size | field |
@@ -21,7 +21,7 @@ use thiserror::Error;
 /// The first two bytes of every message.
 pub const MAGIC: [u8; 2] = *b"RL";
 /// The protocol version this implements.
-pub const VERSION: u8 = 2;
+pub const VERSION: u8 = 3;
 /// Header bytes.
 pub const HEADER_LEN: usize = 28;
 /// The longest valid message.
@@ -717,13 +717,13 @@ mod tests {
         let mut buf = [0u8; MAX_LEN];
         let n = m.encode(None, &mut buf);
         let expect: [u8; 60] = [
-            0x52, 0x4c, 0x02, 0x01, 0xef, 0xcd, 0xab, 0x89, 0x67, 0x45, 0x23, 0x01, 0x07, 0, 0, 0, 0x58,
+            0x52, 0x4c, 0x03, 0x01, 0xef, 0xcd, 0xab, 0x89, 0x67, 0x45, 0x23, 0x01, 0x07, 0, 0, 0, 0x58,
             0x1b, 0, 0, 0, 0, 0, 0, 0x20, 0, 0, 0, 0x7b, 0x14, 0xae, 0x47, 0xe1, 0x7a, 0x84, 0x3f, 0x9a,
             0x99, 0x99, 0x99, 0x99, 0x99, 0xb9, 0x3f, 0, 0, 0, 0, 0, 0, 0x04, 0x40, 1, 0, 0, 0, 0, 0, 0, 0,
         ];
         assert_eq!(n, 64);
         assert_eq!(&buf[..60], &expect);
         // The CRC-32 the document prints, as Python's zlib.crc32 computes it (independent of crc32fast).
-        assert_eq!(&buf[60..64], &[0x95, 0x75, 0x90, 0x57]);
+        assert_eq!(&buf[60..64], &[0x06, 0x7a, 0x57, 0x1d]);
     }
 }

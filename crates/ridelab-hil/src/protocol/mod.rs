@@ -1,5 +1,5 @@
-//! The rig protocol (`docs/rig-protocol.md`, version 2): fixed-layout binary messages over UDP,
-//! a session opened by a hello/accept handshake, every datagram sealed by a CRC-32 or, with a
+//! The rig protocol (`docs/rig-protocol.md`, version 3): fixed-layout binary messages over UDP,
+//! a session opened by a hello/accept handshake and the host's first command (a challenge–response), every datagram sealed by a CRC-32 or, with a
 //! shared key, an HMAC-SHA256; sequence numbers that wrap.
 
 pub mod auth;

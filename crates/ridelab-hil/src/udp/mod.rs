@@ -5,11 +5,14 @@ pub mod client;
 pub mod server;
 
 pub use client::{LinkOptions, ReplyFilter, UdpRig};
-pub use server::{serve, Emulator, Injection, Outbox, ServeEvent, ServeOptions, ServeStats};
+pub use server::{
+    serve, Emulator, Injection, Outbox, ServeEvent, ServeOptions, ServeStats, HALF_OPEN_TIMEOUT,
+};
 
-/// A receive that found nothing to read: a timeout, or a peer that went away (ICMP port
-/// unreachable shows as a refused or reset connection on the next receive).
+/// A receive that found nothing to read: a timeout, a peer that went away (ICMP port
+/// unreachable shows as a refused or reset connection on the next receive), or a signal that
+/// interrupted the wait (EINTR: SIGTERM's handler ran; the loop then sees its flag and ends).
 pub(crate) fn nothing_to_read(e: &std::io::Error) -> bool {
     use std::io::ErrorKind::*;
-    matches!(e.kind(), WouldBlock | TimedOut | ConnectionReset | ConnectionRefused)
+    matches!(e.kind(), WouldBlock | TimedOut | ConnectionReset | ConnectionRefused | Interrupted)
 }

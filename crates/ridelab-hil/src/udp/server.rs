@@ -1,7 +1,14 @@
 //! The rig emulator (`ridelab rig`): serves one session at a time, bound by the hello/accept
 //! handshake to one host address and a random session id (and, with a shared key, to the key);
-//! every other datagram is counted by cause and dropped. A new session is accepted only after
-//! the current one sent Stop or fell silent for the session timeout.
+//! every other datagram is counted by cause and dropped.
+//!
+//! Version 3 of the protocol opens a session in two steps, so that a replayed Hello cannot hold
+//! the rig: the Accept's session id is a fresh random challenge, and the session is only
+//! *half-open* until the host's first valid Command carries it back (sealed under the key, when
+//! there is one: a replayer without the key cannot answer). A half-open session never blocks a
+//! new Hello (the newest replaces it) and expires after [`HALF_OPEN_TIMEOUT`]. An established
+//! session ends on Stop or after the session timeout without a valid command; only then is a
+//! Hello from another host accepted.
 
 use super::nothing_to_read;
 use crate::error::HilError;
@@ -84,12 +91,19 @@ pub struct ServeStats {
     pub out_of_window: u64,
     /// Hellos refused while a session was open.
     pub busy: u64,
+    /// Half-open sessions replaced by a newer Hello before their first command.
+    pub replaced: u64,
+    /// Half-open sessions that expired without a first command.
+    pub half_open_expired: u64,
 }
+
+/// How long a half-open session (accepted, no valid command yet) waits for its first command.
+pub const HALF_OPEN_TIMEOUT: Duration = Duration::from_millis(200);
 
 /// A session's start and end, for the emulator's log.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ServeEvent {
-    /// A session opened.
+    /// A session opened: its host's first valid command answered the Accept.
     Opened {
         /// The host.
         peer: SocketAddr,
@@ -113,7 +127,10 @@ struct Session<D: Damper, O: Occupant> {
     nonce: u64,
     next: u32,
     commands: u64,
+    /// When it was accepted (half-open) or last heard a valid command (established).
     heard: Instant,
+    /// Whether a valid command has answered the Accept.
+    established: bool,
     rig: SimRig<D, O>,
 }
 
@@ -175,14 +192,21 @@ impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
         self.ended
     }
 
-    /// Ends a session silent for longer than the session timeout at `now`.
+    /// Ends a session silent for longer than the session timeout at `now`, and a half-open one
+    /// older than [`HALF_OPEN_TIMEOUT`].
     pub fn expire(&mut self, now: Instant, on_event: &mut dyn FnMut(ServeEvent)) {
-        let timeout = self.opts.session_timeout;
-        if self.session.as_ref().is_some_and(|s| now.saturating_duration_since(s.heard) > timeout) {
-            if let Some(s) = self.session.take() {
+        let Some(s) = self.session.as_ref() else { return };
+        let timeout = if s.established { self.opts.session_timeout } else { HALF_OPEN_TIMEOUT };
+        if now.saturating_duration_since(s.heard) <= timeout {
+            return;
+        }
+        if let Some(s) = self.session.take() {
+            if s.established {
                 self.stats.timed_out += 1;
                 self.ended += 1;
                 on_event(ServeEvent::Closed { peer: s.peer, commands: s.commands, timed_out: true });
+            } else {
+                self.stats.half_open_expired += 1;
             }
         }
     }
@@ -214,27 +238,30 @@ impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
             }
         };
         if let Payload::Hello(h) = msg.payload {
-            return self.on_hello(&h, msg.seq, from, now, send, on_event);
+            return self.on_hello(&h, msg.seq, from, now, send);
         }
         let Some(s) = self.session.as_ref().filter(|s| s.peer == from && s.id == msg.session) else {
             self.stats.foreign += 1;
             return Ok(());
         };
         match msg.payload {
-            Payload::Command(c) => self.on_command(&c, &msg, from, now, send),
+            Payload::Command(c) => self.on_command(&c, &msg, from, now, send, on_event),
             Payload::Stop => {
-                let (peer, commands) = (s.peer, s.commands);
+                let (peer, commands, established) = (s.peer, s.commands, s.established);
                 self.session = None;
-                self.ended += 1;
-                on_event(ServeEvent::Closed { peer, commands, timed_out: false });
+                if established {
+                    self.ended += 1;
+                    on_event(ServeEvent::Closed { peer, commands, timed_out: false });
+                }
             }
             _ => self.stats.foreign += 1,
         }
         Ok(())
     }
 
-    /// A hello: the same Accept again to its own host, Busy to another while a session is open,
-    /// else a new session (or a Reject for another quantity or rate).
+    /// A hello: the same Accept again to its own host, Busy to another while a session is
+    /// established, else a new half-open session replacing any half-open one (or a Reject for
+    /// another quantity or rate).
     fn on_hello(
         &mut self,
         h: &Hello,
@@ -242,7 +269,6 @@ impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
         from: SocketAddr,
         now: Instant,
         send: &mut Outbox,
-        on_event: &mut dyn FnMut(ServeEvent),
     ) -> Result<(), HilError> {
         let reject = |reason| Message {
             session: 0,
@@ -252,14 +278,18 @@ impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
         };
         if let Some(s) = &self.session {
             // A resent hello of the session's own host (its Accept was lost): the same answer.
-            let answer = if s.peer == from && s.nonce == h.nonce {
-                accept(s.id, h.nonce, self.opts.window, s.rig.limits())
-            } else {
+            if s.peer == from && s.nonce == h.nonce {
+                let answer = accept(s.id, h.nonce, self.opts.window, s.rig.limits());
+                self.reply(&answer, from, send);
+                return Ok(());
+            }
+            if s.established {
                 self.stats.busy += 1;
-                reject(RejectReason::Busy)
-            };
-            self.reply(&answer, from, send);
-            return Ok(());
+                self.reply(&reject(RejectReason::Busy), from, send);
+                return Ok(());
+            }
+            self.stats.replaced += 1;
+            self.session = None;
         }
         let rig = (self.new_rig)()?;
         let limits = rig.limits();
@@ -270,16 +300,23 @@ impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
         } else {
             let id = (self.session_id)();
             self.reply(&accept(id, h.nonce, self.opts.window, limits), from, send);
-            self.stats.sessions += 1;
-            on_event(ServeEvent::Opened { peer: from, session: id });
-            self.session =
-                Some(Session { id, peer: from, nonce: h.nonce, next: seq, commands: 0, heard: now, rig });
+            let established = false;
+            self.session = Some(Session {
+                id,
+                peer: from,
+                nonce: h.nonce,
+                next: seq,
+                commands: 0,
+                heard: now,
+                established,
+                rig,
+            });
         }
         Ok(())
     }
 
     /// A command of the open session: applied if within the window, answered with the sample
-    /// (through the fault injection).
+    /// (through the fault injection); the first one establishes a half-open session.
     fn on_command(
         &mut self,
         cmd: &Command,
@@ -287,6 +324,7 @@ impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
         from: SocketAddr,
         now: Instant,
         send: &mut Outbox,
+        on_event: &mut dyn FnMut(ServeEvent),
     ) {
         let Some(s) = self.session.as_mut() else { return };
         let ahead = distance(msg.seq, s.next);
@@ -297,6 +335,11 @@ impl<'a, D: Damper, O: Occupant> Emulator<'a, D, O> {
         if ahead as u32 >= self.opts.window {
             self.stats.out_of_window += 1;
             return;
+        }
+        if !s.established {
+            s.established = true;
+            self.stats.sessions += 1;
+            on_event(ServeEvent::Opened { peer: from, session: s.id });
         }
         s.next = msg.seq.wrapping_add(1);
         s.heard = now;

@@ -128,6 +128,11 @@ fn typed(key: &str, old: &toml::Value, value: KeyValue<'_>) -> Result<toml::Valu
         (V::Float(_), KeyValue::Text(t)) => Ok(V::Float(number(key, t)?)),
         (V::Integer(_), KeyValue::Text(t)) => match t.trim().parse::<i64>() {
             Ok(i) if i >= 0 => Ok(V::Integer(i)),
+            // Digits beyond i64 (a scenario's whole numbers are TOML integers): named as given,
+            // not as the float they would round to.
+            _ if !t.trim().is_empty() && t.trim().bytes().all(|b| b.is_ascii_digit()) => {
+                Err(Error::invalid(key, format!("a whole number from 0 to {}", i64::MAX), t.trim()))
+            }
             _ => whole(number(key, t)?),
         },
         (V::Boolean(_), KeyValue::Text(t)) => match t.trim() {
@@ -208,6 +213,11 @@ mod tests {
         let cases = [
             ("seat.driver_mass_kg", "heavy", "seat.driver_mass_kg must be a number, got \"heavy\""),
             ("ride.seed", "1.5", "ride.seed must be a whole number, got 1.5"),
+            (
+                "ride.seed",
+                "18446744073709551615",
+                "ride.seed must be a whole number from 0 to 9223372036854775807, got 18446744073709551615",
+            ),
             ("control.controller", "fuzzy", "control.controller: unknown variant `fuzzy`, expected one of"),
             ("seat.nope", "1", "\"seat.nope\""),
             ("seat.driver_mass_kg", "-1", "seat.driver_mass_kg must be > 0, got -1"),

@@ -4,8 +4,10 @@
 
 mod axis;
 mod plan;
+mod row_key;
 mod summary;
 
 pub use axis::SweepAxis;
 pub use plan::{PreparedSweep, SetValues, SweepPlan, SweepRow};
+pub use row_key::RowKey;
 pub use summary::{summarize, Grouping, Spread, SweepSummary};

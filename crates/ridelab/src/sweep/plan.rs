@@ -81,7 +81,7 @@ impl SweepPlan {
     }
 
     /// The axes' values of combination `i`, the last axis fastest.
-    fn combo(&self, mut i: usize) -> Vec<f64> {
+    pub(super) fn combo(&self, mut i: usize) -> Vec<f64> {
         let mut out = vec![0.0; self.axes.len()];
         for (slot, axis) in out.iter_mut().zip(&self.axes).rev() {
             *slot = axis.values[i % axis.values.len()];
@@ -101,6 +101,24 @@ impl SweepPlan {
         Ok((system, s.ride))
     }
 
+    /// Checks that the plan's rides are within [`crate::budget::MAX_RIDES`], counted without
+    /// overflow before anything is built (so [`Self::cells`] and [`Self::row_keys`] are then safe).
+    pub fn check_size(&self) -> Result<()> {
+        let combos = self.axes.iter().fold(1u128, |n, a| n.saturating_mul(a.values.len() as u128));
+        let cells = [self.grid.roads.len(), self.grid.speeds_m_s.len(), self.grid.driver_masses_kg.len()]
+            .iter()
+            .fold(combos.saturating_mul(u128::from(self.grid.seeds)), |n, &k| n.saturating_mul(k as u128));
+        let rides = cells.saturating_mul((self.grid.controllers.len() + 1) as u128);
+        if rides > crate::budget::MAX_RIDES as u128 {
+            return Err(Error::invalid(
+                "sweep (set values × controllers × roads × speeds × driver masses × seeds)",
+                format!("at most {} rides", crate::budget::MAX_RIDES),
+                format!("{rides} rides"),
+            ));
+        }
+        Ok(())
+    }
+
     /// Checks every axis, the size of the whole sweep and every combination's scenario against
     /// the grid, so that an error comes before the first ride, naming the key and the value.
     pub fn validate(&self, scenario: &Scenario, shard: Shard) -> Result<()> {
@@ -116,18 +134,7 @@ impl SweepPlan {
                 return Err(Error::invalid("--set", "each key once", &a.key));
             }
         }
-        let combos = self.axes.iter().fold(1u128, |n, a| n.saturating_mul(a.values.len() as u128));
-        let cells = [self.grid.roads.len(), self.grid.speeds_m_s.len(), self.grid.driver_masses_kg.len()]
-            .iter()
-            .fold(combos.saturating_mul(u128::from(self.grid.seeds)), |n, &k| n.saturating_mul(k as u128));
-        let rides = cells.saturating_mul((self.grid.controllers.len() + 1) as u128);
-        if rides > crate::budget::MAX_RIDES as u128 {
-            return Err(Error::invalid(
-                "sweep (set values × controllers × roads × speeds × driver masses × seeds)",
-                format!("at most {} rides", crate::budget::MAX_RIDES),
-                format!("{rides} rides"),
-            ));
-        }
+        self.check_size()?;
         shard.check(self.cells())?;
         let range = shard.range(self.cells());
         let per_combo = self.grid.cell_count();
