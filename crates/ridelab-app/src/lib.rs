@@ -17,6 +17,7 @@ mod input;
 pub mod params;
 mod progress;
 mod settings;
+pub mod work;
 
 pub use columns::Columns;
 pub use error::{Error, Result};

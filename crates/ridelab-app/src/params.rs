@@ -113,5 +113,6 @@ table! {
         RIG_CORRUPT = "--corrupt", "corrupt";
         RIG_SESSIONS = "--sessions", "sessions";
         RIG_SESSION_TIMEOUT = "--session-timeout", "session_timeout_s";
+        MAX_RIDE_STEPS = "--max-ride-steps", "max_ride_steps";
     }
 }

@@ -242,9 +242,16 @@ pub fn run_comfort(args: ComfortArgs) -> Result<()> {
 }
 
 fn spine_text(d: &SpineDose) -> String {
+    let dz = match (d.dz_m_s2, &d.records_dz_m_s2[..]) {
+        (Some(dz), _) => format!("D_z {dz:.4} m/s²"),
+        (None, parts) => {
+            let each: Vec<String> = parts.iter().map(|v| format!("{v:.4}")).collect();
+            format!("D_z of the records {} m/s²", each.join(", "))
+        }
+    };
     let mut o = format!(
-        "ISO 2631-5:2018: D_z {:.4} m/s² ({} peaks, largest {:.3} m/s²), D_zd {:.4} m/s² for {} h, S_d {:.4} MPa ({:?})\n",
-        d.dz_m_s2, d.peaks, d.peak_m_s2, d.dzd_m_s2, d.exposure_h, d.sd_mpa, d.sex
+        "ISO 2631-5:2018: {dz} ({} peaks, largest {:.3} m/s²), D_zd {:.4} m/s² for {} h, S_d {:.4} MPa ({:?})\n",
+        d.peaks, d.peak_m_s2, d.dzd_m_s2, d.exposure_h, d.sd_mpa, d.sex
     );
     if let (Some(r), Some(p)) = (d.r_factor, d.injury_probability) {
         let _ = writeln!(o, "  Annex C: R = {r:.4}, probability of injury {:.2} %", 100.0 * p);

@@ -73,6 +73,8 @@ pub struct GridArgs {
     /// is said on stderr.
     #[arg(long, default_value = "auto", value_parser = kernel)]
     kernel: Kernel,
+    #[command(flatten)]
+    work: crate::common::WorkArgs,
 }
 
 /// `--kernel NAME` (also `optimize`'s).
@@ -100,6 +102,7 @@ impl GridArgs {
             threads: self.threads,
             shard: self.shard.unwrap_or_default(),
             kernel: self.kernel,
+            max_ride_steps: self.work.max_ride_steps,
         })
     }
 

@@ -77,6 +77,8 @@ pub struct Args {
     kernel: Kernel,
     #[command(flatten)]
     weighting: WeightingArgs,
+    #[command(flatten)]
+    work: crate::common::WorkArgs,
     /// Write the best feasible design as a scenario file (its controller selected; with one road,
     /// speed, mass and seed, the ride too, so that `ridelab ride --config FILE` gives its a_w).
     #[arg(long, value_name = "FILE", value_parser = crate::common::writable_file)]
@@ -108,6 +110,7 @@ pub fn run(args: Args) -> Result<()> {
         threads: args.threads,
         kernel: args.kernel,
         weighting_method: args.weighting.weighting_method,
+        max_ride_steps: args.work.max_ride_steps,
     }
     .run(&args.scenario.input()?)?;
     if let Some(path) = &args.emit_toml {

@@ -204,7 +204,7 @@ fn table(s: &RideSummary, other: Option<&RideSummary>) -> String {
                 o,
                 "{}: ISO 2631-5 D_z {:.4} m/s² ({} peaks), D_zd {:.4} m/s² for 8 h, S_d {:.4} MPa (male){}",
                 r.controller,
-                d.dose.dz_m_s2,
+                d.dose.dz_m_s2.unwrap_or(f64::NAN),
                 d.dose.peaks,
                 d.dose.dzd_m_s2,
                 d.dose.sd_mpa,

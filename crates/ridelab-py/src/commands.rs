@@ -32,6 +32,7 @@ use ridelab_app::commands::surface::Surface;
 use ridelab_app::commands::transmissibility::Transmissibility;
 use ridelab_app::commands::validate::Validate;
 use ridelab_app::params::{self, Arg};
+use ridelab_app::work::DEFAULT_MAX_RIDE_STEPS;
 use ridelab_app::Columns;
 use ridelab_app::{Caller, Control, Input, Models, Road};
 use ridelab_cli::sweep_output::{read_shards, GridResult};
@@ -198,7 +199,7 @@ fn grid_rows(
 /// `ridelab compare`: the rows, one per ride.
 #[pyfunction]
 #[pyo3(signature = (scenario, controllers=None, roads=None, speeds=None, driver_masses=None, seeds=2,
-    duration_s=60.0, threads=None, kernel="auto"))]
+    duration_s=60.0, threads=None, kernel="auto", max_ride_steps=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn compare(
     py: Python<'_>,
@@ -211,6 +212,7 @@ pub fn compare(
     duration_s: f64,
     threads: Option<i64>,
     kernel: &str,
+    max_ride_steps: Option<f64>,
 ) -> PyResult<Py<PyAny>> {
     let (threads, kernel) = how(threads, kernel)?;
     let request = Grid {
@@ -220,6 +222,7 @@ pub fn compare(
         threads,
         shard: Shard::default(),
         kernel,
+        max_ride_steps: max_ride_steps.unwrap_or(DEFAULT_MAX_RIDE_STEPS),
     };
     grid_rows(py, GridCommand::Compare, request, input(scenario, None, None)?, (None, None))
 }
@@ -229,7 +232,7 @@ pub fn compare(
 /// [`merge`]).
 #[pyfunction]
 #[pyo3(signature = (scenario, axes, controllers=None, roads=None, speeds=None, driver_masses=None, seeds=2,
-    duration_s=60.0, threads=None, parquet=None, shard=None, kernel="auto", out=None))]
+    duration_s=60.0, threads=None, parquet=None, shard=None, kernel="auto", out=None, max_ride_steps=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep(
     py: Python<'_>,
@@ -246,6 +249,7 @@ pub fn sweep(
     shard: Option<(i64, i64)>,
     kernel: &str,
     out: Option<PathBuf>,
+    max_ride_steps: Option<f64>,
 ) -> PyResult<Py<PyAny>> {
     let (threads, kernel) = how(threads, kernel)?;
     let shard = match shard {
@@ -259,6 +263,7 @@ pub fn sweep(
         threads,
         shard,
         kernel,
+        max_ride_steps: max_ride_steps.unwrap_or(DEFAULT_MAX_RIDE_STEPS),
     };
     let files = (target("parquet", parquet)?, out);
     grid_rows(py, GridCommand::Sweep, request, input(scenario, None, None)?, files)
@@ -282,7 +287,7 @@ pub fn merge(py: Python<'_>, dirs: Vec<PathBuf>, parquet: Option<String>) -> PyR
 #[pyfunction]
 #[pyo3(signature = (scenario, vary, controllers=None, roads=None, speeds=None, driver_masses=None, seeds=1,
     duration_s=30.0, max_travel_rms_m=None, particles=16, generations=10, search_seed=1, front_points=0,
-    threads=None, kernel="auto", parquet=None, emit_toml=None))]
+    threads=None, kernel="auto", parquet=None, emit_toml=None, max_ride_steps=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn optimize(
     py: Python<'_>,
@@ -303,6 +308,7 @@ pub fn optimize(
     kernel: &str,
     parquet: Option<String>,
     emit_toml: Option<String>,
+    max_ride_steps: Option<f64>,
 ) -> PyResult<Py<PyAny>> {
     let vary = vary
         .into_iter()
@@ -324,6 +330,7 @@ pub fn optimize(
         threads,
         kernel,
         weighting_method: None,
+        max_ride_steps: max_ride_steps.unwrap_or(DEFAULT_MAX_RIDE_STEPS),
     };
     let (parquet, emit_toml) = (target("parquet", parquet)?, target("emit_toml", emit_toml)?);
     let input = input(scenario, None, None)?;

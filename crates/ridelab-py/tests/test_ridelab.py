@@ -282,6 +282,8 @@ def test_arguments_that_are_not_finite_or_out_of_range_are_value_errors_naming_t
     with pytest.raises(ValueError, match=r"^driver_masses must be a finite number, got inf$"):
         ridelab.compare(driver_masses=[50, float("inf")])
     assert ridelab.Scenario({"seat": {"driver_mass_kg": 60}})["seat.driver_mass_kg"] == 60
+    with pytest.raises(ValueError, match=r"^compare: 20000 rides are 600100000000 ride-steps, beyond max_ride_steps 100000000000"):
+        ridelab.compare(seeds=10000, duration_s=30000, controllers=["smc"], roads=["paved"], driver_masses=[50])
 
 
 def test_a_refused_seat_block_step_leaves_the_block_as_it_was():

@@ -15,6 +15,17 @@ macro_rules! data {
 /// The largest CSV read, bytes (1 GiB: 8 h at 1 kHz in a few columns).
 pub const MAX_TABLE_BYTES: u64 = 1 << 30;
 
+/// The most columns of a CSV (a measurement has a handful; a damper table a few dozen).
+pub const MAX_COLUMNS: usize = 1024;
+
+/// The longest line of a CSV, bytes: far beyond [`MAX_COLUMNS`] numbers, and what bounds the
+/// memory a line can take before its fields are counted (one line of 3·10⁷ columns is refused
+/// at its first MiB, not parsed into gigabytes).
+pub const MAX_LINE_BYTES: usize = 1 << 20;
+
+/// The most cells (numbers) of a CSV: 2²⁷, 1 GiB of `f64`, 8 h at 1 kHz in 4 columns.
+pub const MAX_CELLS: usize = 1 << 27;
+
 /// A CSV file read into columns.
 pub struct Table {
     /// The file, as errors name it.
@@ -42,7 +53,8 @@ impl Table {
             .trim(csv::Trim::All)
             .has_headers(false)
             .flexible(true)
-            .from_reader(input);
+            .from_reader(LineCapped { inner: input, line_bytes: 0 });
+        let mut cells = 0usize;
         let mut headers: Option<Vec<String>> = None;
         let mut columns: Vec<Vec<f64>> = Vec::new();
         let mut lines = Vec::new();
@@ -55,6 +67,12 @@ impl Table {
             if rec.get(0).is_some_and(|c| c.starts_with('#')) || rec.iter().all(str::is_empty) {
                 continue;
             }
+            if rec.len() > MAX_COLUMNS {
+                return Err(data!(
+                    "{name}:{line}: {} columns, more than the {MAX_COLUMNS} accepted",
+                    rec.len()
+                ));
+            }
             let Some(hdr) = &headers else {
                 columns = vec![Vec::new(); rec.len()];
                 headers = Some(rec.iter().map(String::from).collect());
@@ -62,6 +80,10 @@ impl Table {
             };
             if rec.len() != hdr.len() {
                 return Err(data!("{name}:{line}: {} fields where the header has {}", rec.len(), hdr.len()));
+            }
+            cells += rec.len();
+            if cells > MAX_CELLS {
+                return Err(data!("{name}:{line}: more than the {MAX_CELLS} numbers accepted in one file"));
             }
             for (i, cell) in rec.iter().enumerate() {
                 let col = excerpt(&hdr[i]);
@@ -146,6 +168,34 @@ pub fn uniform_rate(source: &str, time_col: &str, t: &[f64], line_of: &dyn Fn(us
 pub fn open_capped(path: &Path, cap: u64, what: &str) -> Result<impl Read> {
     let f = std::fs::File::open(path).map_err(|e| data!("cannot read {what} {}: {e}", path.display()))?;
     Ok(Capped { inner: f.take(cap + 1), read: 0, cap, name: format!("{what} {}", path.display()) })
+}
+
+/// A reader that fails on a line longer than [`MAX_LINE_BYTES`].
+struct LineCapped<R> {
+    inner: R,
+    /// Bytes since the last newline.
+    line_bytes: usize,
+}
+
+impl<R: Read> Read for LineCapped<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        let got = &buf[..n];
+        // The line that goes on from the last read, and the one this read leaves open (a line
+        // wholly inside one read is shorter than the read, and reads are far below the cap).
+        let first = got.iter().position(|&b| b == b'\n').unwrap_or(n);
+        let longest = self.line_bytes + first;
+        self.line_bytes = match got.iter().rposition(|&b| b == b'\n') {
+            Some(last) => n - 1 - last,
+            None => longest,
+        };
+        if longest.max(self.line_bytes) > MAX_LINE_BYTES {
+            return Err(std::io::Error::other(format!(
+                "a line longer than the {MAX_LINE_BYTES} bytes accepted"
+            )));
+        }
+        Ok(n)
+    }
 }
 
 struct Capped<R> {

@@ -5,6 +5,7 @@ use crate::error::Result;
 use crate::input::Input;
 use crate::params::WEIGHTING_METHOD;
 use crate::progress::progress_bar;
+use crate::work::Work;
 use ridelab::comfort::WeightingMethod;
 use ridelab::control::ControllerKind;
 use ridelab::grid::batched::Kernel;
@@ -52,6 +53,8 @@ pub struct Grid {
     pub shard: Shard,
     /// The kernel that steps the rides (the rows are the same bytes on every path).
     pub kernel: Kernel,
+    /// The most ride-steps the run may take ([`crate::work`]).
+    pub max_ride_steps: f64,
 }
 
 /// The rows of a grid and the plan they are of.
@@ -75,6 +78,16 @@ impl Grid {
             s.param(&WEIGHTING_METHOD, self.weighting_method.map(WeightingMethod::name));
         })?;
         let plan = SweepPlan { axes: self.axes.clone(), grid: self.grid.clone() };
+        plan.check_size()?;
+        let (rides, ride_steps) = plan.work(&p.scenario, self.shard);
+        let what = if self.axes.is_empty() { "compare" } else { "sweep" };
+        Work { what, rides, ride_steps }.check(
+            self.max_ride_steps,
+            input.caller(),
+            &p.system,
+            &p.scenario.ride,
+            self.threads,
+        )?;
         let prepared = plan.prepare(&p.scenario, self.shard)?.with_kernel(self.kernel)?;
         eprintln!("{}", prepared.kernel_use());
         let described = describe(&plan, &p.scenario)?;

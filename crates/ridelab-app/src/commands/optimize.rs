@@ -5,6 +5,7 @@ use crate::error::Result;
 use crate::input::Input;
 use crate::params::WEIGHTING_METHOD;
 use crate::progress::progress_bar;
+use crate::work::Work;
 use ridelab::comfort::WeightingMethod;
 use ridelab::control::ControllerKind;
 use ridelab::grid::batched::Kernel;
@@ -49,6 +50,8 @@ pub struct Optimize {
     pub kernel: Kernel,
     /// How each ride weights the cushion and floor by Wk (`ride.weighting_method`).
     pub weighting_method: Option<WeightingMethod>,
+    /// The most ride-steps the search may take ([`crate::work`]).
+    pub max_ride_steps: f64,
 }
 
 /// One controller's searches.
@@ -132,6 +135,15 @@ impl Optimize {
             .collect::<ridelab::Result<Vec<_>>>()?;
         let rides: usize =
             problems.iter().map(|p| optimize::front_search_rides(p, self.search, self.front_points)).sum();
+        let ride = &p.scenario.ride;
+        let steps = ((ride.warmup_s + self.grid.duration_s) / p.system.dt_s).ceil();
+        let steps = if steps.is_finite() && steps > 0.0 { steps as u128 } else { u128::MAX };
+        let work = Work {
+            what: "optimize",
+            rides: rides as u128,
+            ride_steps: (rides as u128).saturating_mul(steps),
+        };
+        work.check(self.max_ride_steps, input.caller(), &p.system, ride, self.threads)?;
         let bar = progress_bar(rides as u64, "rides");
         let mut searched = Vec::with_capacity(problems.len());
         for problem in problems {

@@ -188,3 +188,13 @@ fn weighting_method(s: &str) -> Result<WeightingMethod, String> {
         .find(|m| m.name() == s)
         .ok_or_else(|| format!("--weighting-method must be time-domain or frequency-domain, got \"{s}\""))
 }
+
+/// `--max-ride-steps`: the total work a grid or a search may take.
+#[derive(clap::Args, Debug, Clone)]
+pub struct WorkArgs {
+    /// The most ride-steps (rides × steps of each) the run may take. They are counted before the
+    /// first ride and printed on stderr with a time estimate; beyond this the run is refused
+    /// (the default 1e11 is about an hour on two cores).
+    #[arg(long, value_name = "N", default_value_t = ridelab_app::work::DEFAULT_MAX_RIDE_STEPS)]
+    pub max_ride_steps: f64,
+}

@@ -10,7 +10,9 @@ mod output;
 pub use files::{
     commit, pending_file, read_own_output, writable_file, write_columns, write_csv, write_file, Pending,
 };
-pub use flags::{built, list, number, ControlArgs, ModelArgs, RoadArgs, ScenarioArgs, WeightingArgs};
+pub use flags::{
+    built, list, number, ControlArgs, ModelArgs, RoadArgs, ScenarioArgs, WeightingArgs, WorkArgs,
+};
 pub use out_lock::{OutLock, LOCK_FILE};
 pub use output::{print_stdout, OutputArgs};
 pub use ridelab_app::{parse_set, progress_bar};

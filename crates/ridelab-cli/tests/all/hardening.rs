@@ -352,3 +352,38 @@ fn sigterm_and_sigint_end_the_rig_with_its_statistics_not_an_error() {
         assert!(rest.contains("ridelab rig: 0 sessions"), "the statistics line: {rest}");
     }
 }
+
+#[test]
+fn total_work_beyond_its_limit_is_refused_before_the_first_ride_and_within_it_is_estimated() {
+    let weeks = ["--seeds", "10000", "--duration", "30000", "--controllers", "smc", "--roads", "paved"];
+    let grid = [&["--driver-masses", "50"][..], &weeks[..]].concat();
+    refused(
+        &[&["compare"][..], &grid].concat(),
+        "compare: 20000 rides are 600100000000 ride-steps, beyond --max-ride-steps 100000000000",
+    );
+    refused(
+        &[&["compare"][..], &grid, &["--max-ride-steps", "nan"]].concat(),
+        "--max-ride-steps must be a number >= 1",
+    );
+    refused(
+        &["optimize", "--vary", "damper.ce_ns_m=400:1600", "--duration", "30000", "--particles", "256"],
+        "optimize: 11270 rides are 338156350000 ride-steps, beyond --max-ride-steps",
+    );
+    let out = ridelab(&["compare", "--seeds", "1", "--duration", "2", "--roads", "paved", "--json"]);
+    let err = stderr(&out);
+    assert!(
+        out.status.success() && err.contains("compare: 14 rides, ") && err.contains(" ride-steps"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_csv_line_or_header_beyond_the_readers_limits_is_refused_before_it_fills_memory() {
+    let dir = temp_dir("wide-csv");
+    let wide: String = (0..300_000).map(|i| format!("c{i},")).collect();
+    let path = write_in(&dir, "wide.csv", &format!("{wide}\n"));
+    refused(&["comfort", &path, "--column", "c1"], "a line longer than the 1048576 bytes accepted");
+    let many: Vec<String> = (0..2000).map(|i| format!("c{i}")).collect();
+    let path = write_in(&dir, "many.csv", &format!("{}\n", many.join(",")));
+    refused(&["comfort", &path, "--column", "c1"], "2000 columns, more than the 1024 accepted");
+}

@@ -372,37 +372,40 @@ def _grid(controllers, roads, speeds, driver_masses):
 @_checked
 def compare(scenario=None, controllers: Optional[Iterable[str]] = None, roads: Optional[Iterable[str]] = None,
             speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0, threads: Optional[int] = None,
-            kernel: str = "auto"):
+            kernel: str = "auto", max_ride_steps: Optional[float] = None):
     """Controllers over a grid of roads, speeds (m/s; 0 = the preset's), driver masses (kg) and
     seeds, in parallel: a pandas DataFrame with a row per ride, named as ``ridelab compare``'s rows
     (``aw_m_s2``, ``aw_rel_passive``, …). ``threads`` None or 0 = all cores. ``kernel`` as
     ``compare --kernel``: ``"auto"`` (the batched SIMD kernel where it covers a cell), ``"scalar"``,
     or one instruction set (``"avx512"``, ``"avx2"``, ``"portable"``); the rows are the same on every
-    path."""
+    path. The grid's ride-steps are counted first and printed with an estimate of their time;
+    beyond ``max_ride_steps`` (default 1e11) the call is refused before any ride."""
     import pandas as pd
 
     rows = _core.compare(_scenario(scenario)._s, *_grid(controllers, roads, speeds, driver_masses), int(seeds),
-                         float(duration_s), threads, str(kernel))
+                         float(duration_s), threads, str(kernel), max_ride_steps=max_ride_steps)
     return pd.DataFrame(rows)
 
 
 @_checked
 def sweep(scenario=None, grid: Optional[Dict[str, Iterable[float]]] = None, controllers=None, roads=None,
           speeds=None, driver_masses=None, seeds: int = 2, duration_s: float = 60.0,
-          threads: Optional[int] = None, parquet=None, shard=None, kernel: str = "auto"):
+          threads: Optional[int] = None, parquet=None, shard=None, kernel: str = "auto",
+          max_ride_steps: Optional[float] = None):
     """``ridelab sweep``: the compare grid at every combination of ``grid``'s values, ``grid`` a
     dict from scenario key to a list of values (``{"control.smc.k": [10, 35, 100],
     "damper.ce_ns_m": numpy.linspace(400, 1600, 7)}``; the first key outermost). A pandas
     DataFrame with a row per ride: the grid's keys, ``controller``, ``road``, ``speed_m_s``,
     ``driver_mass_kg``, ``seed`` and the metrics as the CLI's rows (``aw_m_s2``,
     ``aw_rel_passive``, …). ``parquet`` also writes the rows as Parquet (units in the fields'
-    metadata); ``shard=(i, n)`` runs part i of n (see :func:`ridelab.dask.sweep`); ``kernel`` as in
-    :func:`compare`."""
+    metadata); ``shard=(i, n)`` runs part i of n (see :func:`ridelab.dask.sweep`); ``kernel`` and
+    ``max_ride_steps`` as in :func:`compare`."""
     import pandas as pd
 
     rows = _core.sweep(_scenario(scenario)._s, _axes(grid), *_grid(controllers, roads, speeds, driver_masses), int(seeds),
                        float(duration_s), threads, None if parquet is None else str(parquet),
-                       None if shard is None else tuple(int(x) for x in shard), str(kernel))
+                       None if shard is None else tuple(int(x) for x in shard), str(kernel),
+                       max_ride_steps=max_ride_steps)
     return pd.DataFrame(rows)
 
 
@@ -437,7 +440,7 @@ def optimize(scenario=None, vary: Optional[Dict[str, Any]] = None, controllers=N
              driver_masses=None, seeds: int = 1, duration_s: float = 30.0,
              max_travel_rms_m: Optional[float] = None, particles: int = 16, generations: int = 10,
              search_seed: int = 1, front_points: int = 0, threads: Optional[int] = None, kernel: str = "auto",
-             parquet=None, emit_toml=None) -> OptimizeResult:
+             parquet=None, emit_toml=None, max_ride_steps: Optional[float] = None) -> OptimizeResult:
     """``ridelab optimize``: for each controller, the design of the ``vary`` keys (a dict from a
     scenario key to its bounds ``(lo, hi)``, e.g. ``{"damper.ce_ns_m": (100, 1600),
     "control.skyhook.c_sky_ns_m": (0, 5000)}``) with the lowest mean cushion a_w over the grid
@@ -445,7 +448,8 @@ def optimize(scenario=None, vary: Optional[Dict[str, Any]] = None, controllers=N
     road seeds for every design), feasible with no end-stop hit and travel r.m.s. within
     ``max_travel_rms_m``; found by a seeded particle swarm. ``front_points`` more searches under
     travel limits fill in the Pareto front (``--front-points``). ``parquet`` writes every
-    evaluation as Parquet, ``emit_toml`` the best design as a scenario file."""
+    evaluation as Parquet, ``emit_toml`` the best design as a scenario file; ``max_ride_steps`` as
+    in :func:`compare`."""
     import pandas as pd
 
     if not vary:
@@ -457,7 +461,8 @@ def optimize(scenario=None, vary: Optional[Dict[str, Any]] = None, controllers=N
     out = _core.optimize(_scenario(scenario)._s, bounds, *_grid(controllers, roads, speeds, driver_masses), int(seeds),
                          float(duration_s), None if max_travel_rms_m is None else float(max_travel_rms_m),
                          int(particles), int(generations), int(search_seed), int(front_points), threads, str(kernel),
-                         None if parquet is None else str(parquet), None if emit_toml is None else str(emit_toml))
+                         None if parquet is None else str(parquet), None if emit_toml is None else str(emit_toml),
+                         max_ride_steps=max_ride_steps)
     frame = pd.DataFrame(out.pop("rows"))
     order = ["controller", "evaluation", "origin", "generation", *vary, *_OPTIMIZE_METRICS]
     frame = frame[[c for c in order if c in frame] + [c for c in frame if c not in order]]

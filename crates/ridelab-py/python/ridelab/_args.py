@@ -49,7 +49,7 @@ KINDS = {
     **dict.fromkeys(["speed", "duration_s", "duration", "driver_mass", "mass", "amplitude", "freq", "freq_hz",
                      "fs", "dt", "highpass_hz", "segment_s", "min_coherence", "sample_rate_hz", "stroke_m",
                      "max_travel_rms_m", "seat_limit", "damping_limit", "fields", "voltages", "currents",
-                     "speeds", "driver_masses"], _number),
+                     "speeds", "driver_masses", "max_ride_steps"], _number),
 }
 
 

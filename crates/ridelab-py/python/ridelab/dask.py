@@ -23,16 +23,21 @@ _DEFAULT_CELLS = {"roads": 2, "speeds": 1, "driver_masses": 2}
 
 
 def _run_shard(toml: str, args, index: int, count: int):
-    """In a worker: shard ``index``/``count`` into a scratch directory; its manifest and rows."""
+    """In a worker: shard ``index``/``count`` into a scratch directory; its manifest and the files
+    it lists (the rows and the summary, whose SHA-256 the merge checks), as bytes by name."""
+    import json as _json
+
     axes, lists, seeds, duration_s, threads, kernel = args
     with _tempfile.TemporaryDirectory(prefix="ridelab-shard-") as d:
         out = _os.path.join(d, "part")
         _core.sweep(Scenario(toml)._s, axes, *lists, seeds, duration_s, threads, None, (index, count), kernel, out)
-        with open(_os.path.join(out, "sweep.shard.json"), encoding="utf-8") as f:
-            manifest = f.read()
-        with open(_os.path.join(out, "sweep.csv"), encoding="utf-8") as f:
-            rows = f.read()
-    return index, manifest, rows
+        files = {}
+        with open(_os.path.join(out, "sweep.shard.json"), "rb") as f:
+            files["sweep.shard.json"] = f.read()
+        for entry in _json.loads(files["sweep.shard.json"])["files"]:
+            with open(_os.path.join(out, entry["name"]), "rb") as f:
+                files[entry["name"]] = f.read()
+    return index, files
 
 
 def sweep(client, scenario=None, grid: Optional[Dict[str, Iterable[float]]] = None, controllers=None,
@@ -60,13 +65,12 @@ def sweep(client, scenario=None, grid: Optional[Dict[str, Iterable[float]]] = No
     parts = client.gather(futures)
     with _tempfile.TemporaryDirectory(prefix="ridelab-merge-") as d:
         dirs = []
-        for index, manifest, rows in parts:
+        for index, files in parts:
             part = _os.path.join(d, f"part{index}")
             _os.makedirs(part)
-            with open(_os.path.join(part, "sweep.shard.json"), "w", encoding="utf-8") as f:
-                f.write(manifest)
-            with open(_os.path.join(part, "sweep.csv"), "w", encoding="utf-8") as f:
-                f.write(rows)
+            for name, data in files.items():
+                with open(_os.path.join(part, _os.path.basename(name)), "wb") as f:
+                    f.write(data)
             dirs.append(part)
         rows = _core.merge(dirs, None if parquet is None else str(parquet))
     return pd.DataFrame(rows)

@@ -140,7 +140,7 @@ pub struct FdpPsdCheck {
 /// ISO 2631-5:2018 of a ride over shocks: the cushion's spine dose for a daily 8 h of such
 /// riding (male m_z), and whether the travel reached the end stops (counted, not modelled: the
 /// shocks of a real seat hitting them are missing from the dose).
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Serialize)]
 pub struct RideSpineDose {
     /// The dose of 8 h a day of this ride (male).
     #[serde(flatten)]

@@ -125,6 +125,12 @@ impl std::str::FromStr for Sex {
 }
 
 /// A working life of Annex C.
+///
+/// The year i of the n (i = 0 … n−1) is at age b + i: the reading that gives the male worked
+/// example of ISO 2631-5:2018 Annex C its printed R = 1.22 (b = 20, n = 20, N = 120, S_d =
+/// 1.623 MPa; the ages b+1 … b+n give 1.2333). The standard's female example (R = 0.97) is
+/// reported to fit the other reading, b+1 … b+n: the two examples disagree, and no one reading
+/// reproduces both. ridelab follows the male example, which the test checks to its two decimals.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SpinePerson {
     /// Sex.
@@ -138,10 +144,15 @@ pub struct SpinePerson {
 }
 
 /// One record (or day) of ISO 2631-5.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SpineDose {
-    /// D_z = 1.07·(Σ A_i⁶)^⅙ over the record's positive spine peaks, m/s².
-    pub dz_m_s2: f64,
+    /// D_z = 1.07·(Σ A_i⁶)^⅙ over the record's positive spine peaks, m/s²: for a day of one
+    /// record only (a day of several has no single D_z; their time-weighted dose is `dzd_m_s2`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dz_m_s2: Option<f64>,
+    /// Each record's D_z, m/s², for a day of several records (absent for one).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub records_dz_m_s2: Vec<f64>,
     /// D_zd = D_z·(t_d/t_m)^⅙, m/s²: the dose of a day of `exposure_h`.
     pub dzd_m_s2: f64,
     /// S_d = m_z·D_zd, MPa.
@@ -156,7 +167,8 @@ pub struct SpineDose {
     pub exposure_h: f64,
     /// The person's sex (m_z).
     pub sex: Sex,
-    /// R = [Σ_i (S_d·N^⅙/(S_ui − S_stat))⁶]^⅙ over the years i = 1…n, S_ui = 6.75 − S_age·(b + i).
+    /// R = [Σ_i (S_d·N^⅙/(S_ui − S_stat))⁶]^⅙ over the years i = 0…n−1, S_ui = 6.75 − S_age·(b + i)
+    /// (Annex C; the reading of its male worked example, see [`SpinePerson`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub r_factor: Option<f64>,
     /// 1 − exp(−(R/α)^β).
@@ -208,7 +220,12 @@ impl SpineDose {
         let r = person.map(|p| risk_factor(sd, s_stat, p)).transpose()?;
         let (alpha, beta) = sex.weibull();
         Ok(Self {
-            dz_m_s2: parts.iter().map(|p| p.0.dz_m_s2.powi(6)).sum::<f64>().powf(1.0 / 6.0),
+            dz_m_s2: (parts.len() == 1).then(|| parts[0].0.dz_m_s2),
+            records_dz_m_s2: if parts.len() > 1 {
+                parts.iter().map(|p| p.0.dz_m_s2).collect()
+            } else {
+                Vec::new()
+            },
             dzd_m_s2: dzd,
             sd_mpa: sd,
             s_stat_mpa: s_stat,
@@ -232,7 +249,7 @@ fn risk_factor(sd_mpa: f64, s_stat_mpa: f64, p: &SpinePerson) -> Result<f64> {
     crate::budget::count("years", p.years as u64, 200)?;
     let loss = p.sex.strength_loss_mpa_per_year();
     let mut sum = 0.0;
-    for i in 1..=p.years {
+    for i in 0..p.years {
         let su = 6.75 - loss * (p.start_age_y + i as f64);
         if su <= s_stat_mpa {
             return Err(Error::invalid(
@@ -271,6 +288,18 @@ mod tests {
         assert!((d.dz_m_s2 / want - 1.0).abs() < 0.01, "{} vs {want}", d.dz_m_s2);
     }
 
+    /// ISO 2631-5:2018 Annex C's male example: a day of S_d = 1.623 MPa (5 shocks of 40 m/s²,
+    /// 82 kg), from age b = 20 for n = 20 years of N = 120 days: R = 1.22 as printed, which is the
+    /// sum over the ages b … b+n−1 (the ages b+1 … b+n give 1.2333).
+    #[test]
+    fn the_standards_male_example_gives_its_printed_r() {
+        let person = SpinePerson { sex: Sex::Male, start_age_y: 20.0, years: 20, days_per_year: 120.0 };
+        let s_stat = Sex::Male.mz_mpa_per_m_s2() * 9.81;
+        let r = risk_factor(1.623, s_stat, &person).unwrap();
+        assert_eq!(format!("{r:.2}"), "1.22", "{r}");
+        assert!((r - 1.2199).abs() < 1e-4, "{r}");
+    }
+
     #[test]
     fn the_daily_dose_and_the_risk_follow_annex_c() {
         let person = SpinePerson { sex: Sex::Male, start_age_y: 20.0, years: 2, days_per_year: 240.0 };
@@ -282,10 +311,14 @@ mod tests {
         assert!((d.sd_mpa - 0.029 * dzd).abs() < 1e-12);
         let s_stat = 0.029 * 9.81;
         let term = |age: f64| (0.029 * dzd * 240f64.powf(1.0 / 6.0) / (6.75 - 0.052 * age - s_stat)).powi(6);
-        let r = (term(21.0) + term(22.0)).powf(1.0 / 6.0);
+        let r = (term(20.0) + term(21.0)).powf(1.0 / 6.0);
         assert!((d.r_factor.unwrap() - r).abs() < 1e-12);
         let p = 1.0 - (-(r / 1.613f64).powf(2.799)).exp();
         assert!((d.injury_probability.unwrap() - p).abs() < 1e-12);
+        assert_eq!((d.dz_m_s2, d.records_dz_m_s2.len()), (Some(10.0), 0), "one record: its D_z");
+        let two = SpineDose::of_day(&[(hour, 4.0), (hour, 4.0)], Sex::Male, None).unwrap();
+        assert_eq!((two.dz_m_s2, two.records_dz_m_s2), (None, vec![10.0, 10.0]), "two: no single D_z");
+        assert!((two.dzd_m_s2 - dzd).abs() < 1e-12, "the same day in two halves");
         // Too old for the strength model: refused, naming the age.
         let old = SpinePerson { start_age_y: 125.0, ..person };
         let e = SpineDose::of_day(&[(hour, 8.0)], Sex::Male, Some(&old)).unwrap_err().to_string();

@@ -213,6 +213,6 @@ pub fn summarize(
         },
         fdp_1h: m.fdp,
         hours_to: m.hours_to,
-        iso2631_5: m.iso2631_5,
+        iso2631_5: m.iso2631_5.clone(),
     }
 }

@@ -119,6 +119,23 @@ impl SweepPlan {
         Ok(())
     }
 
+    /// The rides of `shard` (the passive reference rides included) and an upper bound of their
+    /// steps: each ride's run-in and duration at the smallest `sim.dt_s` and the largest
+    /// `ride.warmup_s` an axis sets. Counted without building anything; after [`Self::check_size`].
+    pub fn work(&self, scenario: &Scenario, shard: Shard) -> (u128, u128) {
+        let axis = |key: &str| -> Vec<f64> {
+            self.axes.iter().filter(|a| a.key == key).flat_map(|a| a.values.iter().copied()).collect()
+        };
+        let dt = axis("sim.dt_s").into_iter().fold(scenario.sim.dt_s, f64::min);
+        let warmup = axis("ride.warmup_s").into_iter().fold(scenario.ride.warmup_s, f64::max);
+        let steps = ((warmup + self.grid.duration_s) / dt).ceil();
+        let steps = if steps.is_finite() && steps > 0.0 { steps as u128 } else { u128::MAX };
+        let cells =
+            if shard.check(self.cells()).is_ok() { shard.range(self.cells()).len() } else { self.cells() };
+        let rides = cells as u128 * self.grid.rides_per_cell() as u128;
+        (rides, rides.saturating_mul(steps))
+    }
+
     /// Checks every axis, the size of the whole sweep and every combination's scenario against
     /// the grid, so that an error comes before the first ride, naming the key and the value.
     pub fn validate(&self, scenario: &Scenario, shard: Shard) -> Result<()> {
