@@ -20,6 +20,17 @@ pub const MAX_POINTS: u64 = 100_000;
 /// The most worker threads of a sweep.
 pub const MAX_THREADS: u64 = 1024;
 
+/// The steps of one ride of `warmup_s` + `duration_s` at `dt_s`, rounded up, for counting the
+/// work of many rides (no limit here: `u128::MAX` when the count is not finite).
+pub fn ride_steps_bound(dt_s: f64, warmup_s: f64, duration_s: f64) -> u128 {
+    let steps = ((warmup_s + duration_s) / dt_s).ceil();
+    if steps.is_finite() && steps > 0.0 {
+        steps as u128
+    } else {
+        u128::MAX
+    }
+}
+
 /// The steps of `duration_s` (named `key`) at `dt_s` (named `dt_key`), within [`MAX_STEPS`].
 pub fn steps(key: &str, duration_s: f64, dt_key: &str, dt_s: f64) -> Result<usize> {
     let n = (duration_s / dt_s).ceil();

@@ -136,8 +136,7 @@ impl Optimize {
         let rides: usize =
             problems.iter().map(|p| optimize::front_search_rides(p, self.search, self.front_points)).sum();
         let ride = &p.scenario.ride;
-        let steps = ((ride.warmup_s + self.grid.duration_s) / p.system.dt_s).ceil();
-        let steps = if steps.is_finite() && steps > 0.0 { steps as u128 } else { u128::MAX };
+        let steps = ridelab::budget::ride_steps_bound(p.system.dt_s, ride.warmup_s, self.grid.duration_s);
         let work = Work {
             what: "optimize",
             rides: rides as u128,

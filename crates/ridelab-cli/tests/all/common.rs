@@ -37,8 +37,12 @@ pub fn spawn_rig(port: u16) -> std::process::Child {
     spawn_rig_with(port, &[])
 }
 
-/// Starts `ridelab rig` with `extra` arguments and returns once it says it is listening.
-pub fn spawn_rig_with(port: u16, extra: &[&str]) -> std::process::Child {
+/// Starts `ridelab rig` with `extra` arguments; returns once it says it is listening, with the
+/// rest of its stderr.
+pub fn listening_rig(
+    port: u16,
+    extra: &[&str],
+) -> (std::process::Child, std::io::BufReader<std::process::ChildStderr>) {
     use std::io::BufRead;
     let mut child = Command::new(env!("CARGO_BIN_EXE_ridelab"))
         .args(["rig", "--listen", &format!("127.0.0.1:{port}"), "--ideal"])
@@ -50,6 +54,12 @@ pub fn spawn_rig_with(port: u16, extra: &[&str]) -> std::process::Child {
     let mut line = String::new();
     reader.read_line(&mut line).unwrap();
     assert!(line.contains("listening"), "{line}");
+    (child, reader)
+}
+
+/// Starts `ridelab rig` with `extra` arguments and returns once it says it is listening.
+pub fn spawn_rig_with(port: u16, extra: &[&str]) -> std::process::Child {
+    let (child, mut reader) = listening_rig(port, extra);
     // Keep draining the rig's stderr so that its last words do not meet a closed pipe.
     std::thread::spawn(move || std::io::copy(&mut reader, &mut std::io::sink()));
     child

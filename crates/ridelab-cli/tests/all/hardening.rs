@@ -1,7 +1,7 @@
 //! The binary against a hostile or unlucky user: signals, strangers on the rig's port, files that
 //! could be redirected, sizes beyond any budget, closed pipes, degenerate data.
 
-use crate::common::{free_port, json, ridelab, spawn_rig_with, temp_dir, write_in};
+use crate::common::{free_port, json, listening_rig, ridelab, spawn_rig_with, temp_dir, write_in};
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
@@ -324,21 +324,11 @@ fn absurd_but_valid_values_are_run_with_a_warning() {
 
 #[test]
 fn sigterm_and_sigint_end_the_rig_with_its_statistics_not_an_error() {
-    use std::io::BufRead;
     // A signal that lands in the rig's receive interrupts it (EINTR); that is how it stops, not
     // a network error. Ten rounds: the old behaviour failed 2 in 5.
     for round in 0..10 {
         let signal = if round % 2 == 0 { "TERM" } else { "INT" };
-        let port = free_port();
-        let mut child = Command::new(env!("CARGO_BIN_EXE_ridelab"))
-            .args(["rig", "--listen", &format!("127.0.0.1:{port}"), "--ideal"])
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let mut reader = std::io::BufReader::new(child.stderr.take().unwrap());
-        let mut line = String::new();
-        reader.read_line(&mut line).unwrap();
-        assert!(line.contains("listening"), "{line}");
+        let (mut child, mut reader) = listening_rig(free_port(), &[]);
         std::thread::sleep(Duration::from_millis(20 + 7 * round));
         assert!(Command::new("kill")
             .args([&format!("-{signal}"), &child.id().to_string()])

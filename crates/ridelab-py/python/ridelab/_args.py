@@ -37,14 +37,12 @@ def _whole(lo, hi):
     return check
 
 
-_COUNT = _whole(0, SEED_MAX)
-_SEED = _whole(0, SEED_MAX)
+_WHOLE = _whole(0, SEED_MAX)
 
 KINDS = {
     **dict.fromkeys(["controller", "road", "damper", "occupant", "model", "kind", "cls", "weighting", "name",
                      "objective", "kernel", "poles"], _text),
-    **dict.fromkeys(["seed", "search_seed"], _SEED),
-    **dict.fromkeys(["threads", "starts", "front_points"], _COUNT),
+    **dict.fromkeys(["seed", "search_seed", "threads", "starts", "front_points"], _WHOLE),
     **dict.fromkeys(["seeds", "particles", "generations"], _whole(1, SEED_MAX)),
     **dict.fromkeys(["speed", "duration_s", "duration", "driver_mass", "mass", "amplitude", "freq", "freq_hz",
                      "fs", "dt", "highpass_hz", "segment_s", "min_coherence", "sample_rate_hz", "stroke_m",

@@ -128,8 +128,7 @@ impl SweepPlan {
         };
         let dt = axis("sim.dt_s").into_iter().fold(scenario.sim.dt_s, f64::min);
         let warmup = axis("ride.warmup_s").into_iter().fold(scenario.ride.warmup_s, f64::max);
-        let steps = ((warmup + self.grid.duration_s) / dt).ceil();
-        let steps = if steps.is_finite() && steps > 0.0 { steps as u128 } else { u128::MAX };
+        let steps = crate::budget::ride_steps_bound(dt, warmup, self.grid.duration_s);
         let cells =
             if shard.check(self.cells()).is_ok() { shard.range(self.cells()).len() } else { self.cells() };
         let rides = cells as u128 * self.grid.rides_per_cell() as u128;
