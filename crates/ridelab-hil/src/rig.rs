@@ -212,6 +212,11 @@ impl Base for RigPlatform {
             None => u.a0_m_s2,
         }
     }
+
+    /// The servo holds its command against the seat's force.
+    fn feels_seat(&self) -> bool {
+        false
+    }
 }
 
 /// The simulated rig: the seat block on the rig's platform, its damper commanded by the host,

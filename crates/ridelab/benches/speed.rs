@@ -2,6 +2,8 @@
 //! - one RK4 step of the coupled truck + seat + SMC (with the semi-active stage), with the ER
 //!   damper, with the Spencer MR damper, with the Wan–Schimmels occupant and with the seat's
 //!   elements modelled (air spring, friction, end stops), and with those and a dyno-table damper;
+//! - the parts of a one-way coupled step: the truck alone (the floor track) on a sampled and on
+//!   a streamed road, the seat under SMC on the recorded floor;
 //! - a 100 s asphalt ride at a 1 ms step with its comfort metrics;
 //! - a Welch PSD of 2^20 samples;
 //! - the seat test: a 120 s EM3 test signal, and SEAT of one test person (three 120 s runs);
@@ -70,6 +72,51 @@ fn coupled_step(c: &mut Criterion) {
     });
     let name = "truck+seat(air spring, friction, end stops, table damper)+smc, 10k steps";
     bench_seat_step(&mut g, name, &table.system().unwrap());
+    g.finish();
+}
+
+/// Where a one-way coupled step's time goes, 10k steps each: the truck on a sampled road, the
+/// truck on a streamed road (the road generated as it is read), and the seat under SMC on the
+/// recorded floor alone.
+fn one_way_parts(c: &mut Criterion) {
+    const STEPS: usize = 10_000;
+    let s = System::default();
+    let cfg = RideConfig::default();
+    let mut g = c.benchmark_group("one_way_step_parts");
+    g.throughput(Throughput::Elements(STEPS as u64));
+    let (_, sampled) = ride::RideRoad::sample(&s, &cfg, None).unwrap();
+    let (_, planned) = ride::RideRoad::plan(&s, &cfg, None).unwrap();
+    let mut floor = vec![ridelab::sim::FloorStep::default(); STEPS];
+    g.bench_function("truck alone (floor track), sampled road, 10k steps", |b| {
+        b.iter(|| {
+            let base = ridelab::sim::TruckOnRoad { truck: s.truck, road: &sampled };
+            let Ok(mut track) = ridelab::sim::FloorTrack::new(base, s.dt_s) else { unreachable!() };
+            track.fill(&mut floor);
+            black_box(floor[STEPS - 1])
+        })
+    });
+    g.bench_function("truck alone (floor track), streamed road, 10k steps", |b| {
+        b.iter(|| {
+            let base = ridelab::sim::TruckOnRoad { truck: s.truck, road: planned.start() };
+            let Ok(mut track) = ridelab::sim::FloorTrack::new(base, s.dt_s) else { unreachable!() };
+            track.fill(&mut floor);
+            black_box(floor[STEPS - 1])
+        })
+    });
+    let controller = s.controller(ControllerKind::Smc).unwrap();
+    let block = ridelab::cosim::HeldSeatBlock::held(s.er_seat(), controller, s.dt_s, 1000.0).unwrap();
+    g.bench_function("seat+smc on the recorded floor, 10k steps", |b| {
+        b.iter_batched(
+            || block.clone(),
+            |mut block| {
+                for f in &floor {
+                    block.advance_on(f);
+                }
+                black_box(*block.lp.state())
+            },
+            BatchSize::SmallInput,
+        )
+    });
     g.finish();
 }
 
@@ -175,5 +222,5 @@ fn scaling(s: &System, base: &RideConfig, grid: &compare::CompareGrid) {
     );
 }
 
-criterion_group!(benches, coupled_step, ride_100s, welch, seat_test, compare_throughput);
+criterion_group!(benches, coupled_step, one_way_parts, ride_100s, welch, seat_test, compare_throughput);
 criterion_main!(benches);

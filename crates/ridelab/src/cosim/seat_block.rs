@@ -8,7 +8,7 @@ use crate::error::Result;
 use crate::occupant::Occupant;
 use crate::seat::Seat;
 use crate::signals::{self, Signal};
-use crate::sim::{Base, ClosedLoop, Held, Prescribed, SeatOn, StateVector, StepStart};
+use crate::sim::{Base, ClosedLoop, FloorStep, Held, Prescribed, SeatOn, StateVector, StepStart};
 
 /// The seat (damper `D`, occupant `O`) under controller `C` on the base `B`, as one block.
 #[derive(Debug, Clone)]
@@ -100,6 +100,14 @@ impl<D: Damper, O: Occupant, C: Controller> HeldSeatBlock<D, O, C> {
     /// The seat under `controller` driven by a floor motion held over each step.
     pub fn held(seat: Seat<D, O>, controller: C, dt_s: f64, sample_rate_hz: f64) -> Result<Self> {
         Self::new(seat, Prescribed { motion: Held::default() }, controller, dt_s, sample_rate_hz)
+    }
+
+    /// One internal step on a recorded floor: the floor at each RK4 stage of a base integrated
+    /// on its own ([`FloorTrack`](crate::sim::FloorTrack)), which steps the seat exactly as on
+    /// that base. Returns what the step started from.
+    #[inline]
+    pub fn advance_on(&mut self, floor: &FloorStep) -> StepStart<SeatOn<Prescribed<Held>, D, O>> {
+        self.lp.step_with(&floor.stages, &floor.end)
     }
 }
 

@@ -1,7 +1,7 @@
 //! The ride against references independent of it: the frequency-domain prediction, determinism
 //! in the seed and across threads, causality, the road's variance.
 
-use super::run::metrics_beside;
+use super::run::pipelined;
 use super::*;
 use crate::control::ControllerKind;
 use crate::system::System;
@@ -35,25 +35,84 @@ fn passive_cushion_rms_matches_the_frequency_domain_prediction() {
 }
 
 #[test]
-fn metrics_beside_the_stepping_give_the_serial_loops_numbers() {
-    // Outside a pool a long ride accumulates its metrics on a second thread; inside one it
-    // runs serially. Both must give the same bytes, history included.
-    let sys = System::default();
+fn a_pipelined_ride_gives_the_serial_loops_numbers() {
+    // Outside a pool a long ride uses a second thread: the truck ahead of the seat (one-way), the
+    // metrics beside the stepping (two-way); inside one it runs serially. Both must give the
+    // same bytes, history included.
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-    for (road, kind, speed_m_s) in
-        [("asphalt", ControllerKind::Smc, 0.0), ("iso8608:C", ControllerKind::Skyhook, 15.0)]
-    {
-        let cfg = RideConfig { duration_s: 70.0, history_decimation: 7, speed_m_s, ..short(road) };
-        let (warm, n) = cfg.steps(sys.dt_s);
-        assert!(metrics_beside(warm + n));
-        let beside = run_kind(&sys, &cfg, kind).unwrap();
-        let serial = pool.install(|| run_kind(&sys, &cfg, kind)).unwrap();
-        let json = |r: &RideResult| serde_json::to_string(&r.summary).unwrap();
-        assert_eq!(json(&beside), json(&serial), "{road}");
-        let (a, b) = (beside.history.unwrap(), serial.history.unwrap());
-        assert_eq!((a.time_s, a.cushion_accel_m_s2, a.command), (b.time_s, b.cushion_accel_m_s2, b.command));
-        assert_eq!(beside.cushion_psd.density, serial.cushion_psd.density, "{road}");
+    for coupling in ["one-way", "two-way"] {
+        let sys =
+            crate::scenario::Scenario::from_toml_str(&format!("[truck]\ncoupling = \"{coupling}\"\n"), "t")
+                .unwrap()
+                .system()
+                .unwrap();
+        for (road, kind, speed_m_s) in
+            [("asphalt", ControllerKind::Smc, 0.0), ("iso8608:C", ControllerKind::Skyhook, 15.0)]
+        {
+            let cfg = RideConfig { duration_s: 70.0, history_decimation: 7, speed_m_s, ..short(road) };
+            let (warm, n) = cfg.steps(sys.dt_s);
+            assert!(pipelined(warm + n));
+            let two = run_kind(&sys, &cfg, kind).unwrap();
+            let serial = pool.install(|| run_kind(&sys, &cfg, kind)).unwrap();
+            let json = |r: &RideResult| serde_json::to_string(&r.summary).unwrap();
+            assert_eq!(json(&two), json(&serial), "{coupling} {road}");
+            let (a, b) = (two.history.unwrap(), serial.history.unwrap());
+            assert_eq!(
+                (a.time_s, a.cushion_accel_m_s2, a.command),
+                (b.time_s, b.cushion_accel_m_s2, b.command)
+            );
+            assert_eq!(two.cushion_psd.density, serial.cushion_psd.density, "{coupling} {road}");
+        }
     }
+}
+
+/// The seat on a floor recorded from the truck integrated on its own against the seat block on
+/// the truck, the coupled RK4 of both (the path every ride took before the floor was shared):
+/// state, outputs and damper state equal bit for bit at every step, for the paper's seat and
+/// for seats with the elements and models a ride can hold (an MR damper whose internal state
+/// follows the stroke over the step, the field's lag with a slower controller, friction, an air
+/// spring, end stops, an occupant with states of its own), on streamed and sampled roads and a
+/// shock.
+#[test]
+fn a_seat_on_the_recorded_floor_is_the_seat_on_the_coupled_truck_bit_for_bit() {
+    use crate::cosim::{HeldSeatBlock, SeatBlock};
+    use crate::sim::{FloorTrack, TruckOnRoad};
+    let seats = [
+        "",
+        "[damper]\nmodel = \"mr-spencer\"\n",
+        "[control]\nfield_lag_s = 0.004\nsample_rate_hz = 250.0\n",
+        "[seat]\noccupant = \"fairley-griffin\"\n[seat.spring]\nmodel = \"air\"\n[seat.end_stops]\nmodel = \"hunt-crossley\"\n[seat.friction]\nforce_n = 40.0\n",
+    ];
+    for (toml, road) in seats.iter().zip(["asphalt", "paved", "iso8608:D", "bump:0.08:0.5"]) {
+        let sys = crate::scenario::Scenario::from_toml_str(toml, "t").unwrap().system().unwrap();
+        let cfg = RideConfig { duration_s: 4.0, speed_m_s: 12.0, ..short(road) };
+        let (_, planned) = RideRoad::plan(&sys, &cfg, None).unwrap();
+        crate::with_seat!(sys, |seat| {
+            let (dt, rate) = (sys.dt_s, sys.control.sample_rate_hz);
+            let controller = || sys.controller(ControllerKind::Smc).unwrap();
+            let base = TruckOnRoad { truck: sys.truck, road: planned.start() };
+            let mut coupled = SeatBlock::new(seat, base, controller(), dt, rate).unwrap();
+            let base = TruckOnRoad { truck: sys.truck, road: planned.start() };
+            let Ok(mut track) = FloorTrack::new(base, dt) else { panic!("one-way") };
+            let mut held = HeldSeatBlock::held(seat, controller(), dt, rate).unwrap();
+            let (warm, n) = cfg.steps(dt);
+            for i in 0..warm + n {
+                let (a, floor) = (coupled.advance(), track.step());
+                let b = held.advance_on(&floor);
+                let (oa, ob) = (coupled.outputs_at(&a), held.outputs_at(&b));
+                // Debug text: bit for bit, the head's NaN of a rigid occupant and signed zeros too.
+                assert_eq!(format!("{oa:?}"), format!("{ob:?}"), "{toml} step {i}");
+                assert_eq!(a.state.seat, b.state.seat, "{toml} step {i}");
+                assert_eq!(format!("{:?}", a.damper), format!("{:?}", b.damper), "{toml} step {i}");
+                assert_eq!(a.input.front_m, floor.road_front_m);
+            }
+            assert_eq!(coupled.lp.state().seat, held.lp.state().seat);
+            assert!(held.current_outputs().travel_m != 0.0, "{toml}: the seat moved");
+        });
+    }
+    let two = crate::scenario::Scenario::from_toml_str("[truck]\ncoupling = \"two-way\"\n", "t").unwrap();
+    let road = crate::road::RoadSignal::new(0.0, 1.0, Vec::new(), None, 0.0);
+    assert!(FloorTrack::new(TruckOnRoad { truck: two.system().unwrap().truck, road: &road }, 1e-3).is_err());
 }
 
 #[test]

@@ -5,7 +5,7 @@ use super::plant::Base;
 use super::platform::{PlatformInput, PlatformMotion};
 use crate::road::{RoadInput, RoadProfile};
 use crate::state::NoState;
-use crate::truck::{Truck, TruckState};
+use crate::truck::{Coupling, Truck, TruckState};
 
 /// A platform whose motion is prescribed: it has no states and the seat does not load it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,6 +36,10 @@ impl<F: PlatformInput> Base for Prescribed<F> {
     #[inline(always)]
     fn floor_accel(&self, u: &PlatformMotion, _: &NoState, _: &NoState) -> f64 {
         u.a0_m_s2
+    }
+
+    fn feels_seat(&self) -> bool {
+        false
     }
 }
 
@@ -70,5 +74,9 @@ impl<R: RoadProfile> Base for TruckOnRoad<R> {
     #[inline(always)]
     fn floor_accel(&self, _: &RoadInput, _: &TruckState, dz: &TruckState) -> f64 {
         self.truck.floor_point(dz).1
+    }
+
+    fn feels_seat(&self) -> bool {
+        self.truck.config.coupling == Coupling::TwoWay
     }
 }

@@ -2,8 +2,11 @@
 //! second thread that consumes them in order, so that a single long ride uses two cores and
 //! gives the same numbers as a serial loop (the sink sees the same samples in the same order).
 //!
+//! The other way round, [`run_ahead`] runs a source ahead of the stepping on a second thread (the
+//! truck's floor, [`FloorTrack`](super::FloorTrack), ahead of the seat that rides it).
+//!
 //! The chunks circulate in a fixed set of buffers (allocated once, then recycled), so the hot
-//! loop stays free of allocation; a push is a store and a length check.
+//! loop stays free of allocation; a push or a pull is a memory access and a length check.
 
 use std::sync::mpsc::{sync_channel, Receiver, SyncSender};
 
@@ -73,9 +76,109 @@ pub fn run_beside<T: Send, R>(mut sink: impl FnMut(&T) + Send, body: impl FnOnce
     })
 }
 
+/// Items per chunk a source hands ahead. Small, so that the buffers in circulation stay in the
+/// cores' caches: a floor step is 104 bytes, 26 KiB a chunk. A 10 000 s ride took 1.1–1.25 s
+/// at 128 and 1.5–2.1 s at 1024 (3 runs each, 2 cores), the source stalling on the lines that
+/// the other core last read.
+const AHEAD_CHUNK: usize = 256;
+
+/// The stepping side of [`run_ahead`]: where the loop pulls the source's items, in order.
+#[derive(Debug)]
+pub struct Ahead<T> {
+    buf: Vec<T>,
+    at: usize,
+    full: Receiver<Vec<T>>,
+    empty: SyncSender<Vec<T>>,
+}
+
+impl<T: Copy> Ahead<T> {
+    /// The next item; `None` after the last.
+    #[inline(always)]
+    pub fn pull(&mut self) -> Option<T> {
+        if self.at == self.buf.len() && !self.take_next() {
+            return None;
+        }
+        self.at += 1;
+        Some(self.buf[self.at - 1])
+    }
+
+    /// Returns the consumed buffer and takes the next filled one (false: the source is done).
+    #[cold]
+    fn take_next(&mut self) -> bool {
+        let Ok(next) = self.full.recv() else { return false };
+        let used = std::mem::replace(&mut self.buf, next);
+        // A closed channel means the source is done or panicked; the join reports a panic.
+        let _ = self.empty.send(used);
+        self.at = 0;
+        !self.buf.is_empty()
+    }
+}
+
+/// Runs `source` on a second thread, `items` of its items ahead of `body` on this one, which
+/// pulls them in order from its [`Ahead`]; returns what `body` returns. `source` fills a slice
+/// with its next items each time (the same items in the same order as a serial loop calling it
+/// on slices of any length). A `body` that returns or unwinds early stops the source.
+pub fn run_ahead<T: Copy + Default + Send, R>(
+    items: usize,
+    mut source: impl FnMut(&mut [T]) + Send,
+    body: impl FnOnce(&mut Ahead<T>) -> R,
+) -> R {
+    std::thread::scope(|scope| {
+        let (full_tx, full_rx) = sync_channel::<Vec<T>>(BUFFERS);
+        let (empty_tx, empty_rx) = sync_channel::<Vec<T>>(BUFFERS);
+        for _ in 1..BUFFERS {
+            let _ = empty_tx.send(vec![T::default(); AHEAD_CHUNK]);
+        }
+        let producer = scope.spawn(move || {
+            let mut left = items;
+            while left > 0 {
+                // The consumer is gone (done or unwinding): stop.
+                let Ok(mut buf) = empty_rx.recv() else { return };
+                let n = left.min(AHEAD_CHUNK);
+                buf.resize(n, T::default());
+                source(&mut buf);
+                left -= n;
+                if full_tx.send(buf).is_err() {
+                    return;
+                }
+            }
+        });
+        let mut ahead = Ahead { buf: Vec::new(), at: 0, full: full_rx, empty: empty_tx };
+        let out = body(&mut ahead);
+        drop(ahead);
+        if let Err(panic) = producer.join() {
+            std::panic::resume_unwind(panic);
+        }
+        out
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_body_pulls_every_item_in_order_and_an_early_stop_ends_the_source() {
+        for n in [0, 1, AHEAD_CHUNK - 1, AHEAD_CHUNK, AHEAD_CHUNK + 1, 9 * AHEAD_CHUNK + 5] {
+            let mut next = 0usize;
+            let source = |out: &mut [usize]| {
+                out.iter_mut().for_each(|x| {
+                    *x = next;
+                    next += 1;
+                })
+            };
+            let got = run_ahead(n, source, |a| std::iter::from_fn(|| a.pull()).collect::<Vec<_>>());
+            assert_eq!(got, (0..n).collect::<Vec<_>>(), "n = {n}");
+        }
+        // A body that stops after 3 items of a source of 10⁹ returns at once.
+        let first =
+            run_ahead(1_000_000_000, |out: &mut [u8]| out.fill(7), |a| [a.pull(), a.pull(), a.pull()]);
+        assert_eq!(first, [Some(7); 3]);
+        let r = std::panic::catch_unwind(|| {
+            run_ahead(usize::MAX, |out: &mut [u8]| out.fill(1), |_| panic!("the consumer failed"))
+        });
+        assert!(r.is_err());
+    }
 
     #[test]
     fn the_sink_sees_every_sample_in_order_across_chunk_boundaries() {

@@ -3,7 +3,7 @@
 //! the plant is integrated by RK4 at the integration step with the damper's state held over it.
 
 use super::plant::Plant;
-use super::rk4::rk4_step_with_inputs;
+use super::rk4::{rk4_step_of, StageInputs};
 use crate::control::{actuate, Actuation, Controller, Sampler};
 use crate::damper::Damper;
 use crate::error::Result;
@@ -111,8 +111,22 @@ impl<P: Plant, C: Controller> ClosedLoop<P, C> {
         let t = self.steps as f64 * dt;
         let plant = &self.plant;
         let inputs = [plant.input(t), plant.input(t + 0.5 * dt), plant.input(t + dt)];
+        let end = inputs[2];
+        self.step_with(&inputs, &end)
+    }
+
+    /// [`step`](Self::step) with the input of each RK4 stage given (`inputs`, the first at the
+    /// step's start) and the input at its end with the state there (`end`, for the damper's
+    /// stroke over the step): a seat on a floor recorded from a truck integrated on its own
+    /// ([`FloorTrack`](super::FloorTrack)) steps exactly as on the truck.
+    #[inline]
+    pub fn step_with(&mut self, inputs: &impl StageInputs<P::Input>, end: &P::Input) -> StepStart<P> {
+        let dt = self.dt_s;
+        let t = self.steps as f64 * dt;
+        let plant = &self.plant;
+        let first = *inputs.stage(0);
         if self.sampler.due() {
-            let obs = plant.observe(t, &inputs[0], &self.state);
+            let obs = plant.observe(t, &first, &self.state);
             let demand = self.controller.demand(&obs);
             self.last = actuate(plant.damper(), &mut self.damper, obs.stroke(), demand);
         }
@@ -120,14 +134,14 @@ impl<P: Plant, C: Controller> ClosedLoop<P, C> {
         damper.begin_step(&mut self.damper, dt);
         self.last.applied = damper.applied_command(&self.damper);
         let held = self.damper;
-        let from = plant.stroke(&inputs[0], &self.state);
+        let from = plant.stroke(&first, &self.state);
         let start = self.state;
         let (next, slope) =
-            rk4_step_with_inputs(&self.state, dt, inputs, |u, s| plant.derivative(u, s, &held));
-        damper.end_step(&mut self.damper, from, plant.stroke(&inputs[2], &next), dt);
+            rk4_step_of(&self.state, dt, inputs, |u: &P::Input, s: &P::State| plant.derivative(u, s, &held));
+        damper.end_step(&mut self.damper, from, plant.stroke(end, &next), dt);
         self.state = next;
         self.steps += 1;
-        StepStart { t_s: t, input: inputs[0], state: start, slope, damper: held }
+        StepStart { t_s: t, input: first, state: start, slope, damper: held }
     }
 
     /// True while every state is finite.

@@ -48,4 +48,8 @@ pub trait Base {
     fn derivative(&self, u: &Self::Input, s: &Self::State, seat_force_n: f64) -> Self::State;
     /// The floor point's acceleration from the state derivative, m/s².
     fn floor_accel(&self, u: &Self::Input, s: &Self::State, ds: &Self::State) -> f64;
+    /// Whether the seat's force moves the base (the two-way coupled truck). A base that does
+    /// not feel it can be integrated on its own, once for any number of seats
+    /// ([`FloorTrack`](super::FloorTrack)).
+    fn feels_seat(&self) -> bool;
 }

@@ -37,6 +37,37 @@ impl<S: StateVector> Stages for S {
     }
 }
 
+/// The inputs of RK4's four stages: the step's start, middle and end (`[U; 3]`, the two middle
+/// stages sharing one, for an input that is a function of time), or one per stage (`[U; 4]`, for
+/// an input recorded from another system's own stages: the cabin floor of a truck integrated
+/// on its own, [`FloorTrack`](super::FloorTrack)).
+pub trait StageInputs<U> {
+    /// The input of stage `k` (0..4).
+    fn stage(&self, k: usize) -> &U;
+}
+
+impl<U> StageInputs<U> for [U; 3] {
+    #[inline(always)]
+    fn stage(&self, k: usize) -> &U {
+        const INPUT: [usize; 4] = [0, 1, 1, 2];
+        &self[INPUT[k]]
+    }
+}
+
+impl<U, I: StageInputs<U>> StageInputs<U> for &I {
+    #[inline(always)]
+    fn stage(&self, k: usize) -> &U {
+        (*self).stage(k)
+    }
+}
+
+impl<U> StageInputs<U> for [U; 4] {
+    #[inline(always)]
+    fn stage(&self, k: usize) -> &U {
+        &self[k]
+    }
+}
+
 /// One classic RK4 step of ẋ = f(t, x) from `x` at `t` over `dt`.
 #[inline(always)]
 pub fn rk4_step<S: StateVector, F>(x: &S, t: f64, dt: f64, f: F) -> S
@@ -67,16 +98,20 @@ where
     rk4_step_of(x, dt, inputs, f)
 }
 
-/// [`rk4_step_with_inputs`] of a model's [`Slope`].
+/// [`rk4_step_with_inputs`] of a model's [`Slope`], with the inputs of each stage.
 #[inline(always)]
-pub fn rk4_step_of<S: Stages, U, F: Slope<U, S>>(x: &S, dt: f64, inputs: [U; 3], mut f: F) -> (S, S) {
+pub fn rk4_step_of<S: Stages, U, F: Slope<U, S>>(
+    x: &S,
+    dt: f64,
+    inputs: impl StageInputs<U>,
+    mut f: F,
+) -> (S, S) {
     // The four stages in one loop: one call site of `f`, which the compiler then inlines.
     const NODE: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
-    const INPUT: [usize; 4] = [0, 1, 1, 2];
     const WEIGHT: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
     let (mut sum, mut k, mut k1) = (*x, S::zero(), S::zero());
     for stage in 0..4 {
-        k = f.slope(&inputs[INPUT[stage]], &x.add_scaled(&k, NODE[stage] * dt));
+        k = f.slope(inputs.stage(stage), &x.add_scaled(&k, NODE[stage] * dt));
         sum = sum.add_scaled(&k, WEIGHT[stage] * dt);
         if stage == 0 {
             k1 = k;
