@@ -8,6 +8,7 @@
 use rayon::prelude::*;
 
 use super::cells::{CompareGrid, Job};
+use super::kernel::{FloorLanes, FloorLanesTrack, LaneOutputs, SeatLaneRides};
 use super::twins::{Stepped, Twins};
 use super::{BatchedRides, RoadLanes};
 use crate::comfort::{time_domain_filter, LaneMetrics, LaneSample, RideScore, Weighting, WeightingMethod};
@@ -23,7 +24,8 @@ use serde::Serialize;
 /// Rides stepped at once (eight f64 lanes: one AVX-512 register, two AVX2 registers).
 pub const LANES: usize = 8;
 
-/// Steps of road generated at a time for a batch (its memory: 3 × 2 × 8 × 8 B a step).
+/// Steps of road or floor made at a time for a batch (its memory: 3 × 2 × 8 × 8 B a step of
+/// road, 9 × 8 × 8 B of floor).
 const CHUNK_STEPS: usize = 1024;
 
 /// Which path a grid's rides may take.
@@ -129,7 +131,12 @@ impl KernelPath {
     }
 
     /// One chunk of steps of a batch into its sink.
-    fn run_chunk(self, rides: &mut BatchedRides<LANES>, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_>) {
+    fn run_chunk<R: LaneRides>(
+        self,
+        rides: &mut R,
+        sink: &mut LaneMetrics<LANES>,
+        chunk: Chunk<'_, R::Input>,
+    ) {
         match self {
             // SAFETY: `detect` chose these paths only where the CPU has the features.
             #[cfg(target_arch = "x86_64")]
@@ -137,6 +144,23 @@ impl KernelPath {
             #[cfg(target_arch = "x86_64")]
             KernelPath::Avx2 => unsafe { chunk_avx2(rides, sink, chunk) },
             _ => chunk_steps(rides, sink, chunk),
+        }
+    }
+
+    /// The trucks' floors over a chunk of roads.
+    fn track_chunk(
+        self,
+        track: &mut FloorLanesTrack<LANES>,
+        road: &[[RoadLanes<LANES>; 3]],
+        out: &mut [FloorLanes<LANES>],
+    ) {
+        match self {
+            // SAFETY: as above.
+            #[cfg(target_arch = "x86_64")]
+            KernelPath::Avx512 => unsafe { track_avx512(track, road, out) },
+            #[cfg(target_arch = "x86_64")]
+            KernelPath::Avx2 => unsafe { track_avx2(track, road, out) },
+            _ => track_steps(track, road, out),
         }
     }
 }
@@ -286,19 +310,52 @@ struct Ready {
     speed_m_s: f64,
 }
 
-/// A chunk of steps: the road at each step's start, middle and end, the first step's index and
-/// the run-in's length in steps.
+/// A batch's rides in lanes, stepped on their input of a step: the roads (the coupled truck)
+/// or the recorded floors (the seats alone).
+trait LaneRides: Send {
+    /// What a step takes.
+    type Input: Copy + Default + Send + Sync;
+    /// One step; the outputs at its start.
+    fn step(&mut self, input: &Self::Input) -> LaneOutputs<LANES>;
+    /// Whether ride `lane`'s states are finite.
+    fn is_finite(&self, lane: usize) -> bool;
+}
+
+impl LaneRides for BatchedRides<LANES> {
+    type Input = [RoadLanes<LANES>; 3];
+    #[inline(always)]
+    fn step(&mut self, road: &Self::Input) -> LaneOutputs<LANES> {
+        BatchedRides::step(self, road)
+    }
+    fn is_finite(&self, lane: usize) -> bool {
+        BatchedRides::is_finite(self, lane)
+    }
+}
+
+impl LaneRides for SeatLaneRides<LANES> {
+    type Input = FloorLanes<LANES>;
+    #[inline(always)]
+    fn step(&mut self, floor: &Self::Input) -> LaneOutputs<LANES> {
+        SeatLaneRides::step(self, floor)
+    }
+    fn is_finite(&self, lane: usize) -> bool {
+        SeatLaneRides::is_finite(self, lane)
+    }
+}
+
+/// A chunk of steps: each step's input, the first step's index and the run-in's length in
+/// steps.
 #[derive(Clone, Copy)]
-struct Chunk<'a> {
-    road: &'a [[RoadLanes<LANES>; 3]],
+struct Chunk<'a, I> {
+    input: &'a [I],
     first: usize,
     warm: usize,
 }
 
 #[inline(always)]
-fn chunk_steps(rides: &mut BatchedRides<LANES>, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_>) {
-    for (s, road) in chunk.road.iter().enumerate() {
-        let o = rides.step(road);
+fn chunk_steps<R: LaneRides>(rides: &mut R, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_, R::Input>) {
+    for (s, input) in chunk.input.iter().enumerate() {
+        let o = rides.step(input);
         if chunk.first + s >= chunk.warm {
             sink.push(&LaneSample {
                 cushion_m_s2: o.cushion_accel_m_s2,
@@ -312,14 +369,45 @@ fn chunk_steps(rides: &mut BatchedRides<LANES>, sink: &mut LaneMetrics<LANES>, c
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn chunk_avx2(rides: &mut BatchedRides<LANES>, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_>) {
+fn chunk_avx2<R: LaneRides>(rides: &mut R, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_, R::Input>) {
     chunk_steps(rides, sink, chunk)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-fn chunk_avx512(rides: &mut BatchedRides<LANES>, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_>) {
+fn chunk_avx512<R: LaneRides>(rides: &mut R, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_, R::Input>) {
     chunk_steps(rides, sink, chunk)
+}
+
+#[inline(always)]
+fn track_steps(
+    track: &mut FloorLanesTrack<LANES>,
+    road: &[[RoadLanes<LANES>; 3]],
+    out: &mut [FloorLanes<LANES>],
+) {
+    for (r, o) in road.iter().zip(out) {
+        *o = track.step(r);
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn track_avx2(
+    track: &mut FloorLanesTrack<LANES>,
+    road: &[[RoadLanes<LANES>; 3]],
+    out: &mut [FloorLanes<LANES>],
+) {
+    track_steps(track, road, out)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn track_avx512(
+    track: &mut FloorLanesTrack<LANES>,
+    road: &[[RoadLanes<LANES>; 3]],
+    out: &mut [FloorLanes<LANES>],
+) {
+    track_steps(track, road, out)
 }
 
 /// The rides of a batch of covered cells (one key), per cell in `kinds` order with the ride's
@@ -366,50 +454,139 @@ fn step_batch(
     let (warm, steps) = cells[0].cfg.steps(dt);
     let filter = time_domain_filter(Weighting::Wk, 1.0 / dt)?;
     let limits = Lanes::from_fn(|i| lane(i).cfg.travel_limit_m);
-    let mut batches = Vec::with_capacity(kinds.len());
-    for (k, &kind) in kinds.iter().enumerate().filter(|&(k, _)| stepped[k]) {
-        let controllers: Vec<_> =
+    let controllers = |kind| -> Option<[_; LANES]> {
+        let built: Vec<_> =
             (0..LANES).map(|i| lane(i).system.bare_controller(kind)).collect::<Result<_>>().ok()?;
-        let controllers: [_; LANES] = std::array::from_fn(|i| controllers[i]);
-        let seats = std::array::from_fn(|i| lane(i).system.er_seat());
-        let rides =
-            BatchedRides::new(first.truck, seats, controllers, dt, first.control.sample_rate_hz).ok()?;
-        batches.push((k, rides, LaneMetrics::new(&filter, limits)));
-    }
-    let mut roads: Vec<StartedRoad<'_>> = cells.iter().map(|c| c.road.start()).collect();
-    let total = warm + steps;
-    let chunk_len = |first_step: usize| CHUNK_STEPS.min(total - first_step);
-    let mut now = vec![[RoadLanes::<LANES>::default(); 3]; CHUNK_STEPS.min(total)];
-    let mut next = now.clone();
-    fill_roads(&roads, &mut now[..chunk_len(0)], 0, dt);
-    let mut reported = RidesDone::new(m * batches.len(), total);
-    for first_step in (0..total).step_by(CHUNK_STEPS) {
-        let len = chunk_len(first_step);
-        let ahead = first_step + len;
-        // Each controller's lanes are independent, so the pool steps them side by side while the
-        // next chunk's roads are generated: a grid of one batch still uses every core, and the
-        // bytes are those of a serial loop (the roads are read in the same order).
-        let chunk = Chunk { road: &now[..len], first: first_step, warm };
-        let (roads, into) = (&mut roads, &mut next);
-        rayon::join(
-            || batches.par_iter_mut().for_each(|(_, rides, sink)| path.run_chunk(rides, sink, chunk)),
-            // Moved in: the roads are Send, not Sync (a streamed road keeps its state in a cell).
-            move || {
-                if ahead < total {
-                    fill_roads(roads, &mut into[..chunk_len(ahead)], ahead, dt);
-                }
-            },
-        );
-        std::mem::swap(&mut now, &mut next);
-        reported.advance(ahead, progress);
-    }
-    let mut per_cell: Vec<Vec<Option<Result<RideScore>>>> = vec![vec![None; kinds.len()]; m];
-    for (k, rides, sink) in &batches {
+        Some(std::array::from_fn(|i| built[i]))
+    };
+    let seats = || std::array::from_fn(|i| lane(i).system.er_seat());
+    let rate = first.control.sample_rate_hz;
+    let kinds_stepped = || kinds.iter().enumerate().filter(|&(k, _)| stepped[k]);
+    let roads: Vec<StartedRoad<'_>> = cells.iter().map(|c| c.road.start()).collect();
+    let run = Run { total: warm + steps, warm, dt, path, rides: m * kinds_stepped().count() };
+    let sink = || LaneMetrics::new(&filter, limits);
+    let finished = match FloorLanesTrack::new(first.truck, dt) {
+        // One-way: the trucks once for every controller's seats.
+        Some(track) => {
+            let mut batches = Vec::with_capacity(kinds.len());
+            for (k, &kind) in kinds_stepped() {
+                batches.push((k, SeatLaneRides::new(seats(), controllers(kind)?, dt, rate).ok()?, sink()));
+            }
+            let finite = run.floors(roads, track, &mut batches, progress);
+            finish(&batches, m, kinds.len(), |j| finite[j])
+        }
+        None => {
+            let mut batches = Vec::with_capacity(kinds.len());
+            for (k, &kind) in kinds_stepped() {
+                batches.push((
+                    k,
+                    BatchedRides::new(first.truck, seats(), controllers(kind)?, dt, rate).ok()?,
+                    sink(),
+                ));
+            }
+            run.roads(roads, &mut batches, progress);
+            finish(&batches, m, kinds.len(), |_| true)
+        }
+    };
+    Some(finished)
+}
+
+/// Each cell's scores in `kinds` order from the batches (`None` for the controllers not
+/// stepped); `base_finite` says whether a lane's truck stayed finite.
+fn finish<R: LaneRides>(
+    batches: &[(usize, R, LaneMetrics<LANES>)],
+    cells: usize,
+    kinds: usize,
+    base_finite: impl Fn(usize) -> bool,
+) -> Vec<Vec<Option<Result<RideScore>>>> {
+    let mut per_cell: Vec<Vec<Option<Result<RideScore>>>> = vec![vec![None; kinds]; cells];
+    for (k, rides, sink) in batches {
         for (j, cell) in per_cell.iter_mut().enumerate() {
-            cell[*k] = Some(if rides.is_finite(j) { sink.finish(j) } else { Err(ride::diverged()) });
+            let finite = base_finite(j) && rides.is_finite(j);
+            cell[*k] = Some(if finite { sink.finish(j) } else { Err(ride::diverged()) });
         }
     }
-    Some(per_cell)
+    per_cell
+}
+
+/// How a batch runs: its steps, the run-in's, the step (s), the instructions and the rides it
+/// reports.
+struct Run {
+    total: usize,
+    warm: usize,
+    dt: f64,
+    path: KernelPath,
+    rides: usize,
+}
+
+impl Run {
+    /// Steps `batches` chunk by chunk while `ahead` makes the next chunk's inputs: each
+    /// controller's lanes are independent, so the pool steps them side by side while the next
+    /// inputs are made, so that a grid of one batch still uses every core; the bytes are those
+    /// of a serial loop (the inputs are made in the same order).
+    fn chunks<R: LaneRides>(
+        &self,
+        batches: &mut [(usize, R, LaneMetrics<LANES>)],
+        mut ahead: impl FnMut(&mut [R::Input], usize) + Send,
+        progress: &(dyn Fn() + Sync),
+    ) {
+        let total = self.total;
+        let chunk_len = |first_step: usize| CHUNK_STEPS.min(total - first_step);
+        let mut now = vec![R::Input::default(); CHUNK_STEPS.min(total)];
+        let mut next = now.clone();
+        ahead(&mut now[..chunk_len(0)], 0);
+        let mut reported = RidesDone::new(self.rides, total);
+        for first_step in (0..total).step_by(CHUNK_STEPS) {
+            let len = chunk_len(first_step);
+            let following = first_step + len;
+            let chunk = Chunk { input: &now[..len], first: first_step, warm: self.warm };
+            let (into, ahead, path) = (&mut next, &mut ahead, self.path);
+            rayon::join(
+                || batches.par_iter_mut().for_each(|(_, rides, sink)| path.run_chunk(rides, sink, chunk)),
+                move || {
+                    if following < total {
+                        ahead(&mut into[..chunk_len(following)], following);
+                    }
+                },
+            );
+            std::mem::swap(&mut now, &mut next);
+            reported.advance(following, progress);
+        }
+    }
+
+    /// The coupled batches on the cells' roads.
+    fn roads(
+        &self,
+        roads: Vec<StartedRoad<'_>>,
+        batches: &mut [(usize, BatchedRides<LANES>, LaneMetrics<LANES>)],
+        progress: &(dyn Fn() + Sync),
+    ) {
+        let dt = self.dt;
+        // Moved in: the roads are Send, not Sync (a streamed road keeps its state in a cell).
+        self.chunks(batches, move |into, first| fill_roads(&roads, into, first, dt), progress);
+    }
+
+    /// The seats' batches on the floors of the cells' trucks, integrated once ahead of them on
+    /// the cells' roads; whether each lane's truck stayed finite.
+    fn floors(
+        &self,
+        roads: Vec<StartedRoad<'_>>,
+        mut track: FloorLanesTrack<LANES>,
+        batches: &mut [(usize, SeatLaneRides<LANES>, LaneMetrics<LANES>)],
+        progress: &(dyn Fn() + Sync),
+    ) -> [bool; LANES] {
+        let (dt, path) = (self.dt, self.path);
+        let mut road = vec![[RoadLanes::<LANES>::default(); 3]; CHUNK_STEPS.min(self.total)];
+        let trucks = &mut track;
+        // The roads moved in, as above.
+        let ahead = move |into: &mut [FloorLanes<LANES>], first: usize| {
+            let road = &mut road[..into.len()];
+            fill_roads(&roads, road, first, dt);
+            path.track_chunk(trucks, road, into);
+        };
+        self.chunks(batches, ahead, progress);
+        std::array::from_fn(|j| track.is_finite(j))
+    }
 }
 
 /// The batch's rides reported done in proportion to its steps, so that a progress bar moves

@@ -14,5 +14,8 @@ pub(crate) mod twins;
 
 pub use cells::CompareGrid;
 pub(crate) use cells::{Cell, Job};
-pub use kernel::{BatchedRides, LaneOutputs, LaneState, RoadLanes};
+pub use kernel::{
+    BatchedRides, FloorLanes, FloorLanesTrack, FloorPointLanes, LaneOutputs, LaneState, RoadLanes,
+    SeatLaneRides, SeatLaneState, TruckLanes,
+};
 pub use shard::Shard;
