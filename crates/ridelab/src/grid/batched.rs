@@ -8,17 +8,17 @@
 use rayon::prelude::*;
 
 use super::cells::{CompareGrid, Job};
-use super::kernel::{FloorLanes, FloorLanesTrack, LaneOutputs, SeatLaneRides};
+use super::kernel::{FloorLanes, FloorLanesTrack, FloorPointLanes, LaneOutputs, SeatLaneRides};
 use super::twins::{Stepped, Twins};
 use super::{BatchedRides, RoadLanes};
 use crate::comfort::{time_domain_filter, LaneMetrics, LaneSample, RideScore, Weighting, WeightingMethod};
-use crate::control::ControllerKind;
+use crate::control::{AnyController, ControllerKind};
 use crate::error::Result;
 use crate::lanes::Lanes;
 use crate::ride::{self, RideConfig, RideRoad, StartedRoad};
-use crate::road::{RoadProfile, RoadSpec};
+use crate::road::{RoadConfig, RoadProfile, RoadSpec};
 use crate::system::System;
-use crate::truck::Truck;
+use crate::truck::{Coupling, Truck};
 use serde::Serialize;
 
 /// Rides stepped at once (eight f64 lanes: one AVX-512 register, two AVX2 registers).
@@ -255,8 +255,9 @@ impl Unit {
 
 /// The jobs in units, in the order of each unit's first job (`path` `None`: every job scalar).
 /// A batch takes covered jobs of one key whose rides `twins` leaves to step under the same
-/// controllers, [`LANES`] at a time in job order, neighbours or not (a ride's bytes do not depend
-/// on its batch), so that no lane steps a ride that a twin gives.
+/// controllers, in job order, neighbours or not (a ride's bytes do not depend on its batch), so
+/// that no lane steps a ride that a twin gives: with one-way coupling every job that rides one of
+/// [`LANES`] floors (whose trucks are then integrated once), with two-way [`LANES`] jobs.
 pub(crate) fn units(
     jobs: &[Job<'_>],
     grid: &CompareGrid,
@@ -277,11 +278,45 @@ pub(crate) fn units(
             None => groups.push((key, steps, vec![i])),
         }
     }
-    for (_, _, group) in &groups {
-        out.extend(group.chunks(LANES).map(|batch| Unit::Batch(batch.to_vec())));
+    for (key, _, group) in &groups {
+        if key.truck.config.coupling == Coupling::TwoWay {
+            out.extend(group.chunks(LANES).map(|batch| Unit::Batch(batch.to_vec())));
+            continue;
+        }
+        // One-way: the jobs of up to LANES distinct floors in one unit, however many seats ride
+        // them (driver masses, designs, sweep points that leave the truck and road alone).
+        let mut floors: Vec<FloorKey> = Vec::new();
+        let mut sets: Vec<Vec<usize>> = Vec::new();
+        for &i in group {
+            let job = &jobs[i];
+            let key = floor_key(job.system, &grid.ride_for(job.base, job.cell));
+            let f = floors.iter().position(|k| *k == key).unwrap_or_else(|| {
+                floors.push(key);
+                floors.len() - 1
+            });
+            if f / LANES == sets.len() {
+                sets.push(Vec::new());
+            }
+            sets[f / LANES].push(i);
+        }
+        out.extend(sets.into_iter().map(Unit::Batch));
     }
     out.sort_by_key(|u| u.jobs()[0]);
     out
+}
+
+/// What a ride's floor is made of besides what a batch's cells share ([`BatchKey`]): the road
+/// presets, the road, the speed and the seed.
+#[derive(Debug, Clone, PartialEq)]
+struct FloorKey {
+    roads: RoadConfig,
+    road: String,
+    speed_m_s: f64,
+    seed: u64,
+}
+
+fn floor_key(system: &System, cfg: &RideConfig) -> FloorKey {
+    FloorKey { roads: system.roads.clone(), road: cfg.road.clone(), speed_m_s: cfg.speed_m_s, seed: cfg.seed }
 }
 
 /// The rides of a grid on each path, and those taken from a twin.
@@ -302,11 +337,13 @@ pub(crate) fn kernel_use(jobs: &[Job<'_>], grid: &CompareGrid, path: Option<Kern
     used
 }
 
-/// A cell made ready: its system with the cell's driver, its ride, road and speed.
+/// A cell made ready: its system with the cell's driver, its ride, its floor's lane among the
+/// batch's, its road (planned for the first cell of each floor) and speed.
 struct Ready {
     system: System,
     cfg: RideConfig,
-    road: RideRoad,
+    floor: usize,
+    road: Option<RideRoad>,
     speed_m_s: f64,
 }
 
@@ -421,12 +458,23 @@ pub(crate) fn run_batch(
     path: KernelPath,
     progress: &(dyn Fn() + Sync),
 ) -> Option<Vec<Result<Stepped>>> {
-    let mut ready = Vec::with_capacity(jobs.len());
+    let mut ready: Vec<Ready> = Vec::with_capacity(jobs.len());
+    let mut floors: Vec<FloorKey> = Vec::new();
     for job in jobs {
         let (system, cfg) = grid.cell_ride(job.system, job.base, job.cell);
-        let (_, road) = ride::RideRoad::plan(&system, &cfg, None).ok()?;
+        let key = floor_key(&system, &cfg);
+        let one_way = system.truck.config.coupling == Coupling::OneWay;
+        let floor = floors.iter().position(|k| one_way && *k == key);
+        let road = match floor {
+            Some(_) => None,
+            None => Some(ride::RideRoad::plan(&system, &cfg, None).ok()?.1),
+        };
+        let floor = floor.unwrap_or_else(|| {
+            floors.push(key);
+            floors.len() - 1
+        });
         let (_, speed_m_s) = cfg.road_and_speed(&system.roads).ok()?;
-        ready.push(Ready { system, cfg, road, speed_m_s });
+        ready.push(Ready { system, cfg, floor, road, speed_m_s });
     }
     let scores = step_batch(&ready, kinds, stepped, path, progress)?;
     Some(
@@ -438,8 +486,9 @@ pub(crate) fn run_batch(
     )
 }
 
-/// Steps the ready cells (1..=LANES) under each controller `stepped` marks; per cell, each
-/// ride's score in `kinds` order (`None` for those not stepped).
+/// Steps the ready cells (on at most [`LANES`] floors; with two-way coupling at most
+/// [`LANES`] cells) under each controller `stepped` marks; per cell, each ride's score in `kinds`
+/// order (`None` for those not stepped).
 fn step_batch(
     cells: &[Ready],
     kinds: &[ControllerKind],
@@ -447,66 +496,117 @@ fn step_batch(
     path: KernelPath,
     progress: &(dyn Fn() + Sync),
 ) -> Option<Vec<Vec<Option<Result<RideScore>>>>> {
-    let m = cells.len();
-    let lane = |i: usize| &cells[i.min(m - 1)];
     let first = &cells[0].system;
     let dt = first.dt_s;
     let (warm, steps) = cells[0].cfg.steps(dt);
     let filter = time_domain_filter(Weighting::Wk, 1.0 / dt)?;
-    let limits = Lanes::from_fn(|i| lane(i).cfg.travel_limit_m);
-    let controllers = |kind| -> Option<[_; LANES]> {
+    let rate = first.control.sample_rate_hz;
+    let kinds_stepped: Vec<(usize, ControllerKind)> =
+        kinds.iter().copied().enumerate().filter(|&(k, _)| stepped[k]).collect();
+    let roads: Vec<StartedRoad<'_>> =
+        cells.iter().filter_map(|c| c.road.as_ref().map(RideRoad::start)).collect();
+    let run = Run { total: warm + steps, warm, dt, path, rides: cells.len() * kinds_stepped.len() };
+    // The cells LANES at a time, each layout's lanes past its cells repeating its last.
+    let layouts: Vec<&[Ready]> = cells.chunks(LANES).collect();
+    let lanes = |l: &[Ready]| -> [usize; LANES] { std::array::from_fn(|i| i.min(l.len() - 1)) };
+    let seats = |l: &[Ready]| lanes(l).map(|i| l[i].system.er_seat());
+    let controllers = |l: &[Ready], kind| -> Option<[AnyController; LANES]> {
         let built: Vec<_> =
-            (0..LANES).map(|i| lane(i).system.bare_controller(kind)).collect::<Result<_>>().ok()?;
+            lanes(l).iter().map(|&i| l[i].system.bare_controller(kind)).collect::<Result<_>>().ok()?;
         Some(std::array::from_fn(|i| built[i]))
     };
-    let seats = || std::array::from_fn(|i| lane(i).system.er_seat());
-    let rate = first.control.sample_rate_hz;
-    let kinds_stepped = || kinds.iter().enumerate().filter(|&(k, _)| stepped[k]);
-    let roads: Vec<StartedRoad<'_>> = cells.iter().map(|c| c.road.start()).collect();
-    let run = Run { total: warm + steps, warm, dt, path, rides: m * kinds_stepped().count() };
-    let sink = || LaneMetrics::new(&filter, limits);
-    let finished = match FloorLanesTrack::new(first.truck, dt) {
-        // One-way: the trucks once for every controller's seats.
+    let sink =
+        |l: &[Ready]| LaneMetrics::new(&filter, Lanes::from_fn(|i| l[i.min(l.len() - 1)].cfg.travel_limit_m));
+    let mut per_cell: Vec<Vec<Option<Result<RideScore>>>> = vec![vec![None; kinds.len()]; cells.len()];
+    match FloorLanesTrack::new(first.truck, dt) {
+        // One-way: the trucks once for every controller's seats of every layout.
         Some(track) => {
-            let mut batches = Vec::with_capacity(kinds.len());
-            for (k, &kind) in kinds_stepped() {
-                batches.push((k, SeatLaneRides::new(seats(), controllers(kind)?, dt, rate).ok()?, sink()));
+            let mut riding = Vec::with_capacity(layouts.len());
+            for l in &layouts {
+                let mut batches = Vec::with_capacity(kinds_stepped.len());
+                for &(k, kind) in &kinds_stepped {
+                    batches.push((
+                        k,
+                        SeatLaneRides::new(seats(l), controllers(l, kind)?, dt, rate).ok()?,
+                        sink(l),
+                    ));
+                }
+                riding.push(OnFloors::new(lanes(l).map(|i| l[i].floor), batches));
             }
-            let finite = run.floors(roads, track, &mut batches, progress);
-            finish(&batches, m, kinds.len(), |j| finite[j])
+            let finite = run.floors(roads, track, &mut riding, progress);
+            for (n, layout) in riding.iter().enumerate() {
+                let at = n * LANES;
+                finish(&layout.batches, &mut per_cell[at..at + layouts[n].len()], |j| {
+                    finite[layout.floor[j]]
+                });
+            }
         }
         None => {
-            let mut batches = Vec::with_capacity(kinds.len());
-            for (k, &kind) in kinds_stepped() {
-                batches.push((
-                    k,
-                    BatchedRides::new(first.truck, seats(), controllers(kind)?, dt, rate).ok()?,
-                    sink(),
-                ));
+            let l = cells;
+            let mut batches = Vec::with_capacity(kinds_stepped.len());
+            for &(k, kind) in &kinds_stepped {
+                let rides = BatchedRides::new(first.truck, seats(l), controllers(l, kind)?, dt, rate).ok()?;
+                batches.push((k, rides, sink(l)));
             }
             run.roads(roads, &mut batches, progress);
-            finish(&batches, m, kinds.len(), |_| true)
+            finish(&batches, &mut per_cell, |_| true);
         }
-    };
-    Some(finished)
+    }
+    Some(per_cell)
 }
 
-/// Each cell's scores in `kinds` order from the batches (`None` for the controllers not
-/// stepped); `base_finite` says whether a lane's truck stayed finite.
+/// The scores of the cells of one layout (`per_cell`, in `kinds` order) from its batches; a
+/// lane's ride diverged where its states or (`base_finite`) its truck's did.
 fn finish<R: LaneRides>(
     batches: &[(usize, R, LaneMetrics<LANES>)],
-    cells: usize,
-    kinds: usize,
+    per_cell: &mut [Vec<Option<Result<RideScore>>>],
     base_finite: impl Fn(usize) -> bool,
-) -> Vec<Vec<Option<Result<RideScore>>>> {
-    let mut per_cell: Vec<Vec<Option<Result<RideScore>>>> = vec![vec![None; kinds]; cells];
+) {
     for (k, rides, sink) in batches {
         for (j, cell) in per_cell.iter_mut().enumerate() {
             let finite = base_finite(j) && rides.is_finite(j);
             cell[*k] = Some(if finite { sink.finish(j) } else { Err(ride::diverged()) });
         }
     }
-    per_cell
+}
+
+/// One layout of seats on a batch's floors: each lane's floor among them, the floors as its
+/// lanes take them (gathered when a lane's floor is not its own), every controller's batch.
+struct OnFloors {
+    floor: [usize; LANES],
+    own: bool,
+    gathered: Vec<FloorLanes<LANES>>,
+    batches: Vec<(usize, SeatLaneRides<LANES>, LaneMetrics<LANES>)>,
+}
+
+impl OnFloors {
+    fn new(floor: [usize; LANES], batches: Vec<(usize, SeatLaneRides<LANES>, LaneMetrics<LANES>)>) -> Self {
+        let own = floor.iter().enumerate().all(|(i, &f)| f == i);
+        Self { floor, own, gathered: Vec::new(), batches }
+    }
+
+    /// Steps every batch over the chunk of the batch's floors.
+    fn run_chunk(&mut self, chunk: Chunk<'_, FloorLanes<LANES>>, path: KernelPath) {
+        let input = if self.own {
+            chunk.input
+        } else {
+            self.gathered.clear();
+            let floor = &self.floor;
+            self.gathered.extend(chunk.input.iter().map(|f| gather(f, floor)));
+            &self.gathered
+        };
+        let chunk = Chunk { input, ..chunk };
+        self.batches.par_iter_mut().for_each(|(_, rides, sink)| path.run_chunk(rides, sink, chunk));
+    }
+}
+
+/// The floors of lanes `floor` (lane i takes floor lane `floor[i]`).
+fn gather(f: &FloorLanes<LANES>, floor: &[usize; LANES]) -> FloorLanes<LANES> {
+    let pick = |l: Lanes<LANES>| Lanes::from_fn(|i| l.0[floor[i]]);
+    FloorLanes {
+        stages: f.stages.map(|s| FloorPointLanes { q0_m: pick(s.q0_m), v0_m_s: pick(s.v0_m_s) }),
+        a0_m_s2: pick(f.a0_m_s2),
+    }
 }
 
 /// How a batch runs: its steps, the run-in's, the step (s), the instructions and the rides it
@@ -520,19 +620,19 @@ struct Run {
 }
 
 impl Run {
-    /// Steps `batches` chunk by chunk while `ahead` makes the next chunk's inputs: each
-    /// controller's lanes are independent, so the pool steps them side by side while the next
-    /// inputs are made, so that a grid of one batch still uses every core; the bytes are those
-    /// of a serial loop (the inputs are made in the same order).
-    fn chunks<R: LaneRides>(
+    /// Hands `consume` the inputs chunk by chunk while `ahead` makes the next chunk's: the
+    /// controllers' lanes are independent, so the pool steps them side by side while the next
+    /// inputs are made, and a grid of one batch still uses every core; the bytes are those of
+    /// a serial loop (the inputs are made in the same order).
+    fn chunks<I: Copy + Default + Send + Sync>(
         &self,
-        batches: &mut [(usize, R, LaneMetrics<LANES>)],
-        mut ahead: impl FnMut(&mut [R::Input], usize) + Send,
+        mut consume: impl FnMut(Chunk<'_, I>) + Send,
+        mut ahead: impl FnMut(&mut [I], usize) + Send,
         progress: &(dyn Fn() + Sync),
     ) {
         let total = self.total;
         let chunk_len = |first_step: usize| CHUNK_STEPS.min(total - first_step);
-        let mut now = vec![R::Input::default(); CHUNK_STEPS.min(total)];
+        let mut now = vec![I::default(); CHUNK_STEPS.min(total)];
         let mut next = now.clone();
         ahead(&mut now[..chunk_len(0)], 0);
         let mut reported = RidesDone::new(self.rides, total);
@@ -540,9 +640,9 @@ impl Run {
             let len = chunk_len(first_step);
             let following = first_step + len;
             let chunk = Chunk { input: &now[..len], first: first_step, warm: self.warm };
-            let (into, ahead, path) = (&mut next, &mut ahead, self.path);
+            let (into, ahead, consume) = (&mut next, &mut ahead, &mut consume);
             rayon::join(
-                || batches.par_iter_mut().for_each(|(_, rides, sink)| path.run_chunk(rides, sink, chunk)),
+                move || consume(chunk),
                 move || {
                     if following < total {
                         ahead(&mut into[..chunk_len(following)], following);
@@ -561,30 +661,34 @@ impl Run {
         batches: &mut [(usize, BatchedRides<LANES>, LaneMetrics<LANES>)],
         progress: &(dyn Fn() + Sync),
     ) {
-        let dt = self.dt;
+        let (dt, path) = (self.dt, self.path);
+        let consume = |chunk: Chunk<'_, _>| {
+            batches.par_iter_mut().for_each(|(_, rides, sink)| path.run_chunk(rides, sink, chunk))
+        };
         // Moved in: the roads are Send, not Sync (a streamed road keeps its state in a cell).
-        self.chunks(batches, move |into, first| fill_roads(&roads, into, first, dt), progress);
+        self.chunks(consume, move |into, first| fill_roads(&roads, into, first, dt), progress);
     }
 
-    /// The seats' batches on the floors of the cells' trucks, integrated once ahead of them on
-    /// the cells' roads; whether each lane's truck stayed finite.
+    /// The layouts' seats on the floors of the trucks, integrated once ahead of them on the
+    /// floors' roads (one a lane); whether each lane's truck stayed finite.
     fn floors(
         &self,
         roads: Vec<StartedRoad<'_>>,
         mut track: FloorLanesTrack<LANES>,
-        batches: &mut [(usize, SeatLaneRides<LANES>, LaneMetrics<LANES>)],
+        layouts: &mut [OnFloors],
         progress: &(dyn Fn() + Sync),
     ) -> [bool; LANES] {
         let (dt, path) = (self.dt, self.path);
         let mut road = vec![[RoadLanes::<LANES>::default(); 3]; CHUNK_STEPS.min(self.total)];
         let trucks = &mut track;
+        let consume = |chunk: Chunk<'_, _>| layouts.par_iter_mut().for_each(|l| l.run_chunk(chunk, path));
         // The roads moved in, as above.
         let ahead = move |into: &mut [FloorLanes<LANES>], first: usize| {
             let road = &mut road[..into.len()];
             fill_roads(&roads, road, first, dt);
             path.track_chunk(trucks, road, into);
         };
-        self.chunks(batches, ahead, progress);
+        self.chunks(consume, ahead, progress);
         std::array::from_fn(|j| track.is_finite(j))
     }
 }
@@ -705,6 +809,30 @@ mod tests {
         let base = RideConfig::default();
         let scalar = rows(&system, &base, &g, None);
         assert_same(&scalar, &rows(&system, &base, &g, Some(KernelPath::detect())), "two-way, lag, 250 Hz");
+    }
+
+    /// One-way, the jobs that ride one of 8 floors are one unit, whatever their driver (so their
+    /// trucks are integrated once): 24 cells on 12 floors (3 roads × 2 speeds × 2 seeds) make a
+    /// unit of 16 cells on 8 floors and one of 8 on 4. Two-way, 8 cells a unit.
+    #[test]
+    fn one_way_units_share_their_floors_across_drivers() {
+        let g = grid(vec![ControllerKind::Smc], 2);
+        let cells = g.cells();
+        let base = RideConfig::default();
+        for (coupling, sizes) in [("one-way", vec![16, 8]), ("two-way", vec![8, 8, 8])] {
+            let system = Scenario::from_toml_str(&format!("[truck]\ncoupling = \"{coupling}\"\n"), "t")
+                .unwrap()
+                .system()
+                .unwrap();
+            let jobs: Vec<Job<'_>> =
+                cells.iter().map(|cell| Job { system: &system, base: &base, cell }).collect();
+            let (kinds, _) = g.kinds();
+            let twins = Twins::find(&jobs, &kinds);
+            let units = units(&jobs, &g, Some(KernelPath::Portable), &twins);
+            let got: Vec<usize> = units.iter().map(|u| u.jobs().len()).collect();
+            assert_eq!(got, sizes, "{coupling}");
+            assert!(units.iter().all(|u| matches!(u, Unit::Batch(_))));
+        }
     }
 
     /// A batch reports its rides as its steps go, one call per ride in all: 56 rides over 10
