@@ -28,6 +28,12 @@ pub const LANES: usize = 8;
 /// road, 9 × 8 × 8 B of floor).
 const CHUNK_STEPS: usize = 1024;
 
+/// Layouts of [`LANES`] seats at most on one batch's floors: a unit's memory is that of its
+/// layouts (each holds its gathered floors, 0.6 MB a chunk, and its controllers' lanes), and
+/// beyond a few the floors' share of the work is small. A 10⁹-ride-step sweep of 2 floor sets
+/// took 373 MiB in units of 476 layouts.
+const MAX_LAYOUTS: usize = 16;
+
 /// Which path a grid's rides may take.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -256,8 +262,9 @@ impl Unit {
 /// The jobs in units, in the order of each unit's first job (`path` `None`: every job scalar).
 /// A batch takes covered jobs of one key whose rides `twins` leaves to step under the same
 /// controllers, in job order, neighbours or not (a ride's bytes do not depend on its batch), so
-/// that no lane steps a ride that a twin gives: with one-way coupling every job that rides one of
-/// [`LANES`] floors (whose trucks are then integrated once), with two-way [`LANES`] jobs.
+/// that no lane steps a ride that a twin gives: with one-way coupling the jobs that ride one of
+/// [`LANES`] floors (whose trucks are then integrated once), up to [`MAX_LAYOUTS`] × [`LANES`]
+/// of them; with two-way [`LANES`] jobs.
 pub(crate) fn units(
     jobs: &[Job<'_>],
     grid: &CompareGrid,
@@ -299,7 +306,9 @@ pub(crate) fn units(
             }
             sets[f / LANES].push(i);
         }
-        out.extend(sets.into_iter().map(Unit::Batch));
+        out.extend(
+            sets.iter().flat_map(|set| set.chunks(LANES * MAX_LAYOUTS).map(|c| Unit::Batch(c.to_vec()))),
+        );
     }
     out.sort_by_key(|u| u.jobs()[0]);
     out

@@ -37,10 +37,10 @@ pub fn run<C: Controller>(
     }
 }
 
-/// The ride of any seat under any controller on the system's truck: with one-way coupling the
-/// truck on a thread of its own ahead of the seat ([`FloorTrack`]: the same numbers as the
-/// coupled step, bit for bit), with two-way coupling the seat block on the truck; every step's
-/// outputs into the comfort sink.
+/// The ride of any seat under any controller on the system's truck: a long one-way coupled ride
+/// on its own with the truck on a thread of its own ahead of the seat ([`FloorTrack`]: the same
+/// numbers as the coupled step, bit for bit), any other the seat block on the truck (a long one
+/// with its metrics beside); every step's outputs into the comfort sink.
 fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile + Send>(
     seat: Seat<D, O>,
     system: &System,
@@ -58,40 +58,13 @@ fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile + Send>(
     let mut hist = (cfg.history_decimation > 0)
         .then(|| RideHistory::with_capacity(command.name, n.div_ceil(cfg.history_decimation)));
     let name = controller.name().to_owned();
-    let base = TruckOnRoad { truck: system.truck, road };
-    let finite = match FloorTrack::new(base, dt) {
-        Ok(mut track) => {
-            let mut block = HeldSeatBlock::held(seat, controller, dt, rate)?;
-            let mut ride = |floor: &mut dyn FnMut() -> FloorStep| {
-                let mut on_floor = OnFloor { block: &mut block, floor };
-                ride_steps(&mut on_floor, cfg, warm, n, &mut hist, |s| metrics.push(&s));
-            };
-            if pipelined(warm + n) {
-                run_ahead(
-                    warm + n,
-                    |out| track.fill(out),
-                    |ahead| {
-                        // The source gives exactly the ride's steps.
-                        ride(&mut || ahead.pull().unwrap_or_default())
-                    },
-                );
-            } else {
-                ride(&mut || track.step());
-            }
-            track.is_finite() && block.lp.is_finite()
-        }
-        Err(base) => {
-            let mut block = SeatBlock::new(seat, base, controller, dt, rate)?;
-            if pipelined(warm + n) {
-                run_beside(
-                    |s| metrics.push(s),
-                    |feed| ride_steps(&mut block, cfg, warm, n, &mut hist, |s| feed.push(s)),
-                );
-            } else {
-                ride_steps(&mut block, cfg, warm, n, &mut hist, |s| metrics.push(&s));
-            }
-            block.lp.is_finite()
-        }
+    let mut run = Steps { cfg, warm, n, hist: &mut hist, metrics: &mut metrics };
+    let long = pipelined(warm + n);
+    let finite = match FloorTrack::new(TruckOnRoad { truck: system.truck, road }, dt) {
+        Ok(track) if long => run.on_floor(track, HeldSeatBlock::held(seat, controller, dt, rate)?),
+        // Serially the coupled step is the faster (it evaluates the floor point in its slope).
+        Ok(track) => run.coupled(SeatBlock::new(seat, track.into_base(), controller, dt, rate)?, false),
+        Err(base) => run.coupled(SeatBlock::new(seat, base, controller, dt, rate)?, long),
     };
     if !finite {
         return Err(diverged());
@@ -99,6 +72,58 @@ fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile + Send>(
     let report = metrics.finish()?;
     let summary = summarize(&name, mass, cfg, &system.roads, spec, speed, command, &report);
     Ok(RideResult { summary, cushion_psd: report.cushion_psd, history: hist })
+}
+
+/// A ride's steps into its metrics and history.
+struct Steps<'a> {
+    cfg: &'a RideConfig,
+    warm: usize,
+    n: usize,
+    hist: &'a mut Option<RideHistory>,
+    metrics: &'a mut RideMetrics,
+}
+
+impl Steps<'_> {
+    /// The seat on the floor of `track`, integrated on a second thread ahead of it; whether
+    /// both stayed finite.
+    fn on_floor<R: RoadProfile + Send, D: Damper, O: Occupant, C: Controller>(
+        &mut self,
+        mut track: FloorTrack<TruckOnRoad<R>>,
+        mut block: HeldSeatBlock<D, O, C>,
+    ) -> bool {
+        let (cfg, warm, n) = (self.cfg, self.warm, self.n);
+        let (hist, metrics) = (&mut *self.hist, &mut *self.metrics);
+        run_ahead(
+            warm + n,
+            |out| track.fill(out),
+            |ahead| {
+                // The source gives exactly the ride's steps.
+                let mut seat = OnFloor { block: &mut block, next: || ahead.pull().unwrap_or_default() };
+                ride_steps(&mut seat, cfg, warm, n, hist, |s| metrics.push(&s));
+            },
+        );
+        track.is_finite() && block.lp.is_finite()
+    }
+
+    /// The seat block on the truck, its metrics beside it on a second thread when `beside`;
+    /// whether it stayed finite.
+    fn coupled<R: RoadProfile, D: Damper, O: Occupant, C: Controller>(
+        &mut self,
+        mut block: SeatBlock<TruckOnRoad<R>, D, O, C>,
+        beside: bool,
+    ) -> bool {
+        let (cfg, warm, n) = (self.cfg, self.warm, self.n);
+        let (hist, metrics) = (&mut *self.hist, &mut *self.metrics);
+        if beside {
+            run_beside(
+                |s| metrics.push(s),
+                |feed| ride_steps(&mut block, cfg, warm, n, hist, |s| feed.push(s)),
+            );
+        } else {
+            ride_steps(&mut block, cfg, warm, n, hist, |s| metrics.push(&s));
+        }
+        block.lp.is_finite()
+    }
 }
 
 /// Steps of a ride from which a ride run on its own (not as one task of a pool, whose other
@@ -126,16 +151,16 @@ impl<R: RoadProfile, D: Damper, O: Occupant, C: Controller> Stepping for SeatBlo
     }
 }
 
-/// The seat on a recorded floor, one [`FloorStep`] a step.
-struct OnFloor<'a, D: Damper, O: Occupant, C> {
+/// The seat on a recorded floor, one [`FloorStep`] a step from `next`.
+struct OnFloor<'a, D: Damper, O: Occupant, C, F> {
     block: &'a mut HeldSeatBlock<D, O, C>,
-    floor: &'a mut dyn FnMut() -> FloorStep,
+    next: F,
 }
 
-impl<D: Damper, O: Occupant, C: Controller> Stepping for OnFloor<'_, D, O, C> {
+impl<D: Damper, O: Occupant, C: Controller, F: FnMut() -> FloorStep> Stepping for OnFloor<'_, D, O, C, F> {
     #[inline(always)]
     fn step(&mut self, outputs: bool) -> Option<(SeatOutputs, f64)> {
-        let floor = (self.floor)();
+        let floor = (self.next)();
         let start = self.block.advance_on(&floor);
         outputs.then(|| (self.block.outputs_at(&start), floor.road_front_m))
     }

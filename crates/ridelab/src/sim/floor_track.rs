@@ -77,6 +77,11 @@ where
         &self.base
     }
 
+    /// The base (its states stay with the track).
+    pub fn into_base(self) -> B {
+        self.base
+    }
+
     /// Whether every state of the base is finite.
     pub fn is_finite(&self) -> bool {
         self.state.all_finite()
