@@ -31,6 +31,13 @@ macro_rules! lane_states {
         #[derive(Debug, Clone, Copy, PartialEq)]
         pub struct $name<const N: usize>(pub [Lanes<N>; $len]);
 
+        impl<const N: usize> $name<N> {
+            /// Whether every state of ride `lane` is finite.
+            pub fn finite_at(&self, lane: usize) -> bool {
+                self.0.iter().all(|s| s.0[lane].is_finite())
+            }
+        }
+
         impl<const N: usize> Stages for $name<N> {
             #[inline(always)]
             fn zero() -> Self {
@@ -265,7 +272,7 @@ impl<const N: usize> BatchedRides<N> {
 
     /// Whether every state of ride `lane` is finite.
     pub fn is_finite(&self, lane: usize) -> bool {
-        self.state.0.iter().all(|s| s.0[lane].is_finite())
+        self.state.finite_at(lane)
     }
 
     /// One integration step of every ride with the road at the step's start, middle and end (as
@@ -332,7 +339,7 @@ impl<const N: usize> FloorLanesTrack<N> {
 
     /// Whether every state of ride `lane`'s truck is finite.
     pub fn is_finite(&self, lane: usize) -> bool {
-        self.state.0.iter().all(|s| s.0[lane].is_finite())
+        self.state.finite_at(lane)
     }
 
     /// One step on the road at the step's start, middle and end: the floor over it.
@@ -403,7 +410,7 @@ impl<const N: usize> SeatLaneRides<N> {
 
     /// Whether every state of ride `lane`'s seat is finite.
     pub fn is_finite(&self, lane: usize) -> bool {
-        self.state.0.iter().all(|s| s.0[lane].is_finite())
+        self.state.finite_at(lane)
     }
 
     /// One integration step of every ride on the floor of the step. Returns the outputs at its
