@@ -13,7 +13,7 @@ use ridelab::ride::{self, RideConfig, RideSummary};
 use ridelab::road::MeasuredProfile;
 use ridelab::seat::PaperState;
 use ridelab::sim::{rk4_step_with_inputs, Base, TruckOnRoad};
-use ridelab::truck::{self, Coupling, TruckState};
+use ridelab::truck::{self, TruckState};
 use ridelab::System;
 use serde::Serialize;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -236,7 +236,7 @@ fn run_with<C: Controller, R: Rig + ?Sized, D: Damper>(
     interrupt: &AtomicBool,
     log: &mut dyn FnMut(&TickLog),
 ) -> Result<(HilReport, Option<HilError>), HilError> {
-    if system.truck.config.coupling == Coupling::TwoWay {
+    if system.truck.feels_seat() {
         return Err(HilError::Config(
             "truck.coupling = \"two-way\" cannot run in the loop: the rig's seat does not load the simulated cabin (use one-way)".into(),
         ));

@@ -18,7 +18,7 @@ use crate::lanes::Lanes;
 use crate::ride::{self, RideConfig, RideRoad, StartedRoad};
 use crate::road::{RoadConfig, RoadProfile, RoadSpec};
 use crate::system::System;
-use crate::truck::{Coupling, Truck};
+use crate::truck::Truck;
 use serde::Serialize;
 
 /// Rides stepped at once (eight f64 lanes: one AVX-512 register, two AVX2 registers).
@@ -286,7 +286,7 @@ pub(crate) fn units(
         }
     }
     for (key, _, group) in &groups {
-        if key.truck.config.coupling == Coupling::TwoWay {
+        if key.truck.feels_seat() {
             out.extend(group.chunks(LANES).map(|batch| Unit::Batch(batch.to_vec())));
             continue;
         }
@@ -296,11 +296,7 @@ pub(crate) fn units(
         let mut sets: Vec<Vec<usize>> = Vec::new();
         for &i in group {
             let job = &jobs[i];
-            let key = floor_key(job.system, &grid.ride_for(job.base, job.cell));
-            let f = floors.iter().position(|k| *k == key).unwrap_or_else(|| {
-                floors.push(key);
-                floors.len() - 1
-            });
+            let (f, _) = floor_index(&mut floors, floor_key(job.system, &grid.ride_for(job.base, job.cell)));
             if f / LANES == sets.len() {
                 sets.push(Vec::new());
             }
@@ -326,6 +322,17 @@ struct FloorKey {
 
 fn floor_key(system: &System, cfg: &RideConfig) -> FloorKey {
     FloorKey { roads: system.roads.clone(), road: cfg.road.clone(), speed_m_s: cfg.speed_m_s, seed: cfg.seed }
+}
+
+/// The index of `key` among `floors`, added when it is new (and whether it was).
+fn floor_index(floors: &mut Vec<FloorKey>, key: FloorKey) -> (usize, bool) {
+    match floors.iter().position(|k| *k == key) {
+        Some(f) => (f, false),
+        None => {
+            floors.push(key);
+            (floors.len() - 1, true)
+        }
+    }
 }
 
 /// The rides of a grid on each path, and those taken from a twin.
@@ -472,16 +479,14 @@ pub(crate) fn run_batch(
     for job in jobs {
         let (system, cfg) = grid.cell_ride(job.system, job.base, job.cell);
         let key = floor_key(&system, &cfg);
-        let one_way = system.truck.config.coupling == Coupling::OneWay;
-        let floor = floors.iter().position(|k| one_way && *k == key);
-        let road = match floor {
-            Some(_) => None,
-            None => Some(ride::RideRoad::plan(&system, &cfg, None).ok()?.1),
-        };
-        let floor = floor.unwrap_or_else(|| {
+        let (floor, new) = if system.truck.feels_seat() {
+            // Two-way, every cell rides its own truck.
             floors.push(key);
-            floors.len() - 1
-        });
+            (floors.len() - 1, true)
+        } else {
+            floor_index(&mut floors, key)
+        };
+        let road = if new { Some(ride::RideRoad::plan(&system, &cfg, None).ok()?.1) } else { None };
         let (_, speed_m_s) = cfg.road_and_speed(&system.roads).ok()?;
         ready.push(Ready { system, cfg, floor, road, speed_m_s });
     }
@@ -524,8 +529,10 @@ fn step_batch(
             lanes(l).iter().map(|&i| l[i].system.bare_controller(kind)).collect::<Result<_>>().ok()?;
         Some(std::array::from_fn(|i| built[i]))
     };
-    let sink =
-        |l: &[Ready]| LaneMetrics::new(&filter, Lanes::from_fn(|i| l[i.min(l.len() - 1)].cfg.travel_limit_m));
+    let sink = |l: &[Ready]| {
+        let at = lanes(l);
+        LaneMetrics::new(&filter, Lanes::from_fn(|i| l[at[i]].cfg.travel_limit_m))
+    };
     let mut per_cell: Vec<Vec<Option<Result<RideScore>>>> = vec![vec![None; kinds.len()]; cells.len()];
     match FloorLanesTrack::new(first.truck, dt) {
         // One-way: the trucks once for every controller's seats of every layout.
@@ -842,6 +849,21 @@ mod tests {
             assert_eq!(got, sizes, "{coupling}");
             assert!(units.iter().all(|u| matches!(u, Unit::Batch(_))));
         }
+        // 20 drivers × 8 seeds on one road and speed: 160 cells on 8 floors, cut into units of at
+        // most MAX_LAYOUTS layouts of LANES cells.
+        let many = CompareGrid {
+            roads: vec!["asphalt".into()],
+            speeds_m_s: vec![20.0],
+            driver_masses_kg: (0..20).map(|i| 50.0 + i as f64).collect(),
+            ..grid(vec![ControllerKind::Smc], 8)
+        };
+        let (system, cells) = (System::default(), many.cells());
+        let jobs: Vec<Job<'_>> =
+            cells.iter().map(|cell| Job { system: &system, base: &base, cell }).collect();
+        let (kinds, _) = many.kinds();
+        let units = units(&jobs, &many, Some(KernelPath::Portable), &Twins::find(&jobs, &kinds));
+        let got: Vec<usize> = units.iter().map(|u| u.jobs().len()).collect();
+        assert_eq!(got, [MAX_LAYOUTS * LANES, 160 - MAX_LAYOUTS * LANES]);
     }
 
     /// A batch reports its rides as its steps go, one call per ride in all: 56 rides over 10

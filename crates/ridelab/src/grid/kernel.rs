@@ -333,8 +333,7 @@ pub struct FloorLanesTrack<const N: usize> {
 impl<const N: usize> FloorLanesTrack<N> {
     /// The trucks at rest; `None` for a two-way coupled truck (it feels its seat).
     pub fn new(truck: Truck, dt_s: f64) -> Option<Self> {
-        let one_way = truck.config.coupling == crate::truck::Coupling::OneWay;
-        one_way.then(|| Self { truck, state: TruckLanes::zero(), dt_s })
+        (!truck.feels_seat()).then(|| Self { truck, state: TruckLanes::zero(), dt_s })
     }
 
     /// Whether every state of ride `lane`'s truck is finite.

@@ -5,7 +5,7 @@ use super::plant::Base;
 use super::platform::{PlatformInput, PlatformMotion};
 use crate::road::{RoadInput, RoadProfile};
 use crate::state::NoState;
-use crate::truck::{Coupling, Truck, TruckState};
+use crate::truck::{Truck, TruckState};
 
 /// A platform whose motion is prescribed: it has no states and the seat does not load it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,6 +77,6 @@ impl<R: RoadProfile> Base for TruckOnRoad<R> {
     }
 
     fn feels_seat(&self) -> bool {
-        self.truck.config.coupling == Coupling::TwoWay
+        self.truck.feels_seat()
     }
 }

@@ -15,6 +15,7 @@
 use super::plant::Base;
 use super::platform::PlatformMotion;
 use super::rk4::rk4_step_of;
+use crate::road::RoadInput;
 use crate::state::StateVector;
 
 /// One step of a recorded floor.
@@ -30,27 +31,8 @@ pub struct FloorStep {
     pub road_front_m: f64,
 }
 
-/// What a base's input says of the road under the front wheel, m (0 for a base without a road).
-pub trait FrontRoad {
-    /// The road under the front wheel, m.
-    fn front_m(&self) -> f64;
-}
-
-impl FrontRoad for crate::road::RoadInput {
-    #[inline(always)]
-    fn front_m(&self) -> f64 {
-        self.front_m
-    }
-}
-
-impl FrontRoad for PlatformMotion {
-    #[inline(always)]
-    fn front_m(&self) -> f64 {
-        0.0
-    }
-}
-
-/// A base that the seat does not load, integrated on its own from rest at the step `dt_s`.
+/// A base on a road that the seat does not load (the one-way coupled truck), integrated on its
+/// own from rest at the step `dt_s`.
 #[derive(Debug, Clone)]
 pub struct FloorTrack<B: Base> {
     base: B,
@@ -59,10 +41,7 @@ pub struct FloorTrack<B: Base> {
     steps: u64,
 }
 
-impl<B: Base> FloorTrack<B>
-where
-    B::Input: FrontRoad,
-{
+impl<B: Base<Input = RoadInput>> FloorTrack<B> {
     /// The base at rest; the base given back for one that feels the seat (it cannot be
     /// integrated alone).
     pub fn new(base: B, dt_s: f64) -> Result<Self, B> {
@@ -70,11 +49,6 @@ where
             return Err(base);
         }
         Ok(Self { base, state: B::State::zero(), dt_s, steps: 0 })
-    }
-
-    /// The base.
-    pub fn base(&self) -> &B {
-        &self.base
     }
 
     /// The base (its states stay with the track).
@@ -109,7 +83,7 @@ where
         FloorStep {
             stages,
             end: PlatformMotion { q0_m, v0_m_s, a0_m_s2: 0.0 },
-            road_front_m: inputs[0].front_m(),
+            road_front_m: inputs[0].front_m,
         }
     }
 

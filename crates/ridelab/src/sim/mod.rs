@@ -21,7 +21,7 @@ pub use bases::{Prescribed, TruckOnRoad};
 pub use beside::{run_ahead, run_beside, Ahead, Beside};
 pub use closed_loop::{ClosedLoop, DamperStateOf, StepStart};
 pub use coupling::{MountedState, MountedStateOf, SeatOn};
-pub use floor_track::{FloorStep, FloorTrack, FrontRoad};
+pub use floor_track::{FloorStep, FloorTrack};
 pub use plant::{Base, Plant};
 pub use platform::{Held, PlatformInput, PlatformMotion, SampledPlatform, SinePlatform, Trajectory};
 pub use rk4::{rk4_step, rk4_step_of, rk4_step_with_inputs, rk4_step_with_slope, Slope, StageInputs, Stages};

@@ -1,6 +1,6 @@
 //! The truck as simulated: Eqs. 21–22 with the inverse masses and inertias cached.
 
-use super::config::{TruckConfig, TruckState};
+use super::config::{Coupling, TruckConfig, TruckState};
 use crate::lanes::Real;
 
 /// The truck of a [`TruckConfig`], ready to integrate.
@@ -47,6 +47,13 @@ impl Truck {
             z[11],
             g[5] * inv[5],
         ]
+    }
+
+    /// Whether the seat's force on the cabin floor moves the truck (two-way coupling). With the
+    /// paper's one-way coupling it does not, and the truck can be integrated once for any number
+    /// of seats ([`FloorTrack`](crate::sim::FloorTrack), the batched kernel's floors).
+    pub fn feels_seat(&self) -> bool {
+        self.config.coupling == Coupling::TwoWay
     }
 
     /// The cabin floor point under the seat, q0 = z9 − e·z11, and its rate q̇0 (m, m/s); given
