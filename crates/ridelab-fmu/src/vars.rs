@@ -112,7 +112,7 @@ const PARAMS: &[(&str, u32, &str, Reads)] = &[
 
 /// The variables of the FMU of the seat under `scenario` (its controller is
 /// `scenario.control.controller`): the block's inputs and outputs, the parameters of
-/// [`PARAMS`] that its models read, then the numeric keys of its damper's and its occupant's
+/// `PARAMS` that its models read, then the numeric keys of its damper's and its occupant's
 /// own sections (`[damper.mr_spencer]`, `[seat.fairley_griffin]`), unit and description from
 /// their documentation.
 pub fn variables(scenario: &Scenario) -> Result<Vec<Var>, String> {

@@ -182,7 +182,7 @@ pub struct KernelUse {
     /// Rides stepped on the scalar path.
     pub scalar_rides: usize,
     /// Rides not stepped: the same inputs as another ride of the grid, whose scores they take
-    /// (see [`twins`](super::twins)).
+    /// (see `grid::twins`).
     pub shared_rides: usize,
 }
 

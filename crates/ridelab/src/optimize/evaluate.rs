@@ -158,7 +158,7 @@ impl DesignProblem {
 
     /// The scenario of the design at `values` as a file would hold it: the values set, the
     /// controller selected and, when the grid has one cell, that cell's ride and driver (the
-    /// compare grid's own mapping, [`CompareGrid::cell_ride`]), so that riding it is that cell's ride.
+    /// compare grid's own mapping, `CompareGrid::cell_ride`), so that riding it is that cell's ride.
     pub fn design_scenario(&self, values: &[f64]) -> Result<Scenario> {
         let mut s = self.scenario_at(values)?;
         s.control.controller = self.controller;

@@ -7,7 +7,7 @@ use rand_distr::{Distribution, StandardNormal};
 use std::f64::consts::PI;
 
 /// Samples of the stationary process at step `dt_s`: the exact discretisation
-/// q[k+1] = e^{−β·dt}·q[k] + σ·√(1 − e^{−2β·dt})·N(0, 1), started from the stationary law.
+/// `q[k+1] = e^{−β·dt}·q[k] + σ·√(1 − e^{−2β·dt})·N(0, 1)`, started from the stationary law.
 pub fn sample(
     roughness_1_m: f64,
     variance_m2: f64,

@@ -67,7 +67,7 @@ pub struct Scenario {
 pub const MAX_FILE_BYTES: u64 = 1 << 20;
 
 impl Scenario {
-    /// The text of the scenario file `path`, read up to [`MAX_FILE_BYTES`]: a larger file, or a
+    /// The text of the scenario file `path`, read up to `MAX_FILE_BYTES` (1 MiB): a larger file, or a
     /// runaway input such as /dev/zero, is an error there instead of filling memory.
     pub fn read_file(path: &std::path::Path) -> std::io::Result<String> {
         use std::io::Read;

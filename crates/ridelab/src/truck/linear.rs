@@ -19,7 +19,7 @@ impl TruckConfig {
     }
 
     /// Stiffness matrix of the six degrees of freedom, built element by element from the
-    /// springs' end points (independent of [`derivative`](Self::derivative)); with one-way
+    /// springs' end points (independent of [`Truck::derivative`](crate::truck::Truck::derivative)); with one-way
     /// coupling the cabin mounts' reactions are left out of the body's rows.
     pub fn stiffness_matrix(&self) -> SMatrix<f64, 6, 6> {
         self.assemble([
