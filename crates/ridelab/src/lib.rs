@@ -27,6 +27,8 @@ pub mod error;
 pub mod experiments;
 pub mod fluid;
 pub mod grid;
+#[cfg(doctest)]
+mod guide;
 pub mod identify;
 pub mod lanes;
 pub mod linear;

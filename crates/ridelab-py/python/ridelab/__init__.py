@@ -12,6 +12,10 @@ carries its unit (``aw_m_s2``, ``field_kv_mm``). The GIL is released while Rust 
 threads scale; Ctrl-C stops a long call at its next ride or frequency; an invalid input raises
 ``ValueError`` naming the key and the value.
 
+The user guide (``docs/guide`` in the repository, built by ``scripts/guide``) teaches the package in
+its chapter "From Python and Jupyter"; its page "Python functions" is these docstrings, so
+``help(ridelab.NAME)`` and the guide say the same.
+
 >>> import ridelab
 >>> s = ridelab.Scenario()
 >>> s["seat.driver_mass_kg"] = 65
