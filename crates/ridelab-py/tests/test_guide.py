@@ -69,3 +69,15 @@ def test_the_python_reference_page_is_the_docstrings():
         path.write_text(page)
     assert path.exists() and path.read_text() == page, \
         f"{path} is not the docstrings; rerun with RIDELAB_BLESS=1 to regenerate it"
+
+
+def test_the_output_matcher_checks_what_a_console_block_shows():
+    m = guide_blocks.matches
+    assert m(["a", "...", "c ... d"], ["a", "x", "y", "c 1 2 d"])
+    assert m(["a", "..."], ["a"]) and m(["...", "b"], ["a", "b"])
+    assert not m(["a", "b"], ["a"]), "a missing line fails"
+    assert not m(["a"], ["a", "b"]), "an extra line fails unless `...` allows it"
+    assert not m(["a ...x"], ["a zzz"]), "inline `...` is any text, not a skip of the rest"
+    block = guide_blocks.Block(guide_blocks.SRC / "x.md", 1, "console", {}, "$ ridelab a \\\n  --b\nout\n$ c\n")
+    assert guide_blocks.commands(block) == [["ridelab a  --b", ["out"]], ["c", []]]
+    assert guide_blocks.shell_line("ridelab reproduce --out r | tee x", "--quick") == "ridelab reproduce --out r --quick | tee x"
