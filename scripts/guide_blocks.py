@@ -23,6 +23,9 @@ Every fence must name its language: an untagged fence would be a Rust doc-test.
 import os
 import re
 import shutil
+import signal
+import subprocess
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -125,12 +128,16 @@ def anchors(path):
     return ids
 
 
+def chapter_name(chapter):
+    """A chapter's path under the guide's src/ (the README's name for the README)."""
+    return str(chapter.relative_to(SRC)) if chapter.is_relative_to(SRC) else chapter.name
+
+
 def workdir(chapter, base=ROOT / "target" / "guide-run"):
     """A fresh working directory for a chapter's blocks that links the repository's own files
     (examples/, crates/, …), so that a block reads as if typed in the repository's root, with the
     empty `results/` that Getting started leaves."""
-    rel = chapter.relative_to(SRC) if chapter.is_relative_to(SRC) else Path(chapter.name)
-    wd = base / rel.with_suffix("")
+    wd = base / Path(chapter_name(chapter)).with_suffix("")
     shutil.rmtree(wd, ignore_errors=True)
     wd.mkdir(parents=True)
     for entry in ROOT.iterdir():
@@ -157,14 +164,41 @@ def shell_line(cmd, append=""):
     return cmd
 
 
-def shell_script(block):
-    """A `sh` or `console` block's commands as one bash script that stops at the first failure."""
+def ci_commands(block):
+    """A `sh` or `console` block's commands as CI runs them (`shell_line` with the block's
+    `ci-append`, `_` standing for a space): one per `$ ` command of a `console` block, one per
+    line of a `sh` block (continuations joined)."""
     append = block.attrs.get("ci-append", "").replace("_", " ")
     if block.lang == "console":
         lines = [cmd for cmd, _ in commands(block)]
     else:
         lines = re.sub(r"\\\n\s*", " ", block.text).splitlines()
-    return "set -e\n" + "\n".join(shell_line(line, append) for line in lines)
+    return [shell_line(line, append) for line in lines]
+
+
+def shell_script(block):
+    """A `sh` or `console` block's commands as one bash script that stops at the first failure."""
+    return "set -e\n" + "\n".join(ci_commands(block))
+
+
+def run_shell(script, wd, timeout_s=300):
+    """Runs `script` in bash (pipefail) in `wd` as its own process group, killed when bash ends
+    (a block may start a server in the background, `ridelab rig … &`, which would otherwise hold
+    the output open). Returns the exit code (None after `timeout_s`), stdout and stderr."""
+    with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
+        p = subprocess.Popen(["bash", "-o", "pipefail", "-c", script], cwd=wd, env=env(), stdout=out, stderr=err,
+                             start_new_session=True)
+        try:
+            code = p.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            code = None
+        finally:
+            try:
+                os.killpg(p.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        out.seek(0), err.seek(0)
+        return code, out.read(), err.read()
 
 
 def write_file(block, wd):

@@ -6,7 +6,6 @@ and the guide's page of Python functions is their docstrings, so that ``help(rid
 says what the guide says (``RIDELAB_BLESS=1`` rewrites the page)."""
 import inspect
 import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -22,7 +21,7 @@ RUN = [c for c in guide_blocks.chapters() + [guide_blocks.ROOT / "README.md"] if
        if any(b.lang == "python" and "needs" not in b.attrs for b in guide_blocks.blocks(c))]
 
 
-@pytest.mark.parametrize("chapter", RUN, ids=[c.name if c.name == "README.md" else str(c.relative_to(guide_blocks.SRC)) for c in RUN])
+@pytest.mark.parametrize("chapter", RUN, ids=[guide_blocks.chapter_name(c) for c in RUN])
 def test_the_chapters_python_runs(chapter, tmp_path, monkeypatch):
     wd = guide_blocks.workdir(chapter, tmp_path)
     monkeypatch.chdir(wd)
@@ -36,9 +35,8 @@ def test_the_chapters_python_runs(chapter, tmp_path, monkeypatch):
         elif b.lang == "python":
             exec(compile(b.text, b.where(), "exec"), namespace)
         elif b.lang in ("sh", "console"):
-            r = subprocess.run(["bash", "-o", "pipefail", "-c", guide_blocks.shell_script(b)], cwd=wd,
-                               env=guide_blocks.env(), capture_output=True, text=True)
-            assert r.returncode == 0, f"{b.where()}: {r.stderr[-2000:]}"
+            code, _, err = guide_blocks.run_shell(guide_blocks.shell_script(b), wd)
+            assert code == 0, f"{b.where()}: {err[-2000:]}"
 
 
 def _entry(name, obj):
