@@ -117,12 +117,16 @@ pub fn run(
     // The floor does not depend on the seat (one-way coupling): one road for every seat.
     let (spec, sig) = ride::RideRoad::sample(system, &r, None)?;
     let road = ride::RideRoad::Sampled(sig);
+    let systems =
+        VARIANTS.iter().map(|v| v.system(system, ride_cfg.travel_limit_m)).collect::<Result<Vec<_>>>()?;
+    // Every seat under both controllers on one floor (the truck does not feel the seat).
+    let made = systems.iter().flat_map(|s| kinds.map(|kind| s.controller(kind).map(|c| (s, &r, c))));
+    let mut paved = ride::run_on_one_floor(made.collect(), &spec, &road, &|| {}).into_iter();
     let mut rows = Vec::with_capacity(VARIANTS.len() * kinds.len());
-    for v in VARIANTS {
-        let sys = v.system(system, ride_cfg.travel_limit_m)?;
-        let cells = seat_test::seat_table(&sys, &class, &kinds, &[sys.seat.driver_mass_kg], plan, &|| {})?;
+    for (v, sys) in VARIANTS.iter().zip(&systems) {
+        let cells = seat_test::seat_table(sys, &class, &kinds, &[sys.seat.driver_mass_kg], plan, &|| {})?;
         for (kind, cell) in kinds.into_iter().zip(cells) {
-            let paved = ride::run(&sys, &r, sys.controller(kind)?, &spec, &road)?.summary;
+            let paved = paved.next().expect("a ride of each seat and controller")?.summary;
             rows.push(RealSeatRow {
                 seat: v.name,
                 controller: kind.name(),

@@ -170,17 +170,21 @@ pub fn run(
     let durability = durability::run(system, &cfg.durability, ControllerKind::Smc, &|_| {})?;
     progress("durability (Fig. 8)");
     let mut rides = Vec::new();
+    let masses = [system.seat.driver_mass_kg, heavy_mass];
+    let systems = [with_mass(masses[0])?, with_mass(masses[1])?];
+    let kinds = [ControllerKind::Passive, ControllerKind::Smc];
     for road in ["asphalt", "paved"] {
-        for m in [system.seat.driver_mass_kg, heavy_mass] {
-            let sys = with_mass(m)?;
-            let r = RideConfig { road: road.into(), speed_m_s: 0.0, ..cfg.ride.clone() };
-            let (spec, sig) = ride::RideRoad::sample(&sys, &r, None)?;
-            let shared = ride::RideRoad::Sampled(sig);
-            let passive = ride::run(&sys, &r, sys.controller(ControllerKind::Passive)?, &spec, &shared)?;
-            progress("rides (Fig. 11)");
-            let smc = ride::run(&sys, &r, sys.controller(ControllerKind::Smc)?, &spec, &shared)?;
-            progress("rides (Fig. 11)");
-            rides.push(Fig11Ride { road: road.into(), driver_mass_kg: m, passive, smc });
+        // Both drivers under both controllers on one floor (the truck does not feel the seat).
+        let r = RideConfig { road: road.into(), speed_m_s: 0.0, ..cfg.ride.clone() };
+        let (spec, sig) = ride::RideRoad::sample(system, &r, None)?;
+        let shared = ride::RideRoad::Sampled(sig);
+        let made = systems.iter().flat_map(|s| kinds.map(|kind| s.controller(kind).map(|c| (s, &r, c))));
+        let on_floor =
+            ride::run_on_one_floor(made.collect(), &spec, &shared, &|| progress("rides (Fig. 11)"));
+        let mut done = on_floor.into_iter();
+        for m in masses {
+            let mut next = || done.next().expect("a ride of each driver and controller");
+            rides.push(Fig11Ride { road: road.into(), driver_mass_kg: m, passive: next()?, smc: next()? });
         }
     }
     let classes = SEAT_TABLE_CLASSES

@@ -239,25 +239,31 @@ fn batch_key(job: &Job<'_>, grid: &CompareGrid) -> Option<BatchKey> {
     })
 }
 
-/// Jobs run together: up to [`LANES`] covered cells with one key and the same controllers to
-/// step on the batched kernel, or one cell on the scalar path.
+/// Jobs run together: covered cells with one key and the same controllers to step on the
+/// batched kernel, or cells on the scalar path that ride one floor.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Unit {
     /// These jobs (indices, in order) in one batch.
     Batch(Vec<usize>),
-    /// This job alone, scalar.
-    Scalar(usize),
+    /// These jobs on the scalar path: with one-way coupling up to [`MAX_SHARED_JOBS`] cells with
+    /// one floor and the same controllers to step, their rides on that floor
+    /// ([`ride::ride_floor`]); with two-way one cell.
+    Scalar(Vec<usize>),
 }
 
 impl Unit {
     /// Its jobs' indices.
     pub fn jobs(&self) -> &[usize] {
         match self {
-            Unit::Batch(b) => b,
-            Unit::Scalar(i) => std::slice::from_ref(i),
+            Unit::Batch(b) | Unit::Scalar(b) => b,
         }
     }
 }
+
+/// Cells at most on one floor of the scalar path: each of their rides keeps its metrics (and on
+/// a shock road its record) until the floor ends, and the unit's progress is reported as its
+/// rides end.
+const MAX_SHARED_JOBS: usize = 16;
 
 /// The jobs in units, in the order of each unit's first job (`path` `None`: every job scalar).
 /// A batch takes covered jobs of one key whose rides `twins` leaves to step under the same
@@ -272,14 +278,27 @@ pub(crate) fn units(
     twins: &Twins,
 ) -> Vec<Unit> {
     let mut out: Vec<Unit> = Vec::new();
-    // The covered jobs by key and controllers to step, in order.
+    // The covered jobs by key and controllers to step, in order; the others by floor.
     let mut groups: Vec<(BatchKey, Vec<bool>, Vec<usize>)> = Vec::new();
+    let mut scalar: Vec<(SharedFloorKey, Vec<bool>, Vec<usize>)> = Vec::new();
     for (i, job) in jobs.iter().enumerate() {
+        let steps = twins.steps(i);
         let Some(key) = path.and_then(|_| batch_key(job, grid)) else {
-            out.push(Unit::Scalar(i));
+            let s = job.system;
+            if s.truck.feels_seat() {
+                out.push(Unit::Scalar(vec![i]));
+                continue;
+            }
+            let cfg = grid.ride_for(job.base, job.cell);
+            let (warm, n) = cfg.steps(s.dt_s);
+            let key =
+                SharedFloorKey { truck: s.truck, dt_s: s.dt_s, steps: warm + n, floor: floor_key(s, &cfg) };
+            match scalar.iter_mut().find(|(k, s, g)| *k == key && *s == steps && g.len() < MAX_SHARED_JOBS) {
+                Some((_, _, group)) => group.push(i),
+                None => scalar.push((key, steps, vec![i])),
+            }
             continue;
         };
-        let steps = twins.steps(i);
         match groups.iter_mut().find(|(k, s, _)| *k == key && *s == steps) {
             Some((_, _, group)) => group.push(i),
             None => groups.push((key, steps, vec![i])),
@@ -306,6 +325,7 @@ pub(crate) fn units(
             sets.iter().flat_map(|set| set.chunks(LANES * MAX_LAYOUTS).map(|c| Unit::Batch(c.to_vec()))),
         );
     }
+    out.extend(scalar.into_iter().map(|(_, _, group)| Unit::Scalar(group)));
     out.sort_by_key(|u| u.jobs()[0]);
     out
 }
@@ -322,6 +342,16 @@ struct FloorKey {
 
 fn floor_key(system: &System, cfg: &RideConfig) -> FloorKey {
     FloorKey { roads: system.roads.clone(), road: cfg.road.clone(), speed_m_s: cfg.speed_m_s, seed: cfg.seed }
+}
+
+/// What cells on the scalar path share to ride one floor: the truck, the step, the ride's length
+/// in steps (a road read whole is planned for the unit's first cell) and the floor's key.
+#[derive(Debug, Clone, PartialEq)]
+struct SharedFloorKey {
+    truck: Truck,
+    dt_s: f64,
+    steps: usize,
+    floor: FloorKey,
 }
 
 /// The index of `key` among `floors`, added when it is new (and whether it was).
@@ -902,6 +932,38 @@ mod tests {
         let jobs: Vec<Job<'_>> = cells.iter().map(|cell| Job { system: &mr, base: &base, cell }).collect();
         let used = kernel_use(&jobs, &g, Kernel::Auto.path().unwrap());
         assert_eq!((used.batched_rides, used.scalar_rides), (0, 24));
+        // On the scalar path the cells of a floor are one unit: 12 cells on 6 floors (3 roads × 2
+        // speeds), the two drivers of each together.
+        let (kinds, _) = g.kinds();
+        let scalar = units(&jobs, &g, Kernel::Auto.path().unwrap(), &Twins::find(&jobs, &kinds));
+        assert!(scalar.iter().all(|u| matches!(u, Unit::Scalar(_))));
+        assert_eq!(
+            scalar.iter().map(|u| u.jobs().to_vec()).collect::<Vec<_>>()[..2],
+            [vec![0, 1], vec![2, 3]]
+        );
+        assert_eq!(scalar.len(), 6);
+        // 20 drivers × 8 seeds: 8 floors of 20 cells, cut into units of at most MAX_SHARED_JOBS.
+        let many = CompareGrid {
+            roads: vec!["asphalt".into()],
+            speeds_m_s: vec![20.0],
+            driver_masses_kg: (0..20).map(|i| 50.0 + i as f64).collect(),
+            ..grid(vec![ControllerKind::Smc], 8)
+        };
+        let cells = many.cells();
+        let jobs: Vec<Job<'_>> = cells.iter().map(|cell| Job { system: &mr, base: &base, cell }).collect();
+        let scalar = units(&jobs, &many, None, &Twins::find(&jobs, &many.kinds().0));
+        let sizes: Vec<usize> = scalar.iter().map(|u| u.jobs().len()).collect();
+        assert_eq!(sizes, [[MAX_SHARED_JOBS; 8], [20 - MAX_SHARED_JOBS; 8]].concat());
+        let two = Scenario::from_toml_str(
+            "[damper]\nmodel = \"mr-spencer\"\n[truck]\ncoupling = \"two-way\"\n",
+            "t",
+        )
+        .unwrap()
+        .system()
+        .unwrap();
+        let cells = g.cells();
+        let jobs: Vec<Job<'_>> = cells.iter().map(|cell| Job { system: &two, base: &base, cell }).collect();
+        assert_eq!(units(&jobs, &g, None, &Twins::find(&jobs, &kinds)).len(), 12);
         let paper = System::default();
         let jobs: Vec<Job<'_>> = cells.iter().map(|cell| Job { system: &paper, base: &base, cell }).collect();
         let used = kernel_use(&jobs, &g, Kernel::Auto.path().unwrap());

@@ -109,11 +109,7 @@ pub(crate) fn run_jobs(
             } else {
                 batch
                     .and_then(|p| batched::run_batch(&mine, grid, &kinds, &steps, p, progress))
-                    .unwrap_or_else(|| {
-                        let cell =
-                            |job: &Job<'_>| run_cell(job.system, job.base, grid, job.cell, &steps, progress);
-                        mine.iter().map(cell).collect()
-                    })
+                    .unwrap_or_else(|| run_scalar(&mine, grid, &steps, progress))
             };
             // The rides left to a twin are done as far as a progress bar is concerned.
             (0..mine.len() * steps.iter().filter(|&&s| !s).count()).for_each(|_| progress());
@@ -141,41 +137,50 @@ pub(crate) fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
         .map_err(|e| Error::Numerical(format!("thread pool: {e}")))
 }
 
-/// The rides of one cell on the scalar path: those of the controllers `stepped` marks (the
-/// others are left to their twins), passive's among them as the reference.
-fn run_cell(
-    system: &System,
-    base: &RideConfig,
+/// The rides of cells on the scalar path: those of the controllers `stepped` marks (the others
+/// are left to their twins), passive's among them as the reference. The cells share one floor
+/// ([`batched::units`] gave them one, or the unit is one cell with two-way coupling) and their
+/// rides run on it ([`ride::run_on_one_floor`]).
+fn run_scalar(
+    jobs: &[Job<'_>],
     grid: &CompareGrid,
-    c: &Cell,
     stepped: &[bool],
     progress: &(dyn Fn() + Sync),
-) -> Result<Stepped> {
+) -> Vec<Result<Stepped>> {
     let (kinds, _) = grid.kinds();
-    let (sys, cfg) = grid.cell_ride(system, base, c);
-    let (spec, road) =
-        ride::RideRoad::sample(&sys, &cfg, None).map(|(s, r)| (s, ride::RideRoad::Sampled(r)))?;
-    // The cell's rides run in parallel too, so that the two cores stay busy to the end of a grid
-    // with few cells.
-    let ride = |(k, &kind): (usize, &ControllerKind)| {
-        stepped[k].then(|| {
-            let r = sys.controller(kind).and_then(|c| ride::run(&sys, &cfg, c, &spec, &road)).map(|r| {
-                let r = r.summary;
-                let score = RideScore {
-                    aw_m_s2: r.cushion.aw_m_s2,
-                    vdv_m_s175: r.cushion.vdv_m_s175,
-                    rms_m_s2: r.cushion.rms_m_s2,
-                    travel_rms_m: r.travel.rms_m,
-                    end_stop_hits: r.travel.end_stop_hits,
-                    command_mean: r.command.mean,
-                };
-                (score, r.road.speed_m_s)
-            });
-            progress();
-            r
-        })
+    let cells: Vec<(System, RideConfig)> =
+        jobs.iter().map(|j| grid.cell_ride(j.system, j.base, j.cell)).collect();
+    let (system, cfg) = &cells[0];
+    let (spec, road) = match ride::RideRoad::plan(system, cfg, None) {
+        Ok(planned) => planned,
+        // The cells share the road: each reports the error of its own.
+        Err(_) => {
+            return cells.iter().map(|(s, c)| ride::RideRoad::plan(s, c, None).map(|_| Vec::new())).collect()
+        }
     };
-    Ok(kinds.par_iter().enumerate().map(ride).collect())
+    let stepped_kinds = || kinds.iter().zip(stepped).filter(|(_, &s)| s).map(|(&k, _)| k);
+    let rides = cells
+        .iter()
+        .flat_map(|(s, c)| stepped_kinds().map(move |kind| s.controller(kind).map(|ctl| (s, c, ctl))))
+        .collect();
+    let mut done = ride::run_on_one_floor(rides, &spec, &road, progress).into_iter();
+    let mut cell =
+        || stepped.iter().map(|&s| s.then(|| done.next().expect("a ride of each").map(score))).collect();
+    cells.iter().map(|_| Ok(cell())).collect()
+}
+
+/// A ride's score and speed (m/s) for the grid.
+fn score(r: ride::RideResult) -> (RideScore, f64) {
+    let r = r.summary;
+    let score = RideScore {
+        aw_m_s2: r.cushion.aw_m_s2,
+        vdv_m_s175: r.cushion.vdv_m_s175,
+        rms_m_s2: r.cushion.rms_m_s2,
+        travel_rms_m: r.travel.rms_m,
+        end_stop_hits: r.travel.end_stop_hits,
+        command_mean: r.command.mean,
+    };
+    (score, r.road.speed_m_s)
 }
 
 /// A cell's rows from its rides' scores and speeds (m/s), in the order of [`CompareGrid::kinds`].
@@ -258,6 +263,32 @@ mod tests {
         assert_eq!(row.vdv_m_s175, r.cushion.vdv_m_s175);
         assert_eq!(row.travel_rms_m, r.travel.rms_m);
         assert_eq!(row.aw_rel_passive, 1.0);
+    }
+
+    /// The rides the kernel does not cover (here the MR damper) run on the scalar path, one-way
+    /// on a floor that a cell's controllers and both its drivers share, two-way each on its own
+    /// truck: every row is still the ride alone.
+    #[test]
+    fn scalar_rows_on_a_shared_floor_are_exactly_the_rides() {
+        let base = RideConfig::default();
+        for coupling in ["one-way", "two-way"] {
+            let toml = format!("[damper]\nmodel = \"mr-spencer\"\n[truck]\ncoupling = \"{coupling}\"\n");
+            let s = crate::scenario::Scenario::from_toml_str(&toml, "t").unwrap().system().unwrap();
+            let g = CompareGrid { duration_s: 3.0, ..grid() };
+            let rows = run(&s, &base, &g, 0, &|| {}).unwrap();
+            assert_eq!(rows.len(), 24);
+            for row in &rows {
+                let one =
+                    RideConfig { road: row.road.clone(), seed: row.seed, duration_s: 3.0, ..base.clone() };
+                let sys = s.with_driver_mass(row.driver_mass_kg).unwrap();
+                let (spec, road) = ride::RideRoad::plan(&sys, &one, None).unwrap();
+                let controller = sys.controller(row.controller).unwrap();
+                let r = ride::run(&sys, &one, controller, &spec, &road).unwrap().summary;
+                let got = (row.aw_m_s2, row.vdv_m_s175, row.rms_m_s2, row.travel_rms_m);
+                let alone = (r.cushion.aw_m_s2, r.cushion.vdv_m_s175, r.cushion.rms_m_s2, r.travel.rms_m);
+                assert_eq!(got, alone, "{coupling} {row:?}");
+            }
+        }
     }
 
     #[test]

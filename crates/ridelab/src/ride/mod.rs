@@ -8,12 +8,15 @@
 
 //!
 //! One entry point runs a ride: [`run`] of any controller on a [`RideRoad`] planned once
-//! ([`RideRoad::plan`], or [`RideRoad::sample`] for a road read whole).
+//! ([`RideRoad::plan`], or [`RideRoad::sample`] for a road read whole). Rides that share a
+//! floor (one-way coupling: the same truck, road, speed and seed) ride one integration of the
+//! truck: [`run_on_one_floor`] (or [`floor_ride`] each, then [`ride_floor`]).
 
 mod config;
 mod prediction;
 mod road;
 mod run;
+mod shared;
 mod summary;
 
 pub use config::RideConfig;
@@ -21,6 +24,7 @@ pub use prediction::passive_cushion_rms_prediction;
 pub use road::{RideRoad, StartedRoad};
 pub(crate) use run::diverged;
 pub use run::run;
+pub use shared::{floor_ride, ride_floor, run_on_one_floor, FloorRide};
 pub use summary::{
     metrics_config, summarize, CommandMetrics, RideHistory, RideResult, RideSummary, RoadMetrics,
 };

@@ -14,8 +14,10 @@ use crate::error::{Error, Result};
 use crate::occupant::Occupant;
 use crate::road::{RoadProfile, RoadSpec};
 use crate::seat::Seat;
+use crate::signals::Signal;
 use crate::sim::{run_ahead, run_beside, FloorStep, FloorTrack, TruckOnRoad};
 use crate::system::System;
+use std::ops::Range;
 
 /// Runs a ride of `controller` (a built-in one is `system.controller(kind)?`) on `road`, planned
 /// by [`RideRoad::plan`] or [`RideRoad::sample`] for the road `spec`: the seat of the system
@@ -50,40 +52,94 @@ fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile + Send>(
     road: R,
 ) -> Result<RideResult> {
     let dt = system.dt_s;
-    let (_, speed) = cfg.road_and_speed(&system.roads)?;
-    let (mass, command) = (seat.occupant.mass_kg(), seat.damper.command_signal());
     let rate = system.control.sample_rate_hz;
-    let (warm, n) = cfg.steps(dt);
-    let mut metrics = RideMetrics::new(metrics_config(cfg, dt, system.elements.end_stops.gap_m()), n)?;
-    let mut hist = (cfg.history_decimation > 0)
-        .then(|| RideHistory::with_capacity(command.name, n.div_ceil(cfg.history_decimation)));
-    let name = controller.name().to_owned();
-    let mut run = Steps { cfg, warm, n, hist: &mut hist, metrics: &mut metrics };
-    let long = pipelined(warm + n);
+    let mut sinks = RideSinks::new(system, cfg, spec, controller.name(), &seat)?;
+    let long = pipelined(sinks.warm + sinks.n);
     let finite = match FloorTrack::new(TruckOnRoad { truck: system.truck, road }, dt) {
-        Ok(track) if long => run.on_floor(track, HeldSeatBlock::held(seat, controller, dt, rate)?),
+        Ok(track) if long => sinks.on_floor(track, HeldSeatBlock::held(seat, controller, dt, rate)?),
         // Serially the coupled step is the faster (it evaluates the floor point in its slope).
-        Ok(track) => run.coupled(SeatBlock::new(seat, track.into_base(), controller, dt, rate)?, false),
-        Err(base) => run.coupled(SeatBlock::new(seat, base, controller, dt, rate)?, long),
+        Ok(track) => sinks.coupled(SeatBlock::new(seat, track.into_base(), controller, dt, rate)?, false),
+        Err(base) => sinks.coupled(SeatBlock::new(seat, base, controller, dt, rate)?, long),
     };
-    if !finite {
-        return Err(diverged());
-    }
-    let report = metrics.finish()?;
-    let summary = summarize(&name, mass, cfg, &system.roads, spec, speed, command, &report);
-    Ok(RideResult { summary, cushion_psd: report.cushion_psd, history: hist })
+    sinks.finish(finite)
 }
 
-/// A ride's steps into its metrics and history.
-struct Steps<'a> {
+/// A ride's sinks (its metrics and history) and what its summary names: every path of a ride
+/// steps into one of these and ends with [`finish`](Self::finish).
+pub(super) struct RideSinks<'a> {
+    system: &'a System,
     cfg: &'a RideConfig,
-    warm: usize,
-    n: usize,
-    hist: &'a mut Option<RideHistory>,
-    metrics: &'a mut RideMetrics,
+    spec: &'a RoadSpec,
+    name: String,
+    driver_mass_kg: f64,
+    speed_m_s: f64,
+    command: &'static Signal,
+    /// Steps of the run-in.
+    pub warm: usize,
+    /// Steps evaluated.
+    pub n: usize,
+    hist: Option<RideHistory>,
+    metrics: RideMetrics,
 }
 
-impl Steps<'_> {
+impl<'a> RideSinks<'a> {
+    /// The sinks of a ride of `seat` under the controller `name` on the system's truck.
+    pub fn new<D: Damper, O: Occupant>(
+        system: &'a System,
+        cfg: &'a RideConfig,
+        spec: &'a RoadSpec,
+        name: &str,
+        seat: &Seat<D, O>,
+    ) -> Result<Self> {
+        let dt = system.dt_s;
+        let (_, speed_m_s) = cfg.road_and_speed(&system.roads)?;
+        let command = seat.damper.command_signal();
+        let (warm, n) = cfg.steps(dt);
+        let metrics = RideMetrics::new(metrics_config(cfg, dt, system.elements.end_stops.gap_m()), n)?;
+        let hist = (cfg.history_decimation > 0)
+            .then(|| RideHistory::with_capacity(command.name, n.div_ceil(cfg.history_decimation)));
+        Ok(Self {
+            system,
+            cfg,
+            spec,
+            name: name.to_owned(),
+            driver_mass_kg: seat.occupant.mass_kg(),
+            speed_m_s,
+            command,
+            warm,
+            n,
+            hist,
+            metrics,
+        })
+    }
+
+    /// Steps `steps` (indices from the ride's start, run-in included) of `seat` into the sinks.
+    #[inline(always)]
+    pub fn ride(&mut self, seat: &mut impl Stepping, steps: Range<usize>) {
+        let (cfg, warm, metrics) = (self.cfg, self.warm, &mut self.metrics);
+        ride_steps(seat, cfg, warm, steps, &mut self.hist, |s| metrics.push(&s));
+    }
+
+    /// The ride's result once every step is in; an error if it did not stay `finite`.
+    pub fn finish(self, finite: bool) -> Result<RideResult> {
+        if !finite {
+            return Err(diverged());
+        }
+        let report = self.metrics.finish()?;
+        let (s, cfg) = (self.system, self.cfg);
+        let summary = summarize(
+            &self.name,
+            self.driver_mass_kg,
+            cfg,
+            &s.roads,
+            self.spec,
+            self.speed_m_s,
+            self.command,
+            &report,
+        );
+        Ok(RideResult { summary, cushion_psd: report.cushion_psd, history: self.hist })
+    }
+
     /// The seat on the floor of `track`, integrated on a second thread ahead of it; whether
     /// both stayed finite.
     fn on_floor<R: RoadProfile + Send, D: Damper, O: Occupant, C: Controller>(
@@ -91,15 +147,14 @@ impl Steps<'_> {
         mut track: FloorTrack<TruckOnRoad<R>>,
         mut block: HeldSeatBlock<D, O, C>,
     ) -> bool {
-        let (cfg, warm, n) = (self.cfg, self.warm, self.n);
-        let (hist, metrics) = (&mut *self.hist, &mut *self.metrics);
+        let steps = self.warm + self.n;
         run_ahead(
-            warm + n,
+            steps,
             |out| track.fill(out),
             |ahead| {
                 // The source gives exactly the ride's steps.
                 let mut seat = OnFloor { block: &mut block, next: || ahead.pull().unwrap_or_default() };
-                ride_steps(&mut seat, cfg, warm, n, hist, |s| metrics.push(&s));
+                self.ride(&mut seat, 0..steps);
             },
         );
         track.is_finite() && block.lp.is_finite()
@@ -112,15 +167,16 @@ impl Steps<'_> {
         mut block: SeatBlock<TruckOnRoad<R>, D, O, C>,
         beside: bool,
     ) -> bool {
-        let (cfg, warm, n) = (self.cfg, self.warm, self.n);
-        let (hist, metrics) = (&mut *self.hist, &mut *self.metrics);
+        let steps = 0..self.warm + self.n;
         if beside {
+            let (cfg, warm, metrics) = (self.cfg, self.warm, &mut self.metrics);
+            let hist = &mut self.hist;
             run_beside(
                 |s| metrics.push(s),
-                |feed| ride_steps(&mut block, cfg, warm, n, hist, |s| feed.push(s)),
+                |feed| ride_steps(&mut block, cfg, warm, steps, hist, |s| feed.push(s)),
             );
         } else {
-            ride_steps(&mut block, cfg, warm, n, hist, |s| metrics.push(&s));
+            self.ride(&mut block, steps);
         }
         block.lp.is_finite()
     }
@@ -138,7 +194,7 @@ pub(super) fn pipelined(steps: usize) -> bool {
 }
 
 /// A ride's seat, stepped one step at a time.
-trait Stepping {
+pub(super) trait Stepping {
     /// One step; with `outputs`, its outputs at its start and the road under the front wheel, m.
     fn step(&mut self, outputs: bool) -> Option<(SeatOutputs, f64)>;
 }
@@ -152,9 +208,9 @@ impl<R: RoadProfile, D: Damper, O: Occupant, C: Controller> Stepping for SeatBlo
 }
 
 /// The seat on a recorded floor, one [`FloorStep`] a step from `next`.
-struct OnFloor<'a, D: Damper, O: Occupant, C, F> {
-    block: &'a mut HeldSeatBlock<D, O, C>,
-    next: F,
+pub(super) struct OnFloor<'a, D: Damper, O: Occupant, C, F> {
+    pub block: &'a mut HeldSeatBlock<D, O, C>,
+    pub next: F,
 }
 
 impl<D: Damper, O: Occupant, C: Controller, F: FnMut() -> FloorStep> Stepping for OnFloor<'_, D, O, C, F> {
@@ -166,18 +222,18 @@ impl<D: Damper, O: Occupant, C: Controller, F: FnMut() -> FloorStep> Stepping fo
     }
 }
 
-/// Steps the seat through the run-in and `n` steps more, each later step's sample into `sink`
-/// and every `history_decimation`-th into `hist`.
+/// Steps the seat over `steps` (indices from the ride's start: the first `warm` are the run-in),
+/// each evaluated step's sample into `sink` and every `history_decimation`-th into `hist`.
 #[inline(always)]
 fn ride_steps(
     seat: &mut impl Stepping,
     cfg: &RideConfig,
     warm: usize,
-    n: usize,
+    steps: Range<usize>,
     hist: &mut Option<RideHistory>,
     mut sink: impl FnMut(RideSample),
 ) {
-    for i in 0..warm + n {
+    for i in steps {
         if i % crate::cancel::RIDE_CHECK_STEPS == 0 {
             crate::cancel::check();
         }

@@ -115,6 +115,59 @@ fn a_seat_on_the_recorded_floor_is_the_seat_on_the_coupled_truck_bit_for_bit() {
     assert!(FloorTrack::new(TruckOnRoad { truck: two.system().unwrap().truck, road: &road }, 1e-3).is_err());
 }
 
+/// Rides of other seats (the MR damper; an air spring, friction, end stops and another
+/// occupant), controllers, driver masses and lengths on one floor are each the ride alone, to
+/// the byte (summary and cushion PSD), on a random road and on a shock road (whose spine dose
+/// keeps the record); a two-way truck has no floor to share.
+#[test]
+fn rides_on_one_floor_are_each_the_ride_alone() {
+    let seats = [
+        "",
+        "[damper]\nmodel = \"mr-spencer\"\n",
+        "[seat]\noccupant = \"fairley-griffin\"\n[seat.spring]\nmodel = \"air\"\n[seat.end_stops]\nmodel = \"hunt-crossley\"\n[seat.friction]\nforce_n = 40.0\n",
+    ];
+    let mut systems = Vec::new();
+    for toml in seats {
+        let sys = crate::scenario::Scenario::from_toml_str(toml, "t").unwrap().system().unwrap();
+        systems.push(sys.with_driver_mass(80.0).unwrap());
+        systems.push(sys);
+    }
+    let kinds = [ControllerKind::Passive, ControllerKind::Smc, ControllerKind::Skyhook];
+    for road in ["paved", "bump:0.08:0.5"] {
+        let cfgs: Vec<RideConfig> = [4.0, 2.5]
+            .map(|duration_s| RideConfig { duration_s, warmup_s: 0.2, speed_m_s: 12.0, ..short(road) })
+            .into();
+        // The road of the longest ride covers the others.
+        let (spec, planned) = RideRoad::plan(&systems[0], &cfgs[0], None).unwrap();
+        let mut rides = Vec::new();
+        let mut alone = Vec::new();
+        for sys in &systems {
+            for cfg in &cfgs {
+                for kind in kinds {
+                    rides.push(floor_ride(sys, cfg, sys.controller(kind).unwrap(), &spec).unwrap());
+                    alone.push(run_kind(sys, cfg, kind).unwrap());
+                }
+            }
+        }
+        let s = &systems[0];
+        let finite = ride_floor(s.truck, planned.start(), s.dt_s, &mut rides).unwrap();
+        assert!(finite);
+        for (shared, alone) in rides.into_iter().zip(alone) {
+            let shared = shared.finish(finite).unwrap();
+            let json = |r: &RideResult| serde_json::to_string(&r.summary).unwrap();
+            assert_eq!(json(&shared), json(&alone), "{road}");
+            let psd = |r: &RideResult| format!("{:?}", r.cushion_psd);
+            assert!(psd(&shared) == psd(&alone), "{road}: the cushion PSD differs");
+        }
+    }
+    let two = crate::scenario::Scenario::from_toml_str("[truck]\ncoupling = \"two-way\"\n", "t").unwrap();
+    let two = two.system().unwrap();
+    let (cfg, sys) = (short("paved"), &two);
+    let (spec, planned) = RideRoad::plan(sys, &cfg, None).unwrap();
+    let mut rides = vec![floor_ride(sys, &cfg, sys.controller(ControllerKind::Smc).unwrap(), &spec).unwrap()];
+    assert_eq!(ride_floor(sys.truck, planned.start(), sys.dt_s, &mut rides), None);
+}
+
 #[test]
 fn the_same_seed_gives_identical_results_and_another_seed_does_not() {
     let (sys, s) = (System::default(), short("asphalt"));
