@@ -15,7 +15,7 @@ use crate::comfort::{time_domain_filter, LaneMetrics, LaneSample, RideScore, Wei
 use crate::control::{AnyController, ControllerKind};
 use crate::error::Result;
 use crate::lanes::Lanes;
-use crate::ride::{self, RideConfig, RideRoad, StartedRoad};
+use crate::ride::{self, RideConfig, RideRoad, RidesDone, StartedRoad};
 use crate::road::{RoadConfig, RoadProfile, RoadSpec};
 use crate::system::System;
 use crate::truck::Truck;
@@ -736,31 +736,6 @@ impl Run {
         };
         self.chunks(consume, ahead, progress);
         std::array::from_fn(|j| track.is_finite(j))
-    }
-}
-
-/// The batch's rides reported done in proportion to its steps, so that a progress bar moves
-/// (and a caller that cancels from its progress callback stops) within about one ride's work,
-/// as on the scalar path, instead of once at the end of all of them.
-struct RidesDone {
-    rides: usize,
-    steps: usize,
-    told: usize,
-}
-
-impl RidesDone {
-    fn new(rides: usize, steps: usize) -> Self {
-        Self { rides, steps, told: 0 }
-    }
-
-    /// After `done` of the steps: one `progress` call per ride now counted done (all of them
-    /// once `done == steps`).
-    fn advance(&mut self, done: usize, progress: &(dyn Fn() + Sync)) {
-        let due = self.rides * done / self.steps;
-        for _ in self.told..due {
-            progress();
-        }
-        self.told = self.told.max(due);
     }
 }
 

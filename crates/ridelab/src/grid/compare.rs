@@ -275,8 +275,13 @@ mod tests {
             let toml = format!("[damper]\nmodel = \"mr-spencer\"\n[truck]\ncoupling = \"{coupling}\"\n");
             let s = crate::scenario::Scenario::from_toml_str(&toml, "t").unwrap().system().unwrap();
             let g = CompareGrid { duration_s: 3.0, ..grid() };
-            let rows = run(&s, &base, &g, 0, &|| {}).unwrap();
+            let calls = std::sync::atomic::AtomicUsize::new(0);
+            let count = || {
+                calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            };
+            let rows = run(&s, &base, &g, 0, &count).unwrap();
             assert_eq!(rows.len(), 24);
+            assert_eq!(calls.into_inner(), 24, "{coupling}: progress once per ride");
             for row in &rows {
                 let one =
                     RideConfig { road: row.road.clone(), seed: row.seed, duration_s: 3.0, ..base.clone() };

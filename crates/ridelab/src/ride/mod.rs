@@ -24,6 +24,7 @@ pub use prediction::passive_cushion_rms_prediction;
 pub use road::{RideRoad, StartedRoad};
 pub(crate) use run::diverged;
 pub use run::run;
+pub(crate) use shared::RidesDone;
 pub use shared::{floor_ride, ride_floor, run_on_one_floor, FloorRide};
 pub use summary::{
     metrics_config, summarize, CommandMetrics, RideHistory, RideResult, RideSummary, RoadMetrics,

@@ -89,27 +89,67 @@ pub fn floor_ride<'a, C: Controller + Send + 'a>(
 
 /// Steps `rides` on one floor, that of `truck` on `road` at the step `dt_s` (every ride's
 /// system has this truck and step, and its ride this road, speed and seed; a road read whole
-/// covers the longest ride), as far as the longest ride; whether the truck stayed finite. `None` for a truck that feels the seat
-/// (two-way coupling), which has no floor of its own: its rides are [`run`](super::run) one by
-/// one.
-pub fn ride_floor<R: RoadProfile>(
+/// covers the longest ride), as far as the longest ride, the truck a chunk ahead of the rides
+/// (beside them in the pool); `progress` once per ride, as the steps go. Whether the truck stayed
+/// finite; `None` for a truck that feels the seat (two-way coupling), which has no floor of its
+/// own: its rides are [`run`](super::run) one by one.
+pub fn ride_floor<R: RoadProfile + Send>(
     truck: Truck,
     road: R,
     dt_s: f64,
     rides: &mut [Box<dyn FloorRide + '_>],
+    progress: &(dyn Fn() + Sync),
 ) -> Option<bool> {
     let mut track = FloorTrack::new(TruckOnRoad { truck, road }, dt_s).ok()?;
     let steps = rides.iter().map(|r| r.steps()).max().unwrap_or(0);
-    let mut floor = vec![FloorStep::default(); CHUNK_STEPS];
-    let mut first = 0;
-    while first < steps {
-        let chunk = &mut floor[..CHUNK_STEPS.min(steps - first)];
-        track.fill(chunk);
-        let chunk = &*chunk;
-        rides.par_iter_mut().for_each(|r| r.ride(chunk, first));
-        first += chunk.len();
+    let len = |first: usize| CHUNK_STEPS.min(steps - first);
+    let (mut now, mut next) =
+        (vec![FloorStep::default(); CHUNK_STEPS], vec![FloorStep::default(); CHUNK_STEPS]);
+    let mut told = RidesDone::new(rides.len(), steps);
+    if steps > 0 {
+        track.fill(&mut now[..len(0)]);
+    }
+    for first in (0..steps).step_by(CHUNK_STEPS) {
+        let (chunk, following) = (&now[..len(first)], first + len(first));
+        let (rides, track, into) = (&mut *rides, &mut track, &mut next);
+        rayon::join(
+            || rides.par_iter_mut().for_each(|r| r.ride(chunk, first)),
+            || {
+                if following < steps {
+                    track.fill(&mut into[..len(following)]);
+                }
+            },
+        );
+        std::mem::swap(&mut now, &mut next);
+        told.advance(following, progress);
     }
     Some(track.is_finite())
+}
+
+/// Rides stepped together (a batch's lanes, the rides of one floor) reported done in proportion
+/// to their steps, so that a progress bar moves within about one ride's work instead of once at
+/// the end of all of them.
+pub(crate) struct RidesDone {
+    rides: usize,
+    steps: usize,
+    told: usize,
+}
+
+impl RidesDone {
+    /// `rides` rides of `steps` steps to report.
+    pub fn new(rides: usize, steps: usize) -> Self {
+        Self { rides, steps, told: 0 }
+    }
+
+    /// After `done` of the steps: one `progress` call per ride now counted done (all of them
+    /// once `done == steps`).
+    pub fn advance(&mut self, done: usize, progress: &(dyn Fn() + Sync)) {
+        let due = self.rides * done / self.steps;
+        for _ in self.told..due {
+            progress();
+        }
+        self.told = self.told.max(due);
+    }
 }
 
 /// Runs `rides` (each its system, settings and controller, or the error of making them) on the
@@ -143,16 +183,12 @@ pub fn run_on_one_floor<'a, C: Controller + Send + 'a>(
         .collect();
     let (truck, dt) = (first.truck, first.dt_s);
     let finite = match road {
-        RideRoad::Streamed(g) => ride_floor(truck, g.start(), dt, &mut made),
-        RideRoad::Sampled(r) => ride_floor(truck, r, dt, &mut made),
+        RideRoad::Streamed(g) => ride_floor(truck, g.start(), dt, &mut made, progress),
+        RideRoad::Sampled(r) => ride_floor(truck, r, dt, &mut made, progress),
     };
     // One-way: the truck has a floor of its own.
     let finite = finite.unwrap_or(false);
-    let mut done = made.into_iter().map(|r| {
-        let result = r.finish(finite);
-        progress();
-        result
-    });
+    let mut done = made.into_iter().map(|r| r.finish(finite));
     slots
         .into_iter()
         .map(|slot| slot.and_then(|()| done.next().expect("a result for each ride made")))

@@ -150,8 +150,13 @@ fn rides_on_one_floor_are_each_the_ride_alone() {
             }
         }
         let s = &systems[0];
-        let finite = ride_floor(s.truck, planned.start(), s.dt_s, &mut rides).unwrap();
+        let calls = std::sync::atomic::AtomicUsize::new(0);
+        let count = || {
+            calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        };
+        let finite = ride_floor(s.truck, planned.start(), s.dt_s, &mut rides, &count).unwrap();
         assert!(finite);
+        assert_eq!(calls.into_inner(), rides.len(), "progress once per ride");
         for (shared, alone) in rides.into_iter().zip(alone) {
             let shared = shared.finish(finite).unwrap();
             let json = |r: &RideResult| serde_json::to_string(&r.summary).unwrap();
@@ -165,7 +170,7 @@ fn rides_on_one_floor_are_each_the_ride_alone() {
     let (cfg, sys) = (short("paved"), &two);
     let (spec, planned) = RideRoad::plan(sys, &cfg, None).unwrap();
     let mut rides = vec![floor_ride(sys, &cfg, sys.controller(ControllerKind::Smc).unwrap(), &spec).unwrap()];
-    assert_eq!(ride_floor(sys.truck, planned.start(), sys.dt_s, &mut rides), None);
+    assert_eq!(ride_floor(sys.truck, planned.start(), sys.dt_s, &mut rides, &|| {}), None);
 }
 
 #[test]
