@@ -153,9 +153,15 @@ fn run_scalar(
     let (system, cfg) = &cells[0];
     let (spec, road) = match ride::RideRoad::plan(system, cfg, None) {
         Ok(planned) => planned,
-        // The cells share the road: each reports the error of its own.
+        // The cells share the road (its inputs are the unit's key), so each reports its error.
         Err(_) => {
-            return cells.iter().map(|(s, c)| ride::RideRoad::plan(s, c, None).map(|_| Vec::new())).collect()
+            let own = |(s, c): &(System, RideConfig)| {
+                let planned = ride::RideRoad::plan(s, c, None);
+                planned.and_then(|_| {
+                    Err(Error::Numerical("the cells of one floor planned different roads".into()))
+                })
+            };
+            return cells.iter().map(own).collect();
         }
     };
     let stepped_kinds = || kinds.iter().zip(stepped).filter(|(_, &s)| s).map(|(&k, _)| k);
