@@ -120,8 +120,8 @@ pub fn run(
     let systems =
         VARIANTS.iter().map(|v| v.system(system, ride_cfg.travel_limit_m)).collect::<Result<Vec<_>>>()?;
     // Every seat under both controllers on one floor (the truck does not feel the seat).
-    let made = systems.iter().flat_map(|s| kinds.map(|kind| s.controller(kind).map(|c| (s, &r, c))));
-    let mut paved = ride::run_on_one_floor(made.collect(), &spec, &road, &|| {}).into_iter();
+    let seats = systems.iter().map(|s| (s, &r));
+    let mut paved = ride::run_kinds_on_one_floor(seats, &kinds, &spec, &road, &|| {}).into_iter();
     let mut rows = Vec::with_capacity(VARIANTS.len() * kinds.len());
     for (v, sys) in VARIANTS.iter().zip(&systems) {
         let cells = seat_test::seat_table(sys, &class, &kinds, &[sys.seat.driver_mass_kg], plan, &|| {})?;

@@ -178,9 +178,9 @@ pub fn run(
         let r = RideConfig { road: road.into(), speed_m_s: 0.0, ..cfg.ride.clone() };
         let (spec, sig) = ride::RideRoad::sample(system, &r, None)?;
         let shared = ride::RideRoad::Sampled(sig);
-        let made = systems.iter().flat_map(|s| kinds.map(|kind| s.controller(kind).map(|c| (s, &r, c))));
+        let seats = systems.iter().map(|s| (s, &r));
         let on_floor =
-            ride::run_on_one_floor(made.collect(), &spec, &shared, &|| progress("rides (Fig. 11)"));
+            ride::run_kinds_on_one_floor(seats, &kinds, &spec, &shared, &|| progress("rides (Fig. 11)"));
         let mut done = on_floor.into_iter();
         for m in masses {
             let mut next = || done.next().expect("a ride of each driver and controller");

@@ -247,7 +247,7 @@ pub(crate) enum Unit {
     Batch(Vec<usize>),
     /// These jobs on the scalar path: with one-way coupling up to [`MAX_SHARED_JOBS`] cells with
     /// one floor and the same controllers to step, their rides on that floor
-    /// ([`ride::ride_floor`]); with two-way one cell.
+    /// ([`ride::run_on_one_floor`]); with two-way one cell.
     Scalar(Vec<usize>),
 }
 
@@ -261,9 +261,24 @@ impl Unit {
 }
 
 /// Cells at most on one floor of the scalar path: each of their rides keeps its metrics (and on
-/// a shock road its record) until the floor ends, and the unit's progress is reported as its
-/// rides end.
+/// a shock road its record) until the floor ends (20 drivers × 7 controllers of the MR damper on
+/// one road took 55 MiB in units of 16, against 16 MiB a cell at a time).
 const MAX_SHARED_JOBS: usize = 16;
+
+/// Adds job `i` to the group of `key` and `steps` (the controllers it steps) that has room for
+/// it (at most `cap` jobs), or to a new group.
+fn group_job<K: PartialEq>(
+    groups: &mut Vec<(K, Vec<bool>, Vec<usize>)>,
+    key: K,
+    steps: Vec<bool>,
+    i: usize,
+    cap: usize,
+) {
+    match groups.iter_mut().find(|(k, s, g)| *k == key && *s == steps && g.len() < cap) {
+        Some((_, _, group)) => group.push(i),
+        None => groups.push((key, steps, vec![i])),
+    }
+}
 
 /// The jobs in units, in the order of each unit's first job (`path` `None`: every job scalar).
 /// A batch takes covered jobs of one key whose rides `twins` leaves to step under the same
@@ -293,16 +308,10 @@ pub(crate) fn units(
             let (warm, n) = cfg.steps(s.dt_s);
             let key =
                 SharedFloorKey { truck: s.truck, dt_s: s.dt_s, steps: warm + n, floor: floor_key(s, &cfg) };
-            match scalar.iter_mut().find(|(k, s, g)| *k == key && *s == steps && g.len() < MAX_SHARED_JOBS) {
-                Some((_, _, group)) => group.push(i),
-                None => scalar.push((key, steps, vec![i])),
-            }
+            group_job(&mut scalar, key, steps, i, MAX_SHARED_JOBS);
             continue;
         };
-        match groups.iter_mut().find(|(k, s, _)| *k == key && *s == steps) {
-            Some((_, _, group)) => group.push(i),
-            None => groups.push((key, steps, vec![i])),
-        }
+        group_job(&mut groups, key, steps, i, usize::MAX);
     }
     for (key, _, group) in &groups {
         if key.truck.feels_seat() {

@@ -164,12 +164,10 @@ fn run_scalar(
             return cells.iter().map(own).collect();
         }
     };
-    let stepped_kinds = || kinds.iter().zip(stepped).filter(|(_, &s)| s).map(|(&k, _)| k);
-    let rides = cells
-        .iter()
-        .flat_map(|(s, c)| stepped_kinds().map(move |kind| s.controller(kind).map(|ctl| (s, c, ctl))))
-        .collect();
-    let mut done = ride::run_on_one_floor(rides, &spec, &road, progress).into_iter();
+    let stepped_kinds: Vec<ControllerKind> =
+        kinds.iter().zip(stepped).filter(|(_, &s)| s).map(|(&k, _)| k).collect();
+    let seats = cells.iter().map(|(s, c)| (s, c));
+    let mut done = ride::run_kinds_on_one_floor(seats, &stepped_kinds, &spec, &road, progress).into_iter();
     let mut cell =
         || stepped.iter().map(|&s| s.then(|| done.next().expect("a ride of each").map(score))).collect();
     cells.iter().map(|_| Ok(cell())).collect()

@@ -10,7 +10,8 @@
 //! One entry point runs a ride: [`run`] of any controller on a [`RideRoad`] planned once
 //! ([`RideRoad::plan`], or [`RideRoad::sample`] for a road read whole). Rides that share a
 //! floor (one-way coupling: the same truck, road, speed and seed) ride one integration of the
-//! truck: [`run_on_one_floor`] (or [`floor_ride`] each, then [`ride_floor`]).
+//! truck: [`run_on_one_floor`] ([`run_kinds_on_one_floor`] for the built-in controllers; or
+//! [`floor_ride`] each, then [`ride_floor`]).
 
 mod config;
 mod prediction;
@@ -25,7 +26,7 @@ pub use road::{RideRoad, StartedRoad};
 pub(crate) use run::diverged;
 pub use run::run;
 pub(crate) use shared::RidesDone;
-pub use shared::{floor_ride, ride_floor, run_on_one_floor, FloorRide};
+pub use shared::{floor_ride, ride_floor, run_kinds_on_one_floor, run_on_one_floor, FloorRide};
 pub use summary::{
     metrics_config, summarize, CommandMetrics, RideHistory, RideResult, RideSummary, RoadMetrics,
 };

@@ -12,7 +12,7 @@ use crate::cosim::{HeldSeatBlock, SeatBlock, SeatOutputs};
 use crate::damper::Damper;
 use crate::error::{Error, Result};
 use crate::occupant::Occupant;
-use crate::road::{RoadProfile, RoadSpec};
+use crate::road::{RoadConfig, RoadProfile, RoadSpec};
 use crate::seat::Seat;
 use crate::signals::Signal;
 use crate::sim::{run_ahead, run_beside, FloorStep, FloorTrack, TruckOnRoad};
@@ -54,7 +54,7 @@ fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile + Send>(
     let dt = system.dt_s;
     let rate = system.control.sample_rate_hz;
     let mut sinks = RideSinks::new(system, cfg, spec, controller.name(), &seat)?;
-    let long = pipelined(sinks.warm + sinks.n);
+    let long = pipelined(sinks.steps());
     let finite = match FloorTrack::new(TruckOnRoad { truck: system.truck, road }, dt) {
         Ok(track) if long => sinks.on_floor(track, HeldSeatBlock::held(seat, controller, dt, rate)?),
         // Serially the coupled step is the faster (it evaluates the floor point in its slope).
@@ -67,7 +67,7 @@ fn run_seat<D: Damper, O: Occupant, C: Controller, R: RoadProfile + Send>(
 /// A ride's sinks (its metrics and history) and what its summary names: every path of a ride
 /// steps into one of these and ends with [`finish`](Self::finish).
 pub(super) struct RideSinks<'a> {
-    system: &'a System,
+    roads: &'a RoadConfig,
     cfg: &'a RideConfig,
     spec: &'a RoadSpec,
     name: String,
@@ -75,9 +75,9 @@ pub(super) struct RideSinks<'a> {
     speed_m_s: f64,
     command: &'static Signal,
     /// Steps of the run-in.
-    pub warm: usize,
+    warm: usize,
     /// Steps evaluated.
-    pub n: usize,
+    n: usize,
     hist: Option<RideHistory>,
     metrics: RideMetrics,
 }
@@ -99,7 +99,7 @@ impl<'a> RideSinks<'a> {
         let hist = (cfg.history_decimation > 0)
             .then(|| RideHistory::with_capacity(command.name, n.div_ceil(cfg.history_decimation)));
         Ok(Self {
-            system,
+            roads: &system.roads,
             cfg,
             spec,
             name: name.to_owned(),
@@ -111,6 +111,11 @@ impl<'a> RideSinks<'a> {
             hist,
             metrics,
         })
+    }
+
+    /// Steps of the ride, run-in included.
+    pub fn steps(&self) -> usize {
+        self.warm + self.n
     }
 
     /// Steps `steps` (indices from the ride's start, run-in included) of `seat` into the sinks.
@@ -126,12 +131,11 @@ impl<'a> RideSinks<'a> {
             return Err(diverged());
         }
         let report = self.metrics.finish()?;
-        let (s, cfg) = (self.system, self.cfg);
         let summary = summarize(
             &self.name,
             self.driver_mass_kg,
-            cfg,
-            &s.roads,
+            self.cfg,
+            self.roads,
             self.spec,
             self.speed_m_s,
             self.command,
@@ -147,7 +151,7 @@ impl<'a> RideSinks<'a> {
         mut track: FloorTrack<TruckOnRoad<R>>,
         mut block: HeldSeatBlock<D, O, C>,
     ) -> bool {
-        let steps = self.warm + self.n;
+        let steps = self.steps();
         run_ahead(
             steps,
             |out| track.fill(out),
@@ -167,7 +171,7 @@ impl<'a> RideSinks<'a> {
         mut block: SeatBlock<TruckOnRoad<R>, D, O, C>,
         beside: bool,
     ) -> bool {
-        let steps = 0..self.warm + self.n;
+        let steps = 0..self.steps();
         if beside {
             let (cfg, warm, metrics) = (self.cfg, self.warm, &mut self.metrics);
             let hist = &mut self.hist;

@@ -15,7 +15,7 @@ use super::config::RideConfig;
 use super::road::RideRoad;
 use super::run::{run, OnFloor, RideSinks};
 use super::summary::RideResult;
-use crate::control::Controller;
+use crate::control::{Controller, ControllerKind};
 use crate::cosim::HeldSeatBlock;
 use crate::damper::Damper;
 use crate::error::Result;
@@ -26,7 +26,7 @@ use crate::system::System;
 use crate::truck::Truck;
 use rayon::prelude::*;
 
-/// Floor steps recorded at a time and read by every ride: 104 B a step, 104 KiB a chunk, which
+/// Floor steps recorded at a time and read by every ride: 128 B a step, 128 KiB a chunk, which
 /// a core's second-level cache holds while the rides read it.
 const CHUNK_STEPS: usize = 1024;
 
@@ -56,7 +56,7 @@ where
     HeldSeatBlock<D, O, C>: Send,
 {
     fn steps(&self) -> usize {
-        self.sinks.warm + self.sinks.n
+        self.sinks.steps()
     }
 
     fn ride(&mut self, floor: &[FloorStep], first: usize) {
@@ -193,4 +193,20 @@ pub fn run_on_one_floor<'a, C: Controller + Send + 'a>(
         .into_iter()
         .map(|slot| slot.and_then(|()| done.next().expect("a result for each ride made")))
         .collect()
+}
+
+/// [`run_on_one_floor`] of the built-in controllers `kinds` on each of `seats` (a system and its
+/// ride settings): the results seat by seat, in `kinds` order within each.
+pub fn run_kinds_on_one_floor<'a>(
+    seats: impl IntoIterator<Item = (&'a System, &'a RideConfig)>,
+    kinds: &[ControllerKind],
+    spec: &'a RoadSpec,
+    road: &'a RideRoad,
+    progress: &(dyn Fn() + Sync),
+) -> Vec<Result<RideResult>> {
+    let rides = seats
+        .into_iter()
+        .flat_map(|(s, c)| kinds.iter().map(move |&kind| s.controller(kind).map(|ctl| (s, c, ctl))))
+        .collect();
+    run_on_one_floor(rides, spec, road, progress)
 }

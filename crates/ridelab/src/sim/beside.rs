@@ -77,7 +77,7 @@ pub fn run_beside<T: Send, R>(mut sink: impl FnMut(&T) + Send, body: impl FnOnce
 }
 
 /// Items per chunk a source hands ahead. Small, so that the buffers in circulation stay in the
-/// cores' caches: a floor step is 104 bytes, 26 KiB a chunk. A 10 000 s ride took 1.1–1.25 s
+/// cores' caches: a floor step is 128 bytes, 32 KiB a chunk. A 10 000 s ride took 1.1–1.25 s
 /// at 128 and 1.5–2.1 s at 1024 (3 runs each, 2 cores), the source stalling on the lines that
 /// the other core last read.
 const AHEAD_CHUNK: usize = 256;

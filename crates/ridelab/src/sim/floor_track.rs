@@ -31,6 +31,9 @@ pub struct FloorStep {
     pub road_front_m: f64,
 }
 
+// The size the chunks of `ride_floor` and `run_ahead` are chosen by (their docs quote it).
+const _: () = assert!(std::mem::size_of::<FloorStep>() == 128);
+
 /// A base on a road that the seat does not load (the one-way coupled truck), integrated on its
 /// own from rest at the step `dt_s`.
 #[derive(Debug, Clone)]
