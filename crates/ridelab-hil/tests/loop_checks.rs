@@ -428,6 +428,24 @@ fn a_replayed_hello_cannot_hold_a_keyed_rig() {
 }
 
 #[test]
+fn a_host_late_with_its_first_command_opens_the_session_again() {
+    let s = scenario(2.0);
+    let (addr, stop, h) = emulator(&s, Injection::default());
+    let mut udp = connect(&addr);
+    let first = udp.session();
+    // The host is slower than the half-open timeout between its Accept and its first Command:
+    // the rig has let the session go. Its Hello again (on the first lost Sample) opens another.
+    std::thread::sleep(ridelab_hil::udp::HALF_OPEN_TIMEOUT + Duration::from_millis(100));
+    let (rep, err) = run_loop(&s, ControllerKind::Smc, &mut udp, &afap());
+    let stats = finish(&stop, h);
+    assert!(err.is_none() && rep.ride.is_some() && !rep.failsafe, "{err:?}");
+    assert_ne!(udp.session(), first, "the session id of the new Accept");
+    assert_eq!((stats.sessions, stats.half_open_expired), (1, 1), "{stats:?}");
+    // The Commands sent under the old id went unanswered until the new Accept came back.
+    assert!((1..=3).contains(&rep.faults.lost), "{:?}", rep.faults);
+}
+
+#[test]
 fn a_half_open_session_expires_after_200_ms_and_the_newest_hello_replaces_it() {
     use ridelab_hil::protocol::Hello;
     use ridelab_hil::udp::{Emulator, HALF_OPEN_TIMEOUT};

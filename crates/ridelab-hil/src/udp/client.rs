@@ -97,12 +97,23 @@ impl ReplyFilter {
 }
 
 /// A rig reached over UDP, in an open session.
+///
+/// Until the rig's first Sample arrives the session may be only half-open at the rig, and a
+/// half-open session expires 200 ms after its Accept or is replaced by a newer Hello
+/// (`docs/rig-protocol.md`, step 4): a host late with its first Command, or whose first Command
+/// was lost, would get no Sample for the rest of the run. So until then, every tick whose Sample
+/// is lost resends the Hello (its nonce, the next Command's sequence number). The rig answers
+/// the same Accept while the session is half-open, or a new one, whose id the Commands carry
+/// from then on.
 pub struct UdpRig {
     socket: UdpSocket,
     filter: ReplyFilter,
     limits: RigLimits,
     next_seq: u32,
     buf: [u8; 256],
+    hello: Hello,
+    /// A Sample of this session arrived: the rig established it.
+    confirmed: bool,
 }
 
 impl std::fmt::Debug for UdpRig {
@@ -123,14 +134,9 @@ impl UdpRig {
         socket.connect(target)?;
         let key = opts.key.clone();
         let nonce: u64 = rand::rng().random();
-        let hello = Message {
-            session: 0,
-            seq: 0,
-            timestamp_us: 0,
-            payload: Payload::Hello(Hello { nonce, rate_hz: opts.rate_hz, quantity: opts.quantity }),
-        };
+        let hello = Hello { nonce, rate_hz: opts.rate_hz, quantity: opts.quantity };
         let mut out = [0u8; MAX_LEN];
-        let n = hello.encode(key.as_ref(), &mut out);
+        let n = hello_message(hello, 0).encode(key.as_ref(), &mut out);
         let mut buf = [0u8; 256];
         let every = opts.handshake_timeout / opts.hellos.max(1);
         let deadline = Instant::now() + opts.handshake_timeout;
@@ -155,7 +161,15 @@ impl UdpRig {
                     {
                         let mut filter = ReplyFilter::new(session, key);
                         filter.faults = faults;
-                        return Ok(Self { socket, filter, limits: a.limits, next_seq: 0, buf });
+                        return Ok(Self {
+                            socket,
+                            filter,
+                            limits: a.limits,
+                            next_seq: 0,
+                            buf,
+                            hello,
+                            confirmed: false,
+                        });
                     }
                     Ok(Message { payload: Payload::Reject(r), .. }) if r.nonce == nonce => {
                         let why = match r.reason {
@@ -187,6 +201,44 @@ impl UdpRig {
     pub fn session(&self) -> u64 {
         self.filter.session
     }
+
+    /// Sends the session's Hello again, for the Command `seq` on (see [`UdpRig`]).
+    fn resend_hello(&mut self, seq: u32) -> Result<(), HilError> {
+        let mut out = [0u8; MAX_LEN];
+        let n = hello_message(self.hello, seq).encode(self.filter.key.as_ref(), &mut out);
+        match self.socket.send(&out[..n]) {
+            Ok(_) => Ok(()),
+            Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused || nothing_to_read(&e) => Ok(()),
+            Err(e) => Err(e.into()),
+        }
+    }
+
+    /// Whether the datagram in `buf[..len]` is the rig's Accept of this host's Hello, and if
+    /// so whether it opened a new session, whose id then replaces the old one (the old session
+    /// expired or was replaced).
+    fn adopt_accept(&mut self, len: usize) -> Option<bool> {
+        let Ok(Message { session, payload: Payload::Accept(a), .. }) =
+            Message::decode(&self.buf[..len], self.filter.key.as_ref())
+        else {
+            return None;
+        };
+        if a.nonce != self.hello.nonce || session == 0 {
+            return None;
+        }
+        let new = session != self.filter.session;
+        if new {
+            let faults = self.filter.faults;
+            self.filter = ReplyFilter::new(session, self.filter.key.clone());
+            self.filter.faults = faults;
+        }
+        self.limits = a.limits;
+        Some(new)
+    }
+}
+
+/// The Hello `hello` for a session whose first Command will be `seq`.
+fn hello_message(hello: Hello, seq: u32) -> Message {
+    Message { session: 0, seq, timestamp_us: 0, payload: Payload::Hello(hello) }
 }
 
 /// Counts a datagram that failed to decode: as unauthenticated when it failed the key.
@@ -227,13 +279,29 @@ impl Rig for UdpRig {
                 Err(e) if nothing_to_read(&e) => {
                     if left.is_zero() || Instant::now() >= deadline {
                         self.filter.faults.lost += 1;
+                        if !self.confirmed {
+                            self.resend_hello(seq.wrapping_add(1))?;
+                        }
                         return Ok(None);
                     }
                     continue;
                 }
                 Err(e) => return Err(e.into()),
             };
+            if !self.confirmed {
+                match self.adopt_accept(n) {
+                    // The awaited Command went under the old id: no Sample comes for it, and the
+                    // next Command, under the new id, must come before the new session expires.
+                    Some(true) => {
+                        self.filter.faults.lost += 1;
+                        return Ok(None);
+                    }
+                    Some(false) => continue,
+                    None => {}
+                }
+            }
             if let Some(sample) = self.filter.take(&self.buf[..n], seq) {
+                self.confirmed = true;
                 return Ok(Some(sample));
             }
         }
