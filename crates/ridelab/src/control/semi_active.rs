@@ -30,7 +30,7 @@ pub struct Actuation {
 
 /// Turns `demand` into the command the damper holds from now on, given the damper's state and
 /// stroke at the sample.
-#[inline]
+#[inline(always)]
 pub fn actuate<D: Damper>(damper: &D, state: &mut D::State, stroke: Stroke, demand: Demand) -> Actuation {
     let (command, demand_n, saturated, blocked) = match demand {
         Demand::Force(u) => {

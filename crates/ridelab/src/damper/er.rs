@@ -200,7 +200,9 @@ impl ErDamper {
 
     /// Field for a demanded controllable force magnitude (Eq. 19, exponent 1/χ), limited to
     /// [0, field_max] with F_ER's coefficient `coeff`; `saturated` tells when the demand was
-    /// beyond the maximum. A negative or NaN demand gives zero field.
+    /// beyond the maximum. A negative or NaN demand gives zero field. Inlined into its callers
+    /// with the cube root, so that the batched kernel's FMA chunks compile it with FMA.
+    #[inline(always)]
     fn field_for(&self, coeff: f64, max: f64, force_n: f64) -> FieldCommand {
         if force_n.is_nan() || force_n <= 0.0 || coeff <= 0.0 {
             return FieldCommand { field_kv_mm: 0.0, saturated: false };
@@ -209,7 +211,8 @@ impl ErDamper {
             return FieldCommand { field_kv_mm: self.field_max_kv_mm, saturated: force_n > max };
         }
         let r = force_n / coeff;
-        let e = if self.fluid.chi == 1.5 { (r * r).cbrt() } else { r.powf(1.0 / self.fluid.chi) };
+        let e =
+            if self.fluid.chi == 1.5 { super::cube_root::cbrt(r * r) } else { r.powf(1.0 / self.fluid.chi) };
         if e > self.field_max_kv_mm {
             FieldCommand { field_kv_mm: self.field_max_kv_mm, saturated: true }
         } else {
@@ -301,7 +304,7 @@ impl Damper for ErDamper {
     }
 
     /// Eq. 19 with the exponent 1/χ, within [0, field_max].
-    #[inline]
+    #[inline(always)]
     fn command_for(&self, s: &ErState, _stroke: Stroke, force_n: f64) -> f64 {
         self.field_for(s.force_coeff_n, s.max_force_n, force_n.abs()).field_kv_mm
     }

@@ -7,6 +7,7 @@
 mod models;
 mod any;
 mod config;
+mod cube_root;
 mod er;
 mod interface;
 mod kind;

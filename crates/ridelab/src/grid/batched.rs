@@ -98,9 +98,9 @@ crate::names::named_choice!(Kernel, "kernel");
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum KernelPath {
-    /// x86-64 AVX-512F: a batch's lane vector is one register.
+    /// x86-64 AVX-512F (with FMA): a batch's lane vector is one register.
     Avx512,
-    /// x86-64 AVX2: two registers.
+    /// x86-64 AVX2 (with FMA): two registers.
     Avx2,
     /// What the compiler makes of the lanes for the build's baseline (SSE2 on x86-64).
     Portable,
@@ -117,10 +117,14 @@ impl KernelPath {
         let mut out = vec![KernelPath::Portable];
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx2") {
+            // FMA for the field inversion's cube root (`damper::cube_root`): its `mul_add`s are
+            // then instructions, not calls. Rust never fuses a multiply and an add by itself and
+            // no other code of a chunk calls `mul_add`, so the results are every other path's.
+            let fma = std::arch::is_x86_feature_detected!("fma");
+            if fma && std::arch::is_x86_feature_detected!("avx2") {
                 out.push(KernelPath::Avx2);
             }
-            if std::arch::is_x86_feature_detected!("avx512f") {
+            if fma && std::arch::is_x86_feature_detected!("avx512f") {
                 out.push(KernelPath::Avx512);
             }
         }
@@ -460,13 +464,13 @@ fn chunk_steps<R: LaneRides>(rides: &mut R, sink: &mut LaneMetrics<LANES>, chunk
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,fma")]
 fn chunk_avx2<R: LaneRides>(rides: &mut R, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_, R::Input>) {
     chunk_steps(rides, sink, chunk)
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
+#[target_feature(enable = "avx512f,fma")]
 fn chunk_avx512<R: LaneRides>(rides: &mut R, sink: &mut LaneMetrics<LANES>, chunk: Chunk<'_, R::Input>) {
     chunk_steps(rides, sink, chunk)
 }
