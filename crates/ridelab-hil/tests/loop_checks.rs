@@ -443,6 +443,13 @@ fn a_host_late_with_its_first_command_opens_the_session_again() {
     assert_eq!((stats.sessions, stats.half_open_expired), (1, 1), "{stats:?}");
     // The Commands sent under the old id went unanswered until the new Accept came back.
     assert!((1..=3).contains(&rep.faults.lost), "{:?}", rep.faults);
+    let mut local = sim_rig(&s, SimRigConfig::ideal());
+    let (lrep, _) = run_loop(&s, ControllerKind::Smc, &mut local, &afap());
+    let (a, b) = (rep.ride.as_ref().unwrap(), lrep.ride.as_ref().unwrap());
+    // The new session's rig starts at rest under the next Command, at the ride's start: the run
+    // is the local one but for the held samples (8e-14 of a_w when measured).
+    let rel = a.cushion.aw_m_s2 / b.cushion.aw_m_s2 - 1.0;
+    assert!(rel.abs() < 1e-9, "a_w {} against the local run's {}", a.cushion.aw_m_s2, b.cushion.aw_m_s2);
 }
 
 #[test]
