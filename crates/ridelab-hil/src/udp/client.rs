@@ -99,7 +99,7 @@ impl ReplyFilter {
 /// A rig reached over UDP, in an open session.
 ///
 /// Until the rig's first Sample arrives the session may be only half-open at the rig, and a
-/// half-open session expires 200 ms after its Accept or is replaced by a newer Hello
+/// half-open session expires [`HALF_OPEN_TIMEOUT`](super::HALF_OPEN_TIMEOUT) after its Accept or is replaced by a newer Hello
 /// (`docs/rig-protocol.md`, step 4): a host late with its first Command, or whose first Command
 /// was lost, would get no Sample for the rest of the run. So until then, every tick whose Sample
 /// is lost resends the Hello (its nonce, the next Command's sequence number). The rig answers
@@ -155,22 +155,13 @@ impl UdpRig {
                     Err(e) if nothing_to_read(&e) => break,
                     Err(e) => return Err(e.into()),
                 };
-                match Message::decode(&buf[..len], key.as_ref()) {
-                    Ok(Message { session, payload: Payload::Accept(a), .. })
-                        if a.nonce == nonce && session != 0 =>
-                    {
-                        let mut filter = ReplyFilter::new(session, key);
-                        filter.faults = faults;
-                        return Ok(Self {
-                            socket,
-                            filter,
-                            limits: a.limits,
-                            next_seq: 0,
-                            buf,
-                            hello,
-                            confirmed: false,
-                        });
-                    }
+                let msg = Message::decode(&buf[..len], key.as_ref());
+                if let Some((session, limits)) = msg.as_ref().ok().and_then(|m| accept_of(m, nonce)) {
+                    let mut filter = ReplyFilter::new(session, key);
+                    filter.faults = faults;
+                    return Ok(Self { socket, filter, limits, next_seq: 0, buf, hello, confirmed: false });
+                }
+                match msg {
                     Ok(Message { payload: Payload::Reject(r), .. }) if r.nonce == nonce => {
                         let why = match r.reason {
                             RejectReason::Busy => "serves another session (until it sends Stop or times out)",
@@ -202,13 +193,14 @@ impl UdpRig {
         self.filter.session
     }
 
-    /// Sends the session's Hello again, for the Command `seq` on (see [`UdpRig`]).
-    fn resend_hello(&mut self, seq: u32) -> Result<(), HilError> {
-        let mut out = [0u8; MAX_LEN];
-        let n = hello_message(self.hello, seq).encode(self.filter.key.as_ref(), &mut out);
-        match self.socket.send(&out[..n]) {
+    /// Seals `m` under the link's key and sends it. A rig that went away (ICMP refused) shows
+    /// as lost samples and the watchdog, not as an abort.
+    fn send_message(&self, m: &Message) -> Result<(), HilError> {
+        let mut buf = [0u8; MAX_LEN];
+        let n = m.encode(self.filter.key.as_ref(), &mut buf);
+        match self.socket.send(&buf[..n]) {
             Ok(_) => Ok(()),
-            Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused || nothing_to_read(&e) => Ok(()),
+            Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => Ok(()),
             Err(e) => Err(e.into()),
         }
     }
@@ -217,21 +209,15 @@ impl UdpRig {
     /// so whether it opened a new session, whose id then replaces the old one (the old session
     /// expired or was replaced).
     fn adopt_accept(&mut self, len: usize) -> Option<bool> {
-        let Ok(Message { session, payload: Payload::Accept(a), .. }) =
-            Message::decode(&self.buf[..len], self.filter.key.as_ref())
-        else {
-            return None;
-        };
-        if a.nonce != self.hello.nonce || session == 0 {
-            return None;
-        }
+        let msg = Message::decode(&self.buf[..len], self.filter.key.as_ref()).ok()?;
+        let (session, limits) = accept_of(&msg, self.hello.nonce)?;
         let new = session != self.filter.session;
         if new {
             let faults = self.filter.faults;
             self.filter = ReplyFilter::new(session, self.filter.key.clone());
             self.filter.faults = faults;
         }
-        self.limits = a.limits;
+        self.limits = limits;
         Some(new)
     }
 }
@@ -239,6 +225,16 @@ impl UdpRig {
 /// The Hello `hello` for a session whose first Command will be `seq`.
 fn hello_message(hello: Hello, seq: u32) -> Message {
     Message { session: 0, seq, timestamp_us: 0, payload: Payload::Hello(hello) }
+}
+
+/// The session id and rig limits of `m` if it is an Accept of the Hello with `nonce`.
+fn accept_of(m: &Message, nonce: u64) -> Option<(u64, RigLimits)> {
+    match m {
+        Message { session, payload: Payload::Accept(a), .. } if a.nonce == nonce && *session != 0 => {
+            Some((*session, a.limits))
+        }
+        _ => None,
+    }
 }
 
 /// Counts a datagram that failed to decode: as unauthenticated when it failed the key.
@@ -252,16 +248,13 @@ fn count(f: &mut FaultCounters, e: &ProtocolError, keyed: bool) {
 
 impl Rig for UdpRig {
     fn send(&mut self, seq: u32, timestamp_us: u64, cmd: &Command) -> Result<(), HilError> {
-        let mut buf = [0u8; MAX_LEN];
-        let m = Message { session: self.filter.session, seq, timestamp_us, payload: Payload::Command(*cmd) };
-        let n = m.encode(self.filter.key.as_ref(), &mut buf);
         self.next_seq = seq.wrapping_add(1);
-        match self.socket.send(&buf[..n]) {
-            Ok(_) => Ok(()),
-            // A rig that went away shows as lost samples and the watchdog, not as an abort.
-            Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => Ok(()),
-            Err(e) => Err(e.into()),
-        }
+        self.send_message(&Message {
+            session: self.filter.session,
+            seq,
+            timestamp_us,
+            payload: Payload::Command(*cmd),
+        })
     }
 
     fn receive(&mut self, seq: u32, timeout: Duration) -> Result<Option<Sample>, HilError> {
@@ -280,7 +273,12 @@ impl Rig for UdpRig {
                     if left.is_zero() || Instant::now() >= deadline {
                         self.filter.faults.lost += 1;
                         if !self.confirmed {
-                            self.resend_hello(seq.wrapping_add(1))?;
+                            // For the Commands from the next one on (see [`UdpRig`]). A full send
+                            // buffer drops it as the network would; the next lost Sample resends it.
+                            match self.send_message(&hello_message(self.hello, self.next_seq)) {
+                                Err(HilError::Io(e)) if nothing_to_read(&e) => {}
+                                sent => sent?,
+                            }
                         }
                         return Ok(None);
                     }
@@ -316,14 +314,12 @@ impl Rig for UdpRig {
     }
 
     fn stop(&mut self) {
-        let mut buf = [0u8; MAX_LEN];
-        let m = Message {
+        let stop = Message {
             session: self.filter.session,
             seq: self.next_seq,
             timestamp_us: 0,
             payload: Payload::Stop,
         };
-        let n = m.encode(self.filter.key.as_ref(), &mut buf);
-        let _ = self.socket.send(&buf[..n]);
+        let _ = self.send_message(&stop);
     }
 }

@@ -81,8 +81,8 @@ mod tests {
     use rand::{Rng, SeedableRng};
 
     /// Inputs over the whole range: random bit patterns (every exponent, subnormals, both
-    /// signs), the field inversion's own range (0 … 10 kV/mm squared ratios), exact cubes and
-    /// their neighbours (results on and next to a representable value), and the specials.
+    /// signs), the field inversion's own range (r² in [0, 100): fields up to 21.5 kV/mm), exact
+    /// cubes and their neighbours (results on and next to a representable value), the specials.
     fn inputs() -> Vec<f64> {
         let mut rng = rand::rngs::ChaCha8Rng::seed_from_u64(38);
         let mut v: Vec<f64> = (0..400_000).map(|_| f64::from_bits(rng.next_u64())).collect();
@@ -115,12 +115,11 @@ mod tests {
     #[test]
     fn the_inlined_cube_root_is_the_librarys_bit_for_bit() {
         for x in inputs() {
-            let (got, lib, std) = (cbrt(x), libm::cbrt(x), x.cbrt());
+            let (got, lib) = (cbrt(x), libm::cbrt(x));
             assert!(same(got, lib), "cbrt({x:e} = {:#018x}): {got:e} against libm's {lib:e}", x.to_bits());
             // What the rides used before: Rust's f64::cbrt (the same function on Linux).
             #[cfg(target_os = "linux")]
-            assert!(same(got, std), "cbrt({x:e}): {got:e} against f64::cbrt's {std:e}");
-            let _ = std;
+            assert!(same(got, x.cbrt()), "cbrt({x:e}): {got:e} against f64::cbrt's {:e}", x.cbrt());
         }
     }
 

@@ -17,6 +17,7 @@ use crate::error::Result;
 use crate::lanes::Lanes;
 use crate::ride::{self, RideConfig, RideRoad, RidesDone, StartedRoad};
 use crate::road::{RoadConfig, RoadProfile, RoadSpec};
+use crate::sim::run_ahead_in_pool;
 use crate::system::System;
 use crate::truck::Truck;
 use serde::Serialize;
@@ -686,31 +687,18 @@ impl Run {
     fn chunks<I: Copy + Default + Send + Sync>(
         &self,
         mut consume: impl FnMut(Chunk<'_, I>) + Send,
-        mut ahead: impl FnMut(&mut [I], usize) + Send,
+        ahead: impl FnMut(&mut [I], usize) + Send,
         progress: &(dyn Fn() + Sync),
     ) {
-        let total = self.total;
-        let chunk_len = |first_step: usize| CHUNK_STEPS.min(total - first_step);
-        let mut now = vec![I::default(); CHUNK_STEPS.min(total)];
-        let mut next = now.clone();
-        ahead(&mut now[..chunk_len(0)], 0);
-        let mut reported = RidesDone::new(self.rides, total);
-        for first_step in (0..total).step_by(CHUNK_STEPS) {
-            let len = chunk_len(first_step);
-            let following = first_step + len;
-            let chunk = Chunk { input: &now[..len], first: first_step, warm: self.warm };
-            let (into, ahead, consume) = (&mut next, &mut ahead, &mut consume);
-            rayon::join(
-                move || consume(chunk),
-                move || {
-                    if following < total {
-                        ahead(&mut into[..chunk_len(following)], following);
-                    }
-                },
-            );
-            std::mem::swap(&mut now, &mut next);
-            reported.advance(following, progress);
-        }
+        let warm = self.warm;
+        let mut reported = RidesDone::new(self.rides, self.total);
+        run_ahead_in_pool(
+            self.total,
+            CHUNK_STEPS,
+            ahead,
+            |input, first| consume(Chunk { input, first, warm }),
+            |done| reported.advance(done, progress),
+        );
     }
 
     /// The coupled batches on the cells' roads.

@@ -21,7 +21,7 @@ use crate::damper::Damper;
 use crate::error::Result;
 use crate::occupant::Occupant;
 use crate::road::{RoadProfile, RoadSpec};
-use crate::sim::{FloorStep, FloorTrack, TruckOnRoad};
+use crate::sim::{run_ahead_in_pool, FloorStep, FloorTrack, TruckOnRoad};
 use crate::system::System;
 use crate::truck::Truck;
 use rayon::prelude::*;
@@ -102,27 +102,14 @@ pub fn ride_floor<R: RoadProfile + Send>(
 ) -> Option<bool> {
     let mut track = FloorTrack::new(TruckOnRoad { truck, road }, dt_s).ok()?;
     let steps = rides.iter().map(|r| r.steps()).max().unwrap_or(0);
-    let len = |first: usize| CHUNK_STEPS.min(steps - first);
-    let (mut now, mut next) =
-        (vec![FloorStep::default(); CHUNK_STEPS], vec![FloorStep::default(); CHUNK_STEPS]);
     let mut told = RidesDone::new(rides.len(), steps);
-    if steps > 0 {
-        track.fill(&mut now[..len(0)]);
-    }
-    for first in (0..steps).step_by(CHUNK_STEPS) {
-        let (chunk, following) = (&now[..len(first)], first + len(first));
-        let (rides, track, into) = (&mut *rides, &mut track, &mut next);
-        rayon::join(
-            || rides.par_iter_mut().for_each(|r| r.ride(chunk, first)),
-            || {
-                if following < steps {
-                    track.fill(&mut into[..len(following)]);
-                }
-            },
-        );
-        std::mem::swap(&mut now, &mut next);
-        told.advance(following, progress);
-    }
+    run_ahead_in_pool(
+        steps,
+        CHUNK_STEPS,
+        |into: &mut [FloorStep], _| track.fill(into),
+        |chunk, first| rides.par_iter_mut().for_each(|r| r.ride(chunk, first)),
+        |done| told.advance(done, progress),
+    );
     Some(track.is_finite())
 }
 

@@ -153,9 +153,71 @@ pub fn run_ahead<T: Copy + Default + Send, R>(
     })
 }
 
+/// Hands `consume` the `total` items `chunk` at a time (each chunk with the index of its first
+/// item) while `make` fills the next chunk beside it on the thread pool (`rayon::join`); `done`
+/// after each chunk, with the items consumed so far. `make` fills consecutive slices in order,
+/// so the items are those of a serial loop. The pool's version of [`run_ahead`], for work that
+/// is itself parallel (the rides of one floor, a batch's lanes).
+pub fn run_ahead_in_pool<I: Copy + Default + Send + Sync>(
+    total: usize,
+    chunk: usize,
+    mut make: impl FnMut(&mut [I], usize) + Send,
+    mut consume: impl FnMut(&[I], usize) + Send,
+    mut done: impl FnMut(usize),
+) {
+    let len = |first: usize| chunk.min(total - first);
+    let mut now = vec![I::default(); chunk.min(total)];
+    let mut next = now.clone();
+    if total > 0 {
+        make(&mut now[..len(0)], 0);
+    }
+    for first in (0..total).step_by(chunk) {
+        let following = first + len(first);
+        let (input, into, make, consume) = (&now[..len(first)], &mut next, &mut make, &mut consume);
+        rayon::join(
+            move || consume(input, first),
+            move || {
+                if following < total {
+                    make(&mut into[..len(following)], following);
+                }
+            },
+        );
+        std::mem::swap(&mut now, &mut next);
+        done(following);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn in_the_pool_every_item_is_consumed_once_in_order() {
+        for n in [0, 1, 99, 100, 101, 905] {
+            let mut next = 0usize;
+            let make = |out: &mut [usize], first: usize| {
+                assert_eq!(first, next, "made in order");
+                out.iter_mut().for_each(|x| {
+                    *x = next;
+                    next += 1;
+                })
+            };
+            let mut got = Vec::new();
+            let mut told = Vec::new();
+            run_ahead_in_pool(
+                n,
+                100,
+                make,
+                |chunk: &[usize], first| {
+                    assert_eq!(chunk.first().copied().unwrap_or(first), first);
+                    got.extend_from_slice(chunk)
+                },
+                |done| told.push(done),
+            );
+            assert_eq!(got, (0..n).collect::<Vec<_>>(), "n = {n}");
+            assert_eq!(told, (1..=n.div_ceil(100)).map(|k| (100 * k).min(n)).collect::<Vec<_>>());
+        }
+    }
 
     #[test]
     fn the_body_pulls_every_item_in_order_and_an_early_stop_ends_the_source() {

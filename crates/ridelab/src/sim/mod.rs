@@ -18,7 +18,7 @@ mod stability;
 
 pub use crate::state::{to_vec, NoState, StateVector};
 pub use bases::{Prescribed, TruckOnRoad};
-pub use beside::{run_ahead, run_beside, Ahead, Beside};
+pub use beside::{run_ahead, run_ahead_in_pool, run_beside, Ahead, Beside};
 pub use closed_loop::{ClosedLoop, DamperStateOf, StepStart};
 pub use coupling::{MountedState, MountedStateOf, SeatOn};
 pub use floor_track::{FloorStep, FloorTrack};
